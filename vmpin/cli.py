@@ -1,0 +1,77 @@
+"""Command-line interface: ``vmpin models | check | bench | view``.
+
+Each subcommand lives in ``vmpin/commands/<name>.py`` and exposes
+``add_arguments(parser)`` and ``run(args) -> int``. This file only wires them,
+and turns errors into exit codes: a :class:`VmpinError` prints one line and
+returns 2, anything unexpected returns 3 (``--debug`` shows the traceback).
+"""
+
+from __future__ import annotations
+
+import argparse
+import enum
+import importlib
+import sys
+import traceback
+from collections.abc import Sequence
+
+from .errors import VmpinError
+
+COMMANDS = {
+    "models": "list the models vmpin can load",
+    "check": "check Property 1 (bounded M) and Property 2 (skew Mdot - 2C) per formulation",
+    "bench": "time every formulation beside the raw Pinocchio calls",
+    "view": "show a robot and its singular configurations in a browser (meshcat)",
+}
+
+
+class ExitCode(enum.IntEnum):
+    """Public exit codes of the ``vmpin`` command."""
+
+    OK = 0            #: ran, and everything asked for holds
+    FAILED = 1        #: ran, and a checked property or target does not hold
+    BAD_INPUT = 2     #: bad input or usage (argparse uses 2 as well)
+    INTERNAL = 3      #: internal error
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(prog="vmpin", description=__doc__.splitlines()[0])
+    parser.add_argument("--version", action="store_true", help="print the version and exit")
+    parser.add_argument("--debug", action="store_true", help="show tracebacks")
+    sub = parser.add_subparsers(dest="command", metavar="COMMAND")
+    for name, help_text in COMMANDS.items():
+        p = sub.add_parser(name, help=help_text, description=help_text)
+        p.add_argument("--debug", action="store_true", default=argparse.SUPPRESS,
+                       help="show tracebacks")
+        p.set_defaults(_module=f"vmpin.commands.{name}")
+        importlib.import_module(f"vmpin.commands.{name}").add_arguments(p)
+    return parser
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Run the CLI; return the exit code (see :class:`ExitCode`)."""
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    if args.version:
+        from . import __version__
+        print(__version__)
+        return ExitCode.OK
+    if not args.command:
+        parser.print_help(sys.stderr)
+        return ExitCode.BAD_INPUT
+    debug = getattr(args, "debug", False)
+    try:
+        return int(importlib.import_module(args._module).run(args))
+    except VmpinError as exc:
+        if debug:
+            traceback.print_exc()
+        print(f"vmpin {args.command}: error: {exc}", file=sys.stderr)
+        return ExitCode.BAD_INPUT
+    except KeyboardInterrupt:
+        return 130
+    except Exception as exc:  # noqa: BLE001 - the CLI must never end in a bare traceback
+        if debug:
+            traceback.print_exc()
+        print(f"vmpin {args.command}: internal error: {type(exc).__name__}: {exc}"
+              " (run with --debug for the traceback)", file=sys.stderr)
+        return ExitCode.INTERNAL
