@@ -1,0 +1,44 @@
+"""vmpin: boundedness and skew-symmetry of vehicle-manipulator dynamics, on Pinocchio.
+
+From, Schjolberg, Gravdahl, Pettersen, Fossen, "On the boundedness property of
+the inertia matrix and skew-symmetric property of the Coriolis matrix for
+vehicle-manipulator systems", ASME JDSMC 134(4), 2012.
+"""
+
+from __future__ import annotations
+
+from .errors import (
+    InvalidFormulation,
+    InvalidModel,
+    InvalidState,
+    ModelNotFound,
+    SingularConfiguration,
+    SingularInertia,
+    UnknownFormulation,
+    VmpinError,
+    ViewerError,
+)
+from .formulations import FORMULATIONS, Expected, Formulation, FormulationProtocol
+from .robot import Robot, load, mount
+
+__version__ = "0.1.0"
+
+__all__ = sorted([
+    "FORMULATIONS",
+    "Expected",
+    "Formulation",
+    "FormulationProtocol",
+    "InvalidFormulation",
+    "InvalidModel",
+    "InvalidState",
+    "ModelNotFound",
+    "Robot",
+    "SingularConfiguration",
+    "SingularInertia",
+    "UnknownFormulation",
+    "ViewerError",
+    "VmpinError",
+    "__version__",
+    "load",
+    "mount",
+])

@@ -1,0 +1,114 @@
+"""The formulation protocol: one parameterization of ``M(q) v' + C(q, v) v = tau``.
+
+A formulation fixes the coordinates ``q`` and the velocity ``v`` (the paper's
+point: Property 1 and Property 2 depend on that choice, Sec. 2) and returns
+``M``, ``C`` and ``Mdot`` in them. Every built-in one also gives the velocity map
+``v_pin = T(q) v`` to Pinocchio's velocity, so a reference torque from
+Pinocchio's RNEA maps in as ``tau = T^T tau_pin`` with ``a_pin = T a + Tdot v``.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import TYPE_CHECKING, ClassVar, Protocol, runtime_checkable
+
+import numpy as np
+
+if TYPE_CHECKING:
+    from ..robot import Robot
+
+
+@dataclass(frozen=True)
+class Expected:
+    """What the theory predicts for a formulation (the paper's table, math.md)."""
+
+    consistent: bool
+    bounded: bool
+    skew: bool
+
+
+@runtime_checkable
+class FormulationProtocol(Protocol):
+    """What ``vmpin.check`` needs from any formulation, built-in or the user's."""
+
+    name: str
+    nq: int
+    nv: int
+
+    def inertia(self, q: np.ndarray) -> np.ndarray: ...
+    def coriolis(self, q: np.ndarray, v: np.ndarray) -> np.ndarray: ...
+    def inertia_dot(self, q: np.ndarray, v: np.ndarray) -> np.ndarray: ...
+    def bias(self, q: np.ndarray, v: np.ndarray) -> np.ndarray: ...
+    def random_state(self, rng: np.random.Generator) -> tuple[np.ndarray, np.ndarray]: ...
+    def to_pinocchio(self, q: np.ndarray, v: np.ndarray) -> tuple[np.ndarray, np.ndarray]: ...
+    def from_pinocchio(self, q: np.ndarray, v: np.ndarray | None) -> tuple[np.ndarray, np.ndarray | None]: ...
+
+
+class Formulation:
+    """Base of the built-in formulations; coordinates default to Pinocchio's own."""
+
+    name: ClassVar[str]
+    section: ClassVar[str]          #: where the paper treats it
+    summary: ClassVar[str]
+    expected: ClassVar[Expected]
+
+    def __init__(self, robot: Robot) -> None:
+        self.robot = robot
+        self.model = robot.model
+        self.data = robot.model.createData()
+        self.space = robot.state_space
+
+    def __repr__(self) -> str:
+        return f"<{type(self).__name__} '{self.name}' of {self.robot.name}: nq={self.nq}, nv={self.nv}>"
+
+    @property
+    def nq(self) -> int:
+        return self.model.nq
+
+    @property
+    def nv(self) -> int:
+        return self.model.nv
+
+    # --- states ---------------------------------------------------------------------
+    def check_q(self, q: object) -> np.ndarray:
+        return self.space.check_q(q)
+
+    def check_v(self, v: object, what: str = "v") -> np.ndarray:
+        return self.space.check_v(v, what)
+
+    def random_state(self, rng: np.random.Generator) -> tuple[np.ndarray, np.ndarray]:
+        """A configuration in this formulation's coordinates and a normal(0, 1) velocity."""
+        q, _ = self.from_pinocchio(self.space.random_configuration(rng), None)
+        return q, rng.normal(size=self.nv)
+
+    def to_pinocchio(self, q: np.ndarray, v: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """``(q_pin, v_pin)`` of the same physical state."""
+        q = self.check_q(q)
+        return q, self.check_v(v)
+
+    def from_pinocchio(self, q: np.ndarray, v: np.ndarray | None) -> tuple[np.ndarray, np.ndarray | None]:
+        """This formulation's ``(q, v)`` of a Pinocchio state (``v=None`` maps q only)."""
+        q = self.space.check_q(q)
+        return q, None if v is None else self.space.check_v(v)
+
+    def velocity_transform(self, q: np.ndarray) -> np.ndarray:
+        """``T(q)`` with ``v_pin = T(q) v``."""
+        return np.eye(self.nv)
+
+    def velocity_transform_dot(self, q: np.ndarray, v: np.ndarray) -> np.ndarray:
+        """``d/dt T(q)`` along the motion ``v``."""
+        return np.zeros((self.nv, self.nv))
+
+    # --- dynamics -------------------------------------------------------------------
+    def inertia(self, q: np.ndarray) -> np.ndarray:
+        raise NotImplementedError
+
+    def coriolis(self, q: np.ndarray, v: np.ndarray) -> np.ndarray:
+        raise NotImplementedError
+
+    def inertia_dot(self, q: np.ndarray, v: np.ndarray) -> np.ndarray:
+        raise NotImplementedError
+
+    def bias(self, q: np.ndarray, v: np.ndarray) -> np.ndarray:
+        """``C(q, v) v``: the Coriolis and centrifugal forces (gravity is not in vmpin's C)."""
+        return self.coriolis(q, v) @ self.check_v(v)

@@ -1,0 +1,98 @@
+"""The paper's formulation (Sec. 3.2/3.3): quasi-velocities and the ``W``-form of C.
+
+Coordinates are Pinocchio's: ``q = [x y z, quaternion x y z w, joints]`` and
+``v = [nu_b^b; qdot]`` (base twist in the base frame). With ``h_i = I_i P_i v``:
+
+    M    = sum_i P_i^T I_i P_i  (+ Pinocchio's armature diagonal)      eq. (6), (19)
+    C    = sum_i P_i^T (I_i Pdot_i - W(h_i) P_i)                       eq. (7) corrected, (13)
+    Mdot = sum_i Pdot_i^T I_i P_i + P_i^T I_i Pdot_i
+
+so ``Mdot - 2C = 2 sum_i P_i^T W(h_i) P_i + sum_i (Pdot_i^T I_i P_i - P_i^T I_i Pdot_i)``,
+skew-symmetric (eq. 20 with the term it drops). The paper prints
+``Pdot_i^T I_i P_i`` in eq. (7); only ``P_i^T I_i Pdot_i`` (as in eq. 20) is the
+dynamics (math.md; ``docs/errata.md``). M does not depend on the base pose, so
+Property 1 holds.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pinocchio as pin
+
+from ..spatial import momentum_skew
+from .base import Expected, Formulation
+from .links import LinkKinematics, LinkState
+
+
+class BodyFormulation(Formulation):
+    """``M``, ``C`` from the paper's ``P_i`` and ``W_i`` (eq. 6, 7, 13, 19)."""
+
+    name = "body"
+    section = "3.2-3.3"
+    summary = "paper's quasi-velocities, C = sum P^T (I Pdot - W(h) P)"
+    expected = Expected(consistent=True, bounded=True, skew=True)
+
+    def __init__(self, robot) -> None:
+        super().__init__(robot)
+        self.kinematics = LinkKinematics(self.model)
+        self.armature = np.array(self.model.armature, dtype=float).copy()
+
+    # --- the paper's objects, in link order -------------------------------------------
+    @property
+    def link_inertias(self) -> np.ndarray:
+        """``I_i`` (nlinks, 6, 6), spatial inertia of link i in its joint frame."""
+        return self.kinematics.inertias
+
+    def P(self, q: np.ndarray) -> np.ndarray:
+        """``P_i(q)`` (nlinks, 6, nv), eq. (19)."""
+        return self.kinematics.compute(self.check_q(q)).P
+
+    def Pdot(self, q: np.ndarray, v: np.ndarray) -> np.ndarray:
+        """``d/dt P_i`` (nlinks, 6, nv) along ``v``."""
+        return self.kinematics.compute(self.check_q(q), self.check_v(v)).Pdot
+
+    def W(self, q: np.ndarray, v: np.ndarray) -> np.ndarray:
+        """``W(h_i)`` (nlinks, 6, 6), eq. (13), skew-symmetric; ``h_i = I_i P_i v``."""
+        links = self.kinematics.compute(self.check_q(q), self.check_v(v))
+        return momentum_skew(self._momenta(links))
+
+    def momenta(self, q: np.ndarray, v: np.ndarray) -> np.ndarray:
+        """``h_i = I_i P_i v`` (nlinks, 6): linear and angular momentum of each link, body frame."""
+        return self._momenta(self.kinematics.compute(self.check_q(q), self.check_v(v)))
+
+    def _momenta(self, links: LinkState) -> np.ndarray:
+        return np.einsum("nab,nb->na", self.link_inertias, links.twist)
+
+    # --- dynamics ---------------------------------------------------------------------
+    def inertia(self, q: np.ndarray) -> np.ndarray:
+        """eq. (6): Pinocchio's CRBA computes exactly ``sum P_i^T I_i P_i + armature``
+        (tests compare it with :meth:`inertia_from_links`)."""
+        return self.inertia_unchecked(self.check_q(q))
+
+    def inertia_from_links(self, q: np.ndarray) -> np.ndarray:
+        """eq. (6) summed explicitly over links."""
+        P = self.P(q)
+        return np.einsum("nai,nab,nbj->ij", P, self.link_inertias, P) + np.diag(self.armature)
+
+    def coriolis(self, q: np.ndarray, v: np.ndarray) -> np.ndarray:
+        return self.coriolis_unchecked(self.check_q(q), self.check_v(v))
+
+    def inertia_dot(self, q: np.ndarray, v: np.ndarray) -> np.ndarray:
+        return self.inertia_dot_unchecked(self.check_q(q), self.check_v(v))
+
+    # Unchecked variants take Pinocchio states that were already validated.
+    def inertia_unchecked(self, q: np.ndarray) -> np.ndarray:
+        return pin.crba(self.model, self.data, q)
+
+    def coriolis_unchecked(self, q: np.ndarray, v: np.ndarray) -> np.ndarray:
+        return self._coriolis(self.kinematics.compute(q, v))
+
+    def inertia_dot_unchecked(self, q: np.ndarray, v: np.ndarray) -> np.ndarray:
+        links = self.kinematics.compute(q, v)
+        A = np.einsum("nai,naj->ij", links.P, self.link_inertias @ links.Pdot)
+        return A + A.T
+
+    def _coriolis(self, links: LinkState) -> np.ndarray:
+        I = self.link_inertias
+        G = I @ links.Pdot - momentum_skew(self._momenta(links)) @ links.P
+        return np.einsum("nai,naj->ij", links.P, G)

@@ -1,0 +1,114 @@
+"""The Euler-angle model of Schjolberg and Fossen (paper Sec. 3.1).
+
+Coordinates ``q = [x, y, z, roll, pitch, yaw, joints as in Pinocchio]`` and
+velocity ``v = [xdot, ydot, zdot, roll rate, pitch rate, yaw rate, qdot]`` with
+``R = Rz(yaw) Ry(pitch) Rx(roll)`` (``pin.rpy.rpyToMatrix``). The body velocity is
+``nu_b^b = blockdiag(R^T, T_Theta^-1) v[:6]`` where
+
+    T_Theta^-1 = [[1, 0, -s_th], [0, c_ph, s_ph c_th], [0, -s_ph, c_ph c_th]]
+
+is defined everywhere; ``M' = T^T M T`` therefore stays exact at pitch = +-pi/2,
+where it is singular (``T_Theta``, eq. 5, and ``J``, eq. 4, are undefined there):
+Property 1 fails. Property 2 holds for ``C' = T^T (C T + M Tdot)``. Only
+:meth:`T_theta`, :meth:`J` and :meth:`from_pinocchio` (which need ``T_Theta``) raise
+:class:`~vmpin.errors.SingularConfiguration`, naming the pitch.
+
+C is not taken from Pinocchio's Composite(Translation, SphericalZYX) joint, whose
+Coriolis matrix is wrong (Pinocchio issue #2053, math.md); its ``crba`` is a fine
+independent check of M (tests).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pinocchio as pin
+
+from ..errors import SingularConfiguration
+from ..spatial import hat
+from ..state import as_vector
+from .base import Expected
+from .velocity_change import VelocityChange
+
+#: |cos(pitch)| below which T_Theta (eq. 5) is refused.
+SINGULAR_COS = 1e-9
+
+
+def euler_rates_to_body(roll: float, pitch: float) -> np.ndarray:
+    """``T_Theta^-1``: Euler-angle rates -> body angular velocity (defined everywhere)."""
+    sf, cf, st, ct = np.sin(roll), np.cos(roll), np.sin(pitch), np.cos(pitch)
+    return np.array([[1.0, 0.0, -st], [0.0, cf, sf * ct], [0.0, -sf, cf * ct]])
+
+
+def euler_rates_to_body_dot(roll: float, pitch: float, roll_rate: float, pitch_rate: float) -> np.ndarray:
+    """``d/dt T_Theta^-1``."""
+    sf, cf, st, ct = np.sin(roll), np.cos(roll), np.sin(pitch), np.cos(pitch)
+    d_roll = np.array([[0.0, 0.0, 0.0], [0.0, -sf, cf * ct], [0.0, -cf, -sf * ct]])
+    d_pitch = np.array([[0.0, 0.0, -ct], [0.0, 0.0, -sf * st], [0.0, 0.0, -cf * st]])
+    return roll_rate * d_roll + pitch_rate * d_pitch
+
+
+class EulerZYXFormulation(VelocityChange):
+    name = "euler-zyx"
+    section = "3.1 (Schjolberg, Fossen)"
+    summary = "position and ZYX Euler angles, their time derivatives"
+    expected = Expected(consistent=True, bounded=False, skew=True)
+
+    @property
+    def nq(self) -> int:
+        return self.model.nq - 1
+
+    def check_q(self, q: object) -> np.ndarray:
+        q = as_vector(q, self.nq, "q")
+        self.space.check_q(self.pinocchio_configuration(q), "Pinocchio q of this euler-zyx q")
+        return q
+
+    def pinocchio_configuration(self, q: np.ndarray) -> np.ndarray:
+        R = pin.rpy.rpyToMatrix(q[3], q[4], q[5])
+        return np.concatenate([q[:3], pin.Quaternion(R).coeffs(), q[6:]])
+
+    # --- the paper's kinematics (eq. 4, 5) ------------------------------------------------
+    def T_theta(self, q: np.ndarray) -> np.ndarray:
+        """eq. (5): body angular velocity -> Euler-angle rates; undefined at pitch = +-pi/2."""
+        q = self.check_q(q)
+        roll, pitch = q[3], q[4]
+        ct = np.cos(pitch)
+        if abs(ct) < SINGULAR_COS:
+            raise SingularConfiguration(
+                f"T_Theta (eq. 5) is undefined at pitch = {pitch:.17g} rad (cos(pitch) = {ct:.3g}, "
+                "pitch = +-pi/2): the Euler-angle kinematics are singular there")
+        sf, cf, tt = np.sin(roll), np.cos(roll), np.tan(pitch)
+        return np.array([[1.0, sf * tt, cf * tt], [0.0, cf, -sf], [0.0, sf / ct, cf / ct]])
+
+    def J(self, q: np.ndarray) -> np.ndarray:
+        """eq. (4): ``blockdiag(R, T_Theta, I)``, body velocity -> ``d/dt [p, Theta, q_joints]``."""
+        q = self.check_q(q)
+        out = np.eye(self.nv)
+        out[:3, :3] = pin.rpy.rpyToMatrix(q[3], q[4], q[5])
+        out[3:6, 3:6] = self.T_theta(q)
+        return out
+
+    # --- velocity change ------------------------------------------------------------------
+    def base_transform(self, q: np.ndarray) -> np.ndarray:
+        Tb = np.zeros((6, 6))
+        Tb[:3, :3] = pin.rpy.rpyToMatrix(q[3], q[4], q[5]).T
+        Tb[3:, 3:] = euler_rates_to_body(q[3], q[4])
+        return Tb
+
+    def base_transform_dot(self, q: np.ndarray, v: np.ndarray) -> np.ndarray:
+        Rt = pin.rpy.rpyToMatrix(q[3], q[4], q[5]).T
+        omega_b = euler_rates_to_body(q[3], q[4]) @ v[3:6]
+        Td = np.zeros((6, 6))
+        Td[:3, :3] = -hat(omega_b) @ Rt
+        Td[3:, 3:] = euler_rates_to_body_dot(q[3], q[4], v[3], v[4])
+        return Td
+
+    def from_pinocchio(self, q, v):
+        q_pin = self.space.check_q(q)
+        R = pin.XYZQUATToSE3(q_pin[:7]).rotation
+        q_out = np.concatenate([q_pin[:3], pin.rpy.matrixToRpy(R), q_pin[7:]])
+        if v is None:
+            return q_out, None
+        v = self.space.check_v(v).copy()
+        v[:3] = R @ v[:3]
+        v[3:6] = self.T_theta(q_out) @ v[3:6]
+        return q_out, v

@@ -1,0 +1,44 @@
+"""Inertial representation: the base's spatial twist in the world frame.
+
+Coordinates: Pinocchio's ``q``; ``v = [v_O; omega; qdot]`` with ``omega`` the base's
+angular velocity in the world frame and ``v_O = pdot - omega x p`` the velocity of
+the body point at the world origin. ``nu_b^b = Ad(g^-1) v[:6]``: ``T`` grows with the
+base position ``|p|``, so ``sigma_max(M')`` grows like ``|p|^2`` and ``sigma_min``
+shrinks: Property 1 fails. Property 2 holds (congruence, math.md).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pinocchio as pin
+
+from ..spatial import motion_cross
+from .base import Expected
+from .velocity_change import VelocityChange
+
+
+def base_placement(q: np.ndarray) -> pin.SE3:
+    """World-from-base placement of a Pinocchio free-flyer ``q``."""
+    return pin.XYZQUATToSE3(q[:7])
+
+
+class InertialFormulation(VelocityChange):
+    name = "inertial"
+    section = "3.2 text ('represented in the inertial frame')"
+    summary = "base spatial twist at the world origin"
+    expected = Expected(consistent=True, bounded=False, skew=True)
+
+    def base_transform(self, q: np.ndarray) -> np.ndarray:
+        return base_placement(q).inverse().action          # Ad(g^-1)
+
+    def base_transform_dot(self, q: np.ndarray, v: np.ndarray) -> np.ndarray:
+        Tb = self.base_transform(q)
+        return -motion_cross(Tb @ v[:6]) @ Tb             # d/dt Ad(g^-1) = -ad(nu_b) Ad(g^-1)
+
+    def from_pinocchio(self, q, v):
+        q = self.space.check_q(q)
+        if v is None:
+            return q, None
+        v = self.space.check_v(v).copy()
+        v[:6] = base_placement(q).action @ v[:6]
+        return q, v

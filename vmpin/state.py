@@ -1,0 +1,119 @@
+"""Valid states of a Pinocchio model: checking and sampling.
+
+Pinocchio does not check its inputs in release builds: an unnormalized
+quaternion changes C while M stays the same (math.md), a wrong shape can read
+out of bounds. Every state entering vmpin passes through :class:`StateSpace`.
+
+Unit-norm groups (free-flyer and spherical quaternions, the (cos, sin) pairs of
+continuous and planar joints) are renormalized when their norm is within
+``UNIT_TOLERANCE`` of 1 (float round-off from a user's integrator) and refused
+beyond it (a wrong state, not round-off).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pinocchio as pin
+
+from .errors import InvalidState
+
+#: Largest | |quaternion| - 1 | that is silently renormalized.
+UNIT_TOLERANCE = 1e-6
+
+_QUATERNION_JOINTS = {"JointModelFreeFlyer": 3, "JointModelSpherical": 0}  # offset in idx_q
+_CIRCLE_JOINTS = {"JointModelRUBX": 0, "JointModelRUBY": 0, "JointModelRUBZ": 0,
+                  "JointModelRevoluteUnboundedUnaligned": 0, "JointModelPlanar": 2}
+
+
+def as_vector(x: object, size: int, what: str) -> np.ndarray:
+    """``x`` as a finite float vector of length ``size``, or :class:`InvalidState`."""
+    try:
+        arr = np.asarray(x, dtype=float)
+    except (TypeError, ValueError) as exc:
+        raise InvalidState(f"{what} must be a vector of {size} numbers, got {type(x).__name__}: {exc}") from None
+    if arr.shape != (size,):
+        raise InvalidState(f"{what} must have shape ({size},), got shape {arr.shape}")
+    bad = np.flatnonzero(~np.isfinite(arr))
+    if bad.size:
+        raise InvalidState(f"{what}[{bad[0]}] is {arr[bad[0]]}: states must be finite")
+    return arr
+
+
+class StateSpace:
+    """Checks and samples Pinocchio states ``(q, v)`` of one model."""
+
+    def __init__(self, model: pin.Model, *, base_box: float = 2.0) -> None:
+        self.model = model
+        self.base_box = base_box
+        quats, circles, self._sample_lo, self._sample_hi = [], [], [], []
+        lo, hi = model.lowerPositionLimit, model.upperPositionLimit
+        for jid in range(1, model.njoints):
+            joint = model.joints[jid]
+            kind, iq, nv = joint.shortname(), joint.idx_q, joint.nv
+            if kind in _QUATERNION_JOINTS:
+                quats.append((model.names[jid], iq + _QUATERNION_JOINTS[kind]))
+            if kind in _CIRCLE_JOINTS:
+                circles.append((model.names[jid], iq + _CIRCLE_JOINTS[kind]))
+            # Tangent-space sampling ranges: finite 1-DoF limits where Pinocchio has them.
+            for k in range(nv):
+                if nv == 1 and joint.nq == 1 and np.isfinite(lo[iq]) and np.isfinite(hi[iq]) \
+                        and hi[iq] - lo[iq] < 1e3:
+                    self._sample_lo.append(lo[iq]), self._sample_hi.append(hi[iq])
+                else:
+                    self._sample_lo.append(-np.pi), self._sample_hi.append(np.pi)
+        self._quats = quats
+        self._circles = circles
+        self._quat_idx = np.array([i for _, i in quats], dtype=int).reshape(-1)
+        self._quat_slices = np.array([np.arange(i, i + 4) for _, i in quats], dtype=int).reshape(-1, 4)
+        self._circle_slices = np.array([np.arange(i, i + 2) for _, i in circles], dtype=int).reshape(-1, 2)
+        self._neutral = pin.neutral(model)
+        self._free_flyers = [(model.joints[j].idx_q, model.joints[j].idx_v) for j in range(1, model.njoints)
+                             if model.joints[j].shortname() == "JointModelFreeFlyer"]
+        self._spherical = [model.joints[j].idx_q for j in range(1, model.njoints)
+                           if model.joints[j].shortname() == "JointModelSpherical"]
+
+    # --- checking -----------------------------------------------------------------
+    def check_q(self, q: object, what: str = "q") -> np.ndarray:
+        """A finite configuration of shape ``(nq,)`` with unit quaternions (renormalized copy)."""
+        q = as_vector(q, self.model.nq, what).copy()
+        for slices, groups, kind in ((self._quat_slices, self._quats, "quaternion"),
+                                     (self._circle_slices, self._circles, "(cos, sin) pair")):
+            if not len(slices):
+                continue
+            norms = np.linalg.norm(q[slices], axis=1)
+            bad = np.flatnonzero(np.abs(norms - 1.0) > UNIT_TOLERANCE)
+            if bad.size:
+                name, i = groups[bad[0]]
+                raise InvalidState(
+                    f"{what}[{i}:{i + slices.shape[1]}] = {np.round(q[slices[bad[0]]], 6).tolist()} is the "
+                    f"{kind} of joint '{name}' and has norm {norms[bad[0]]:.6g}; it must be 1 "
+                    f"(within {UNIT_TOLERANCE:g}, which vmpin renormalizes)")
+            q[slices] /= norms[:, None]
+        return q
+
+    def check_v(self, v: object, what: str = "v") -> np.ndarray:
+        """A finite velocity (or acceleration) of shape ``(nv,)``."""
+        return as_vector(v, self.model.nv, what)
+
+    # --- sampling -----------------------------------------------------------------
+    def random_configuration(self, rng: np.random.Generator) -> np.ndarray:
+        """A configuration from ``rng``: joints within finite limits (else +-pi on the tangent
+        space, via ``pin.integrate``), free-flyer positions in a box of half-width
+        ``base_box``, quaternions uniform on the unit sphere."""
+        xi = rng.uniform(self._sample_lo, self._sample_hi)
+        for _, iv in self._free_flyers:
+            xi[iv:iv + 6] = 0.0
+        q = pin.integrate(self.model, self._neutral, xi)
+        for iq, _ in self._free_flyers:
+            q[iq:iq + 3] = rng.uniform(-self.base_box, self.base_box, 3)
+            q[iq + 3:iq + 7] = _unit(rng.normal(size=4))
+        for iq in self._spherical:
+            q[iq:iq + 4] = _unit(rng.normal(size=4))
+        return q
+
+    def random_velocity(self, rng: np.random.Generator, scale: float = 1.0) -> np.ndarray:
+        return scale * rng.normal(size=self.model.nv)
+
+
+def _unit(x: np.ndarray) -> np.ndarray:
+    return x / np.linalg.norm(x)
