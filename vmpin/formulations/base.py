@@ -13,6 +13,7 @@ from dataclasses import dataclass
 from typing import TYPE_CHECKING, ClassVar, Protocol, runtime_checkable
 
 import numpy as np
+import pinocchio as pin
 
 if TYPE_CHECKING:
     from ..robot import Robot
@@ -90,6 +91,13 @@ class Formulation:
         """This formulation's ``(q, v)`` of a Pinocchio state (``v=None`` maps q only)."""
         q = self.space.check_q(q)
         return q, None if v is None else self.space.check_v(v)
+
+    def integrate(self, q: np.ndarray, v: np.ndarray, dt: float) -> np.ndarray:
+        """The configuration reached from ``q`` along velocity ``v`` after ``dt`` (to first
+        order in ``dt``; exact on the manifold for Pinocchio coordinates). Finite
+        differences of ``inertia`` along the motion use it."""
+        q = self.check_q(q)
+        return pin.integrate(self.model, q, dt * (self.velocity_transform(q) @ self.check_v(v)))
 
     def velocity_transform(self, q: np.ndarray) -> np.ndarray:
         """``T(q)`` with ``v_pin = T(q) v``."""

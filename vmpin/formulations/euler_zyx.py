@@ -87,6 +87,14 @@ class EulerZYXFormulation(VelocityChange):
         out[3:6, 3:6] = self.T_theta(q)
         return out
 
+    def integrate(self, q: np.ndarray, v: np.ndarray, dt: float) -> np.ndarray:
+        """Position and Euler angles move with their rates; the joints on their manifold."""
+        q, v = self.check_q(q), self.check_v(v)
+        step = np.zeros(self.nv)
+        step[6:] = dt * v[6:]
+        joints = pin.integrate(self.model, self.pinocchio_configuration(q), step)[7:]
+        return np.concatenate([q[:6] + dt * v[:6], joints])
+
     # --- velocity change ------------------------------------------------------------------
     def base_transform(self, q: np.ndarray) -> np.ndarray:
         Tb = np.zeros((6, 6))
