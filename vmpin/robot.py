@@ -20,12 +20,17 @@ import numpy as np
 import pinocchio as pin
 
 from . import validate
-from .errors import InvalidModel, UnknownFormulation, VmpinError
+from .errors import InvalidModel, SingularInertia, UnknownFormulation, VmpinError
 from .formulations import FORMULATIONS, Formulation
 from .sources import ModelSource, resolve
 from .state import StateSpace
 
 ROOTS = ("free-flyer", "fixed")
+MASSLESS = ("warn", "error", "lock")
+
+
+class SingularInertiaWarning(UserWarning):
+    """A loaded model's M is singular (massless bodies behind a joint); see ``load(massless=...)``."""
 
 
 class Robot:
@@ -69,7 +74,7 @@ class Robot:
 
     @property
     def mass(self) -> float:
-        return float(sum(self.model.inertias[j].mass for j in range(1, self.model.njoints)))
+        return float(sum(inertia.mass for inertia in self.model.inertias))
 
     @property
     def has_free_flyer(self) -> bool:
@@ -129,21 +134,45 @@ class Robot:
 
 
 # --- loading --------------------------------------------------------------------------
-def load(source: str | os.PathLike | Robot, *, root: str = "free-flyer") -> Robot:
-    """Load ``source`` (URDF/MJCF path, bundled name, example-robot-data name) with
-    ``root="free-flyer"`` (joint 1 a ``JointModelFreeFlyer``) or ``root="fixed"``."""
+def load(source: str | os.PathLike | Robot, *, root: str = "free-flyer", massless: str = "warn") -> Robot:
+    """Load ``source`` (URDF/MJCF path, bundled name, example-robot-data name).
+
+    ``root="free-flyer"`` makes joint 1 a ``JointModelFreeFlyer`` (the vehicle);
+    ``root="fixed"`` keeps the source's own root. When massless bodies leave a
+    joint with no inertia behind it, M is singular: ``massless="warn"`` (default)
+    loads it with a :class:`SingularInertiaWarning` naming the joints (Property 1
+    then fails, with d1 = 0), ``"error"`` raises :class:`~vmpin.errors.SingularInertia`,
+    ``"lock"`` removes those joints (locked at their neutral position).
+    """
     if isinstance(source, Robot):
         return source
     if root not in ROOTS:
         raise VmpinError(f"root must be one of {ROOTS}, got {root!r}")
+    if massless not in MASSLESS:
+        raise VmpinError(f"massless must be one of {MASSLESS}, got {massless!r}")
     src = resolve(source)
     validate.validate_file(src.path)
     model = _build_model(src, root)
     if src.srdf is not None and src.rotor_parameters:
         _load_armature(model, src)
-    validate.check_model(model, src.label)
+    model = _check_inertia(model, src.label, massless)
     return Robot(model, name=src.name, source=src.label, path=src.path, package_dirs=src.package_dirs,
                  geometry=lambda kind: _build_geometry(model, src, kind))
+
+
+def _check_inertia(model: pin.Model, label: str, massless: str) -> pin.Model:
+    try:
+        validate.check_model(model, label)
+    except SingularInertia as exc:
+        if massless == "error":
+            raise
+        if massless == "warn":
+            warnings.warn(str(exc), SingularInertiaWarning, stacklevel=3)
+            return model
+        locked = validate.singular_joints(model)
+        model = pin.buildReducedModel(model, locked, pin.neutral(model))
+        validate.check_model(model, label)
+    return model
 
 
 def _build_model(src: ModelSource, root: str) -> pin.Model:
@@ -200,7 +229,7 @@ def mount(arm: str | os.PathLike | Robot, vehicle: str | os.PathLike | Robot | M
         raise InvalidModel("the vehicle must have a free-flyer root joint", file=vehicle_robot.source)
     arm_name = arm.name if isinstance(arm, Robot) else Path(os.fspath(arm)).stem
     label = name or f"{arm_name}_on_{vehicle_robot.name}"
-    validate.check_model(model, label)
+    model = _check_inertia(model, label, "warn")
     return Robot(model, name=label, source=f"mount({arm_name}, {vehicle_robot.name})")
 
 
