@@ -179,6 +179,9 @@ def _vector(elem: ET.Element, attr: str, n: int | None, where: _Where,
         return None
     tags = prefix + _tag(elem, attr)
     tokens = [t for t in text.split(" ") if t]
+    if re.search(r"[\t\n\r]", text):
+        raise where.fail(tags, "numbers must be separated by spaces only (urdfdom does not "
+                         "split on tabs or newlines)", text)
     if n is not None and len(tokens) != n:
         raise where.fail(tags, f"expected {n} numbers, got {len(tokens)}", text)
     return np.array([_number(t, where, tags, kind) for t in tokens])
@@ -252,13 +255,35 @@ def _parse(shown: str, data: bytes) -> ET.Element:
         raise InvalidModel(f"<!{match.group(1).decode().upper()}> declarations are refused "
                            f"(entity expansion), line {line}", file=shown)
     try:
-        root = ET.fromstring(data)
+        root = ET.fromstring(_keep_attribute_whitespace(data))
     except ET.ParseError as err:
         raise InvalidModel(f"not well-formed XML: {_show(err, 120)}", file=shown) from None
     except (ValueError, UnicodeError, RecursionError) as err:  # e.g. a bad encoding
         raise InvalidModel(f"not readable XML: {_show(err, 120)}", file=shown) from None
     _strip_default_namespace(root)
     return root
+
+
+_START_TAG = re.compile(rb"<[A-Za-z_][^<>\"']*(?:(?:\"[^\"]*\"|'[^']*')[^<>\"']*)*>")
+_ATTR_WHITESPACE = {b"\r\n": b"&#10;", b"\n": b"&#10;", b"\r": b"&#13;", b"\t": b"&#9;"}
+
+
+def _keep_attribute_whitespace(data: bytes) -> bytes:
+    """Escape tabs and newlines inside attribute values.
+
+    An XML parser turns them into spaces (attribute-value normalization), but
+    urdfdom's tinyxml2 keeps them and then fails on ``xyz="0\t0 1"``, dropping
+    the element silently. As character references they survive ElementTree,
+    so the checks see what urdfdom sees.
+    """
+    def escape(tag: re.Match) -> bytes:
+        return re.sub(rb"\"[^\"]*\"|'[^']*'",
+                      lambda v: re.sub(rb"\r\n|[\r\n\t]", lambda c: _ATTR_WHITESPACE[c.group()],
+                                       v.group()), tag.group())
+    if not re.search(rb"[\r\n\t]", data):
+        return data
+    return _START_TAG.sub(lambda t: escape(t) if re.search(rb"[\r\n\t]", t.group()) else t.group(),
+                          data)
 
 
 def _strip_default_namespace(root: ET.Element) -> None:
@@ -297,7 +322,7 @@ def _check_urdf(root: ET.Element, shown: str, folder: Path,
 
 def _unique_names(elems: list[ET.Element], kind: str, shown: str) -> list[str]:
     names: list[str] = []
-    seen: set[str] = set()
+    seen: dict[str, int] = {}
     for i, elem in enumerate(elems):
         name = elem.get("name")
         where = _Where(shown, f"{kind} #{i + 1}")
@@ -305,8 +330,8 @@ def _unique_names(elems: list[ET.Element], kind: str, shown: str) -> list[str]:
             raise where.fail(_tag(elem), f"{kind} has no name")
         if name in seen:
             raise _Where(shown, f"{kind} {_name(name)}").fail(
-                "", f"duplicate {kind} name {_name(name)}", name)
-        seen.add(name)
+                "", f"duplicate {kind} name: defined as {kind} #{seen[name]} and #{i + 1}", name)
+        seen[name] = i + 1
         names.append(name)
     return names
 
@@ -503,28 +528,33 @@ def _resolve_mesh(filename: str, folder: Path, package_dirs: Sequence[Path]) -> 
 
 
 def _check_mjcf(root: ET.Element, shown: str, strict: bool) -> None:
-    """XML-level MJCF checks: finite numbers, masses, inertias."""
+    """XML-level MJCF checks: finite numbers, plausible magnitudes, masses, inertias.
+
+    Each element is reported under its nearest named ancestor
+    (``body 'hull' <inertial mass="-5">``).
+    """
     kinds = {"pos": "length", "mass": "mass", "diaginertia": "inertia",
              "fullinertia": "inertia", "size": "length"}
-    for elem in root.iter():
-        if not isinstance(elem.tag, str):
-            continue
-        owner = f"<{elem.tag}>" if elem.get("name") is None else \
-            f"{elem.tag} {_name(elem.get('name'))}"
+    stack: list[tuple[ET.Element, str]] = [(root, "")]
+    while stack:  # iterative: deeply nested input cannot exhaust the Python stack
+        elem, owner = stack.pop()
+        if elem.get("name") is not None:
+            owner = f"{elem.tag} {_name(elem.get('name'))}"
+        stack.extend((child, owner) for child in elem if isinstance(child.tag, str))
         where = _Where(shown, owner)
         for attr, text in elem.attrib.items():
             tokens = text.split()
-            if any(_NON_FINITE.match(t) for t in tokens):
-                bad = next(t for t in tokens if _NON_FINITE.match(t))
+            bad = next((t for t in tokens if _NON_FINITE.match(t)), None)
+            if bad is not None:
                 raise where.fail(_tag(elem, attr), f"{_show(bad)} is not a finite number", bad)
             if attr in kinds and tokens and all(_NUMBER.match(t) for t in tokens):
                 for t in tokens:
                     _number(t, where, _tag(elem, attr), kinds[attr])
         if elem.tag in ("inertial", "geom", "body"):
             for attr in ("mass", "density"):
-                value = _scalar(elem, attr, where) if _NUMBER.match(elem.get(attr, "x")) else None
-                if value is not None and value < 0:
-                    raise where.fail(_tag(elem, attr), f"{attr} must not be negative", value)
+                text = elem.get(attr)
+                if text is not None and _NUMBER.match(text) and float(text) < 0:
+                    raise where.fail(_tag(elem, attr), f"{attr} must not be negative", float(text))
         if elem.tag == "inertial":
             _check_mjcf_inertia(elem, where, strict)
 
