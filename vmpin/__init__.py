@@ -20,6 +20,8 @@ from .errors import (
 )
 from .formulations import FORMULATIONS, Expected, Formulation, FormulationProtocol
 from .robot import Robot, load, mount
+from .check import Report, check
+from .user import UserFormulation
 
 __version__ = "0.1.0"
 
@@ -32,13 +34,16 @@ __all__ = sorted([
     "InvalidModel",
     "InvalidState",
     "ModelNotFound",
+    "Report",
     "Robot",
     "SingularConfiguration",
     "SingularInertia",
     "UnknownFormulation",
+    "UserFormulation",
     "ViewerError",
     "VmpinError",
     "__version__",
+    "check",
     "load",
     "mount",
 ])

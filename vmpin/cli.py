@@ -11,6 +11,7 @@ from __future__ import annotations
 import argparse
 import enum
 import importlib
+import importlib.util
 import sys
 import traceback
 from collections.abc import Sequence
@@ -40,11 +41,14 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument("--debug", action="store_true", help="show tracebacks")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
     for name, help_text in COMMANDS.items():
+        module = f"vmpin.commands.{name}"
+        if importlib.util.find_spec(module) is None:
+            continue
         p = sub.add_parser(name, help=help_text, description=help_text)
         p.add_argument("--debug", action="store_true", default=argparse.SUPPRESS,
                        help="show tracebacks")
-        p.set_defaults(_module=f"vmpin.commands.{name}")
-        importlib.import_module(f"vmpin.commands.{name}").add_arguments(p)
+        p.set_defaults(_module=module)
+        importlib.import_module(module).add_arguments(p)
     return parser
 
 

@@ -316,6 +316,7 @@ def _check_urdf(root: ET.Element, shown: str, folder: Path,
     edges = []
     for joint, name in zip(joints, joint_names):
         where = _Where(shown, f"joint {_name(name)}")
+        _check_joint_name(joint, name, where)
         edges.append(_check_joint(joint, where, set(link_names), set(joint_names)))
     _check_tree(link_names, list(zip(joint_names, edges)), top)
 
@@ -394,6 +395,15 @@ def _check_geometry(geometry: ET.Element, where: _Where, prefix: str, folder: Pa
                 warnings.warn(f"{where.file}: {where.owner} {prefix}{_tag(shape, 'filename')}: "
                               "mesh file not found (dynamics load without it)",
                               MissingMeshWarning, stacklevel=5)
+
+
+def _check_joint_name(joint: ET.Element, name: str, where: _Where) -> None:
+    """Names Pinocchio gives its own joints. Measured on pin 4.1.0: a fixed joint
+    named 'universe' silently moves its child's mass onto the universe (lost
+    from M); a moving one, or a moving 'root_joint', duplicates a joint name."""
+    if name == "universe" or (name == "root_joint" and joint.get("type") != "fixed"):
+        raise where.fail(_tag(joint, "name"), f"joint name {_name(name)} is reserved by "
+                         "Pinocchio (its universe and free-flyer root joints)", name)
 
 
 def _check_joint(joint: ET.Element, where: _Where, links: set[str],
@@ -629,17 +639,24 @@ def check_model(model, source: str, *, samples: int = 2, seed: int = 0) -> None:
 
 
 def singular_joints(model, *, samples: int = 2, seed: int = 0) -> list[int]:
-    """Joints (ids >= 1) whose diagonal block of M is singular at every sample.
+    """Joints whose diagonal block of M is singular at every sample.
 
     These are the joints with no inertia behind them (e.g. a gripper finger
     whose link has no ``<inertial>``). A loader may lock them with
-    :func:`pinocchio.buildReducedModel` to get a regular M.
+    :func:`pinocchio.buildReducedModel` to get a regular M. The vehicle (a
+    free-flyer attached to the universe) is never listed: locking it would
+    leave no free-floating robot, so a massless vehicle stays an error of
+    :func:`check_model`.
     """
     found: set[int] | None = None
     for mass_matrix in _mass_matrices(model, samples, seed):
         here = set(_singular_blocks(model, mass_matrix))
         found = here if found is None else found & here
-    return sorted(found or ())
+    return sorted(j for j in found or () if not _is_vehicle(model, j))
+
+
+def _is_vehicle(model, joint: int) -> bool:
+    return model.parents[joint] == 0 and model.joints[joint].shortname() == "JointModelFreeFlyer"
 
 
 def _mass_matrices(model, samples: int, seed: int) -> list[np.ndarray]:

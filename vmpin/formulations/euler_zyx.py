@@ -49,7 +49,7 @@ def euler_rates_to_body_dot(roll: float, pitch: float, roll_rate: float, pitch_r
 
 class EulerZYXFormulation(VelocityChange):
     name = "euler-zyx"
-    section = "3.1 (Schjolberg, Fossen)"
+    section = "3.1"
     summary = "position and ZYX Euler angles, their time derivatives"
     expected = Expected(consistent=True, bounded=False, skew=True)
 
@@ -94,6 +94,16 @@ class EulerZYXFormulation(VelocityChange):
         step[6:] = dt * v[6:]
         joints = pin.integrate(self.model, self.pinocchio_configuration(q), step)[7:]
         return np.concatenate([q[:6] + dt * v[:6], joints])
+
+    def singular_configurations(self, q: np.ndarray) -> list[tuple[str, np.ndarray]]:
+        """``q`` moved onto the singular set pitch = +-pi/2 (where M is singular, Sec. 3.4)."""
+        q = self.check_q(q)
+        out = []
+        for label, pitch in (("pitch = +pi/2", np.pi / 2), ("pitch = -pi/2", -np.pi / 2)):
+            qs = q.copy()
+            qs[4] = pitch
+            out.append((label, qs))
+        return out
 
     # --- velocity change ------------------------------------------------------------------
     def base_transform(self, q: np.ndarray) -> np.ndarray:

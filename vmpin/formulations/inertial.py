@@ -24,7 +24,7 @@ def base_placement(q: np.ndarray) -> pin.SE3:
 
 class InertialFormulation(VelocityChange):
     name = "inertial"
-    section = "3.2 text ('represented in the inertial frame')"
+    section = "3.2 text"
     summary = "base spatial twist at the world origin"
     expected = Expected(consistent=True, bounded=False, skew=True)
 

@@ -23,7 +23,7 @@ def base_rotation(q: np.ndarray) -> np.ndarray:
 
 class MixedFormulation(VelocityChange):
     name = "mixed"
-    section = "not in the paper (iDynTree/adam mixed)"
+    section = "iDynTree mixed"
     summary = "base velocity [pdot, omega] in the world frame"
     expected = Expected(consistent=True, bounded=True, skew=True)
 

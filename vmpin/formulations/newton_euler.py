@@ -20,7 +20,7 @@ class NewtonEulerFormulation(BodyFormulation):
     """Right ``C v``, wrong ``C``: kept as the counter-example to Property 2."""
 
     name = "newton-euler"
-    section = "3.2 (eq. 9-11, before the W-form)"
+    section = "3.2, eq. 9-11"
     summary = "C = sum P^T (I Pdot + (P v) x* I P): right C v, not skew"
     expected = Expected(consistent=True, bounded=True, skew=False)
 

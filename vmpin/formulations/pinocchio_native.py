@@ -20,7 +20,7 @@ class PinocchioFormulation(BodyFormulation):
     """The raw Pinocchio calls, behind the formulation protocol."""
 
     name = "pinocchio"
-    section = "baseline (Pinocchio)"
+    section = "Pinocchio"
     summary = "pin.crba and pin.computeCoriolisMatrix"
     expected = Expected(consistent=True, bounded=True, skew=True)
 

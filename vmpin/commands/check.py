@@ -1,0 +1,49 @@
+"""``vmpin check MODEL``: Property 1 and Property 2 for every formulation, with verdicts."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+
+from ..check import DEFAULT_SAMPLES, check
+from ..cli import ExitCode
+from ..progress import progress_printer
+from ..robot import load
+
+
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("model", help="URDF/MJCF path, bundled model or example-robot-data name")
+    parser.add_argument("--formulation", action="append", metavar="NAME",
+                        help="check only this formulation (repeatable; default: all)")
+    parser.add_argument("--samples", type=int, default=DEFAULT_SAMPLES, help="sampled states per check")
+    parser.add_argument("--seed", type=int, default=0, help="seed of every sampled figure")
+    parser.add_argument("--json", action="store_true", help="one JSON document on stdout")
+    parser.add_argument("--plot", metavar="FILE.png", help="sigma(M) against pitch and skew residuals")
+    parser.add_argument("--progress", action="store_true", help="progress on stderr even when not a terminal")
+    parser.add_argument("--no-refine", action="store_true", help="sampling only, no line searches for d1/d2")
+
+
+def run(args: argparse.Namespace) -> int:
+    if args.samples < 1:
+        raise_bad(f"--samples must be positive, got {args.samples}")
+    robot = load(args.model)
+    show = args.progress or sys.stderr.isatty()
+    report = check(robot, args.formulation, samples=args.samples, seed=args.seed, refine=not args.no_refine,
+                   progress=progress_printer("check " + robot.name) if show else None)
+    if args.plot:
+        from ..report import plot_report
+
+        plot_report(report, args.plot)
+    if args.json:
+        json.dump(report.to_dict(), sys.stdout, indent=1, default=float)
+        sys.stdout.write("\n")
+    else:
+        print(report)
+    return ExitCode.OK if report.ok else ExitCode.FAILED
+
+
+def raise_bad(message: str) -> None:
+    from ..errors import VmpinError
+
+    raise VmpinError(message)

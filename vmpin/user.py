@@ -1,0 +1,154 @@
+"""Your own equations: a formulation built from plain functions.
+
+``UserFormulation`` wraps a hand-derived ``M(q)`` and ``C(q, v)`` so that
+``vmpin.check`` can give them the same verdicts as the built-in formulations.
+The reference for the consistency check is Pinocchio's RNEA on ``robot``,
+mapped through ``to_pinocchio``: ``v_pin = T(q) v`` (``T`` may be non-square, for
+a model restricted to a subspace, e.g. a planar vehicle), ``tau = T^T tau_pin``.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Sequence
+from typing import TYPE_CHECKING
+
+import numpy as np
+import pinocchio as pin
+
+from .errors import InvalidFormulation
+from .formulations.base import Expected
+from .state import as_vector
+
+if TYPE_CHECKING:
+    from .robot import Robot
+
+Array = np.ndarray
+
+
+class UserFormulation:
+    """A formulation from functions; only ``inertia`` and ``coriolis`` are required.
+
+    Args:
+        robot: the Pinocchio robot of the same physical system (the reference).
+        inertia, coriolis: ``M(q)`` and ``C(q, v)`` in your coordinates.
+        to_pinocchio: ``(q, v) -> (q_pin, v_pin)``, linear in ``v``; default: identity
+            (your coordinates are Pinocchio's).
+        integrate: ``(q, v, dt) -> q`` moving along ``v`` (first order suffices);
+            default ``pin.integrate`` for Pinocchio coordinates, else ``q + dt v``.
+        random_state: ``rng -> (q, v)``; default: the robot's random state mapped with
+            ``from_pinocchio`` when given, else normal samples.
+        inertia_dot: analytic ``Mdot(q, v)``, compared with finite differences if given.
+        unbounded: velocity indices whose coordinates are unbounded (positions);
+            default: the vehicle translation ``(0, 1, 2)`` in Pinocchio coordinates.
+    """
+
+    section = "user"
+    summary = "user-supplied M and C"
+    expected = Expected(consistent=True, bounded=True, skew=True)
+
+    def __init__(self, robot: Robot, *, inertia: Callable[[Array], Array],
+                 coriolis: Callable[[Array, Array], Array], name: str = "user",
+                 nq: int | None = None, nv: int | None = None,
+                 to_pinocchio: Callable[[Array, Array], tuple[Array, Array]] | None = None,
+                 from_pinocchio: Callable[[Array, Array | None], tuple[Array, Array | None]] | None = None,
+                 integrate: Callable[[Array, Array, float], Array] | None = None,
+                 random_state: Callable[[np.random.Generator], tuple[Array, Array]] | None = None,
+                 inertia_dot: Callable[[Array, Array], Array] | None = None,
+                 unbounded: Sequence[int] | None = None) -> None:
+        for label, fn in (("inertia", inertia), ("coriolis", coriolis)):
+            if not callable(fn):
+                raise InvalidFormulation(f"UserFormulation '{name}': {label} must be callable, "
+                                         f"got {type(fn).__name__}")
+        self.robot = robot
+        self.name = name
+        self.nq = int(nq if nq is not None else robot.nq)
+        self.nv = int(nv if nv is not None else robot.nv)
+        self._inertia, self._coriolis = inertia, coriolis
+        self._to_pinocchio, self._from_pinocchio = to_pinocchio, from_pinocchio
+        self._integrate, self._random_state = integrate, random_state
+        self._inertia_dot = inertia_dot
+        same = to_pinocchio is None and self.nq == robot.nq and self.nv == robot.nv
+        self.pinocchio_coordinates = same
+        self.unbounded = tuple(unbounded) if unbounded is not None else ((0, 1, 2) if same else ())
+        if not same and to_pinocchio is None:
+            raise InvalidFormulation(f"UserFormulation '{name}': nq={self.nq}, nv={self.nv} differ from the "
+                                     f"robot's ({robot.nq}, {robot.nv}); give to_pinocchio")
+
+    def __repr__(self) -> str:
+        return f"<UserFormulation '{self.name}': nq={self.nq}, nv={self.nv}>"
+
+    # --- the protocol -------------------------------------------------------------------
+    def inertia(self, q: Array) -> Array:
+        return self._matrix(self._inertia(self._q(q)), "inertia")
+
+    def coriolis(self, q: Array, v: Array) -> Array:
+        return self._matrix(self._coriolis(self._q(q), self._v(v)), "coriolis")
+
+    def inertia_dot(self, q: Array, v: Array) -> Array:
+        if self._inertia_dot is None:
+            raise NotImplementedError(f"{self.name}: no analytic inertia_dot")
+        return self._matrix(self._inertia_dot(self._q(q), self._v(v)), "inertia_dot")
+
+    @property
+    def has_inertia_dot(self) -> bool:
+        return self._inertia_dot is not None
+
+    def bias(self, q: Array, v: Array) -> Array:
+        return self.coriolis(q, v) @ self._v(v)
+
+    def to_pinocchio(self, q: Array, v: Array) -> tuple[Array, Array]:
+        if self._to_pinocchio is None:
+            return self.robot.state_space.check_q(q), self.robot.state_space.check_v(v)
+        q_pin, v_pin = self._to_pinocchio(self._q(q), self._v(v))
+        return self.robot.state_space.check_q(q_pin, f"{self.name}: to_pinocchio q"), \
+            self.robot.state_space.check_v(v_pin, f"{self.name}: to_pinocchio v")
+
+    def from_pinocchio(self, q: Array, v: Array | None) -> tuple[Array, Array | None]:
+        if self._from_pinocchio is not None:
+            return self._from_pinocchio(q, v)
+        if self.pinocchio_coordinates:
+            return q, v
+        raise NotImplementedError(f"{self.name}: no from_pinocchio")
+
+    def integrate(self, q: Array, v: Array, dt: float) -> Array:
+        q, v = self._q(q), self._v(v)
+        if self._integrate is not None:
+            return as_vector(self._integrate(q, v, dt), self.nq, f"{self.name}: integrate(q, v, dt)")
+        if self.pinocchio_coordinates:
+            return pin.integrate(self.robot.model, q, dt * v)
+        return q + dt * v
+
+    def random_state(self, rng: np.random.Generator) -> tuple[Array, Array]:
+        if self._random_state is not None:
+            q, v = self._random_state(rng)
+            return self._q(q), self._v(v)
+        q_pin, _ = self.robot.random_state(rng)
+        if self.pinocchio_coordinates:
+            return q_pin, rng.normal(size=self.nv)
+        q, _ = self.from_pinocchio(q_pin, None)
+        return self._q(q), rng.normal(size=self.nv)
+
+    def velocity_transform(self, q: Array) -> Array:
+        """``T`` (robot nv x nv) from ``to_pinocchio``'s linear velocity map, column by column."""
+        if self.pinocchio_coordinates:
+            return np.eye(self.nv)
+        return np.column_stack([self.to_pinocchio(q, e)[1] for e in np.eye(self.nv)])
+
+    # --- checks -------------------------------------------------------------------------
+    def _q(self, q: object) -> Array:
+        return as_vector(q, self.nq, f"{self.name}: q")
+
+    def _v(self, v: object) -> Array:
+        return as_vector(v, self.nv, f"{self.name}: v")
+
+    def _matrix(self, value: object, what: str) -> Array:
+        try:
+            arr = np.asarray(value, dtype=float)
+        except (TypeError, ValueError) as exc:
+            raise InvalidFormulation(f"{self.name}: {what} returned {type(value).__name__}: {exc}") from None
+        if arr.shape != (self.nv, self.nv):
+            raise InvalidFormulation(f"{self.name}: {what} must return shape ({self.nv}, {self.nv}), "
+                                     f"got {arr.shape}")
+        if not np.all(np.isfinite(arr)):
+            raise InvalidFormulation(f"{self.name}: {what} returned NaN or inf")
+        return arr
