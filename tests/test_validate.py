@@ -263,6 +263,12 @@ def test_check_model_names_the_free_flyer_of_a_massless_robot():
         check_model(model, "ghost")
 
 
+def test_singular_joints_never_lists_the_vehicle():
+    model = _chain([0.0])
+    model.inertias[1] = pin.Inertia.Zero()
+    assert singular_joints(model) == [2]
+
+
 def test_check_model_refuses_an_indefinite_M():
     model = _chain([1.0])
     model.inertias[2] = pin.Inertia(-1.0, np.array([0.3, 0, 0]), np.zeros((3, 3)))

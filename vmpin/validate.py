@@ -305,12 +305,15 @@ def _check_urdf(root: ET.Element, shown: str, folder: Path,
     links = root.findall("link")
     joints = root.findall("joint")
     top = _Where(shown, "")
+    if root.get("name") is None:
+        raise top.fail("<robot>", "robot has no name attribute (urdfdom refuses the file)")
     if not links:
         raise top.fail("<robot>", "no <link> element")
     link_names = _unique_names(links, "link", shown)
     joint_names = _unique_names(joints, "joint", shown)
-    for material in root.findall("material"):
-        _materials([material], _Where(shown, f"material {_name(material.get('name'))}"))
+    materials = root.findall("material")
+    for material, name in zip(materials, _unique_names(materials, "material", shown)):
+        _materials([material], _Where(shown, f"material {_name(name)}"))
     for link, name in zip(links, link_names):
         _check_link(link, _Where(shown, f"link {_name(name)}"), folder, package_dirs, strict)
     edges = []
@@ -374,13 +377,28 @@ def _check_inertial(inertial: ET.Element, where: _Where, strict: bool) -> None:
 def _materials(materials: Iterable[ET.Element], where: _Where, prefix: str = "") -> None:
     for material in materials:
         for color in material.findall("color"):
-            _vector(color, "rgba", 4, where, None, prefix + "<material>")
+            rgba = _vector(color, "rgba", 4, where, None, prefix + "<material>")
+            if rgba is not None and not np.all((rgba >= 0) & (rgba <= 1)):
+                raise where.fail(prefix + "<material>" + _tag(color, "rgba"),
+                                 "colour components must lie in [0, 1]", rgba.tolist())
+
+
+#: URDF geometry shapes and their required attributes (urdfdom drops the
+#: whole <visual>/<collision> silently when one is missing).
+_SHAPES = {"box": ("size",), "cylinder": ("radius", "length"), "capsule": ("radius", "length"),
+           "sphere": ("radius",), "mesh": ("filename",)}
 
 
 def _check_geometry(geometry: ET.Element, where: _Where, prefix: str, folder: Path,
                     package_dirs: Sequence[Path]) -> None:
     prefix += "<geometry>"
-    for shape in geometry:
+    shapes = [shape for shape in geometry if shape.tag in _SHAPES]
+    if not shapes:
+        raise where.fail(prefix, f"<geometry> has none of {', '.join(f'<{t}>' for t in _SHAPES)}")
+    for shape in shapes:
+        for attr in _SHAPES[shape.tag]:
+            if shape.get(attr) is None:
+                raise where.fail(prefix + _tag(shape), f"missing attribute {attr!r}")
         if shape.tag == "box":
             _vector(shape, "size", 3, where, "length", prefix)
         elif shape.tag in ("cylinder", "capsule", "sphere"):
@@ -388,9 +406,7 @@ def _check_geometry(geometry: ET.Element, where: _Where, prefix: str, folder: Pa
                 _scalar(shape, attr, where, "length", prefix)
         elif shape.tag == "mesh":
             _vector(shape, "scale", 3, where, "scale", prefix)
-            filename = shape.get("filename")
-            if filename is None:
-                raise where.fail(prefix + _tag(shape), "mesh has no filename")
+            filename = shape.get("filename", "")
             if _resolve_mesh(filename, folder, package_dirs) is None:
                 warnings.warn(f"{where.file}: {where.owner} {prefix}{_tag(shape, 'filename')}: "
                               "mesh file not found (dynamics load without it)",
@@ -429,18 +445,28 @@ def _check_joint(joint: ET.Element, where: _Where, links: set[str],
     _origin(joint, where, "")
     axis_el = joint.find("axis")
     if axis_el is not None:
+        if jtype in _AXIS_JOINTS and axis_el.get("xyz") is None:
+            raise where.fail(_tag(axis_el), "<axis> has no xyz (urdfdom then uses a zero axis "
+                             "silently: M singular)")
         axis = _vector(axis_el, "xyz", 3, where, None)
         if jtype in _AXIS_JOINTS and axis is not None and not np.linalg.norm(axis) > 0:
             raise where.fail(_tag(axis_el, "xyz"), f"{jtype} joint axis is zero", axis.tolist())
     _check_limit(joint, jtype, where)
-    for tag, attrs in (("dynamics", ("damping", "friction")),
-                       ("safety_controller", ("soft_lower_limit", "soft_upper_limit",
+    for tag, attrs in (("safety_controller", ("soft_lower_limit", "soft_upper_limit",
                                               "k_position", "k_velocity")),
                        ("calibration", ("rising", "falling")),
                        ("mimic", ("multiplier", "offset"))):
         for elem in joint.findall(tag):
             for attr in attrs:
                 _scalar(elem, attr, where)
+    for dynamics in joint.findall("dynamics"):
+        if dynamics.get("damping") is None and dynamics.get("friction") is None:
+            raise where.fail(_tag(dynamics), "<dynamics> has neither damping nor friction "
+                             "(urdfdom refuses the file)")
+        for attr in ("damping", "friction"):
+            value = _scalar(dynamics, attr, where)
+            if value is not None and value < 0:
+                raise where.fail(_tag(dynamics, attr), f"{attr} must not be negative", value)
     for mimic in joint.findall("mimic"):
         target = mimic.get("joint")
         if target is None or target not in joint_names:
