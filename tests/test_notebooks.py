@@ -8,6 +8,7 @@ memory with nbclient (outputs are never written back) and with ``VMPIN_FAST=1``
 from __future__ import annotations
 
 import os
+import re
 from pathlib import Path
 
 import pytest
@@ -19,6 +20,7 @@ NOTEBOOKS_DIR = Path(__file__).resolve().parent.parent / "notebooks"
 NOTEBOOKS = sorted(NOTEBOOKS_DIR.glob("*.ipynb"))
 CELL_TIMEOUT = 300  # seconds per cell
 KERNEL = "python3"
+ANSI = re.compile(r"\x1b\[[0-9;]*m")   # colours in the kernel's tracebacks
 
 
 def _ids(paths: list[Path]) -> list[str]:
@@ -53,4 +55,4 @@ def test_notebook_runs(path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
         pytest.fail(f"no '{KERNEL}' Jupyter kernel: run `python -m ipykernel install --sys-prefix`")
     except nbclient.exceptions.CellExecutionError as exc:
         # The message holds the failing cell's source and traceback.
-        pytest.fail(f"{path.name} failed:\n{exc}", pytrace=False)
+        pytest.fail(f"{path.name} failed:\n{ANSI.sub('', str(exc))}", pytrace=False)
