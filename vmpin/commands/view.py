@@ -1,0 +1,75 @@
+"""``vmpin view MODEL``: the robot in a browser (meshcat), served on 127.0.0.1 until Ctrl-C."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import signal
+import sys
+import threading
+from types import FrameType
+
+from ..cli import ExitCode
+from ..errors import VmpinError
+
+
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("model", help="URDF/MJCF path, bundled model or example-robot-data name")
+    parser.add_argument("--formulation", action="append", metavar="NAME",
+                        help="show sigma_min(M) and cond(M) of this formulation (repeatable; "
+                             "default: euler-zyx and body)")
+    parser.add_argument("--animate", metavar="pitch-sweep|random|FILE.json",
+                        help="pitch the vehicle through +-pi/2, random states, or a JSON list of "
+                             "Pinocchio q vectors")
+    parser.add_argument("--frames", type=int, metavar="N", help="frames of pitch-sweep or random")
+    parser.add_argument("--seed", type=int, default=0, help="seed of --animate random")
+    parser.add_argument("--geometry", choices=("auto", "meshes", "inertia"), default="auto",
+                        help="meshes, or equivalent-inertia ellipsoids (auto: meshes when there are any)")
+    parser.add_argument("--static", metavar="OUT.html",
+                        help="write a self-contained page of the scene and animation; without "
+                             "--port, exit after writing it")
+    parser.add_argument("--port", type=int, metavar="N", help="HTTP port (default: first free from 7000)")
+    parser.add_argument("--no-wait", action="store_true", help="set the scene up, then exit")
+    parser.add_argument("--json", action="store_true", help="one JSON document on stdout (url, pid, static)")
+
+
+def run(args: argparse.Namespace) -> int:
+    from ..viewer import view
+
+    if args.frames is not None and args.frames < 1:
+        raise VmpinError(f"--frames must be positive, got {args.frames}")
+    serve = not args.no_wait and not (args.static and args.port is None)
+    viewer = view(args.model, formulation=args.formulation, animate=args.animate, static=args.static,
+                  port=args.port, geometry=args.geometry, frames=args.frames, seed=args.seed)
+    with viewer:
+        info = {"model": viewer.robot.name, "url": viewer.url if serve else None,
+                "server_pid": viewer.server_pid if serve else None, "static": args.static,
+                "formulations": viewer.formulations,
+                "animation": viewer.trajectory.name if viewer.trajectory else None}
+        if args.json:
+            print(json.dumps(info), flush=True)
+        else:
+            if args.static:
+                print(f"wrote {args.static}", flush=True)
+            if serve:
+                print(f"meshcat: {viewer.url}  (Ctrl-C to stop)", flush=True)
+        if serve:
+            _wait_for_interrupt()
+    return ExitCode.OK
+
+
+def _wait_for_interrupt() -> None:
+    """Block until SIGINT or SIGTERM; the caller's ``with`` ends the server either way."""
+    stop = threading.Event()
+
+    def handler(signum: int, frame: FrameType | None) -> None:
+        stop.set()
+
+    previous = {sig: signal.signal(sig, handler) for sig in (signal.SIGINT, signal.SIGTERM)}
+    try:
+        while not stop.wait(0.5):
+            pass
+    finally:
+        for sig, old in previous.items():
+            signal.signal(sig, old)
+    print("stopped", file=sys.stderr)
