@@ -169,10 +169,30 @@ def _check_inertia(model: pin.Model, label: str, massless: str) -> pin.Model:
         if massless == "warn":
             warnings.warn(str(exc), SingularInertiaWarning, stacklevel=3)
             return model
-        locked = validate.singular_joints(model)
-        model = pin.buildReducedModel(model, locked, pin.neutral(model))
+        model = lock_joints(model, validate.singular_joints(model))
         validate.check_model(model, label)
     return model
+
+
+def lock_joints(model: pin.Model, joints: list[int]) -> pin.Model:
+    """``pin.buildReducedModel`` at the neutral configuration.
+
+    Pinocchio looks frames up by name while reducing and refuses a joint named
+    like a link ("Several frames match the filter"), which URDF allows
+    (anymal_c, so100 ship such names): non-joint frames get a temporary prefix.
+    """
+    prefix = "vmpin\x1f"
+    work = model.copy()
+    for i, frame in enumerate(work.frames):
+        if frame.type != pin.FrameType.JOINT:
+            frame.name = prefix + frame.name
+            work.frames[i] = frame
+    reduced = pin.buildReducedModel(work, joints, pin.neutral(work))
+    for i, frame in enumerate(reduced.frames):
+        if frame.name.startswith(prefix):
+            frame.name = frame.name[len(prefix):]
+            reduced.frames[i] = frame
+    return reduced
 
 
 def _build_model(src: ModelSource, root: str) -> pin.Model:
@@ -290,5 +310,5 @@ def _fixed_base_model(arm) -> pin.Model:
     robot = arm if isinstance(arm, Robot) else load(arm, root="fixed")
     model = robot.model
     if robot.has_free_flyer:
-        model = pin.buildReducedModel(model, [1], pin.neutral(model))
+        model = lock_joints(model, [1])
     return model
