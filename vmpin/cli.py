@@ -14,6 +14,7 @@ import importlib
 import importlib.util
 import sys
 import traceback
+import warnings
 from collections.abc import Sequence
 
 from .errors import VmpinError
@@ -52,6 +53,10 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
+def _one_line_warning(message, category, filename, lineno, line=None) -> str:
+    return f"vmpin: warning: {message}\n"
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     """Run the CLI; return the exit code (see :class:`ExitCode`)."""
     parser = build_parser()
@@ -64,6 +69,8 @@ def main(argv: Sequence[str] | None = None) -> int:
         parser.print_help(sys.stderr)
         return ExitCode.BAD_INPUT
     debug = getattr(args, "debug", False)
+    if not debug:
+        warnings.formatwarning = _one_line_warning
     try:
         return int(importlib.import_module(args._module).run(args))
     except VmpinError as exc:
