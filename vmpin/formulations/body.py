@@ -21,7 +21,7 @@ import pinocchio as pin
 
 from ..spatial import momentum_skew
 from .base import Expected, Formulation
-from .links import LinkKinematics, LinkState
+from .links import LinkKinematics, LinkState, WorldLinks
 
 
 class BodyFormulation(Formulation):
@@ -36,6 +36,8 @@ class BodyFormulation(Formulation):
         super().__init__(robot)
         self.kinematics = LinkKinematics(self.model)
         self.armature = np.array(self.model.armature, dtype=float).copy()
+        arm6 = self.armature[:6] if self.nv >= 6 else np.zeros(0)
+        self._base_armature = arm6.copy() if np.any(arm6 != 0) else None
 
     # --- the paper's objects, in link order -------------------------------------------
     @property
@@ -85,14 +87,55 @@ class BodyFormulation(Formulation):
         return pin.crba(self.model, self.data, q)
 
     def coriolis_unchecked(self, q: np.ndarray, v: np.ndarray) -> np.ndarray:
-        return self._coriolis(self.kinematics.compute(q, v))
+        return self.coriolis_in(q, v)
 
     def inertia_dot_unchecked(self, q: np.ndarray, v: np.ndarray) -> np.ndarray:
-        links = self.kinematics.compute(q, v)
-        A = np.einsum("nai,naj->ij", links.P, self.link_inertias @ links.Pdot)
+        return self.inertia_dot_in(q, v)
+
+    # --- fast route: world-frame link sums (links.py), optionally after a velocity change --
+    def link_term(self, world: WorldLinks) -> np.ndarray:
+        """``B_i`` of ``C = sum_i J_i^T (oI_i dJ_i - B_i J_i)`` in the world frame.
+
+        ``P_i^T I_i Pdot_i = J_i^T oI_i (dJ_i - (nu_i x) J_i)`` (``Pdot_i = X_i (dJ_i - (nu_i x) J_i)``)
+        and ``X_i^T W(h_i) X_i = W(X_i^T h_i)``, so eq. (7) is ``B_i = oI_i (nu_i x) + W(oI_i nu_i)``.
+        """
+        return world.cross + world.skew
+
+    def coriolis_in(self, q: np.ndarray, v: np.ndarray, Tb: np.ndarray | None = None,
+                    Tb_dot: np.ndarray | None = None) -> np.ndarray:
+        """C at a checked Pinocchio state; with ``Tb``, ``Tb_dot`` the C of ``v_body = T v'``:
+        ``T^T (C T + M Tdot)`` (``velocity_change.py``), from the same sums with ``J' = J T``."""
+        world = self.kinematics.world(q, v)
+        JL, JR = _changed(world, Tb, Tb_dot)
+        C = self.kinematics.link_sum(np.negative(self.link_term(world)), JL, JR)
+        if Tb is not None and self._base_armature is not None:
+            C[:6, :6] += Tb.T @ (self._base_armature[:, None] * Tb_dot)
+        return C
+
+    def inertia_dot_in(self, q: np.ndarray, v: np.ndarray, Tb: np.ndarray | None = None,
+                       Tb_dot: np.ndarray | None = None) -> np.ndarray:
+        """Mdot ``= A + A^T`` with ``A = sum P_i^T I_i Pdot_i = sum J_i^T oI_i (dJ_i - (nu_i x) J_i)``
+        (with ``Tb``: the Mdot of ``T^T M T``)."""
+        world = self.kinematics.world(q, v)
+        JL, JR = _changed(world, Tb, Tb_dot)
+        A = self.kinematics.link_sum(np.negative(world.cross), JL, JR)
+        if Tb is not None and self._base_armature is not None:
+            A[:6, :6] += Tb.T @ (self._base_armature[:, None] * Tb_dot)
         return A + A.T
 
     def _coriolis(self, links: LinkState) -> np.ndarray:
+        """eq. (7) from the per-link objects (the straightforward route)."""
         I = self.link_inertias
         G = I @ links.Pdot - momentum_skew(self._momenta(links)) @ links.P
         return np.einsum("nai,naj->ij", links.P, G)
+
+
+def _changed(world: WorldLinks, Tb: np.ndarray | None, Tb_dot: np.ndarray | None) -> tuple[np.ndarray, np.ndarray]:
+    """``J' = J T`` and ``[dJ'; J'] = [dJ T + J Tdot; J T]`` for ``T = blockdiag(Tb, I)``."""
+    if Tb is None:
+        return world.J, world.JR
+    JR = world.JR.copy()
+    J6, dJ6 = world.J[:, :6], world.dJ[:, :6]
+    JR[6:, :6] = J6 @ Tb
+    JR[:6, :6] = dJ6 @ Tb + J6 @ Tb_dot
+    return JR[6:], JR

@@ -20,6 +20,8 @@ independent check of M (tests).
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 import pinocchio as pin
 
@@ -35,13 +37,13 @@ SINGULAR_COS = 1e-9
 
 def euler_rates_to_body(roll: float, pitch: float) -> np.ndarray:
     """``T_Theta^-1``: Euler-angle rates -> body angular velocity (defined everywhere)."""
-    sf, cf, st, ct = np.sin(roll), np.cos(roll), np.sin(pitch), np.cos(pitch)
+    sf, cf, st, ct = math.sin(roll), math.cos(roll), math.sin(pitch), math.cos(pitch)
     return np.array([[1.0, 0.0, -st], [0.0, cf, sf * ct], [0.0, -sf, cf * ct]])
 
 
 def euler_rates_to_body_dot(roll: float, pitch: float, roll_rate: float, pitch_rate: float) -> np.ndarray:
     """``d/dt T_Theta^-1``."""
-    sf, cf, st, ct = np.sin(roll), np.cos(roll), np.sin(pitch), np.cos(pitch)
+    sf, cf, st, ct = math.sin(roll), math.cos(roll), math.sin(pitch), math.cos(pitch)
     d_roll = np.array([[0.0, 0.0, 0.0], [0.0, -sf, cf * ct], [0.0, -cf, -sf * ct]])
     d_pitch = np.array([[0.0, 0.0, -ct], [0.0, 0.0, -sf * st], [0.0, 0.0, -cf * st]])
     return roll_rate * d_roll + pitch_rate * d_pitch
@@ -58,9 +60,13 @@ class EulerZYXFormulation(VelocityChange):
         return self.model.nq - 1
 
     def check_q(self, q: object) -> np.ndarray:
+        return self._checked(q)[0]
+
+    def _checked(self, q: object) -> tuple[np.ndarray, np.ndarray]:
         q = as_vector(q, self.nq, "q")
-        self.space.check_q(self.pinocchio_configuration(q), "Pinocchio q of this euler-zyx q")
-        return q
+        q_pin = self.pinocchio_configuration(q)
+        self.space.check_q(q_pin, "Pinocchio q of this euler-zyx q")
+        return q, q_pin
 
     def pinocchio_configuration(self, q: np.ndarray) -> np.ndarray:
         R = pin.rpy.rpyToMatrix(q[3], q[4], q[5])
@@ -109,15 +115,16 @@ class EulerZYXFormulation(VelocityChange):
     def base_transform(self, q: np.ndarray) -> np.ndarray:
         Tb = np.zeros((6, 6))
         Tb[:3, :3] = pin.rpy.rpyToMatrix(q[3], q[4], q[5]).T
-        Tb[3:, 3:] = euler_rates_to_body(q[3], q[4])
+        Tb[3:, 3:] = euler_rates_to_body(float(q[3]), float(q[4]))
         return Tb
 
     def base_transform_dot(self, q: np.ndarray, v: np.ndarray) -> np.ndarray:
         Rt = pin.rpy.rpyToMatrix(q[3], q[4], q[5]).T
-        omega_b = euler_rates_to_body(q[3], q[4]) @ v[3:6]
+        roll, pitch = float(q[3]), float(q[4])
+        omega_b = euler_rates_to_body(roll, pitch) @ v[3:6]
         Td = np.zeros((6, 6))
         Td[:3, :3] = -hat(omega_b) @ Rt
-        Td[3:, 3:] = euler_rates_to_body_dot(q[3], q[4], v[3], v[4])
+        Td[3:, 3:] = euler_rates_to_body_dot(roll, pitch, float(v[3]), float(v[4]))
         return Td
 
     def from_pinocchio(self, q, v):

@@ -13,7 +13,7 @@ import numpy as np
 from ..spatial import force_cross
 from .base import Expected
 from .body import BodyFormulation
-from .links import LinkState
+from .links import LinkState, WorldLinks
 
 
 class NewtonEulerFormulation(BodyFormulation):
@@ -23,6 +23,11 @@ class NewtonEulerFormulation(BodyFormulation):
     section = "3.2, eq. 9-11"
     summary = "C = sum P^T (I Pdot + (P v) x* I P): right C v, not skew"
     expected = Expected(consistent=True, bounded=True, skew=False)
+
+    def link_term(self, world: WorldLinks) -> np.ndarray:
+        """World-frame ``B_i``: ``P^T (I Pdot + (nu x*) I P) = J^T oI dJ - J^T (oI (nu x) - (nu x*) oI) J``,
+        and ``(nu x*) oI = -(oI (nu x))^T``."""
+        return world.cross + world.cross.transpose(0, 2, 1)
 
     def _coriolis(self, links: LinkState) -> np.ndarray:
         I = self.link_inertias

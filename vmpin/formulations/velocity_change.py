@@ -26,6 +26,8 @@ class VelocityChange(Formulation):
     def __init__(self, robot) -> None:
         super().__init__(robot)
         self.body = BodyFormulation(robot)
+        self._prepared_key: bytes | None = None
+        self._prepared: tuple[np.ndarray, np.ndarray, np.ndarray] = ()  # type: ignore[assignment]
 
     # --- what a subclass defines ------------------------------------------------------
     def base_transform(self, q: np.ndarray) -> np.ndarray:
@@ -59,37 +61,50 @@ class VelocityChange(Formulation):
 
     # --- dynamics ---------------------------------------------------------------------
     def inertia(self, q: np.ndarray) -> np.ndarray:
-        q = self.check_q(q)
-        return symmetric(congruence(self.body.inertia_unchecked(self.pinocchio_configuration(q)),
-                                    self.base_transform(q)))
+        _, q_pin, Tb = self._prepare(q)
+        M = self.body.inertia_unchecked(q_pin)          # a fresh array: transformed in place
+        M[:, :6] = M[:, :6] @ Tb
+        M[:6, :] = Tb.T @ M[:6, :]
+        return symmetric(M)
 
     def inertia_from_links(self, q: np.ndarray) -> np.ndarray:
         q = self.check_q(q)
         return congruence(self.body.inertia_from_links(self.pinocchio_configuration(q)), self.base_transform(q))
 
     def coriolis(self, q: np.ndarray, v: np.ndarray) -> np.ndarray:
+        """``T^T (C T + M Tdot)``, as the body formulation's link sums with ``J' = J T`` (body.py)."""
         q, v, Tb, q_pin, v_body = self._body_state(q, v)
-        A = right_multiply(self.body.coriolis_unchecked(q_pin, v_body), Tb)
-        A[:, :6] += self.body.inertia_unchecked(q_pin)[:, :6] @ self.base_transform_dot(q, v)
-        return left_multiply_transpose(A, Tb)
+        return self.body.coriolis_in(q_pin, v_body, Tb, self.base_transform_dot(q, v))
 
     def inertia_dot(self, q: np.ndarray, v: np.ndarray) -> np.ndarray:
+        """``d/dt (T^T M T)``, from the body formulation's link sums with ``J' = J T``."""
         q, v, Tb, q_pin, v_body = self._body_state(q, v)
-        Md = congruence(self.body.inertia_dot_unchecked(q_pin, v_body), Tb)
-        # T^T M Tdot lives in the base columns only; add it and its transpose.
-        B = left_multiply_transpose(self.body.inertia_unchecked(q_pin)[:, :6] @ self.base_transform_dot(q, v), Tb)
-        Md[:, :6] += B
-        Md[:6, :] += B.T
-        return symmetric(Md)
+        return self.body.inertia_dot_in(q_pin, v_body, Tb, self.base_transform_dot(q, v))
+
+    def _prepare(self, q: object) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Checked ``q``, Pinocchio's q and ``T_b``; the last one is reused while the bytes of
+        ``q`` are the same (inertia, coriolis and inertia_dot at one state check it once)."""
+        key = q.tobytes() if type(q) is np.ndarray and q.dtype == np.float64 and q.shape == (self.nq,) else None
+        if key is not None and key == self._prepared_key:
+            return self._prepared
+        qc, q_pin = self._checked(q)
+        qc = np.array(qc, dtype=float)                  # a copy: never the caller's array
+        prepared = (qc, q_pin, self.base_transform(qc))
+        self._prepared_key, self._prepared = key, prepared
+        return prepared
+
+    def _checked(self, q: object) -> tuple[np.ndarray, np.ndarray]:
+        """Checked ``q`` and Pinocchio's q of it (euler-zyx computes the second while checking)."""
+        q = self.check_q(q)
+        return q, self.pinocchio_configuration(q)
 
     def _body_state(self, q: object, v: object):
         """Checked ``q``, ``v``, the base block ``T_b``, Pinocchio's q and the body velocity."""
-        q = self.check_q(q)
+        q, q_pin, Tb = self._prepare(q)
         v = self.check_v(v)
-        Tb = self.base_transform(q)
         v_body = v.copy()
         v_body[:6] = Tb @ v[:6]
-        return q, v, Tb, self.pinocchio_configuration(q), v_body
+        return q, v, Tb, q_pin, v_body
 
 
 def symmetric(A: np.ndarray) -> np.ndarray:
