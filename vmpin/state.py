@@ -12,6 +12,8 @@ beyond it (a wrong state, not round-off).
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 import pinocchio as pin
 
@@ -27,6 +29,8 @@ _CIRCLE_JOINTS = {"JointModelRUBX": 0, "JointModelRUBY": 0, "JointModelRUBZ": 0,
 
 def as_vector(x: object, size: int, what: str) -> np.ndarray:
     """``x`` as a finite float vector of length ``size``, or :class:`InvalidState`."""
+    if type(x) is np.ndarray and x.dtype == np.float64 and x.shape == (size,) and math.isfinite(x.sum()):
+        return x                                   # the common case, as np.asarray would return it
     try:
         arr = np.asarray(x, dtype=float)
     except (TypeError, ValueError) as exc:
@@ -71,10 +75,48 @@ class StateSpace:
                              if model.joints[j].shortname() == "JointModelFreeFlyer"]
         self._spherical = [model.joints[j].idx_q for j in range(1, model.njoints)
                            if model.joints[j].shortname() == "JointModelSpherical"]
+        # Fast check: every unit group's squared norm is one product with a 0/1 matrix.
+        groups = [row for slices in (self._quat_slices, self._circle_slices) for row in slices]
+        self._unit_groups = np.zeros((len(groups) + 1, model.nq))
+        for g, row in enumerate(groups):
+            self._unit_groups[g, row] = 1.0
+        self._unit_groups[-1] = 1.0
+        self._unit_index = np.array([i for row in groups for i in row], dtype=int)
+        self._unit_owner = np.array([g for g, row in enumerate(groups) for _ in row], dtype=int)
+        self._last_key: bytes | None = None
+        self._last_q = np.zeros(0)
 
     # --- checking -----------------------------------------------------------------
     def check_q(self, q: object, what: str = "q") -> np.ndarray:
-        """A finite configuration of shape ``(nq,)`` with unit quaternions (renormalized copy)."""
+        """A finite configuration of shape ``(nq,)`` with unit quaternions (renormalized copy).
+
+        The common case (a float64 array of the right shape, unit groups within
+        tolerance) takes a few numpy calls, and the last one is remembered by its
+        bytes; anything else goes through :meth:`_check_q_slow`, which says what is wrong.
+        """
+        nq = self.model.nq
+        if not (type(q) is np.ndarray and q.dtype == np.float64 and q.shape == (nq,)):
+            return self._check_q_slow(q, what)
+        key = q.tobytes()
+        if key == self._last_key:
+            return self._last_q.copy()
+        out = q.copy()
+        # squared norm of every unit group, and of all of q (last row): finite iff q is
+        n2 = self._unit_groups @ (out * out)
+        if not math.isfinite(n2[-1]):
+            return self._check_q_slow(q, what)
+        if len(n2) > 1:
+            norms = np.sqrt(n2[:-1])
+            values = norms.tolist()
+            if max(abs(x - 1.0) for x in values) > UNIT_TOLERANCE:
+                return self._check_q_slow(q, what)
+            if any(x != 1.0 for x in values):
+                out[self._unit_index] /= norms[self._unit_owner]
+        self._last_key, self._last_q = key, out.copy()
+        return out
+
+    def _check_q_slow(self, q: object, what: str) -> np.ndarray:
+        """Group by group, with the message naming the joint and the norm."""
         q = as_vector(q, self.model.nq, what).copy()
         for slices, groups, kind in ((self._quat_slices, self._quats, "quaternion"),
                                      (self._circle_slices, self._circles, "(cos, sin) pair")):
