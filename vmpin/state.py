@@ -21,6 +21,8 @@ from .errors import InvalidState
 
 #: Largest | |quaternion| - 1 | that is silently renormalized.
 UNIT_TOLERANCE = 1e-6
+#: Norms within this of 1 are left as they are (renormalizing changes them by round-off only).
+ROUND_OFF = 4.0 * np.finfo(float).eps
 
 _QUATERNION_JOINTS = {"JointModelFreeFlyer": 3, "JointModelSpherical": 0}  # offset in idx_q
 _CIRCLE_JOINTS = {"JointModelRUBX": 0, "JointModelRUBY": 0, "JointModelRUBZ": 0,
@@ -81,8 +83,8 @@ class StateSpace:
         for g, row in enumerate(groups):
             self._unit_groups[g, row] = 1.0
         self._unit_groups[-1] = 1.0
-        self._unit_index = np.array([i for row in groups for i in row], dtype=int)
-        self._unit_owner = np.array([g for g, row in enumerate(groups) for _ in row], dtype=int)
+        self._unit_spread = self._unit_groups.copy()     # group norms (and 1) -> one per entry of q
+        self._unit_spread[-1] = 1.0 - self._unit_groups[:-1].sum(axis=0)
         self._last_key: bytes | None = None
         self._last_q = np.zeros(0)
 
@@ -101,17 +103,18 @@ class StateSpace:
         if key == self._last_key:
             return self._last_q.copy()
         out = q.copy()
-        # squared norm of every unit group, and of all of q (last row): finite iff q is
+        # squared norm of every unit group, and of all of q (last entry): finite iff q is
         n2 = self._unit_groups @ (out * out)
         if not math.isfinite(n2[-1]):
             return self._check_q_slow(q, what)
         if len(n2) > 1:
-            norms = np.sqrt(n2[:-1])
-            values = norms.tolist()
-            if max(abs(x - 1.0) for x in values) > UNIT_TOLERANCE:
+            norms = np.sqrt(n2)
+            norms[-1] = 1.0
+            worst = max(abs(x - 1.0) for x in norms.tolist())
+            if worst > UNIT_TOLERANCE:
                 return self._check_q_slow(q, what)
-            if any(x != 1.0 for x in values):
-                out[self._unit_index] /= norms[self._unit_owner]
+            if worst > ROUND_OFF:                  # else unit already, as renormalizing would leave it
+                out /= norms @ self._unit_spread   # each entry by its group's norm (others by 1)
         self._last_key, self._last_q = key, out.copy()
         return out
 
