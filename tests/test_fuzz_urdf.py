@@ -247,11 +247,11 @@ def mutants(draw) -> tuple[str, list[str], bytes]:
 # --------------------------------------------------------------------------
 # the test
 
-#: ``vmpin.load(massless=...)`` modes fuzzed. "error" is the contract of issue 7
-#: (a singular M is a SingularInertia). "lock" is left out until robot.py's lock
-#: path survives a joint named like a link (see the xfail test below); "warn",
-#: the loader's default, returns singular models by design.
-MASSLESS_MODES = ["error"]
+#: ``vmpin.load(massless=...)`` modes fuzzed: "error" (a singular M is a
+#: SingularInertia, the contract of issue 7) and "lock" (massless joints are
+#: locked; the rest must be regular). "warn", the loader's default, returns
+#: singular models by design, so it cannot satisfy the property.
+MASSLESS_MODES = ["error", "lock"]
 
 
 @pytest.fixture(scope="module")
@@ -355,11 +355,9 @@ def _keep(workdir: Path, data: bytes) -> Path:
 
 
 
-@pytest.mark.xfail(strict=True, raises=AssertionError,
-                   reason="robot.py massless='lock': pin.buildReducedModel raises ValueError "
-                          "'Several frames match the filter' when a joint has a link's name")
 def test_lock_mode_with_a_joint_named_like_a_link(worker, workdir):
-    """Found by the fuzzer. Joint/link name clashes are legal (anymal_c, so100 ship them)."""
+    """Found by the fuzzer: pin.buildReducedModel raised ValueError ("Several frames
+    match the filter"). Joint/link name clashes are legal (anymal_c, so100 ship them)."""
     root = ET.fromstring(SEEDS["twin_arm_drone.urdf"])
     for link in root.findall("link"):
         if link.get("name") in ("right_1", "right_2"):  # the right arm becomes massless

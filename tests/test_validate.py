@@ -185,9 +185,11 @@ def test_known_singular_robots_are_still_shipped():
 @pytest.mark.parametrize("name", sorted(ERD))
 def test_example_robot_data_free_flyers_pass(name):
     path = ERD[name]
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore", (MissingMeshWarning, NonPhysicalInertiaWarning))
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
         validate_file(path)
+    # package:// meshes resolve against example-robot-data; only odd inertias may warn
+    assert {w.category for w in caught} <= {NonPhysicalInertiaWarning}, [str(w.message) for w in caught]
     model = build(path)
     if name not in KNOWN_SINGULAR:
         check_model(model, name)

@@ -32,9 +32,11 @@ example-robot-data robots ship inertias that break the triangle inequality
 are common and harmless unless they make M singular, which
 :func:`check_model` detects.
 
-yourdfpy is not used to parse: it accepts what urdfdom then drops (e.g.
-``" 2 "``) and raises its own exception types, so its verdict differs from
-the parser that actually builds the model.
+yourdfpy (0.0.60) is not used to parse: measured here, it loads
+``mass value=" 2 "`` as 2 kg where urdfdom drops the inertial, accepts a
+negative mass, a cycle, two roots and ``<axis/>`` (``validate()`` True), and
+raises bare ValueError/TypeError on others, so its verdict differs from the
+parser that actually builds the model.
 """
 
 from __future__ import annotations
@@ -44,7 +46,7 @@ import os
 import re
 import warnings
 import xml.etree.ElementTree as ET
-from collections.abc import Iterable, Sequence
+from collections.abc import Callable, Iterable, Sequence
 from pathlib import Path
 from typing import NamedTuple
 
@@ -109,10 +111,10 @@ class NonPhysicalInertiaWarning(UserWarning):
 # message helpers
 
 
-def _show(text: object, width: int = 60) -> str:
+def _show(text: object, width: int | None = 60) -> str:
     """``text`` on one line, control characters escaped, cut to ``width``."""
     s = str(text)
-    if len(s) > width:
+    if width is not None and len(s) > width:
         s = s[: width - 3] + "..."
     return "".join(c if c.isprintable() else c.encode("unicode_escape").decode("ascii")
                    for c in s)
@@ -123,12 +125,26 @@ def _name(text: str | None) -> str:
 
 
 class _Where(NamedTuple):
-    """Where a value sits: the file as given and its owner (``link 'arm_2'``)."""
+    """Where a value sits: the file as given and its owner (``link 'arm_2'``).
+
+    ``notes`` collects the warnings of one validation, shared by all places.
+    """
 
     file: str
     owner: str
+    notes: list[tuple[str, type[Warning]]]
 
-    def fail(self, tags: str, message: str, value: object = None) -> InvalidModel:
+    def at(self, owner: str) -> _Where:
+        return self._replace(owner=owner)
+
+    def warn(self, tags: str, message: str, category: type[Warning]) -> None:
+        self.notes.append((f"{self.file}: {f'{self.owner} {tags}'.strip()}: {message}", category))
+
+    def fail(self, tags: str | Callable[[], str], message: str,
+             value: object = None) -> InvalidModel:
+        """The error for ``tags`` (a string, or a callable building it only now)."""
+        if callable(tags):
+            tags = tags()
         element = f"{self.owner} {tags}".strip()
         return InvalidModel(message, file=self.file, element=element, value=value)
 
@@ -144,11 +160,11 @@ def _tag(elem: ET.Element, attr: str | None = None) -> str:
 # numbers
 
 
-def _number(token: str, where: _Where, tags: str, kind: str | None) -> float:
+def _number(token: str, where: _Where, tags: str | Callable[[], str], kind: str | None) -> float:
     """Parse one number as urdfdom does; refuse NaN, inf and absurd magnitudes."""
-    if _NON_FINITE.match(token):
-        raise where.fail(tags, f"{_show(token)} is not a finite number", token)
-    if not _NUMBER.match(token):
+    if _NUMBER.match(token) is None:
+        if _NON_FINITE.match(token):
+            raise where.fail(tags, f"{_show(token)} is not a finite number", token)
         hint = " (unexpanded xacro?)" if "$" in token else ""
         raise where.fail(tags, f"{_show(token)!r} is not a number{hint}", token)
     x = float(token)
@@ -163,7 +179,10 @@ def _scalar(elem: ET.Element, attr: str, where: _Where, kind: str | None = None,
             prefix: str = "", required: bool = False) -> float | None:
     """The attribute ``attr`` of ``elem`` as a float, or None when absent."""
     text = elem.get(attr)
-    tags = prefix + _tag(elem, attr)
+
+    def tags() -> str:
+        return prefix + _tag(elem, attr)
+
     if text is None:
         if required:
             raise where.fail(prefix + _tag(elem), f"missing attribute {attr!r}")
@@ -177,11 +196,13 @@ def _vector(elem: ET.Element, attr: str, n: int | None, where: _Where,
     text = elem.get(attr)
     if text is None:
         return None
-    tags = prefix + _tag(elem, attr)
-    tokens = [t for t in text.split(" ") if t]
+    def tags() -> str:
+        return prefix + _tag(elem, attr)
+
     if re.search(r"[\t\n\r]", text):
         raise where.fail(tags, "numbers must be separated by spaces only (urdfdom does not "
                          "split on tabs or newlines)", text)
+    tokens = [t for t in text.split(" ") if t]
     if n is not None and len(tokens) != n:
         raise where.fail(tags, f"expected {n} numbers, got {len(tokens)}", text)
     return np.array([_number(t, where, tags, kind) for t in tokens])
@@ -211,8 +232,7 @@ def _check_inertia(inertia: np.ndarray, where: _Where, tags: str, strict: bool) 
                    f"inequality ({low:.6g} + {mid:.6g} < {high:.6g}): no rigid body has them")
         if strict:
             raise where.fail(tags, message, moments.tolist())
-        warnings.warn(f"{where.file}: {where.owner} {tags}: {message}",
-                      NonPhysicalInertiaWarning, stacklevel=4)
+        where.warn(tags, message, NonPhysicalInertiaWarning)
 
 
 def _moments(moments: np.ndarray) -> str:
@@ -225,10 +245,10 @@ def _moments(moments: np.ndarray) -> str:
 
 def _read(path: str | os.PathLike) -> tuple[str, Path, bytes]:
     """Return (name as given, path, bytes); refuse missing, odd or huge files."""
-    shown = os.fspath(path)
-    p = Path(shown)
+    p = Path(os.fspath(path))
+    shown = _show(os.fspath(path), None)  # as given, on one line
     if not p.exists():
-        raise ModelNotFound(f"{_show(shown, 200)}: no such file")
+        raise ModelNotFound(f"{shown}: no such file")
     if not p.is_file():
         raise InvalidModel("not a regular file", file=shown)
     size = p.stat().st_size
@@ -265,6 +285,9 @@ def _parse(shown: str, data: bytes) -> ET.Element:
 
 
 _START_TAG = re.compile(rb"<[A-Za-z_][^<>\"']*(?:(?:\"[^\"]*\"|'[^']*')[^<>\"']*)*>")
+_DIRTY_VALUE = re.compile(rb"=\s*(?:\"[^\"]*[\t\r\n]|'[^']*[\t\r\n])")
+_QUOTED = re.compile(rb"\"[^\"]*\"|'[^']*'")
+_WHITESPACE = re.compile(rb"\r\n|[\r\n\t]")
 _ATTR_WHITESPACE = {b"\r\n": b"&#10;", b"\n": b"&#10;", b"\r": b"&#13;", b"\t": b"&#9;"}
 
 
@@ -276,14 +299,16 @@ def _keep_attribute_whitespace(data: bytes) -> bytes:
     the element silently. As character references they survive ElementTree,
     so the checks see what urdfdom sees.
     """
-    def escape(tag: re.Match) -> bytes:
-        return re.sub(rb"\"[^\"]*\"|'[^']*'",
-                      lambda v: re.sub(rb"\r\n|[\r\n\t]", lambda c: _ATTR_WHITESPACE[c.group()],
-                                       v.group()), tag.group())
-    if not re.search(rb"[\r\n\t]", data):
+    if not _DIRTY_VALUE.search(data):  # fast path: no value holds a tab or newline
         return data
-    return _START_TAG.sub(lambda t: escape(t) if re.search(rb"[\r\n\t]", t.group()) else t.group(),
-                          data)
+
+    def escape_whitespace(match: re.Match) -> bytes:
+        return _WHITESPACE.sub(lambda c: _ATTR_WHITESPACE[c.group()], match.group())
+
+    def escape_values(tag: re.Match) -> bytes:
+        return _QUOTED.sub(escape_whitespace, tag.group())
+
+    return _START_TAG.sub(escape_values, data)
 
 
 def _strip_default_namespace(root: ET.Element) -> None:
@@ -300,40 +325,43 @@ def _strip_default_namespace(root: ET.Element) -> None:
 # URDF
 
 
-def _check_urdf(root: ET.Element, shown: str, folder: Path,
+def _check_urdf(root: ET.Element, top: _Where, folder: Path,
                 package_dirs: Sequence[Path], strict: bool) -> None:
+    """Names, tree, numbers and inertias of a URDF; meshes looked up in ``folder``
+    (relative paths) and ``package_dirs`` (``package://``)."""
     links = root.findall("link")
     joints = root.findall("joint")
-    top = _Where(shown, "")
     if root.get("name") is None:
         raise top.fail("<robot>", "robot has no name attribute (urdfdom refuses the file)")
     if not links:
         raise top.fail("<robot>", "no <link> element")
-    link_names = _unique_names(links, "link", shown)
-    joint_names = _unique_names(joints, "joint", shown)
+    link_names = _unique_names(links, "link", top)
+    joint_names = _unique_names(joints, "joint", top)
     materials = root.findall("material")
-    for material, name in zip(materials, _unique_names(materials, "material", shown)):
-        _materials([material], _Where(shown, f"material {_name(name)}"))
+    for material, name in zip(materials, _unique_names(materials, "material", top)):
+        _materials([material], top.at(f"material {_name(name)}"))
     for link, name in zip(links, link_names):
-        _check_link(link, _Where(shown, f"link {_name(name)}"), folder, package_dirs, strict)
+        _check_link(link, top.at(f"link {_name(name)}"), folder, package_dirs, strict)
     edges = []
+    link_set, joint_set = set(link_names), set(joint_names)
     for joint, name in zip(joints, joint_names):
-        where = _Where(shown, f"joint {_name(name)}")
+        where = top.at(f"joint {_name(name)}")
         _check_joint_name(joint, name, where)
-        edges.append(_check_joint(joint, where, set(link_names), set(joint_names)))
+        edges.append(_check_joint(joint, where, link_set, joint_set))
     _check_tree(link_names, list(zip(joint_names, edges)), top)
 
 
-def _unique_names(elems: list[ET.Element], kind: str, shown: str) -> list[str]:
+def _unique_names(elems: list[ET.Element], kind: str, top: _Where) -> list[str]:
+    """The elements' names; refuse a missing or repeated one."""
     names: list[str] = []
     seen: dict[str, int] = {}
     for i, elem in enumerate(elems):
         name = elem.get("name")
-        where = _Where(shown, f"{kind} #{i + 1}")
+        where = top.at(f"{kind} #{i + 1}")
         if name is None or not name.strip():
             raise where.fail(_tag(elem), f"{kind} has no name")
         if name in seen:
-            raise _Where(shown, f"{kind} {_name(name)}").fail(
+            raise top.at(f"{kind} {_name(name)}").fail(
                 "", f"duplicate {kind} name: defined as {kind} #{seen[name]} and #{i + 1}", name)
         seen[name] = i + 1
         names.append(name)
@@ -408,9 +436,8 @@ def _check_geometry(geometry: ET.Element, where: _Where, prefix: str, folder: Pa
             _vector(shape, "scale", 3, where, "scale", prefix)
             filename = shape.get("filename", "")
             if _resolve_mesh(filename, folder, package_dirs) is None:
-                warnings.warn(f"{where.file}: {where.owner} {prefix}{_tag(shape, 'filename')}: "
-                              "mesh file not found (dynamics load without it)",
-                              MissingMeshWarning, stacklevel=5)
+                where.warn(prefix + _tag(shape, "filename"),
+                           "mesh file not found (dynamics load without it)", MissingMeshWarning)
 
 
 def _check_joint_name(joint: ET.Element, name: str, where: _Where) -> None:
@@ -499,7 +526,7 @@ def _check_tree(links: list[str], edges: list[tuple[str, tuple[str, str]]],
     children: dict[str, list[str]] = {name: [] for name in links}
     for jname, (parent, child) in edges:
         if child in parent_joint:
-            raise _Where(top.file, f"link {_name(child)}").fail(
+            raise top.at(f"link {_name(child)}").fail(
                 "", f"link is the child of two joints, {_name(parent_joint[child])} "
                 f"and {_name(jname)} (a URDF must be a tree)", child)
         parent_joint[child] = jname
@@ -563,7 +590,7 @@ def _resolve_mesh(filename: str, folder: Path, package_dirs: Sequence[Path]) -> 
 # MJCF
 
 
-def _check_mjcf(root: ET.Element, shown: str, strict: bool) -> None:
+def _check_mjcf(root: ET.Element, top: _Where, strict: bool) -> None:
     """XML-level MJCF checks: finite numbers, plausible magnitudes, masses, inertias.
 
     Each element is reported under its nearest named ancestor
@@ -577,7 +604,7 @@ def _check_mjcf(root: ET.Element, shown: str, strict: bool) -> None:
         if elem.get("name") is not None:
             owner = f"{elem.tag} {_name(elem.get('name'))}"
         stack.extend((child, owner) for child in elem if isinstance(child.tag, str))
-        where = _Where(shown, owner)
+        where = top.at(owner)
         for attr, text in elem.attrib.items():
             tokens = text.split()
             bad = next((t for t in tokens if _NON_FINITE.match(t)), None)
@@ -637,11 +664,14 @@ def validate_file(path: str | os.PathLike, *, package_dirs: Iterable[str | os.Pa
         wanted = " or ".join(f"<{t}>" for t in expected)
         raise InvalidModel(f"root element is <{_show(root.tag, 40)}>, expected {wanted}",
                            file=shown, value=root.tag)
+    top = _Where(shown, "", [])
     if root.tag == "robot":
         dirs = [Path(d) for d in package_dirs] + default_package_dirs()
-        _check_urdf(root, shown, p.resolve().parent, dirs, strict)
+        _check_urdf(root, top, p.resolve().parent, dirs, strict)
     else:
-        _check_mjcf(root, shown, strict)
+        _check_mjcf(root, top, strict)
+    for message, category in top.notes:
+        warnings.warn(message, category, stacklevel=2)
 
 
 def check_model(model, source: str, *, samples: int = 2, seed: int = 0) -> None:
