@@ -1,0 +1,63 @@
+"""Run the committed benchmark: every formulation and peer on the scaling set of models.
+
+    python benchmarks/run.py                 # writes benchmarks/results/bench.json and scaling.png
+    python benchmarks/run.py --repeat 5 --out /tmp/b   # a quick look elsewhere
+    python benchmarks/make_table.py          # then regenerate the README table from the JSON
+
+The models span 6 to 45 DoF (free-flyer included) so the body formulation's C can be
+fitted against nv (issue 4's scaling run). Figures are medians of per-call times on
+this machine; ratios to the Pinocchio calls of the same run are what to compare.
+The load average at the start and the end is recorded: the machine is shared.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+import time
+from pathlib import Path
+
+from vmpin import bench
+
+#: (name, why it is here); nv from vmpin.load with a free-flyer root.
+MODELS = (
+    ("iris", "quadrotor, 6"),
+    ("borinot", "aerial manipulator, 8"),
+    ("hextilt", "tilted-rotor hexacopter, 11"),
+    ("falcon_bravo7_no_ee", "ROV + 6-DoF arm (the paper's class), 12"),
+    ("anymal_kinova", "quadruped + arm, 24"),
+    ("b1_z1", "quadruped + arm, 25"),
+    ("talos", "humanoid, 38"),
+    ("centauro", "quadruped-humanoid, 45"),
+)
+RESULTS = Path(__file__).resolve().parent / "results"
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--repeat", type=int, default=100, help="timed passes over the states")
+    parser.add_argument("--states", type=int, default=8, help="seeded states per model")
+    parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--out", type=Path, default=RESULTS, help="folder for bench.json and scaling.png")
+    parser.add_argument("--models", nargs="*", help="override the model list")
+    args = parser.parse_args(argv)
+    names = args.models or [name for name, _ in MODELS]
+    t0 = time.monotonic()
+    doc = bench.run(names, repeat=args.repeat, states=args.states, seed=args.seed,
+                    progress=lambda m: print(m, file=sys.stderr, flush=True))
+    doc["settings"]["command"] = "python benchmarks/run.py " + " ".join(argv if argv is not None else sys.argv[1:])
+    doc["settings"]["wall_s"] = round(time.monotonic() - t0, 1)
+    args.out.mkdir(parents=True, exist_ok=True)
+    (args.out / "bench.json").write_text(json.dumps(doc, indent=1) + "\n")
+    bench.plot(doc, args.out / "scaling.png")
+    for item in doc["noisy"]:
+        bench.warn(f"noisy run: {item}")
+    for t in doc["targets"]:
+        print(f"[{'met' if t['met'] else 'MISSED'}] {t['target']} on {t['model']}: {t['value']}")
+    print(f"wrote {args.out / 'bench.json'} and {args.out / 'scaling.png'} in {doc['settings']['wall_s']} s")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

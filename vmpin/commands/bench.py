@@ -1,0 +1,93 @@
+"""``vmpin bench MODEL...``: every formulation timed beside the raw Pinocchio calls and the peers.
+
+Exit code: 0 when the run completed and every target of the issue that applies
+to the benchmarked models is met, 1 when one is missed (the table marks it),
+``--no-targets`` to exit 0 whenever the run completed (the figures are still
+reported), 2 for a bad model name or option. Tests never assert times; this exit
+code is for people and for ``benchmarks/run.py``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+
+from .. import bench
+from ..cli import ExitCode
+from ..errors import VmpinError
+
+
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("models", nargs="+", metavar="MODEL",
+                        help="URDF/MJCF path, bundled model or example-robot-data name")
+    parser.add_argument("--json", action="store_true", help="one JSON document on stdout")
+    parser.add_argument("--repeat", type=int, default=50, help="timed passes over the states (default 50)")
+    parser.add_argument("--states", type=int, default=8, help="seeded states per model (default 8)")
+    parser.add_argument("--seed", type=int, default=0, help="seed of the states")
+    parser.add_argument("--plot", metavar="FILE.png", help="log-log time against nv")
+    parser.add_argument("--no-peers", action="store_true", help="skip adam-robotics, iDynTree and MuJoCo")
+    parser.add_argument("--no-targets", action="store_true", help="exit 0 even when a target is missed")
+    parser.add_argument("--progress", action="store_true", help="progress on stderr even when not a terminal")
+
+
+def run(args: argparse.Namespace) -> int:
+    if args.repeat < 1 or args.states < 1:
+        raise VmpinError(f"--repeat and --states must be positive, got {args.repeat} and {args.states}")
+    show = args.progress or sys.stderr.isatty()
+    doc = bench.run(args.models, repeat=args.repeat, states=args.states, seed=args.seed,
+                    peers=not args.no_peers, progress=(lambda m: print(m, file=sys.stderr)) if show else None)
+    for item in doc["noisy"]:
+        bench.warn(f"noisy run: {item}")
+    if args.plot:
+        bench.plot(doc, args.plot)
+    if args.json:
+        json.dump(doc, sys.stdout, indent=1)
+        sys.stdout.write("\n")
+    else:
+        print(format_text(doc))
+    missed = [t for t in doc["targets"] if not t["met"]]
+    return ExitCode.FAILED if missed and not args.no_targets else ExitCode.OK
+
+
+def format_text(doc: dict) -> str:
+    """Per model: one line per formulation with inertia / coriolis / both / bounded medians and ratios."""
+    lines = []
+    m = doc["machine"]
+    lines.append(f"machine: {m['cpu']}, {m['cores']} cores, python {m['python']}, pin {m['pin']}, "
+                 f"numpy {m['numpy']}, vmpin {m['vmpin_commit']}, load {m.get('load_average')}")
+    for model in doc["models"]:
+        lines.append(f"\n{model['name']} (nv {model['nv']}): median us (x pinocchio) [p10-p90]")
+        lines.append(f"  {'':13} " + "".join(f"{q:>26}" for q in bench.QUANTITIES))
+        rows: dict[str, dict[str, dict]] = {}
+        for r in model["results"]:
+            rows.setdefault(r["formulation"], {})[r["quantity"]] = r
+        for name, by_quantity in rows.items():
+            cells = []
+            for q in bench.QUANTITIES:
+                r = by_quantity.get(q)
+                if r is None:
+                    cells.append(f"{'':>26}")
+                elif r["status"] != "ok":
+                    cells.append(f"{r['status']:>26}")
+                else:
+                    cells.append(f"{_fmt(r):>26}")
+            lines.append(f"  {name:13} " + "".join(cells))
+        notes = [f"  {r['formulation']} {r['quantity']}: {r['note']}" for r in model["results"]
+                 if r["status"] != "ok"]
+        lines.extend(notes)
+    s = doc.get("scaling") or {}
+    if "exponent" in s:
+        lines.append(f"\nscaling: body coriolis ~ nv^{s['exponent']:.2f}"
+                     + (f" (pin.computeCoriolisMatrix ~ nv^{s['pinocchio_exponent']:.2f})"
+                        if "pinocchio_exponent" in s else ""))
+    if doc["targets"]:
+        lines.append("\ntargets:")
+        for t in doc["targets"]:
+            lines.append(f"  [{'met' if t['met'] else 'MISSED'}] {t['target']} on {t['model']}: {t['value']}")
+    return "\n".join(lines)
+
+
+def _fmt(r: dict) -> str:
+    ratio = f" (x{r['ratio_to_pinocchio']:.1f})" if r["ratio_to_pinocchio"] is not None else ""
+    return f"{r['median_us']:.1f}{ratio} [{r['p10_us']:.0f}-{r['p90_us']:.0f}]"
