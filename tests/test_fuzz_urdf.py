@@ -42,6 +42,10 @@ NASTY = ["nan", "NaN", "inf", "-inf", "Infinity", "-1", "-0", "0", "1e-300", "1e
          "\n", "1e", "--1", ".", "+"]
 JOINT_TYPES = ["revolute", "continuous", "prismatic", "fixed", "floating", "planar",
                "hinge", "", "REVOLUTE", "spherical"]
+DECLARATIONS = ['<?xml version="1.0"?>\n', '<?xml version="1.0" encoding="utf-8"?>',
+                '<?xml version="1.0" encoding="UTF-16"?>', '<?xml version="1.0" encoding="foo"?>',
+                '<?xml version="1.0" encoding="latin-1"?>', '<?xml version="2.0"?>', "\ufeff",
+                '<!DOCTYPE robot [<!ENTITY a "b">]>', "<!-- <!DOCTYPE x> -->", "<?pi x?>"]
 NAMES = ["", "ghost", "a b", "root_joint", "universe", "\u00fcn\u00efc\u00f8de", "x" * 300]
 
 # --------------------------------------------------------------------------
@@ -231,6 +235,10 @@ def mutants(draw) -> tuple[str, list[str], bytes]:
             continue
         done.append(f"{op} {where}")
     data = ET.tostring(root, encoding="utf-8")
+    if draw(st.integers(0, 9)) == 0:
+        head = draw(st.sampled_from(DECLARATIONS))
+        data = head.encode() + data
+        done.append(f"prefix {head!r}")
     cut = draw(st.sampled_from(["none", "none", "truncate", "splice"]))
     if cut == "truncate":
         at = draw(st.integers(0, len(data)))

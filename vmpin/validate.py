@@ -278,7 +278,7 @@ def _parse(shown: str, data: bytes) -> ET.Element:
         root = ET.fromstring(_keep_attribute_whitespace(data))
     except ET.ParseError as err:
         raise InvalidModel(f"not well-formed XML: {_show(err, 120)}", file=shown) from None
-    except (ValueError, UnicodeError, RecursionError) as err:  # e.g. a bad encoding
+    except (ValueError, LookupError, RecursionError) as err:  # e.g. encoding="foo"
         raise InvalidModel(f"not readable XML: {_show(err, 120)}", file=shown) from None
     _strip_default_namespace(root)
     return root
