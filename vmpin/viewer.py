@@ -104,7 +104,7 @@ class MeshcatServer:
         except queue.Empty:
             self.stop()
             raise ViewerError(f"the meshcat server printed no URL within {timeout:g} s") from None
-        except ViewerError:
+        except BaseException:                      # ViewerError, KeyboardInterrupt: no server left
             self.stop()
             raise
         self.zmq_url, self.web_url = urls["zmq_url"], urls["web_url"]
@@ -433,6 +433,11 @@ class Viewer:
         direction = np.array([1.0, 0.7, 0.45]) / np.linalg.norm([1.0, 0.7, 0.45])
         x, y, z = distance * direction        # the camera's parent frame is y-up: (x, z, -y)
         self.vis["/Cameras/default/rotated/<object>"].set_property("position", [x, z, -y])
+
+    def show_robot(self, visible: bool = True) -> None:
+        """Show or hide the robot (the panel stays)."""
+        with self._request("show_robot"):
+            self.vis[f"{ROOT}/robot"].set_property("visible", bool(visible))
 
     # --- states -------------------------------------------------------------------------
     def display(self, q: np.ndarray | None = None) -> None:

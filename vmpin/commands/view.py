@@ -3,10 +3,12 @@
 from __future__ import annotations
 
 import argparse
+import contextlib
 import json
 import signal
 import sys
 import threading
+from collections.abc import Iterator
 from types import FrameType
 
 from ..cli import ExitCode
@@ -41,7 +43,8 @@ def run(args: argparse.Namespace) -> int:
     serve = not args.no_wait and not (args.static and args.port is None)
     viewer = view(args.model, formulation=args.formulation, animate=args.animate, static=args.static,
                   port=args.port, geometry=args.geometry, frames=args.frames, seed=args.seed)
-    with viewer:
+    with viewer, (_until_interrupted() if serve else contextlib.nullcontext(threading.Event())) as stopped:
+        # The handlers are in place before the URL is printed: whoever reads it may stop us.
         info = {"model": viewer.robot.name, "url": viewer.url if serve else None,
                 "server_pid": viewer.server_pid if serve else None, "static": args.static,
                 "formulations": viewer.formulations,
@@ -54,22 +57,24 @@ def run(args: argparse.Namespace) -> int:
             if serve:
                 print(f"meshcat: {viewer.url}  (Ctrl-C to stop)", flush=True)
         if serve:
-            _wait_for_interrupt()
+            while not stopped.wait(0.5):
+                pass
+            print("stopped", file=sys.stderr)
     return ExitCode.OK
 
 
-def _wait_for_interrupt() -> None:
-    """Block until SIGINT or SIGTERM; the caller's ``with`` ends the server either way."""
-    stop = threading.Event()
+@contextlib.contextmanager
+def _until_interrupted() -> Iterator[threading.Event]:
+    """An event set by SIGINT or SIGTERM while the block runs (the caller's ``with`` then
+    ends the server); the previous handlers come back afterwards."""
+    stopped = threading.Event()
 
     def handler(signum: int, frame: FrameType | None) -> None:
-        stop.set()
+        stopped.set()
 
     previous = {sig: signal.signal(sig, handler) for sig in (signal.SIGINT, signal.SIGTERM)}
     try:
-        while not stop.wait(0.5):
-            pass
+        yield stopped
     finally:
         for sig, old in previous.items():
             signal.signal(sig, old)
-    print("stopped", file=sys.stderr)
