@@ -33,10 +33,10 @@ from vmpin.viewer import Viewer, inertia_geometry, load_states, pitch_sweep, vie
 sys.path.insert(0, str(Path(__file__).parent))
 import browser  # noqa: E402
 
-# Measured robot pixels (robot-coloured pixels that differ from the robot-hidden page):
-# falcon_bravo7_no_ee 13027, uvms_rov_arm6 6332, uvms_rov_arm6 as inertia ellipsoids 5072.
-MIN_ROBOT_PIXELS = {("falcon_bravo7_no_ee", "auto"): 4000, ("uvms_rov_arm6", "auto"): 2000,
-                    ("uvms_rov_arm6", "inertia"): 1500}
+# Measured robot pixels (robot-coloured pixels that differ from the robot-hidden page, of
+# 307200): falcon_bravo7_no_ee 15618, uvms_rov_arm6 15964, its inertia ellipsoids 12799.
+MIN_ROBOT_PIXELS = {("falcon_bravo7_no_ee", "auto"): 5000, ("uvms_rov_arm6", "auto"): 5000,
+                    ("uvms_rov_arm6", "inertia"): 4000}
 BUNDLED = "uvms_rov_arm6"
 
 
@@ -373,3 +373,17 @@ def test_geometry_option_is_checked():
     with pytest.raises(ViewerError, match="no visual geometry"):
         Viewer(mounted, geometry="meshes")
     assert isinstance(VmpinError(), Exception)
+
+
+def test_geometry_meshcat_cannot_draw_falls_back_to_inertia():
+    import coal
+
+    robot = vmpin.load(BUNDLED)
+    unsupported = pin.GeometryModel()
+    triangle = coal.TriangleP(np.zeros(3), np.ones(3), np.array([1.0, 0.0, 0.0]))
+    unsupported.addGeometryObject(pin.GeometryObject("triangle", 1, pin.SE3.Identity(), triangle))
+    robot.__dict__["visual_model"] = unsupported                # what Robot.visual_model caches
+    with pytest.warns(UserWarning, match="drew none of its 1 visual geometries"):
+        with Viewer(robot) as viewer:
+            assert viewer.geometry_kind == "inertia"
+            assert viewer.geometry_model.ngeoms > robot.model.njoints

@@ -316,8 +316,9 @@ class Viewer:
     source has them, else inertia ellipsoids), ``"meshes"`` or ``"inertia"``.
     """
 
-    def __init__(self, robot: Robot | str, *, formulations: Sequence[str] | str | None = None,
-                 port: int | None = None, geometry: str = "auto") -> None:
+    def __init__(self, robot: Robot | str, q: np.ndarray | None = None, *,
+                 formulations: Sequence[str] | str | None = None, port: int | None = None,
+                 geometry: str = "auto") -> None:
         from .robot import load
 
         self.robot = load(robot)
@@ -331,7 +332,7 @@ class Viewer:
             raise ViewerError(f"geometry must be one of {', '.join(GEOMETRIES)}, got {geometry!r}")
         self.geometry_model, self.geometry_kind = self._geometry(geometry)
         self.trajectory: Trajectory | None = None
-        self.q = pin.neutral(self.robot.model)
+        self.q = pin.neutral(self.robot.model) if q is None else self.robot.state_space.check_q(q)
         self.server = MeshcatServer(port)
         try:
             self._connect()
@@ -412,24 +413,53 @@ class Viewer:
         return inertia_geometry(self.robot.model), "inertia"
 
     def _load_scene(self) -> None:
+        """The robot through Pinocchio's MeshcatVisualizer; the inertia drawing if it draws none."""
+        failed = self._load_geometry()
+        total = self.geometry_model.ngeoms
+        if failed and len(failed) >= total and self.geometry_kind == "meshes":
+            warnings.warn(f"{self.robot.name}: meshcat drew none of its {total} visual geometries "
+                          f"({failed[0]}); showing inertia ellipsoids instead", stacklevel=3)
+            with self._request("load the robot"):
+                self.vis[f"{ROOT}/robot"].delete()
+            self.geometry_model, self.geometry_kind = inertia_geometry(self.robot.model), "inertia"
+            failed = self._load_geometry()
+        if failed:
+            warnings.warn(f"{self.robot.name}: {len(failed)} of {total} visual geometries not drawn "
+                          f"({failed[0]})", stacklevel=3)
+        with self._request("frame the robot"):
+            self._frame([self.q])
+
+    def _load_geometry(self) -> list[str]:
+        """Load ``self.geometry_model``; the first line of each geometry's failure."""
         from pinocchio.visualize import MeshcatVisualizer
 
         self.viz = MeshcatVisualizer(self.robot.model, None, self.geometry_model)
-        with self._request("load the robot"), warnings.catch_warnings():
-            warnings.simplefilter("ignore", UserWarning)     # unsupported geometry is skipped
+        with self._request("load the robot"), warnings.catch_warnings(record=True) as caught:
+            warnings.simplefilter("always")
             self.viz.initViewer(viewer=self.vis, loadModel=False)
             self.viz.loadViewerModel(rootNodeName=f"{ROOT}/robot")
-            self._place_camera()
+        return [str(w.message).strip().splitlines()[0] for w in caught
+                if issubclass(w.category, UserWarning) and "geometry" in str(w.message).lower()]
 
     def _node(self, geometry: pin.GeometryObject) -> str:
         return self.viz.getViewerNodeName(geometry, pin.GeometryType.VISUAL)
 
-    def _place_camera(self) -> None:
-        """Back the camera off far enough to see the whole robot from the front-left."""
+    def _frame(self, qs: Sequence[np.ndarray]) -> None:
+        """Centre the robot's drawing on the origin, where the camera looks, and back the
+        camera off to see all of it (the world origin moves with the robot's drawing)."""
         model, data = self.robot.model, self.viz.data
-        pin.forwardKinematics(model, data, pin.neutral(model))
-        reach = max([np.linalg.norm(data.oMi[j].translation) for j in range(model.njoints)] + [0.3])
-        distance = max(1.2, 2.5 * reach + 0.5)
+        gmodel, gdata = self.viz.visual_model, self.viz.visual_data
+        points = []
+        for q in list(qs)[:: max(1, len(qs) // 20)]:
+            pin.forwardKinematics(model, data, q)
+            pin.updateGeometryPlacements(model, data, gmodel, gdata)
+            points += [data.oMi[j].translation.copy() for j in range(1, model.njoints)]
+            points += [placement.translation.copy() for placement in gdata.oMg]
+        points = np.array(points)
+        centre = (points.min(axis=0) + points.max(axis=0)) / 2
+        reach = max(float(np.max(np.linalg.norm(points - centre, axis=1))), 0.3)
+        self.vis[ROOT].set_transform(_translation(*-centre))
+        distance = max(1.2, 2.2 * reach + 0.6)
         direction = np.array([1.0, 0.7, 0.45]) / np.linalg.norm([1.0, 0.7, 0.45])
         x, y, z = distance * direction        # the camera's parent frame is y-up: (x, z, -y)
         self.vis["/Cameras/default/rotated/<object>"].set_property("position", [x, z, -y])
@@ -440,11 +470,16 @@ class Viewer:
             self.vis[f"{ROOT}/robot"].set_property("visible", bool(visible))
 
     # --- states -------------------------------------------------------------------------
-    def display(self, q: np.ndarray | None = None) -> None:
-        """Show one Pinocchio configuration (neutral by default) and its panel."""
+    def display(self, q: np.ndarray | None = None, *, reframe: bool = False) -> None:
+        """Show one Pinocchio configuration (the current one by default) and its panel.
+
+        The camera stays where it is unless ``reframe`` (then it is re-aimed at the robot).
+        """
         if q is not None:
             self.q = self.robot.state_space.check_q(q)
         with self._request("display"):
+            if reframe:
+                self._frame([self.q])
             if self.trajectory is not None:             # stop the animation (an empty one)
                 from meshcat.animation import Animation
 
@@ -478,6 +513,7 @@ class Viewer:
                     frame[node].set_transform(placement.homogeneous)
         self.trajectory = trajectory
         with self._request("animate"):
+            self._frame(trajectory.qs)
             self.viz.display(trajectory.qs[0])
             self._draw_panel(trajectory, numbers, anim, times)
             self.vis.set_animation(anim, play=play, repetitions=1_000_000)
@@ -643,10 +679,8 @@ def view(robot: Robot | str, q: np.ndarray | None = None, *, formulation: Sequen
     :class:`Trajectory`. ``static``: also write the self-contained page there. The
     server keeps running until ``close()`` (or the ``with`` block ends).
     """
-    viewer = Viewer(robot, formulations=formulation, port=port, geometry=geometry)
+    viewer = Viewer(robot, q, formulations=formulation, port=port, geometry=geometry)
     try:
-        if q is not None:
-            viewer.display(q)
         if animate is not None:
             viewer.animate(animate, frames=frames, seed=seed)
         if static is not None:
