@@ -5,7 +5,10 @@ Good seeds (tests/data/good/ and example-robot-data's borinot and hextilt with
 their meshes stripped) are mutated by hypothesis: delete an element or an
 attribute, replace a number by NaN/inf/negative/huge/garbage text, duplicate or
 rename an element, change a joint type, swap a joint's ends, move an element,
-then maybe truncate the bytes or splice in junk bytes.
+then maybe prefix an XML declaration, BOM or DOCTYPE, truncate the bytes or
+splice in junk bytes. Loaded mutants must also keep the file's total mass
+and (with nothing locked) its number of DoF: urdfdom drops unreadable
+elements silently, and these two oracles catch it.
 
 Each mutant is loaded by ``vmpin.load(path, massless=...)`` (``"error"`` or
 ``"lock"``) in ONE long-lived worker subprocess, because Pinocchio's C++
@@ -297,7 +300,8 @@ def test_mutant_loads_or_is_refused_cleanly(worker, workdir, mutant, massless):
                 f"{_keep(workdir, data)}; answer {answer}")
 
     status = answer["status"]
-    event(f"{status}: {answer.get('error', '')}{' (by the parser)' if 'parser refused' in answer.get('message', '') else ''}")
+    by_parser = " (by Pinocchio's parser)" if "parser refused" in answer.get("message", "") else ""
+    event(f"{status}: {answer.get('error', '')}{by_parser}")  # --hypothesis-show-statistics
     assert status in ("loaded", "refused"), why()
     if status == "refused":
         assert "\n" not in answer["message"], why()
