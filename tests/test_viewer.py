@@ -70,7 +70,10 @@ def shots(tmp_path_factory) -> dict:
     """Screenshots of each model's static page, of the same scene with the robot hidden (one
     per model: the bundled model's camera and panel do not depend on the geometry drawn),
     and of two moments of a pitch sweep. Fails, not skips, without a browser."""
-    browser.chromium()
+    try:
+        browser.chromium()
+    except browser.BrowserUnavailable as exc:
+        pytest.fail(str(exc), pytrace=False)
     out = tmp_path_factory.mktemp("viewer")
     pages, colours = {}, {}
     for name, geometry in MIN_ROBOT_PIXELS:
@@ -91,6 +94,15 @@ def shots(tmp_path_factory) -> dict:
                                     budget_ms=ms) for key, (page, ms) in jobs.items()}
         images = {key: f.result() for key, f in futures.items()}
     return {"images": images, "colours": colours, "dir": out}
+
+
+@pytest.mark.browser
+def test_headless_chromium_is_installed():
+    try:
+        path = browser.chromium()
+    except browser.BrowserUnavailable as exc:
+        pytest.fail(str(exc), pytrace=False)
+    assert os.access(path, os.X_OK)
 
 
 @pytest.mark.browser

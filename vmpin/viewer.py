@@ -39,7 +39,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 import pinocchio as pin
 
-from .errors import InvalidState, ViewerError, VmpinError
+from .errors import InvalidState, ViewerError
 
 if TYPE_CHECKING:
     from .robot import Robot
@@ -374,10 +374,8 @@ class Viewer:
     # --- connection ---------------------------------------------------------------------
     def _connect(self) -> None:
         import meshcat
-        import zmq
         from meshcat.visualizer import ViewerWindow
 
-        self._zmq_errors = (zmq.ZMQError,)
         with contextlib.redirect_stdout(io.StringIO()), self._request("connect"):
             window = ViewerWindow(zmq_url=self.server.zmq_url, start_server=False, server_args=[])
         self._set_timeouts(window)
@@ -490,8 +488,9 @@ class Viewer:
             self._draw_panel(Trajectory("state", [self.q], ["displayed state"]), numbers)
 
     def animate(self, what: str | os.PathLike | Trajectory, *, frames: int | None = None,
-                seed: int = 0, fps: float = 8.0, play: bool = True) -> Trajectory:
-        """Play ``"pitch-sweep"``, ``"random"``, a JSON file of q vectors, or a Trajectory.
+                seed: int = 0, fps: float = 8.0) -> Trajectory:
+        """Play ``"pitch-sweep"``, ``"random"``, a JSON file of q vectors, or a Trajectory
+        (a duration of 1 lasts ``1 / fps`` seconds).
 
         The panel follows the frames. The animation loops, and the static page keeps it.
         """
@@ -516,14 +515,20 @@ class Viewer:
             self._frame(trajectory.qs)
             self.viz.display(trajectory.qs[0])
             self._draw_panel(trajectory, numbers, anim, times)
-            self.vis.set_animation(anim, play=play, repetitions=1_000_000)
+            self.vis.set_animation(anim, play=True, repetitions=1_000_000)   # loops "forever"
         return trajectory
 
     def _trajectory(self, what: str | os.PathLike | Trajectory, frames: int | None, seed: int
                     ) -> Trajectory:
         if isinstance(what, Trajectory):
+            n = len(what.qs)
+            if n == 0 or len(what.labels) != n or len(what.durations) != n \
+                    or not all(d > 0 for d in what.durations):
+                raise ViewerError(f"trajectory '{what.name}' needs as many labels and positive durations "
+                                  f"as states, got {n} states, {len(what.labels)} labels, "
+                                  f"{len(what.durations)} durations")
             qs = [self.robot.state_space.check_q(q, f"state {k}") for k, q in enumerate(what.qs)]
-            return Trajectory(what.name, qs, what.labels, what.durations)
+            return Trajectory(what.name, qs, list(what.labels), list(what.durations))
         if what == "pitch-sweep":
             return pitch_sweep(self.robot, self.q, frames or 61)
         if what == "random":
@@ -691,6 +696,5 @@ def view(robot: Robot | str, q: np.ndarray | None = None, *, formulation: Sequen
     return viewer
 
 
-__all__ = ["ANIMATIONS", "DEFAULT_FORMULATIONS", "MeshcatServer", "Trajectory", "Viewer", "ViewerError",
-           "VmpinError", "inertia_geometry", "inertia_numbers", "load_states", "pitch_sweep",
-           "random_states", "view"]
+__all__ = ["ANIMATIONS", "DEFAULT_FORMULATIONS", "MeshcatServer", "Trajectory", "Viewer", "inertia_geometry",
+           "inertia_numbers", "load_states", "pitch_sweep", "random_states", "view"]
