@@ -110,20 +110,23 @@ def robot_pixels(image: np.ndarray, reference: np.ndarray, colours: Sequence[Seq
     changed = np.abs(image - reference).sum(axis=2) > min_change
     count = np.zeros(changed.shape, dtype=bool)
     for colour in colours:
-        count |= changed & in_colours(image, [colour], max_angle_deg) \
-            & ~in_colours(reference, [colour], max_angle_deg)
+        count |= in_colours(image, [colour], max_angle_deg, where=changed) \
+            & ~in_colours(reference, [colour], max_angle_deg, where=changed)
     return int(np.count_nonzero(count))
 
 
-def in_colours(image: np.ndarray, colours: Sequence[Sequence[float]], max_angle_deg: float = 10.0
-               ) -> np.ndarray:
-    """Mask of pixels whose RGB direction is within ``max_angle_deg`` of one of ``colours``."""
-    px = image.reshape(-1, 3)
+def in_colours(image: np.ndarray, colours: Sequence[Sequence[float]], max_angle_deg: float = 10.0,
+               where: np.ndarray | None = None) -> np.ndarray:
+    """Mask of pixels (among ``where``, default all) whose RGB direction is within
+    ``max_angle_deg`` of one of ``colours``; near-black pixels have no direction."""
+    where = np.ones(image.shape[:2], dtype=bool) if where is None else where
+    px = image[where]
     norms = np.linalg.norm(px, axis=1)
-    mask = np.zeros(len(px), dtype=bool)
+    hit = np.zeros(len(px), dtype=bool)
     cos_max = np.cos(np.radians(max_angle_deg))
     for colour in colours:
         c = np.asarray(colour[:3], dtype=float)
-        c = c / np.linalg.norm(c)
-        mask |= (px @ c) > cos_max * np.maximum(norms, 1e-9)
-    return (mask & (norms > 0.05)).reshape(image.shape[:2])
+        hit |= (px @ (c / np.linalg.norm(c))) > cos_max * np.maximum(norms, 1e-9)
+    mask = np.zeros(image.shape[:2], dtype=bool)
+    mask[where] = hit & (norms > 0.05)
+    return mask
