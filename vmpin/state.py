@@ -29,9 +29,23 @@ _CIRCLE_JOINTS = {"JointModelRUBX": 0, "JointModelRUBY": 0, "JointModelRUBZ": 0,
                   "JointModelRevoluteUnboundedUnaligned": 0, "JointModelPlanar": 2}
 
 
+def _finite(x: np.ndarray) -> bool:
+    """All entries finite (numba: one compiled call; numpy: a finite sum implies it, and an
+    overflowing one only sends a finite x down the slow path)."""
+    global _all_finite
+    if _all_finite is None:
+        from . import compiled            # imported on first use: ``import vmpin`` stays light
+
+        _all_finite = compiled.all_finite if compiled.ENABLED else (lambda a: math.isfinite(a.sum()))
+    return _all_finite(x)
+
+
+_all_finite = None
+
+
 def as_vector(x: object, size: int, what: str) -> np.ndarray:
     """``x`` as a finite float vector of length ``size``, or :class:`InvalidState`."""
-    if type(x) is np.ndarray and x.dtype == np.float64 and x.shape == (size,) and math.isfinite(x.sum()):
+    if type(x) is np.ndarray and x.dtype == np.float64 and x.shape == (size,) and _finite(x):
         return x                                   # the common case, as np.asarray would return it
     try:
         arr = np.asarray(x, dtype=float)
@@ -87,6 +101,11 @@ class StateSpace:
         self._unit_spread[-1] = 1.0 - self._unit_groups[:-1].sum(axis=0)
         self._last_key: bytes | None = None
         self._last_q = np.zeros(0)
+        from . import compiled
+
+        self._normalize = compiled.normalize_units if compiled.ENABLED else None
+        self._group_ptr = np.concatenate([[0], np.cumsum([len(row) for row in groups])]).astype(np.int64)
+        self._group_idx = np.array([i for row in groups for i in row], dtype=np.int64)
 
     # --- checking -----------------------------------------------------------------
     def check_q(self, q: object, what: str = "q") -> np.ndarray:
@@ -102,6 +121,12 @@ class StateSpace:
         key = q.tobytes()
         if key == self._last_key:
             return self._last_q.copy()
+        if self._normalize is not None:                 # numba: the same check in one call
+            out = np.empty(nq)
+            if self._normalize(q, out, self._group_ptr, self._group_idx, UNIT_TOLERANCE, ROUND_OFF) != -1:
+                return self._check_q_slow(q, what)
+            self._last_key, self._last_q = key, out.copy()
+            return out
         out = q.copy()
         # squared norm of every unit group, and of all of q (last entry): finite iff q is
         n2 = self._unit_groups @ (out * out)

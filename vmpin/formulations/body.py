@@ -19,9 +19,10 @@ from __future__ import annotations
 import numpy as np
 import pinocchio as pin
 
+from .. import compiled
 from ..spatial import momentum_skew
 from .base import Expected, Formulation
-from .links import LinkKinematics, LinkState, WorldLinks
+from .links import LinkKinematics, LinkState
 
 
 class BodyFormulation(Formulation):
@@ -93,21 +94,16 @@ class BodyFormulation(Formulation):
         return self.inertia_dot_in(q, v)
 
     # --- fast route: world-frame link sums (links.py), optionally after a velocity change --
-    def link_term(self, world: WorldLinks) -> np.ndarray:
-        """``B_i`` of ``C = sum_i J_i^T (oI_i dJ_i - B_i J_i)`` in the world frame.
-
-        ``P_i^T I_i Pdot_i = J_i^T oI_i (dJ_i - (nu_i x) J_i)`` (``Pdot_i = X_i (dJ_i - (nu_i x) J_i)``)
-        and ``X_i^T W(h_i) X_i = W(X_i^T h_i)``, so eq. (7) is ``B_i = oI_i (nu_i x) + W(oI_i nu_i)``.
-        """
-        return world.cross + world.skew
+    #: ``B_i`` of ``C = sum_i J_i^T (oI_i dJ_i - B_i J_i)`` in the world frame (links.py):
+    #: ``P_i^T I_i Pdot_i = J_i^T oI_i (dJ_i - (nu_i x) J_i)`` and ``X_i^T W(h_i) X_i = W(X_i^T h_i)``,
+    #: so eq. (7) is ``B_i = oI_i (nu_i x) + W(oI_i nu_i)`` (``compiled.BODY``).
+    link_kind = compiled.BODY
 
     def coriolis_in(self, q: np.ndarray, v: np.ndarray, Tb: np.ndarray | None = None,
                     Tb_dot: np.ndarray | None = None) -> np.ndarray:
         """C at a checked Pinocchio state; with ``Tb``, ``Tb_dot`` the C of ``v_body = T v'``:
         ``T^T (C T + M Tdot)`` (``velocity_change.py``), from the same sums with ``J' = J T``."""
-        world = self.kinematics.world(q, v)
-        JL, JR = _changed(world, Tb, Tb_dot)
-        C = self.kinematics.link_sum(np.negative(self.link_term(world)), JL, JR)
+        C = self.kinematics.sums(q, v, self.link_kind, Tb, Tb_dot)
         if Tb is not None and self._base_armature is not None:
             C[:6, :6] += Tb.T @ (self._base_armature[:, None] * Tb_dot)
         return C
@@ -116,9 +112,7 @@ class BodyFormulation(Formulation):
                        Tb_dot: np.ndarray | None = None) -> np.ndarray:
         """Mdot ``= A + A^T`` with ``A = sum P_i^T I_i Pdot_i = sum J_i^T oI_i (dJ_i - (nu_i x) J_i)``
         (with ``Tb``: the Mdot of ``T^T M T``)."""
-        world = self.kinematics.world(q, v)
-        JL, JR = _changed(world, Tb, Tb_dot)
-        A = self.kinematics.link_sum(np.negative(world.cross), JL, JR)
+        A = self.kinematics.sums(q, v, compiled.MDOT_HALF, Tb, Tb_dot)
         if Tb is not None and self._base_armature is not None:
             A[:6, :6] += Tb.T @ (self._base_armature[:, None] * Tb_dot)
         return A + A.T
@@ -129,13 +123,3 @@ class BodyFormulation(Formulation):
         G = I @ links.Pdot - momentum_skew(self._momenta(links)) @ links.P
         return np.einsum("nai,naj->ij", links.P, G)
 
-
-def _changed(world: WorldLinks, Tb: np.ndarray | None, Tb_dot: np.ndarray | None) -> tuple[np.ndarray, np.ndarray]:
-    """``J' = J T`` and ``[dJ'; J'] = [dJ T + J Tdot; J T]`` for ``T = blockdiag(Tb, I)``."""
-    if Tb is None:
-        return world.J, world.JR
-    JR = world.JR.copy()
-    J6, dJ6 = world.J[:, :6], world.dJ[:, :6]
-    JR[6:, :6] = J6 @ Tb
-    JR[:6, :6] = dJ6 @ Tb + J6 @ Tb_dot
-    return JR[6:], JR

@@ -25,12 +25,14 @@ import math
 import numpy as np
 import pinocchio as pin
 
+from .. import compiled
 from ..errors import SingularConfiguration
 from ..spatial import hat
 from ..state import as_vector
 from .base import Expected
 from .velocity_change import VelocityChange
 
+_NO_RATES = np.zeros(6)
 #: |cos(pitch)| below which T_Theta (eq. 5) is refused.
 SINGULAR_COS = 1e-9
 
@@ -63,10 +65,16 @@ class EulerZYXFormulation(VelocityChange):
         return self._checked(q)[0]
 
     def _checked(self, q: object) -> tuple[np.ndarray, np.ndarray]:
+        """A copy of the checked ``q`` and its Pinocchio q (one compiled call with numba)."""
+        if compiled.ENABLED and type(q) is np.ndarray and q.dtype == np.float64 and q.shape == (self.nq,):
+            q_copy, q_pin = np.empty(self.nq), np.empty(self.nq + 1)
+            if compiled.euler_zyx_configuration(q, q_copy, q_pin):
+                self.space.check_q(q_pin, "Pinocchio q of this euler-zyx q")
+                return q_copy, q_pin
         q = as_vector(q, self.nq, "q")
         q_pin = self.pinocchio_configuration(q)
         self.space.check_q(q_pin, "Pinocchio q of this euler-zyx q")
-        return q, q_pin
+        return q.copy(), q_pin
 
     def pinocchio_configuration(self, q: np.ndarray) -> np.ndarray:
         R = pin.rpy.rpyToMatrix(q[3], q[4], q[5])
@@ -125,6 +133,20 @@ class EulerZYXFormulation(VelocityChange):
         Td = np.zeros((6, 6))
         Td[:3, :3] = -hat(omega_b) @ Rt
         Td[3:, 3:] = euler_rates_to_body_dot(roll, pitch, float(v[3]), float(v[4]))
+        return Td
+
+    def _base_transform(self, q: np.ndarray) -> np.ndarray:
+        if not compiled.ENABLED:
+            return self.base_transform(q)
+        Tb = np.empty((6, 6))
+        compiled.euler_zyx_base(float(q[3]), float(q[4]), float(q[5]), _NO_RATES, False, Tb, Tb)
+        return Tb
+
+    def _base_transform_dot(self, q: np.ndarray, v: np.ndarray) -> np.ndarray:
+        if not compiled.ENABLED:
+            return self.base_transform_dot(q, v)
+        Tb, Td = np.empty((6, 6)), np.empty((6, 6))
+        compiled.euler_zyx_base(float(q[3]), float(q[4]), float(q[5]), v, True, Tb, Td)
         return Td
 
     def from_pinocchio(self, q, v):

@@ -30,10 +30,12 @@ from dataclasses import dataclass
 import numpy as np
 import pinocchio as pin
 
+from .. import compiled
 from ..spatial import MOMENTUM_SKEW_MAP, MOTION_CROSS_MAP, motion_cross
 
 #: Name prefix of the probe joints (never part of a user's model).
 PROBE_PREFIX = "_vmpin_probe_"
+_NO_TRANSFORM = np.zeros((0, 0))
 
 
 @dataclass
@@ -116,6 +118,9 @@ class LinkKinematics:
         self._build_probe()
         self._build_link_sum(mask)
         self._key: bytes | None = None
+        self._probe_key: bytes | None = None
+        self._probe: tuple[np.ndarray, np.ndarray | None] = (np.zeros(0), None)
+        self._build_compiled()
 
     # --- set-up -------------------------------------------------------------------------
     def _build_probe(self) -> None:
@@ -135,6 +140,9 @@ class LinkKinematics:
         self._probe_data = probe.createData()
         self._qa = pin.neutral(probe)
         self._va = np.zeros(probe.nv)
+        self._qa_head, self._va_head = self._qa[:model.nq], self._va[:nv]
+        # data.J / data.dJ are views of Pinocchio's own buffers, updated in place by every pass
+        self._J, self._dJ = self._probe_data.J, self._probe_data.dJ
         self._x_index = index
         self._x_keep = (~zero).astype(float)[None]  # zeroes the lower-left block
         self._x_scale = scale                       # sqrt(diag) rows, and the zero block
@@ -161,15 +169,20 @@ class LinkKinematics:
     # --- the probe pass -----------------------------------------------------------------
     def _probe_pass(self, q: np.ndarray, v: np.ndarray | None) -> tuple[np.ndarray, np.ndarray | None]:
         """Probe-model Jacobians at ``(q, v)``: ``data.J`` (and ``data.dJ`` when ``v`` is given)."""
-        nq, nv = self.model.nq, self.nv
-        self._qa[:nq] = q
-        self._key = None
+        key = q.tobytes() + (b"" if v is None else v.tobytes())
+        if key == self._probe_key:
+            return self._probe
+        self._probe_key = self._key = None
+        np.copyto(self._qa_head, q)
         if v is None:
             pin.computeJointJacobians(self._probe_model, self._probe_data, self._qa)
-            return self._probe_data.J, None
-        self._va[:nv] = v
-        pin.computeJointJacobiansTimeVariation(self._probe_model, self._probe_data, self._qa, self._va)
-        return self._probe_data.J, self._probe_data.dJ
+            self._probe = (self._J, None)
+        else:
+            np.copyto(self._va_head, v)
+            pin.computeJointJacobiansTimeVariation(self._probe_model, self._probe_data, self._qa, self._va)
+            self._probe = (self._J, self._dJ)
+        self._probe_key = key
+        return self._probe
 
     def compute(self, q: np.ndarray, v: np.ndarray | None = None) -> LinkState:
         """Fast route (probe model + batched numpy); ``q``, ``v`` already checked."""
@@ -195,13 +208,62 @@ class LinkKinematics:
         return LinkState(P, Pdot, P @ v0)
 
     # --- world-frame route for M-, C- and Mdot-like sums ----------------------------------
+    def sums(self, q: np.ndarray, v: np.ndarray, kind: int, Tb: np.ndarray | None = None,
+             Tb_dot: np.ndarray | None = None) -> np.ndarray:
+        """``sum_i J_i'^T (oI_i dJ_i' - B_i J_i')`` (nv x nv, a new array) at a checked state, with
+        ``B_i`` of ``kind`` (``vmpin.compiled.BODY``, ``NEWTON_EULER``, ``MDOT_HALF``) and
+        ``J' = J T`` for ``T = blockdiag(Tb, I)``: one compiled call when numba is there,
+        else :meth:`world` + :meth:`link_sum`. ``v`` is Pinocchio's (body) velocity."""
+        if self._compiled is not None:
+            Ja, dJa = self._probe_pass(q, v)
+            out = np.empty((self.nv, self.nv))
+            if Tb is None:
+                Tb = Tb_dot = _NO_TRANSFORM
+            return self._compiled(Ja, dJa, v, self._kernel_ints, self._kernel_scale, kind, Tb, Tb_dot,
+                                  self._kernel_work, out)
+        world = self.world(q, v)
+        if kind == compiled.BODY:
+            B = world.cross + world.skew
+        elif kind == compiled.NEWTON_EULER:
+            B = world.cross + world.cross.transpose(0, 2, 1)
+        else:
+            B = world.cross
+        if Tb is None:
+            JL, JR = world.J, world.JR
+        else:
+            JR = world.JR.copy()
+            J6, dJ6 = world.J[:, :6], world.dJ[:, :6]
+            JR[6:, :6] = J6 @ Tb
+            JR[:6, :6] = dJ6 @ Tb + J6 @ Tb_dot
+            JL = JR[6:]
+        return self.link_sum(np.negative(B), JL, JR)
+
+    def _build_compiled(self) -> None:
+        """Arguments of :func:`vmpin.compiled.link_sums` (None without numba)."""
+        self._compiled = compiled.link_sums if compiled.ENABLED else None
+        model, n, nv = self.model, self.n, self.nv
+        parent = np.array([model.parents[i] - 1 for i in self.links], dtype=np.int64)
+        owner = np.zeros(nv, dtype=np.int64)
+        own_start, own_end = np.zeros(n, dtype=np.int64), np.zeros(n, dtype=np.int64)
+        for k, i in enumerate(self.links):
+            joint = model.joints[i]
+            owner[joint.idx_v:joint.idx_v + joint.nv] = k
+            own_start[k], own_end[k] = joint.idx_v, joint.idx_v + joint.nv
+        support = [np.flatnonzero(self._support_t[:, k]) for k in range(n)]
+        sup_ptr = np.concatenate([[0], np.cumsum([len(s) for s in support])]).astype(np.int64)
+        sup_idx = np.concatenate(support).astype(np.int64) if n else np.zeros(0, dtype=np.int64)
+        first = (nv + 3 * np.arange(n)).astype(np.int64)
+        self._kernel_scale = np.ascontiguousarray(self._x_scale[:, :, 5])   # sqrt(m, m, m, l1, l2, l3)
+        self._kernel_work = np.empty(compiled.work_size(n, nv))
+        self._kernel_ints = compiled.pack_links(n, nv, first, parent, owner, own_start, own_end, sup_ptr, sup_idx)
+
     def world(self, q: np.ndarray, v: np.ndarray) -> WorldLinks:
         """World-frame quantities at ``(q, v)`` (checked), recomputed only when the state changes."""
-        key = q.tobytes() + v.tobytes()
+        Ja, dJa = self._probe_pass(q, v)
+        key = self._probe_key
         if key == self._key:
             return self._world
         n, nv = self.n, self.nv
-        Ja, dJa = self._probe_pass(q, v)
         JR = self._JR
         JR[:6] = dJa[:, :nv]
         JR[6:] = Ja[:, :nv]

@@ -10,10 +10,11 @@ from __future__ import annotations
 
 import numpy as np
 
+from .. import compiled
 from ..spatial import force_cross
 from .base import Expected
 from .body import BodyFormulation
-from .links import LinkState, WorldLinks
+from .links import LinkState
 
 
 class NewtonEulerFormulation(BodyFormulation):
@@ -24,10 +25,9 @@ class NewtonEulerFormulation(BodyFormulation):
     summary = "C = sum P^T (I Pdot + (P v) x* I P): right C v, not skew"
     expected = Expected(consistent=True, bounded=True, skew=False)
 
-    def link_term(self, world: WorldLinks) -> np.ndarray:
-        """World-frame ``B_i``: ``P^T (I Pdot + (nu x*) I P) = J^T oI dJ - J^T (oI (nu x) - (nu x*) oI) J``,
-        and ``(nu x*) oI = -(oI (nu x))^T``."""
-        return world.cross + world.cross.transpose(0, 2, 1)
+    #: World-frame ``B_i`` (links.py): ``P^T (I Pdot + (nu x*) I P) = J^T oI dJ - J^T (oI (nu x) - (nu x*) oI) J``
+    #: and ``(nu x*) oI = -(oI (nu x))^T``, so ``B_i = oI (nu x) + (oI (nu x))^T``.
+    link_kind = compiled.NEWTON_EULER
 
     def _coriolis(self, links: LinkState) -> np.ndarray:
         I = self.link_inertias

@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from .. import compiled
 from .base import Formulation
 from .body import BodyFormulation
 
@@ -63,6 +64,8 @@ class VelocityChange(Formulation):
     def inertia(self, q: np.ndarray) -> np.ndarray:
         _, q_pin, Tb = self._prepare(q)
         M = self.body.inertia_unchecked(q_pin)          # a fresh array: transformed in place
+        if compiled.ENABLED:
+            return compiled.congruence_symmetric(M, Tb)
         M[:, :6] = M[:, :6] @ Tb
         M[:6, :] = Tb.T @ M[:6, :]
         return symmetric(M)
@@ -74,12 +77,12 @@ class VelocityChange(Formulation):
     def coriolis(self, q: np.ndarray, v: np.ndarray) -> np.ndarray:
         """``T^T (C T + M Tdot)``, as the body formulation's link sums with ``J' = J T`` (body.py)."""
         q, v, Tb, q_pin, v_body = self._body_state(q, v)
-        return self.body.coriolis_in(q_pin, v_body, Tb, self.base_transform_dot(q, v))
+        return self.body.coriolis_in(q_pin, v_body, Tb, self._base_transform_dot(q, v))
 
     def inertia_dot(self, q: np.ndarray, v: np.ndarray) -> np.ndarray:
         """``d/dt (T^T M T)``, from the body formulation's link sums with ``J' = J T``."""
         q, v, Tb, q_pin, v_body = self._body_state(q, v)
-        return self.body.inertia_dot_in(q_pin, v_body, Tb, self.base_transform_dot(q, v))
+        return self.body.inertia_dot_in(q_pin, v_body, Tb, self._base_transform_dot(q, v))
 
     def _prepare(self, q: object) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Checked ``q``, Pinocchio's q and ``T_b``; the last one is reused while the bytes of
@@ -87,14 +90,13 @@ class VelocityChange(Formulation):
         key = q.tobytes() if type(q) is np.ndarray and q.dtype == np.float64 and q.shape == (self.nq,) else None
         if key is not None and key == self._prepared_key:
             return self._prepared
-        qc, q_pin = self._checked(q)
-        qc = np.array(qc, dtype=float)                  # a copy: never the caller's array
-        prepared = (qc, q_pin, self.base_transform(qc))
+        qc, q_pin = self._checked(q)                    # qc is a copy: never the caller's array
+        prepared = (qc, q_pin, self._base_transform(qc))
         self._prepared_key, self._prepared = key, prepared
         return prepared
 
     def _checked(self, q: object) -> tuple[np.ndarray, np.ndarray]:
-        """Checked ``q`` and Pinocchio's q of it (euler-zyx computes the second while checking)."""
+        """A checked copy of ``q`` and Pinocchio's q of it (euler-zyx computes the second while checking)."""
         q = self.check_q(q)
         return q, self.pinocchio_configuration(q)
 
@@ -102,9 +104,18 @@ class VelocityChange(Formulation):
         """Checked ``q``, ``v``, the base block ``T_b``, Pinocchio's q and the body velocity."""
         q, q_pin, Tb = self._prepare(q)
         v = self.check_v(v)
+        if compiled.ENABLED:
+            return q, v, Tb, q_pin, compiled.body_velocity(Tb, v)
         v_body = v.copy()
         v_body[:6] = Tb @ v[:6]
         return q, v, Tb, q_pin, v_body
+
+    # Hot-path hooks: subclasses may compute the same T_b, d/dt T_b faster (euler_zyx.py).
+    def _base_transform(self, q: np.ndarray) -> np.ndarray:
+        return self.base_transform(q)
+
+    def _base_transform_dot(self, q: np.ndarray, v: np.ndarray) -> np.ndarray:
+        return self.base_transform_dot(q, v)
 
 
 def symmetric(A: np.ndarray) -> np.ndarray:
