@@ -513,7 +513,9 @@ def _check_limit(joint: ET.Element, jtype: str, where: _Where) -> None:
     lower = _scalar(limit, "lower", where) or 0.0
     upper = _scalar(limit, "upper", where) or 0.0
     for attr in ("effort", "velocity"):
-        _scalar(limit, attr, where, required=True)
+        value = _scalar(limit, attr, where, required=True)
+        if value is not None and value < 0:  # Pinocchio: "min_effort > max_effort"
+            raise where.fail(_tag(limit, attr), f"{attr} limit must not be negative", value)
     if jtype in _LIMITED_JOINTS and lower > upper:
         raise where.fail(_tag(limit, "lower"), f"lower limit {lower:g} > upper limit {upper:g}",
                          (lower, upper))
