@@ -269,7 +269,19 @@ def test_compiled_state_and_base_kernels_equal_the_python_ones(fast_robot):
         np.testing.assert_allclose(compiled.congruence_symmetric(M, Tb), 0.5 * (expected + expected.T),
                                    rtol=1e-14, atol=1e-14 * np.abs(M).max())
         np.testing.assert_allclose(compiled.body_velocity(Tb, v), np.r_[Tb @ v[:6], v[6:]], rtol=1e-15, atol=1e-15)
-    bad = f.random_state(rng)[0]
+
+    bad, v = f.random_state(rng)
     bad[0] = np.nan
     with pytest.raises(vmpin.InvalidState):
         f.inertia(bad)
+    q, v = f.random_state(rng)
+    v_bad = v.copy()
+    v_bad[-1] = np.inf
+    with pytest.raises(vmpin.InvalidState, match="must be finite"):
+        f.coriolis(q, v_bad)
+    if fast_robot.state_space._circles:                # a (cos, sin) pair of norm 2 is refused, by name
+        name, i = fast_robot.state_space._circles[0]
+        q2 = q.copy()
+        q2[i - 1:i + 1] *= 2.0                         # euler-zyx q has one entry less than Pinocchio's
+        with pytest.raises(vmpin.InvalidState, match=name):
+            f.inertia(q2)

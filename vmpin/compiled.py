@@ -349,3 +349,28 @@ if ENABLED:
         for i in range(6, q.shape[0]):
             q_pin[i + 1] = q[i]
         return True
+
+    @njit(cache=True, nogil=True)
+    def euler_zyx_prepare(q, q_copy, q_pin, Tb):  # pragma: no cover - compiled
+        """:func:`euler_zyx_configuration` and ``T_b`` (:func:`euler_zyx_base`) in one call."""
+        if not euler_zyx_configuration(q, q_copy, q_pin):
+            return False
+        euler_zyx_base(q[3], q[4], q[5], q[:6], False, Tb, Tb)
+        return True
+
+    @njit(cache=True, nogil=True)
+    def euler_zyx_velocity(q, v, Tb, v_body, Tb_dot):  # pragma: no cover - compiled
+        """``v_body = T v`` and ``d/dt T_b`` along ``v`` for a checked euler-zyx ``q``, ``T_b`` of
+        it; False when ``v`` has a non-finite entry."""
+        for i in range(v.shape[0]):
+            if not np.isfinite(v[i]):
+                return False
+            v_body[i] = v[i]
+        for r in range(6):
+            acc = 0.0
+            for k in range(6):
+                acc += Tb[r, k] * v[k]
+            v_body[r] = acc
+        scratch = np.empty((6, 6))
+        euler_zyx_base(q[3], q[4], q[5], v, True, scratch, Tb_dot)
+        return True

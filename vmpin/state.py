@@ -106,6 +106,7 @@ class StateSpace:
         self._normalize = compiled.normalize_units if compiled.ENABLED else None
         self._group_ptr = np.concatenate([[0], np.cumsum([len(row) for row in groups])]).astype(np.int64)
         self._group_idx = np.array([i for row in groups for i in row], dtype=np.int64)
+        self._scratch = np.empty(model.nq)
 
     # --- checking -----------------------------------------------------------------
     def check_q(self, q: object, what: str = "q") -> np.ndarray:
@@ -142,6 +143,17 @@ class StateSpace:
                 out /= norms @ self._unit_spread   # each entry by its group's norm (others by 1)
         self._last_key, self._last_q = key, out.copy()
         return out
+
+    def is_valid(self, q: np.ndarray) -> bool:
+        """Whether :meth:`check_q` would accept the float64 array ``q`` (numba: one call, no copy
+        kept); :meth:`check_q` says why not."""
+        if self._normalize is None or q.shape != (self.model.nq,):
+            try:
+                self.check_q(q)
+            except InvalidState:
+                return False
+            return True
+        return self._normalize(q, self._scratch, self._group_ptr, self._group_idx, UNIT_TOLERANCE, ROUND_OFF) == -1
 
     def _check_q_slow(self, q: object, what: str) -> np.ndarray:
         """Group by group, with the message naming the joint and the norm."""

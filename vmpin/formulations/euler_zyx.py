@@ -135,6 +135,27 @@ class EulerZYXFormulation(VelocityChange):
         Td[3:, 3:] = euler_rates_to_body_dot(roll, pitch, float(v[3]), float(v[4]))
         return Td
 
+    def _prepare(self, q: object) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """As ``VelocityChange._prepare``, with numba in one compiled call plus the joint check."""
+        if not (compiled.ENABLED and type(q) is np.ndarray and q.dtype == np.float64 and q.shape == (self.nq,)):
+            return super()._prepare(q)
+        key = q.tobytes()
+        if key == self._prepared_key:
+            return self._prepared
+        q_copy, q_pin, Tb = np.empty(self.nq), np.empty(self.nq + 1), np.empty((6, 6))
+        if not compiled.euler_zyx_prepare(q, q_copy, q_pin, Tb) or not self.space.is_valid(q_pin):
+            return super()._prepare(q)                  # says what is wrong
+        self._prepared_key, self._prepared = key, (q_copy, q_pin, Tb)
+        return self._prepared
+
+    def _velocity_state(self, q: object, v: object):
+        q, q_pin, Tb = self._prepare(q)
+        if compiled.ENABLED and type(v) is np.ndarray and v.dtype == np.float64 and v.shape == (self.nv,):
+            v_body, Tb_dot = np.empty(self.nv), np.empty((6, 6))
+            if compiled.euler_zyx_velocity(q, v, Tb, v_body, Tb_dot):
+                return q_pin, v_body, Tb, Tb_dot
+        return super()._velocity_state(q, v)
+
     def _base_transform(self, q: np.ndarray) -> np.ndarray:
         if not compiled.ENABLED:
             return self.base_transform(q)

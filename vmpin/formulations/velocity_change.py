@@ -76,13 +76,13 @@ class VelocityChange(Formulation):
 
     def coriolis(self, q: np.ndarray, v: np.ndarray) -> np.ndarray:
         """``T^T (C T + M Tdot)``, as the body formulation's link sums with ``J' = J T`` (body.py)."""
-        q, v, Tb, q_pin, v_body = self._body_state(q, v)
-        return self.body.coriolis_in(q_pin, v_body, Tb, self._base_transform_dot(q, v))
+        q_pin, v_body, Tb, Tb_dot = self._velocity_state(q, v)
+        return self.body.coriolis_in(q_pin, v_body, Tb, Tb_dot)
 
     def inertia_dot(self, q: np.ndarray, v: np.ndarray) -> np.ndarray:
         """``d/dt (T^T M T)``, from the body formulation's link sums with ``J' = J T``."""
-        q, v, Tb, q_pin, v_body = self._body_state(q, v)
-        return self.body.inertia_dot_in(q_pin, v_body, Tb, self._base_transform_dot(q, v))
+        q_pin, v_body, Tb, Tb_dot = self._velocity_state(q, v)
+        return self.body.inertia_dot_in(q_pin, v_body, Tb, Tb_dot)
 
     def _prepare(self, q: object) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Checked ``q``, Pinocchio's q and ``T_b``; the last one is reused while the bytes of
@@ -109,6 +109,11 @@ class VelocityChange(Formulation):
         v_body = v.copy()
         v_body[:6] = Tb @ v[:6]
         return q, v, Tb, q_pin, v_body
+
+    def _velocity_state(self, q: object, v: object) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """Pinocchio's q, the body velocity, ``T_b`` and ``d/dt T_b`` of a state."""
+        q, v, Tb, q_pin, v_body = self._body_state(q, v)
+        return q_pin, v_body, Tb, self._base_transform_dot(q, v)
 
     # Hot-path hooks: subclasses may compute the same T_b, d/dt T_b faster (euler_zyx.py).
     def _base_transform(self, q: np.ndarray) -> np.ndarray:
