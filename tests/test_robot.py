@@ -141,3 +141,9 @@ def test_mounted_dynamics_match_rnea():
         T = f.velocity_transform(q)
         tau = T.T @ pin.rnea(model, model.createData(), q_pin, v_pin, T @ a + f.velocity_transform_dot(q, v) @ v)
         assert rel(f.inertia(q) @ a + f.coriolis(q, v) @ v, tau) <= 1e-9
+
+
+def test_urdf_saved_as_xml_goes_to_the_urdf_parser(tmp_path):
+    path = tmp_path / "rov.xml"
+    path.write_text(bundled_models()["uvms_rov_arm6"].read_text())
+    assert vmpin.load(path).nv == robot("uvms_rov_arm6").nv

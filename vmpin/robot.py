@@ -151,7 +151,7 @@ def load(source: str | os.PathLike | Robot, *, root: str = "free-flyer", massles
     if massless not in MASSLESS:
         raise VmpinError(f"massless must be one of {MASSLESS}, got {massless!r}")
     src = resolve(source)
-    validate.validate_file(src.path)
+    validate.validate_file(src.path, package_dirs=src.package_dirs)
     model = _build_model(src, root)
     if src.srdf is not None and src.rotor_parameters:
         _load_armature(model, src)

@@ -75,11 +75,12 @@ def resolve(source: str | os.PathLike) -> ModelSource:
 
 
 def _format_of(path: Path) -> str:
+    """``.urdf`` and ``.mjcf`` by suffix; ``.xml`` and anything else by the root element."""
     fmt = _MODEL_SUFFIXES.get(path.suffix.lower())
-    if fmt is None:
-        # Unknown suffix: sniff the root element.
-        head = path.open("rb").read(4096).lstrip()
-        fmt = "mjcf" if b"<mujoco" in head else "urdf"
+    if fmt is None or path.suffix.lower() == ".xml":
+        with path.open("rb") as fh:
+            head = fh.read(4096)
+        fmt = "urdf" if b"<robot" in head and b"<mujoco" not in head else "mjcf"
     return fmt
 
 
