@@ -70,11 +70,23 @@ def table(doc: dict) -> str:
                       "`benchmarks/results/scaling.png`."]
     load0, load1 = m.get("load_average"), m.get("load_average_end")
     lines += ["", f"Machine: {m['cpu']}, {m['cores']} cores, Python {m['python']}, pin {m['pin']}, numpy "
-                  f"{m['numpy']}, vmpin {m['vmpin_commit']}; {s['states']} seeded states (seed {s['seed']}), "
+                  f"{m['numpy']}, vmpin {m['vmpin_commit']}, {m.get('backend', 'numpy')} route"
+                  f"{' (numba ' + m['numba'] + ')' if m.get('numba') else ''}; "
+                  f"{s['states']} seeded states (seed {s['seed']}), "
                   f"up to {s['repeat']} passes; load average {load0} at the start, {load1} at the end"
                   f" ({len(doc.get('noisy', []))} figures with p90/p10 > 2). "
                   f"Regenerate: `python benchmarks/run.py && python benchmarks/make_table.py`."]
     return "\n".join(lines) + "\n"
+
+
+def fallback_line(doc: dict) -> str:
+    """One line on the numpy route (``bench_numpy.json``, ``VMPIN_NO_NUMBA=1``)."""
+    cells = []
+    for model in sorted(doc["models"], key=lambda x: x["nv"]):
+        if model["name"] in ("falcon_bravo7_no_ee", "talos"):
+            cells.append(f"{model['name']} body M+C {_cell(model, 'body', 'both')}, "
+                         f"euler-zyx M+C {_cell(model, 'euler-zyx', 'both')}")
+    return "Without numba (`VMPIN_NO_NUMBA=1`, `benchmarks/results/bench_numpy.json`): " + "; ".join(cells) + "."
 
 
 def readme_with(readme: str, block: str) -> str:
@@ -93,6 +105,9 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--readme", type=Path, default=ROOT / "README.md")
     args = parser.parse_args(argv)
     block = table(json.loads(args.json.read_text()))
+    numpy_json = args.json.parent / "bench_numpy.json"
+    if numpy_json.is_file():
+        block += "\n" + fallback_line(json.loads(numpy_json.read_text())) + "\n"
     table_md = args.json.parent / "table.md"
     readme = args.readme.read_text()
     wanted = readme_with(readme, block)

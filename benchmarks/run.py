@@ -1,6 +1,7 @@
 """Run the committed benchmark: every formulation and peer on the scaling set of models.
 
     python benchmarks/run.py                 # writes benchmarks/results/bench.json and scaling.png
+    VMPIN_NO_NUMBA=1 python benchmarks/run.py   # the numpy route: bench_numpy.json, scaling_numpy.png
     python benchmarks/run.py --repeat 5 --out /tmp/b   # a quick look elsewhere
     python benchmarks/make_table.py          # then regenerate the README table from the JSON
 
@@ -18,7 +19,7 @@ import sys
 import time
 from pathlib import Path
 
-from vmpin import bench
+from vmpin import bench, compiled
 
 #: (name, why it is here); nv from vmpin.load with a free-flyer root.
 MODELS = (
@@ -41,6 +42,8 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--out", type=Path, default=RESULTS, help="folder for bench.json and scaling.png")
     parser.add_argument("--models", nargs="*", help="override the model list")
+    parser.add_argument("--name", default=None,
+                        help="result file stem (default bench, or bench_numpy when VMPIN_NO_NUMBA is set)")
     args = parser.parse_args(argv)
     names = args.models or [name for name, _ in MODELS]
     t0 = time.monotonic()
@@ -48,14 +51,17 @@ def main(argv: list[str] | None = None) -> int:
                     progress=lambda m: print(m, file=sys.stderr, flush=True))
     doc["settings"]["command"] = "python benchmarks/run.py " + " ".join(argv if argv is not None else sys.argv[1:])
     doc["settings"]["wall_s"] = round(time.monotonic() - t0, 1)
+    stem = args.name or ("bench_numpy" if doc["machine"]["backend"] == "numpy" and compiled.numba_installed()
+                         else "bench")
     args.out.mkdir(parents=True, exist_ok=True)
-    (args.out / "bench.json").write_text(json.dumps(doc, indent=1) + "\n")
-    bench.plot(doc, args.out / "scaling.png")
+    json_path, png_path = args.out / f"{stem}.json", args.out / f"{stem.replace('bench', 'scaling')}.png"
+    json_path.write_text(json.dumps(doc, indent=1) + "\n")
+    bench.plot(doc, png_path)
     for item in doc["noisy"]:
         bench.warn(f"noisy run: {item}")
     for t in doc["targets"]:
         print(f"[{'met' if t['met'] else 'MISSED'}] {t['target']} on {t['model']}: {t['value']}")
-    print(f"wrote {args.out / 'bench.json'} and {args.out / 'scaling.png'} in {doc['settings']['wall_s']} s")
+    print(f"wrote {json_path} and {png_path} in {doc['settings']['wall_s']} s")
     return 0
 
 

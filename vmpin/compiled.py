@@ -48,6 +48,13 @@ except ImportError:          # numpy route only
 ENABLED = njit is not None
 
 
+def numba_installed() -> bool:
+    """Whether numba could be imported (even when ``VMPIN_NO_NUMBA`` turns it off)."""
+    import importlib.util
+
+    return importlib.util.find_spec("numba") is not None
+
+
 def backend() -> str:
     """``"numba"`` or ``"numpy"``: which route the formulations take."""
     return "numba" if ENABLED else "numpy"

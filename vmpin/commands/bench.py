@@ -55,7 +55,8 @@ def format_text(doc: dict) -> str:
     lines = []
     m = doc["machine"]
     lines.append(f"machine: {m['cpu']}, {m['cores']} cores, python {m['python']}, pin {m['pin']}, "
-                 f"numpy {m['numpy']}, vmpin {m['vmpin_commit']}, load {m.get('load_average')}")
+                 f"numpy {m['numpy']}, vmpin {m['vmpin_commit']}, route {m.get('backend')}, "
+                 f"load {m.get('load_average')}")
     for model in doc["models"]:
         lines.append(f"\n{model['name']} (nv {model['nv']}): median us (x pinocchio) [p10-p90]")
         lines.append(f"  {'':13} " + "".join(f"{q:>26}" for q in bench.QUANTITIES))
