@@ -4,7 +4,7 @@
 example-robot-data robot name; whatever the source's own root, joint 1 is a
 ``JointModelFreeFlyer``: the vehicle (the paper's ``i = b``). ``mount`` puts an
 arm on a vehicle body. Files are validated before Pinocchio's C++ parser sees
-them (``validate.py``); geometry (meshes) is loaded only when asked for.
+them (``validate/``); geometry (meshes) is loaded only when asked for.
 """
 
 from __future__ import annotations
