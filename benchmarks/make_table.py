@@ -62,6 +62,14 @@ def table(doc: dict) -> str:
     lines += ["", "| target (issue 4) | model | value | verdict |", "| --- | --- | ---: | --- |"]
     for t in doc["targets"]:
         lines.append(f"| {t['target']} | {t['model']} | {t['value']} | {'met' if t['met'] else '**missed**'} |")
+    problems: dict[tuple[str, str, str], list[str]] = {}
+    for model in doc["models"]:
+        for r in model["results"]:
+            if r["status"] != "ok" and r["quantity"] == "inertia":
+                problems.setdefault((r["formulation"], r["status"], r["note"]), []).append(model["name"])
+    if problems:
+        lines += [""] + [f"- {peer} {status} on {', '.join(models)}: {note}"
+                         for (peer, status, note), models in problems.items()]
     sc = doc.get("scaling") or {}
     if "exponent" in sc:
         lines += ["", f"Scaling: body C time ~ nv^{sc['exponent']:.2f} (least squares on log-log over "

@@ -8,8 +8,10 @@
   Coriolis matrix: ``qfrc_bias`` after ``mj_rne`` is timed as its ``C v``).
 
 Every per-call time includes setting the peer's state, as vmpin's include checking
-it. Visual and collision elements are stripped from the URDF first: geometry plays
-no part in M or C, and mesh paths are the usual reason a peer refuses a file. A peer
+it. Visual, collision, transmission and gazebo elements are stripped from the URDF
+first: they play no part in M or C, and mesh paths are the usual reason a peer
+refuses a file; adam also gets the default ``<origin/>`` where a joint omits it.
+Pinocchio's M includes the SRDF rotor inertias (armature, talos 0.1); the peers' do not. A peer
 that is not installed gives rows with status ``missing``; one that refuses the
 model gives ``error`` with its message.
 """
@@ -71,7 +73,8 @@ def urdf_text(robot: Robot) -> str:
     if robot.path is None or robot.path.suffix.lower() != ".urdf":
         raise ValueError("peers need a URDF file (this model has none)")
     text = robot.path.read_text()
-    return re.sub(r"<(visual|collision)\b.*?</\1>|<(visual|collision)\b[^>]*/>", "", text, flags=re.S)
+    return re.sub(r"<(visual|collision|transmission|gazebo)\b.*?</\1>|<(visual|collision)\b[^>]*/>", "", text,
+                  flags=re.S)
 
 
 def joint_coordinates(robot: Robot) -> tuple[list[str], Callable[[np.ndarray], np.ndarray]]:
@@ -104,11 +107,34 @@ def _mixed_states(robot: Robot, pstates):
 
 
 # --- the peers --------------------------------------------------------------------------------
+def _with_default_origins(text: str) -> str:
+    """``<origin/>`` added to joints and inertials that omit it (the URDF default, identity):
+    adam's parser reads ``origin.xyz`` unconditionally."""
+    def fill(match: re.Match) -> str:
+        block = match.group(0)
+        if "<origin" in block:
+            return block
+        head_end = block.index(">") + 1
+        return block[:head_end] + '<origin xyz="0 0 0" rpy="0 0 0"/>' + block[head_end:]
+
+    text = re.sub(r"<joint\b[^>]*\btype=[^>]*[^/]>.*?</joint>", fill, text, flags=re.S)  # not transmissions
+    return re.sub(r"<inertial\b[^>]*>.*?</inertial>", fill, text, flags=re.S)
+
+
 def _adam(robot: Robot, pstates):
     from adam.numpy import KinDynComputations
 
     names, _ = joint_coordinates(robot)
-    kd = KinDynComputations(urdf_text(robot), names, root_link=robot.links[0])
+    try:                                    # urdf_parser_py prints every tag it does not know
+        from urdf_parser_py.xml_reflection import core
+        quiet, core.on_error = core.on_error, (lambda message: None)
+    except ImportError:
+        core = None
+    try:
+        kd = KinDynComputations(_with_default_origins(urdf_text(robot)), names, root_link=robot.links[0])
+    finally:
+        if core is not None:
+            core.on_error = quiet
     states = _mixed_states(robot, pstates)
     return {"inertia": (lambda s: kd.mass_matrix(s[0], s[1]), states, "adam numpy mass_matrix"),
             "coriolis": (lambda s: kd.coriolis_term(s[0], s[1], s[2], s[3]), states,
