@@ -92,7 +92,8 @@ def composite_user_formulation(r: vmpin.Robot) -> vmpin.UserFormulation:
         to_pinocchio=lambda q, v: euler.to_pinocchio(q[qperm], v[perm]),
         integrate=lambda q, v, dt: euler.integrate(q[qperm], v[perm], dt)[qperm],
         random_state=lambda rng: tuple(x[p] for x, p in zip(euler.random_state(rng), (qperm, perm))),
-        unbounded=(0, 1, 2))
+        unbounded=(0, 1, 2),
+        singular_configurations=lambda q: [(label, qs[qperm]) for label, qs in euler.singular_configurations(q[qperm])])
 
 
 def test_pinocchio_composite_joint_trap_is_caught():
@@ -101,6 +102,7 @@ def test_pinocchio_composite_joint_trap_is_caught():
     comp = report.formulations["composite-zyx"]
     assert not comp.consistency.holds and comp.consistency.max_rel_error > 0.1
     assert not comp.skew.holds
+    assert not comp.bounded.holds and "pitch = " in comp.bounded.reason      # its declared singular set
     assert not comp.ok and not report.ok
     assert report.formulations["body"].ok
 

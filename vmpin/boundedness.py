@@ -226,7 +226,8 @@ def _reason(pose, growth, grows, singular, regular, d1, d2, samples, n_axes, ref
         parts.append(f"singular at {singular['where']}: sigma_min = {singular['sigma_min']:.3g}, "
                      f"cond(M) = {singular['cond']:.3g}")
     elif not regular and not grows:
-        parts.append(f"singular M: sigma_min / sigma_max = {d1 / d2:.2g} (massless bodies behind a joint?)")
+        parts.append(f"singular M: sigma_min / sigma_max = {d1 / d2:.2g} (a coordinate singularity, "
+                     "or massless bodies behind a joint)")
     search = f"{samples} samples" + (f" + line searches over {n_axes} compact coordinates" if refine else "")
     if regular and not grows:
         parts.append(f"remaining coordinates are angles or limited joints (compact), {search}: "

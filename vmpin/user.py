@@ -40,6 +40,9 @@ class UserFormulation:
         inertia_dot: analytic ``Mdot(q, v)``, compared with finite differences if given.
         unbounded: velocity indices whose coordinates are unbounded (positions);
             default: the vehicle translation ``(0, 1, 2)`` in Pinocchio coordinates.
+        singular_configurations: ``q -> [(label, q_singular), ...]``, a known singular
+            set near ``q`` (e.g. pitch = +-pi/2 of Euler angles) evaluated exactly by the
+            boundedness check.
     """
 
     section = "user"
@@ -54,7 +57,8 @@ class UserFormulation:
                  integrate: Callable[[Array, Array, float], Array] | None = None,
                  random_state: Callable[[np.random.Generator], tuple[Array, Array]] | None = None,
                  inertia_dot: Callable[[Array, Array], Array] | None = None,
-                 unbounded: Sequence[int] | None = None) -> None:
+                 unbounded: Sequence[int] | None = None,
+                 singular_configurations: Callable[[Array], list[tuple[str, Array]]] | None = None) -> None:
         for label, fn in (("inertia", inertia), ("coriolis", coriolis)):
             if not callable(fn):
                 raise InvalidFormulation(f"UserFormulation '{name}': {label} must be callable, "
@@ -67,6 +71,9 @@ class UserFormulation:
         self._to_pinocchio, self._from_pinocchio = to_pinocchio, from_pinocchio
         self._integrate, self._random_state = integrate, random_state
         self._inertia_dot = inertia_dot
+        if singular_configurations is not None:
+            self.singular_configurations = lambda q: [(label, self._q(qs)) for label, qs
+                                                      in singular_configurations(self._q(q))]
         same = to_pinocchio is None and self.nq == robot.nq and self.nv == robot.nv
         self.pinocchio_coordinates = same
         self.unbounded = tuple(unbounded) if unbounded is not None else ((0, 1, 2) if same else ())
