@@ -381,3 +381,11 @@ if ENABLED:
         scratch = np.empty((6, 6))
         euler_zyx_base(q[3], q[4], q[5], v, True, scratch, Tb_dot)
         return True
+
+    @njit(cache=True, nogil=True)
+    def euler_zyx_checked(q, q_copy, q_pin, Tb, group_ptr, group_idx, scratch, tolerance, round_off):  # pragma: no cover
+        """:func:`euler_zyx_prepare` plus :func:`normalize_units` on the Pinocchio q (the joints'
+        unit groups) in one call: True when ``q`` is a valid state."""
+        if not euler_zyx_prepare(q, q_copy, q_pin, Tb):
+            return False
+        return normalize_units(q_pin, scratch, group_ptr, group_idx, tolerance, round_off) == -1

@@ -28,7 +28,7 @@ import pinocchio as pin
 from .. import compiled
 from ..errors import SingularConfiguration
 from ..spatial import hat
-from ..state import as_vector
+from ..state import ROUND_OFF, UNIT_TOLERANCE, as_vector
 from .base import Expected
 from .velocity_change import VelocityChange
 
@@ -143,7 +143,9 @@ class EulerZYXFormulation(VelocityChange):
         if key == self._prepared_key:
             return self._prepared
         q_copy, q_pin, Tb = np.empty(self.nq), np.empty(self.nq + 1), np.empty((6, 6))
-        if not compiled.euler_zyx_prepare(q, q_copy, q_pin, Tb) or not self.space.is_valid(q_pin):
+        space = self.space
+        if not compiled.euler_zyx_checked(q, q_copy, q_pin, Tb, space._group_ptr, space._group_idx, space._scratch,
+                                          UNIT_TOLERANCE, ROUND_OFF):
             return super()._prepare(q)                  # says what is wrong
         self._prepared_key, self._prepared = key, (q_copy, q_pin, Tb)
         return self._prepared
