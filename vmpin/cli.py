@@ -53,8 +53,8 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
-def _one_line_warning(message, category, filename, lineno, line=None) -> str:
-    return f"vmpin: warning: {message}\n"
+def _one_line_warning(message, category, filename, lineno, file=None, line=None) -> None:
+    print(f"vmpin: warning: {message}", file=sys.stderr)
 
 
 def main(argv: Sequence[str] | None = None) -> int:
@@ -69,8 +69,14 @@ def main(argv: Sequence[str] | None = None) -> int:
         parser.print_help(sys.stderr)
         return ExitCode.BAD_INPUT
     debug = getattr(args, "debug", False)
-    if not debug:
-        warnings.formatwarning = _one_line_warning
+    with warnings.catch_warnings():
+        warnings.simplefilter("always")           # every run reports its own warnings
+        if not debug:
+            warnings.showwarning = _one_line_warning   # restored by catch_warnings
+        return _run(args, debug)
+
+
+def _run(args: argparse.Namespace, debug: bool) -> int:
     try:
         return int(importlib.import_module(args._module).run(args))
     except VmpinError as exc:
