@@ -4,7 +4,7 @@ VENV   := .venv
 BIN    := $(VENV)/bin
 PIP    := $(BIN)/python -m pip
 
-.PHONY: demo test browser clean
+.PHONY: demo test bench browser clean
 
 $(BIN)/python:
 	$(PYTHON) -m venv $(VENV)
@@ -30,6 +30,16 @@ browser:
 
 test: $(VENV)/.installed-dev browser
 	VMPIN_FAST=1 $(BIN)/python -m pytest -q
+
+$(VENV)/.installed-bench: pyproject.toml | $(BIN)/python
+	$(PIP) install -q -e '.[dev,bench]'
+	touch $@ $(VENV)/.installed-dev $(VENV)/.installed-run
+
+# Regenerate benchmarks/results (both routes) and the README table.
+bench: $(VENV)/.installed-bench
+	$(BIN)/python benchmarks/run.py
+	VMPIN_NO_NUMBA=1 $(BIN)/python benchmarks/run.py
+	$(BIN)/python benchmarks/make_table.py
 
 clean:
 	rm -rf $(VENV) .pytest_cache .hypothesis

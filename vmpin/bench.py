@@ -5,7 +5,7 @@ same seeded physical states as the raw Pinocchio calls (``pin.crba``,
 ``pin.computeCoriolisMatrix``), and reported as per-call median, p10 and p90
 microseconds and as a ratio to the matching Pinocchio figure of the same run
 (machines differ; ratios travel better). ``bounded`` is the boundedness check's
-cost per sampled configuration (``inertia`` plus ``boundedness.extremes``) against
+cost per sampled configuration (``inertia`` plus ``boundedness.sample_extremes``, batched) against
 ``pin.crba`` alone. Peers (adam-robotics, iDynTree, MuJoCo; extra ``bench``) run on
 the same URDF and states; one that is not installed is reported as missing.
 
@@ -32,7 +32,7 @@ from typing import Any
 import numpy as np
 import pinocchio as pin
 
-from .boundedness import extremes
+from .boundedness import sample_extremes
 from .robot import Robot, load
 
 QUANTITIES = ("inertia", "coriolis", "both", "bounded")
@@ -176,12 +176,15 @@ def _bench_formulation(robot: Robot, name: str, pstates, repeat: int, base: dict
         "inertia": lambda s: f.inertia(s[0]),
         "coriolis": lambda s: f.coriolis(s[0], s[1]),
         "both": lambda s: (f.inertia(s[0]), f.coriolis(s[0], s[1])),
-        "bounded": lambda s: extremes(f.inertia(s[0])),
     }
+    configurations = [q for q, _ in fstates]
     results = []
-    for qty, fn in calls.items():
+    for qty, fn in (*calls.items(), ("bounded", None)):
         try:
-            ns = time_calls(fn, fstates, repeat)
+            if qty == "bounded":   # the check samples configurations in a batch: cost per configuration
+                ns = time_calls(lambda _: sample_extremes(f, configurations), [None], repeat) / len(configurations)
+            else:
+                ns = time_calls(fn, fstates, repeat)
         except Exception as exc:  # noqa: BLE001
             results.append(_absent(name, qty, "error", f"{type(exc).__name__}: {exc}"))
             continue

@@ -77,6 +77,14 @@ def extremes(M: np.ndarray) -> tuple[float, float]:
     return float(sigma.min()), float(sigma.max())
 
 
+def sample_extremes(f, qs) -> np.ndarray:
+    """(len(qs), 2) sigma_min, sigma_max of M at each configuration: one batched
+    ``eigvalsh`` over the stack (LAPACK per matrix costs 3-8x a CRBA; batching
+    removes numpy's per-call overhead)."""
+    sigma = np.abs(np.linalg.eigvalsh(np.array([f.inertia(q) for q in qs])))
+    return np.stack([sigma.min(axis=1), sigma.max(axis=1)], axis=1)
+
+
 def _axis(nv: int, k: int) -> np.ndarray:
     e = np.zeros(nv)
     e[k] = 1.0
@@ -115,7 +123,7 @@ def _line_search(f, q: np.ndarray, k: int, sign: float) -> tuple[float, np.ndarr
 def boundedness(f, robot, rng: np.random.Generator, samples: int, refine: bool = True) -> Boundedness:
     """Estimate d1, d2 and judge Property 1 for formulation ``f`` of ``robot``."""
     qs = [f.random_state(rng)[0] for _ in range(max(samples, 2))]
-    lams = np.array([extremes(f.inertia(q)) for q in qs])
+    lams = sample_extremes(f, qs)
     i_min, i_max = int(np.argmin(lams[:, 0])), int(np.argmax(lams[:, 1]))
     d1, q1 = lams[i_min, 0], qs[i_min]
     d2, q2 = lams[i_max, 1], qs[i_max]
