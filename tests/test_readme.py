@@ -20,7 +20,8 @@ def test_readme_python_example_runs():
 
 def test_readme_check_table_matches_a_fresh_check():
     """Verdicts and d1, d2 of the README table; the round-off columns differ between
-    the numba and numpy routes in the last digits and are left out."""
+    the numba and numpy routes in the last digits and are left out, as is d1 where M
+    is singular (its value is round-off there)."""
     import vmpin
 
     report = vmpin.check("falcon_bravo7_no_ee")          # the defaults `make demo` uses
@@ -29,7 +30,9 @@ def test_readme_check_table_matches_a_fresh_check():
     assert set(rows) == set(report.formulations)
     for name, fr in report.formulations.items():
         cells = rows[name].split()
-        assert f"{fr.bounded.d1:.2e}" in cells and f"{fr.bounded.d2:.2e}" in cells, name
+        assert f"{fr.bounded.d2:.2e}" in cells, name
+        if fr.bounded.singular_set is None:    # at pitch +-pi/2 d1 is round-off (1e-16 .. 1e-18)
+            assert f"{fr.bounded.d1:.2e}" in cells, name
         assert cells[-2:] == ["as", "predicted"] and fr.ok
         marks = [c for c in cells if c in ("yes", "NO")]
         measured = [fr.measured.consistent, fr.measured.bounded, fr.measured.skew]
