@@ -28,8 +28,12 @@ browser:
 	  $$SUDO apt-get update -q && \
 	  DEBIAN_FRONTEND=noninteractive $$SUDO apt-get install -y -q chromium chromium-driver; }
 
+# The whole suite (numba route, as the dev extra installs it), then the core
+# references again on the numpy route that a plain `pip install vmpin` runs.
 test: $(VENV)/.installed-dev browser
 	VMPIN_FAST=1 $(BIN)/python -m pytest -q
+	VMPIN_FAST=1 VMPIN_NO_NUMBA=1 $(BIN)/python -m pytest -q -p no:cacheprovider \
+	  tests/test_formulations.py tests/test_body.py tests/test_references.py tests/test_readme.py
 
 $(VENV)/.installed-bench: pyproject.toml | $(BIN)/python
 	$(PIP) install -q -e '.[dev,bench]'
