@@ -65,6 +65,16 @@ def test_report_json_schema_and_text():
     assert "body" in text and "euler-zyx" in text and "as predicted" in text
 
 
+def test_json_has_no_infinity_for_a_singular_M():
+    """cond(M) is inf where sigma_min is exactly 0; JSON has no infinity, so it becomes null."""
+    from vmpin.check import _finite
+
+    assert _finite({"cond": float("inf"), "x": [np.nan, np.float64(2.0), np.int64(3)], "ok": np.bool_(True)}) \
+        == {"cond": None, "x": [None, 2.0, 3], "ok": True}
+    doc = check(robot("planar_floating"), ["euler-zyx"], samples=3, seed=0).to_dict()
+    json.dumps(doc, allow_nan=False)                 # raises on NaN or inf
+
+
 def test_same_seed_same_numbers():
     a = check(robot("borinot"), ["euler-zyx"], samples=5, seed=1).to_dict()
     b = check(robot("borinot"), ["euler-zyx"], samples=5, seed=1).to_dict()

@@ -67,6 +67,11 @@ class Report:
         return all(r.ok for r in self.formulations.values())
 
     def to_dict(self) -> dict[str, Any]:
+        """The JSON document of ``vmpin check --json``; non-finite numbers (cond(M) of a
+        singular M) become ``None``, since JSON has no infinity."""
+        return _finite(self._dict())
+
+    def _dict(self) -> dict[str, Any]:
         r = self.robot
         return {"model": {"name": r.name, "source": r.source, "nq": r.nq, "nv": r.nv, "links": r.links,
                           "mass": r.mass},
@@ -77,6 +82,20 @@ class Report:
         from .report import format_report
 
         return format_report(self)
+
+
+def _finite(obj: Any) -> Any:
+    if isinstance(obj, dict):
+        return {k: _finite(v) for k, v in obj.items()}
+    if isinstance(obj, (list, tuple)):
+        return [_finite(v) for v in obj]
+    if isinstance(obj, (float, np.floating)):
+        return float(obj) if np.isfinite(obj) else None
+    if isinstance(obj, np.integer):
+        return int(obj)
+    if isinstance(obj, np.bool_):
+        return bool(obj)
+    return obj
 
 
 def expected_for(f, robot: Robot) -> tuple[Expected, str]:

@@ -39,7 +39,7 @@ def run(args: argparse.Namespace) -> int:
 
         plot_report(report, args.plot)
     if args.json:
-        json.dump(report.to_dict(), sys.stdout, indent=1, default=float)
+        json.dump(report.to_dict(), sys.stdout, indent=1, allow_nan=False)
         sys.stdout.write("\n")
     else:
         print(report)
