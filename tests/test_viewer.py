@@ -399,3 +399,100 @@ def test_geometry_meshcat_cannot_draw_falls_back_to_inertia():
         with Viewer(robot) as viewer:
             assert viewer.geometry_kind == "inertia"
             assert viewer.geometry_model.ngeoms > robot.model.njoints
+
+
+# --- momentum arrows h_i ------------------------------------------------------------------
+MAGENTA = (1.0, 0.0, 1.0)                                       # momenta.COLOURS["linear"]
+# Measured magenta pixels (within 10 deg of pure magenta) of the bundled model's static page,
+# neutral q, seed 0: 938 with momenta=True, 0 without (no geometry, sky or panel is magenta).
+MIN_ARROW_PIXELS = 300
+
+
+def _momentum_paths(page: str) -> list[str]:
+    return [c["path"] for c in _commands(page) if c["type"] == "set_object" and "/vmpin/momenta/" in c["path"]]
+
+
+@pytest.mark.browser
+def test_static_page_shows_the_momentum_arrows(shots, tmp_path):
+    with view(BUNDLED, momenta=True) as viewer:
+        page = viewer.static_html()
+        nlinks = viewer.robot.model.njoints - 1
+    paths = _momentum_paths(page)
+    assert len(paths) == 2 * nlinks and all("/momenta/linear/" in p for p in paths)   # shaft + head
+    (tmp_path / "momenta.html").write_text(page)
+    image = browser.screenshot((tmp_path / "momenta.html").as_uri(), tmp_path / "momenta.png", budget_ms=2000)
+    without = shots["images"][f"{BUNDLED}-auto"]
+    assert np.count_nonzero(browser.in_colours(without, [MAGENTA])) == 0
+    count = np.count_nonzero(browser.in_colours(image, [MAGENTA]))
+    assert count >= MIN_ARROW_PIXELS, f"only {count} arrow pixels in {tmp_path}/momenta.png"
+
+
+def test_momenta_off_draws_no_arrows():
+    with Viewer(BUNDLED) as viewer:
+        assert viewer.arrows is None and _momentum_paths(viewer.static_html()) == []
+    with pytest.raises(ViewerError, match="momenta must be one of"):
+        Viewer(BUNDLED, momenta="spin")
+
+
+def _independent_momenta(model: pin.Model, q: np.ndarray, v: np.ndarray):
+    """Centres of mass, R_i p_i and R_i l_i from Pinocchio's local twists, not from vmpin."""
+    data = model.createData()
+    pin.forwardKinematics(model, data, q, v)
+    feet, linear, angular = [], [], []
+    for i in range(1, model.njoints):
+        twist = pin.getVelocity(model, data, i, pin.LOCAL)
+        h = model.inertias[i] * pin.Motion(twist.vector)
+        R = data.oMi[i].rotation
+        feet.append(data.oMi[i].translation + R @ model.inertias[i].lever)
+        linear.append(R @ h.linear)
+        angular.append(R @ h.angular)
+    return np.array(feet), np.array(linear), np.array(angular)
+
+
+def test_momentum_arrows_are_world_frame_link_momenta():
+    from vmpin.viewer import momenta
+
+    robot = vmpin.load(BUNDLED)
+    rng = np.random.default_rng(3)
+    q, v = robot.state_space.random_configuration(rng), rng.normal(size=robot.nv)
+    with Viewer(robot, q, momenta="both", v=v) as viewer:
+        arrows = viewer.arrows
+    feet, linear, angular = _independent_momenta(robot.model, q, v)
+    np.testing.assert_allclose(arrows.feet[0], feet, atol=1e-12)
+    np.testing.assert_allclose(arrows.vectors["linear"][0], linear, rtol=1e-10, atol=1e-10)
+    np.testing.assert_allclose(arrows.vectors["angular"][0], angular, rtol=1e-10, atol=1e-10)
+    # Drawn lengths are proportional to |p_i|, the longest FRACTION of the robot's size.
+    lengths = momenta.lengths(arrows, "linear")[0]
+    np.testing.assert_allclose(lengths / lengths.max(), np.linalg.norm(linear, axis=1) / np.linalg.norm(
+        linear, axis=1).max(), rtol=1e-12)
+    assert lengths.max() == pytest.approx(momenta.FRACTION * momenta.size(arrows.feet))
+    # The default velocity is the seeded normal(0, 1) one.
+    np.testing.assert_array_equal(momenta.velocities(robot, None, None, 5)[0],
+                                  np.random.default_rng(5).normal(size=robot.nv))
+
+
+def test_pitch_sweep_momenta_follow_the_states():
+    robot = vmpin.load(BUNDLED)
+    with view(robot, animate="pitch-sweep", momenta=True) as viewer:
+        page = viewer.static_html()
+        qs, arrows = viewer.trajectory.qs, viewer.arrows
+        durations = viewer.trajectory.durations
+    # The sweep's own velocity: the base pitching about its y axis at the mean rate, joints still.
+    pitches = [pin.rpy.matrixToRpy(pin.Quaternion(q[3:7]).matrix())[1] for q in qs]
+    v = np.zeros(robot.nv)
+    v[4] = (pitches[-1] - pitches[0]) / (sum(durations[:-1]) / 8.0)
+    for k in (0, len(qs) // 2, len(qs) - 1):
+        np.testing.assert_allclose(arrows.vectors["linear"][k], _independent_momenta(robot.model, qs[k], v)[1],
+                                   rtol=1e-10, atol=1e-10)
+    animations = [c for c in _commands(page) if c["type"] == "set_animation"]
+    clips = {a["path"]: a["clip"] for a in animations[0]["animations"] if "/vmpin/momenta/" in a["path"]}
+    assert len(clips) == 3 * (robot.model.njoints - 1)          # arrow, shaft and head of each link
+    for clip in clips.values():
+        assert all(len(t["keys"]) == len(qs) for t in clip["tracks"])
+
+
+def test_cli_momenta_static_page(tmp_path):
+    out = tmp_path / "page.html"
+    assert main(["view", BUNDLED, "--momenta", "--momenta-angular", "--static", str(out)]) == ExitCode.OK
+    paths = _momentum_paths(out.read_text())
+    assert any("/momenta/linear/" in p for p in paths) and any("/momenta/angular/" in p for p in paths)

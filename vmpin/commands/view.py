@@ -24,9 +24,16 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         help="pitch the vehicle through +-pi/2, random states, or a JSON list of "
                              "Pinocchio q vectors")
     parser.add_argument("--frames", type=int, metavar="N", help="frames of pitch-sweep or random")
-    parser.add_argument("--seed", type=int, default=0, help="seed of --animate random")
+    parser.add_argument("--seed", type=int, default=0,
+                        help="seed of --animate random and of the --momenta velocity")
     parser.add_argument("--geometry", choices=("auto", "meshes", "inertia"), default="auto",
                         help="meshes, or equivalent-inertia ellipsoids (auto: meshes when there are any)")
+    parser.add_argument("--momenta", action="store_true",
+                        help="draw each link's linear momentum p_i of h_i = I_i P_i v as an arrow from its "
+                             "centre of mass (v: seeded random, --seed; pitch-sweep: the base pitching "
+                             "at the sweep's mean rate, joints still)")
+    parser.add_argument("--momenta-angular", action="store_true",
+                        help="also the angular momenta l_i (cyan; implies --momenta)")
     parser.add_argument("--static", metavar="OUT.html",
                         help="write a self-contained page of the scene and animation; without "
                              "--port, exit after writing it")
@@ -42,7 +49,8 @@ def run(args: argparse.Namespace) -> int:
         raise VmpinError(f"--frames must be positive, got {args.frames}")
     serve = not args.no_wait and not (args.static and args.port is None)
     viewer = view(args.model, formulation=args.formulation, animate=args.animate, static=args.static,
-                  port=args.port, geometry=args.geometry, frames=args.frames, seed=args.seed)
+                  port=args.port, geometry=args.geometry, frames=args.frames, seed=args.seed,
+                  momenta="both" if args.momenta_angular else args.momenta)
     with viewer, (_until_interrupted() if serve else contextlib.nullcontext(threading.Event())) as stopped:
         # The handlers are in place before the URL is printed: whoever reads it may stop us.
         info = {"model": viewer.robot.name, "url": viewer.url if serve else None,

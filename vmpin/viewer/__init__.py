@@ -17,7 +17,8 @@ forever without a browser; every request to the server has a timeout.
 
 One file per concept: ``server`` (the process and requests to it), ``scene`` (the
 robot's drawing and the camera), ``panel`` (the sigma_min / cond overlay),
-``trajectories`` (the states played), ``objects`` (meshcat primitives), ``core``
+``trajectories`` (the states played), ``momenta`` (the optional per-link momentum
+arrows ``h_i``, ``momenta=True``), ``objects`` (meshcat primitives), ``core``
 (:class:`Viewer` and :func:`view`).
 """
 

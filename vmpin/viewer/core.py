@@ -15,7 +15,7 @@ import numpy as np
 import pinocchio as pin
 
 from ..errors import ViewerError
-from . import scene
+from . import momenta as _momenta, scene
 from .panel import draw_panel, inertia_numbers
 from .server import MeshcatServer
 from .trajectories import Trajectory, trajectory as _trajectory
@@ -33,11 +33,18 @@ class Viewer:
     ``formulations``: names whose ``sigma_min(M)`` and ``cond(M)`` the panel shows
     (default: euler-zyx and body). ``geometry``: ``"auto"`` (meshes when the
     source has them, else inertia ellipsoids), ``"meshes"`` or ``"inertia"``.
+    ``momenta``: also draw each link's momentum ``h_i = I_i P_i v`` as arrows from its
+    centre of mass, world frame (``True`` or ``"linear"``: ``p_i``, magenta; ``"both"``:
+    also ``l_i``, cyan), the longest arrow 0.4 of the robot's size. ``v``: the Pinocchio
+    velocity of the arrows (default: ``normal(0, 1)`` from ``default_rng(seed)``; a pitch
+    sweep without ``v`` pitches the base at the sweep's mean rate, joints still). See
+    :mod:`vmpin.viewer.momenta`.
     """
 
     def __init__(self, robot: Robot | str, q: np.ndarray | None = None, *,
                  formulations: Sequence[str] | str | None = None, port: int | None = None,
-                 geometry: str = "auto") -> None:
+                 geometry: str = "auto", momenta: bool | str = False, v: np.ndarray | None = None,
+                 seed: int = 0) -> None:
         from ..robot import load
 
         self.robot = load(robot)
@@ -48,6 +55,10 @@ class Viewer:
         for name in self.formulations:
             self.robot.formulation(name)            # UnknownFormulation before any server starts
         self.geometry_model, self.geometry_kind = scene.geometry(self.robot, geometry)
+        self.momenta = _momenta.kinds(momenta)
+        self.v = None if v is None else self.robot.state_space.check_v(v)
+        self.seed = seed
+        self.arrows: _momenta.Arrows | None = None
         self.trajectory: Trajectory | None = None
         self.q = pin.neutral(self.robot.model) if q is None else self.robot.state_space.check_q(q)
         self.server = MeshcatServer(port)
@@ -129,6 +140,7 @@ class Viewer:
                 self.vis.set_animation(Animation(), play=False)
                 self.trajectory = None
             self.viz.display(self.q)
+            self._draw_momenta(None, [self.q])
             numbers = inertia_numbers(self.robot, self.formulations, [self.q])
             draw_panel(self.vis, self.robot.name, self.formulations,
                        Trajectory("state", [self.q], ["displayed state"]), numbers)
@@ -151,9 +163,20 @@ class Viewer:
         with self.server.request("animate"):
             scene.frame(self.vis, self.viz, self.robot.model, trajectory.qs)
             self.viz.display(trajectory.qs[0])
+            self._draw_momenta(trajectory, trajectory.qs, anim, times, fps)
             draw_panel(self.vis, self.robot.name, self.formulations, trajectory, numbers, anim, times)
             self.vis.set_animation(anim, play=True, repetitions=1_000_000)   # loops "forever"
         return trajectory
+
+    def _draw_momenta(self, trajectory: Trajectory | None, qs: Sequence[np.ndarray], anim: object = None,
+                      times: np.ndarray | None = None, fps: float = 8.0) -> None:
+        """The momentum arrows of ``qs`` (nothing, and no scene node, when the option is off)."""
+        if not self.momenta:
+            return
+        vs = _momenta.velocities(self.robot, trajectory, self.v, self.seed, fps)
+        self.arrows = _momenta.compute(self.robot, qs, vs)
+        _momenta.draw(self.vis, self.vis[f"{scene.ROOT}/{_momenta.NODE}"], self.robot, self.arrows,
+                      self.momenta, anim, times)
 
     # --- export -------------------------------------------------------------------------
     def static_html(self) -> str:
@@ -185,14 +208,18 @@ class Viewer:
 def view(robot: Robot | str, q: np.ndarray | None = None, *, formulation: Sequence[str] | str | None = None,
          animate: str | os.PathLike | Trajectory | None = None, static: str | os.PathLike | None = None,
          port: int | None = None, geometry: str = "auto", frames: int | None = None, seed: int = 0,
-         ) -> Viewer:
+         momenta: bool | str = False, v: np.ndarray | None = None) -> Viewer:
     """Open a :class:`Viewer` on ``robot`` showing ``q`` (neutral by default).
 
     ``animate``: ``"pitch-sweep"``, ``"random"``, a JSON file of q vectors or a
-    :class:`Trajectory`. ``static``: also write the self-contained page there. The
+    :class:`Trajectory`. ``static``: also write the self-contained page there.
+    ``momenta``: per-link momentum arrows ``h_i`` (``True``/``"linear"``: ``p_i``; ``"both"``:
+    also ``l_i``) at velocity ``v`` (default: seeded random from ``seed``; a pitch sweep
+    pitches the base at its own mean rate, joints still); see :class:`Viewer`. The
     server keeps running until ``close()`` (or the ``with`` block ends).
     """
-    viewer = Viewer(robot, q, formulations=formulation, port=port, geometry=geometry)
+    viewer = Viewer(robot, q, formulations=formulation, port=port, geometry=geometry, momenta=momenta,
+                    v=v, seed=seed)
     try:
         if animate is not None:
             viewer.animate(animate, frames=frames, seed=seed)
