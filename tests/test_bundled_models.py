@@ -1,4 +1,4 @@
-"""Checks of the bundled models in urdf/ (see urdf/README.md for where their numbers come from).
+"""Checks of the bundled models in src/vmpin/urdf/ (see src/vmpin/urdf/README.md for where their numbers come from).
 
 Every expected number below is hard-coded from the model's joint list, never parsed from
 the README: if a model file changes its joints or masses, these tests must fail until the
@@ -14,7 +14,7 @@ import numpy as np
 import pinocchio as pin
 import pytest
 
-URDF_DIR = Path(__file__).resolve().parents[1] / "urdf"
+URDF_DIR = Path(__file__).resolve().parents[1] / "src" / "vmpin" / "urdf"
 MJCF_PATH = URDF_DIR / "ball_wrist_rov.xml"
 
 FF = "JointModelFreeFlyer"

@@ -110,7 +110,7 @@ class Worker:
 
     def _start(self) -> subprocess.Popen:
         env = dict(os.environ, PYTHONPATH=os.pathsep.join(
-            [str(REPO)] + [p for p in os.environ.get("PYTHONPATH", "").split(os.pathsep) if p]))
+            [str(REPO / "src")] + [p for p in os.environ.get("PYTHONPATH", "").split(os.pathsep) if p]))
         self.log.seek(0)
         self.log.truncate()
         return subprocess.Popen([sys.executable, __file__, "--worker"], stdin=subprocess.PIPE,

@@ -3,7 +3,7 @@
 The bad corpus lives in tests/data/bad/, described by manifest.json (error
 class, message fragment, and for some entries the stage or strict mode).
 Good models: every free-floating example-robot-data robot, the bundled
-models in urdf/, and tests/data/good/.
+models in src/vmpin/urdf/, and tests/data/good/.
 """
 
 from __future__ import annotations
@@ -30,7 +30,7 @@ from vmpin.validate import (
 DATA = Path(__file__).parent / "data"
 BAD = DATA / "bad"
 MANIFEST = json.loads((BAD / "manifest.json").read_text())["models"]
-BUNDLED = Path(__file__).parent.parent / "urdf"
+BUNDLED = Path(__file__).parent.parent / "src" / "vmpin" / "urdf"
 
 #: example-robot-data robots that ship joints with nothing behind them (gripper
 #: fingers without <inertial>, romeo's massless hand): M is exactly singular.
@@ -227,7 +227,7 @@ def test_bundled_and_good_models_pass(path):
 
 def test_bundled_models_present_or_skip():
     if not _bundled():
-        pytest.skip("urdf/ has no bundled models yet")
+        pytest.skip("src/vmpin/urdf/ has no bundled models yet")
 
 
 # --------------------------------------------------------------------------

@@ -14,8 +14,8 @@ from pathlib import Path
 
 from .errors import ModelNotFound
 
-#: Bundled models live in the repository's ``urdf/`` folder (``VMPIN_MODELS`` overrides).
-BUNDLED_DIR = Path(os.environ.get("VMPIN_MODELS", Path(__file__).resolve().parent.parent / "urdf"))
+#: Bundled models live in the package's ``urdf/`` folder (``VMPIN_MODELS`` overrides).
+BUNDLED_DIR = Path(os.environ.get("VMPIN_MODELS", Path(__file__).resolve().parent / "urdf"))
 _MODEL_SUFFIXES = {".urdf": "urdf", ".xml": "mjcf", ".mjcf": "mjcf"}
 
 

@@ -19,7 +19,7 @@ def run(args: argparse.Namespace) -> int:
     if args.json:
         print(json.dumps({"bundled": bundled, "example-robot-data": erd}, indent=1))
         return ExitCode.OK
-    print("bundled (urdf/):")
+    print("bundled (vmpin/urdf/):")
     for name, path in bundled.items():
         print(f"  {name:<28} {path}")
     print("example-robot-data (free-flyer root added to fixed-base arms):")
