@@ -11,7 +11,7 @@ from conftest import rel, robot
 from vmpin.sources import bundled_models
 
 
-@pytest.mark.filterwarnings("ignore::vmpin.robot.SingularInertiaWarning")
+@pytest.mark.filterwarnings("ignore::vmpin.SingularInertiaWarning")
 @pytest.mark.parametrize("source", ["falcon_bravo7_no_ee", "bluevolta_bravo7_gripper", "hextilt", "b1_z1",
                                     "ur5", "uvms_rov_arm6", "ball_wrist_rov", "planar_floating"])
 def test_every_source_gets_a_free_flyer_vehicle(source):
@@ -48,7 +48,7 @@ def test_talos_keeps_its_rotor_armature():
 
 def test_massless_fingers_warn_error_or_lock():
     """bluevolta_bravo7_gripper's finger links have no inertia: M is singular."""
-    with pytest.warns(vmpin.robot.SingularInertiaWarning, match="bravo_finger1_joint"):
+    with pytest.warns(vmpin.SingularInertiaWarning, match="bravo_finger1_joint"):
         r = vmpin.load("bluevolta_bravo7_gripper")
     assert np.linalg.eigvalsh(r.formulation("body").inertia(pin.neutral(r.model))).min() <= 1e-12
     with pytest.raises(vmpin.SingularInertia, match="bravo_finger1_joint"):

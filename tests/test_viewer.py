@@ -355,9 +355,9 @@ def test_fixed_base_robot_has_no_pitch_sweep():
         pitch_sweep(robot)
 
 
-def test_robot_view_returns_the_viewer():
+def test_view_of_a_loaded_robot_returns_the_viewer():
     robot = vmpin.load(BUNDLED)
-    with robot.view(formulation="mixed") as viewer:
+    with view(robot, formulation="mixed") as viewer:
         assert isinstance(viewer, Viewer) and viewer.formulations == ["mixed"]
         assert viewer.geometry_kind == "meshes" and "<iframe srcdoc=" in viewer._repr_html_()[:20]
 

@@ -11,17 +11,21 @@ from .errors import (
     InvalidFormulation,
     InvalidModel,
     InvalidState,
+    MissingMeshWarning,
     ModelNotFound,
+    NonPhysicalInertiaWarning,
     SingularConfiguration,
     SingularInertia,
+    SingularInertiaWarning,
     UnknownFormulation,
     VmpinError,
     ViewerError,
 )
-from .formulations import FORMULATIONS, Expected, Formulation, FormulationProtocol
-from .robot import Robot, load, mount
+from .formulations import FORMULATIONS, Expected, Formulation, FormulationProtocol, UserFormulation
+from .robot import Robot
+from .loading import load
+from .mount import mount
 from .check import Report, check
-from .user import UserFormulation
 
 __version__ = "0.1.0"
 
@@ -33,11 +37,14 @@ __all__ = sorted([
     "InvalidFormulation",
     "InvalidModel",
     "InvalidState",
+    "MissingMeshWarning",
     "ModelNotFound",
+    "NonPhysicalInertiaWarning",
     "Report",
     "Robot",
     "SingularConfiguration",
     "SingularInertia",
+    "SingularInertiaWarning",
     "UnknownFormulation",
     "UserFormulation",
     "ViewerError",

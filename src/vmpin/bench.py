@@ -33,7 +33,8 @@ import numpy as np
 import pinocchio as pin
 
 from .boundedness import sample_extremes
-from .robot import Robot, load
+from .loading import load
+from .robot import Robot
 
 QUANTITIES = ("inertia", "coriolis", "both", "bounded")
 #: Which Pinocchio figure each quantity is a ratio to.

@@ -26,6 +26,7 @@ from typing import Any
 
 import numpy as np
 
+from .formulations.base import pinocchio_unbounded_coordinates
 from .properties import GROWTH_FACTOR, SINGULAR_TOL
 
 DISTANCES = (1.0, 10.0, 100.0, 1000.0)
@@ -52,23 +53,15 @@ class Boundedness:
 
 
 def unbounded_coordinates(robot, f) -> dict[int, str]:
-    """Velocity index -> name of each coordinate that is a position without bounds."""
+    """Velocity index -> name of each coordinate that is a position without bounds, as the
+    formulation declares it (``unbounded_coordinates()``); a protocol object that does not
+    is taken at its ``unbounded`` indices, else as using Pinocchio's coordinates."""
+    declared = getattr(f, "unbounded_coordinates", None)
+    if declared is not None:
+        return declared()
     if hasattr(f, "unbounded"):
         return {int(k): f"coordinate {k}" for k in f.unbounded}
-    model = robot.model
-    found = {0: "vehicle x", 1: "vehicle y", 2: "vehicle z"}
-    for j in range(2, model.njoints):
-        joint, name = model.joints[j], model.names[j]
-        kind, iv, iq = joint.shortname(), joint.idx_v, joint.idx_q
-        if kind in ("JointModelFreeFlyer", "JointModelTranslation"):
-            found.update({iv + k: f"joint '{name}' translation {'xyz'[k]}" for k in range(3)})
-        elif kind == "JointModelPlanar":
-            found.update({iv + k: f"joint '{name}' translation {'xy'[k]}" for k in range(2)})
-        elif kind.startswith("JointModelP"):              # prismatic joints
-            lo, hi = model.lowerPositionLimit[iq], model.upperPositionLimit[iq]
-            if not (np.isfinite(lo) and np.isfinite(hi) and hi - lo < 1e6):
-                found[iv] = f"joint '{name}' (prismatic, no limits)"
-    return found
+    return pinocchio_unbounded_coordinates(robot.model)
 
 
 def extremes(M: np.ndarray) -> tuple[float, float]:

@@ -14,11 +14,12 @@ from typing import Any
 
 import numpy as np
 
-from .boundedness import Boundedness, boundedness, unbounded_coordinates
+from .boundedness import Boundedness, boundedness
 from .errors import InvalidFormulation, UnknownFormulation
 from .formulations.base import Expected, Formulation
 from .properties import Consistency, Skew, consistency, skew
-from .robot import Robot, load
+from .loading import load
+from .robot import Robot
 
 DEFAULT_SAMPLES = 100
 _PROTOCOL = ("name", "nq", "nv", "inertia", "coriolis", "random_state", "to_pinocchio", "integrate",
@@ -103,7 +104,7 @@ def expected_for(f, robot: Robot) -> tuple[Expected, str]:
     if not isinstance(f, Formulation):
         return Expected(True, True, True), ""
     expected = f.expected
-    inner = [name for k, name in unbounded_coordinates(robot, f).items() if k >= 6]
+    inner = [name for k, name in f.unbounded_coordinates().items() if k >= 6]
     if inner and expected.bounded:
         return (Expected(expected.consistent, False, expected.skew),
                 f"M grows with the unbounded {', '.join(inner)}: no uniform bound")

@@ -1,11 +1,15 @@
-"""Errors raised by vmpin.
+"""Errors raised by vmpin, and the warnings it gives.
 
 Every error a user can cause is a :class:`VmpinError` subclass whose message
-names what was wrong and where, in one line. The CLI prints that line and
-exits with code 2; anything else is an internal error (code 3).
+names what was wrong and where, in one line, and whose attributes hold the same
+data for a program. The CLI prints that line and exits with code 2; anything
+else is an internal error (code 3). The warnings are ``UserWarning`` subclasses:
+a model loads, but something about it deserves a look.
 """
 
 from __future__ import annotations
+
+from collections.abc import Sequence
 
 
 class VmpinError(Exception):
@@ -32,7 +36,20 @@ class InvalidModel(VmpinError):
 
 
 class InvalidState(VmpinError):
-    """A configuration or velocity has the wrong shape, a NaN/inf, or a bad quaternion."""
+    """A configuration or velocity has the wrong shape, a NaN/inf, or a bad quaternion.
+
+    Attributes: ``what`` (the vector's name, e.g. ``"q"``), ``index`` (the first offending
+    entry), ``value`` (what was found there: the entry, the unit group, or the shape),
+    ``joint`` (the joint whose unit group is off); None when they do not apply.
+    """
+
+    def __init__(self, message: str, *, what: str | None = None, index: int | None = None,
+                 value: object = None, joint: str | None = None) -> None:
+        self.what = what
+        self.index = index
+        self.value = value
+        self.joint = joint
+        super().__init__(message)
 
 
 class SingularConfiguration(VmpinError):
@@ -40,11 +57,29 @@ class SingularConfiguration(VmpinError):
 
 
 class SingularInertia(VmpinError):
-    """The inertia matrix is singular: a joint has no inertia behind it."""
+    """The inertia matrix is singular: a joint has no inertia behind it.
+
+    Attributes: ``joints`` (names of the joints with no inertia behind them, or moving
+    together with none), ``source`` (the model's label).
+    """
+
+    def __init__(self, message: str, *, joints: Sequence[str] = (), source: str | None = None) -> None:
+        self.joints = list(joints)
+        self.source = source
+        super().__init__(message)
 
 
 class UnknownFormulation(VmpinError):
-    """A formulation name that vmpin does not know; the message lists the known ones."""
+    """A formulation name that vmpin does not know, or one that does not apply to the robot;
+    the message lists the known ones.
+
+    Attributes: ``name`` (the name asked for), ``known`` (the names that would have been accepted).
+    """
+
+    def __init__(self, message: str, *, name: str | None = None, known: Sequence[str] = ()) -> None:
+        self.name = name
+        self.known = list(known)
+        super().__init__(message)
 
 
 class InvalidFormulation(VmpinError):
@@ -53,3 +88,16 @@ class InvalidFormulation(VmpinError):
 
 class ViewerError(VmpinError):
     """The meshcat viewer could not start or render."""
+
+
+# --- warnings ---------------------------------------------------------------------------
+class SingularInertiaWarning(UserWarning):
+    """A loaded model's M is singular (massless bodies behind a joint); see ``load(massless=...)``."""
+
+
+class MissingMeshWarning(UserWarning):
+    """A mesh file named by the model does not exist (dynamics still load)."""
+
+
+class NonPhysicalInertiaWarning(UserWarning):
+    """An inertia breaks the triangle inequality (refused with ``strict=True``)."""

@@ -50,12 +50,14 @@ def as_vector(x: object, size: int, what: str) -> np.ndarray:
     try:
         arr = np.asarray(x, dtype=float)
     except (TypeError, ValueError) as exc:
-        raise InvalidState(f"{what} must be a vector of {size} numbers, got {type(x).__name__}: {exc}") from None
+        raise InvalidState(f"{what} must be a vector of {size} numbers, got {type(x).__name__}: {exc}",
+                           what=what, value=x) from None
     if arr.shape != (size,):
-        raise InvalidState(f"{what} must have shape ({size},), got shape {arr.shape}")
+        raise InvalidState(f"{what} must have shape ({size},), got shape {arr.shape}", what=what, value=arr.shape)
     bad = np.flatnonzero(~np.isfinite(arr))
     if bad.size:
-        raise InvalidState(f"{what}[{bad[0]}] is {arr[bad[0]]}: states must be finite")
+        raise InvalidState(f"{what}[{bad[0]}] is {arr[bad[0]]}: states must be finite",
+                           what=what, index=int(bad[0]), value=float(arr[bad[0]]))
     return arr
 
 
@@ -169,7 +171,8 @@ class StateSpace:
                 raise InvalidState(
                     f"{what}[{i}:{i + slices.shape[1]}] = {np.round(q[slices[bad[0]]], 6).tolist()} is the "
                     f"{kind} of joint '{name}' and has norm {norms[bad[0]]:.6g}; it must be 1 "
-                    f"(within {UNIT_TOLERANCE:g}, which vmpin renormalizes)")
+                    f"(within {UNIT_TOLERANCE:g}, which vmpin renormalizes)",
+                    what=what, index=int(i), value=q[slices[bad[0]]].tolist(), joint=name)
             q[slices] /= norms[:, None]
         return q
 

@@ -9,7 +9,7 @@ import sys
 from ..check import DEFAULT_SAMPLES, check
 from ..cli import ExitCode
 from ..progress import progress_printer
-from ..robot import load
+from ..loading import load
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:

@@ -1,4 +1,9 @@
-"""One file per parameterization of the dynamics; one protocol for all (``base.py``)."""
+"""One file per parameterization of the dynamics; one protocol for all (``base.py``).
+
+Adding a formulation: one file here with a :class:`Formulation` subclass, and one entry
+in :data:`FORMULATIONS` below. ``user.py`` wraps hand-derived functions
+(:class:`UserFormulation`, not registered: it is built from the user's functions).
+"""
 
 from __future__ import annotations
 
@@ -9,6 +14,7 @@ from .inertial import InertialFormulation
 from .mixed import MixedFormulation
 from .newton_euler import NewtonEulerFormulation
 from .pinocchio_native import PinocchioFormulation
+from .user import UserFormulation
 
 #: Built-in formulations by name, in the order reports list them.
 FORMULATIONS: dict[str, type[Formulation]] = {
@@ -19,4 +25,4 @@ FORMULATIONS: dict[str, type[Formulation]] = {
 
 __all__ = ["FORMULATIONS", "BodyFormulation", "EulerZYXFormulation", "Expected", "Formulation",
            "FormulationProtocol", "InertialFormulation", "MixedFormulation", "NewtonEulerFormulation",
-           "PinocchioFormulation"]
+           "PinocchioFormulation", "UserFormulation"]

@@ -5,18 +5,21 @@ point: Property 1 and Property 2 depend on that choice, Sec. 2) and returns
 ``M``, ``C`` and ``Mdot`` in them. Every built-in one also gives the velocity map
 ``v_pin = T(q) v`` to Pinocchio's velocity, so a reference torque from
 Pinocchio's RNEA maps in as ``tau = T^T tau_pin`` with ``a_pin = T a + Tdot v``.
+
+Each class also declares what it needs and what the checks must know of it:
+whether it applies to a robot (:meth:`Formulation.applies_to`, driven by
+``requires_free_flyer``), which coordinates are unbounded positions
+(:meth:`Formulation.unbounded_coordinates`), and, where it has one, its known
+singular set (``singular_configurations(q)``, euler-zyx).
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import TYPE_CHECKING, ClassVar, Protocol, runtime_checkable
+from typing import ClassVar, Protocol, runtime_checkable
 
 import numpy as np
 import pinocchio as pin
-
-if TYPE_CHECKING:
-    from ..robot import Robot
 
 
 @dataclass(frozen=True)
@@ -52,8 +55,10 @@ class Formulation:
     section: ClassVar[str]          #: where the paper treats it
     summary: ClassVar[str]
     expected: ClassVar[Expected]
+    #: Whether the formulation changes the vehicle's velocity, so needs joint 1 to be a free-flyer.
+    requires_free_flyer: ClassVar[bool] = False
 
-    def __init__(self, robot: Robot) -> None:
+    def __init__(self, robot: "Robot") -> None:   # noqa: F821 - vmpin.robot.Robot, not imported (it imports us)
         self.robot = robot
         self.model = robot.model
         self.data = robot.model.createData()
@@ -61,6 +66,16 @@ class Formulation:
 
     def __repr__(self) -> str:
         return f"<{type(self).__name__} '{self.name}' of {self.robot.name}: nq={self.nq}, nv={self.nv}>"
+
+    @classmethod
+    def applies_to(cls, robot: "Robot") -> bool:   # noqa: F821
+        """Whether this formulation can be built for ``robot`` (``Robot.formulations()`` asks)."""
+        return robot.has_free_flyer or not cls.requires_free_flyer
+
+    def unbounded_coordinates(self) -> dict[int, str]:
+        """Velocity index -> name of each coordinate that is a position without bounds
+        (the boundedness check moves along them; ``vmpin.check`` predicts from them)."""
+        return pinocchio_unbounded_coordinates(self.model)
 
     @property
     def nq(self) -> int:
@@ -120,3 +135,22 @@ class Formulation:
     def bias(self, q: np.ndarray, v: np.ndarray) -> np.ndarray:
         """``C(q, v) v``: the Coriolis and centrifugal forces (gravity is not in vmpin's C)."""
         return self.coriolis(q, v) @ self.check_v(v)
+
+
+def pinocchio_unbounded_coordinates(model: pin.Model) -> dict[int, str]:
+    """The unbounded positions among Pinocchio's coordinates of ``model``: the vehicle
+    translation, translations of free-flyer, translation and planar joints inside the
+    chain, and prismatic joints without limits (velocity index -> name)."""
+    found = {0: "vehicle x", 1: "vehicle y", 2: "vehicle z"}
+    for j in range(2, model.njoints):
+        joint, name = model.joints[j], model.names[j]
+        kind, iv, iq = joint.shortname(), joint.idx_v, joint.idx_q
+        if kind in ("JointModelFreeFlyer", "JointModelTranslation"):
+            found.update({iv + k: f"joint '{name}' translation {'xyz'[k]}" for k in range(3)})
+        elif kind == "JointModelPlanar":
+            found.update({iv + k: f"joint '{name}' translation {'xy'[k]}" for k in range(2)})
+        elif kind.startswith("JointModelP"):              # prismatic joints
+            lo, hi = model.lowerPositionLimit[iq], model.upperPositionLimit[iq]
+            if not (np.isfinite(lo) and np.isfinite(hi) and hi - lo < 1e6):
+                found[iv] = f"joint '{name}' (prismatic, no limits)"
+    return found

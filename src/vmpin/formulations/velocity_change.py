@@ -24,6 +24,8 @@ from .body import BodyFormulation
 class VelocityChange(Formulation):
     """Base of ``mixed``, ``inertial`` and ``euler-zyx``: the body formulation seen through ``T``."""
 
+    requires_free_flyer = True          # T changes the vehicle's six velocities
+
     def __init__(self, robot) -> None:
         super().__init__(robot)
         self.body = BodyFormulation(robot)

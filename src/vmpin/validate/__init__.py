@@ -1,6 +1,6 @@
 """Input checks for model files and built models, with one-line messages.
 
-Two entry points, called by the loader (:mod:`vmpin.robot`):
+Two entry points, called by the loader (:mod:`vmpin.loading`):
 
 * :func:`validate_file` runs on every URDF or MJCF path *before* Pinocchio's
   C++ parser sees it. It reads at most :data:`MAX_FILE_BYTES`, refuses
@@ -22,10 +22,10 @@ What is checked where:
 * ``urdf.py``: robot and names, links, inertials, materials, geometry,
   joints, limits, the tree.
 * ``meshes.py``: ``package://`` and relative mesh lookup
-  (:class:`MissingMeshWarning`).
+  (:class:`MissingMeshWarning`, defined in :mod:`vmpin.errors` with the other warnings).
 * ``mjcf.py``: finite numbers, magnitudes, masses and inertias of MJCF.
 * ``inertia.py``: positive semi-definite inertia and the triangle inequality
-  (:class:`NonPhysicalInertiaWarning`), shared by URDF and MJCF.
+  (:class:`NonPhysicalInertiaWarning`, in :mod:`vmpin.errors`), shared by URDF and MJCF.
 * ``model.py``: :func:`check_model` and :func:`singular_joints`.
 * ``limits.py``: the thresholds (:data:`LIMITS`, :data:`MAX_FILE_BYTES`,
   the inertia and singularity tolerances).
@@ -54,12 +54,11 @@ import warnings
 from collections.abc import Iterable
 from pathlib import Path
 
-from vmpin.errors import InvalidModel
+from vmpin.errors import InvalidModel, MissingMeshWarning, NonPhysicalInertiaWarning
 
 from .files import _parse, _read
-from .inertia import NonPhysicalInertiaWarning
 from .limits import INERTIA_ABS_TOL, INERTIA_REL_TOL, LIMITS, MAX_FILE_BYTES, SINGULAR_REL_TOL
-from .meshes import MissingMeshWarning, default_package_dirs
+from .meshes import default_package_dirs
 from .messages import _show, _Where
 from .mjcf import _check_mjcf
 from .model import check_model, singular_joints

@@ -13,12 +13,10 @@ from __future__ import annotations
 
 import numpy as np
 
+from vmpin.errors import NonPhysicalInertiaWarning
+
 from .limits import INERTIA_ABS_TOL, INERTIA_REL_TOL
 from .messages import _Where
-
-
-class NonPhysicalInertiaWarning(UserWarning):
-    """An inertia breaks the triangle inequality (refused with ``strict=True``)."""
 
 
 def _check_inertia(inertia: np.ndarray, where: _Where, tags: str, strict: bool) -> None:

@@ -10,10 +10,6 @@ from collections.abc import Sequence
 from pathlib import Path
 
 
-class MissingMeshWarning(UserWarning):
-    """A mesh file named by the model does not exist (dynamics still load)."""
-
-
 def default_package_dirs() -> list[Path]:
     """Folders that hold ``package://`` packages: ROS_PACKAGE_PATH and example-robot-data."""
     dirs = [Path(p) for p in os.environ.get("ROS_PACKAGE_PATH", "").split(os.pathsep) if p]

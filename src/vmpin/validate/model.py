@@ -93,7 +93,8 @@ def _singularity(model, mass_matrix: np.ndarray, source: str) -> Exception | Non
     if largest <= 0:
         return SingularInertia(f"{source}: the robot has no mass and no inertia at all "
                                f"(largest eigenvalue of M {largest:.3g}): joint "
-                               f"{_name(model.names[1])} has no inertia behind it")
+                               f"{_name(model.names[1])} has no inertia behind it",
+                               joints=[model.names[1]], source=source)
     if eigenvalues[0] < -1e-9 * largest:
         return InvalidModel(f"inertia matrix M is not positive definite (eigenvalue "
                             f"{eigenvalues[0]:.3g}, joints {_joints(model, vectors[:, 0])})",
@@ -107,22 +108,30 @@ def _singularity(model, mass_matrix: np.ndarray, source: str) -> Exception | Non
             f"{source}: joint{'s' if len(blocks) > 1 else ''} {names}: no inertia behind "
             f"{they}, the bodies moved are massless along the joint's motion "
             f"(block eigenvalue {min(w for _, w in blocks.values()):.3g}, largest eigenvalue "
-            f"of M {largest:.3g}); M is singular")
+            f"of M {largest:.3g}); M is singular",
+            joints=[model.names[j] for j in sorted(blocks)], source=source)
     if eigenvalues[0] <= SINGULAR_REL_TOL * largest:
         return SingularInertia(
             f"{source}: inertia matrix M is singular (eigenvalue {eigenvalues[0]:.3g}, "
             f"largest {largest:.3g}): joints {_joints(model, vectors[:, 0])} move together "
-            f"with no inertia (massless bodies between them)")
+            f"with no inertia (massless bodies between them)",
+            joints=[model.names[j] for j, _ in _carriers(model, vectors[:, 0])], source=source)
     return None
 
 
 def _joints(model, vector: np.ndarray) -> str:
     """Name the joints carrying a null vector's weight, with their DoF indices."""
+    parts = [f"{_name(model.names[j])} (DoF {', '.join(map(str, dofs))})" for j, dofs in _carriers(model, vector)]
+    return " and ".join(parts) if parts else "(none)"
+
+
+def _carriers(model, vector: np.ndarray) -> list[tuple[int, list[int]]]:
+    """(joint id, DoF indices) of the joints carrying a null vector's weight."""
     weight = np.abs(vector) / max(float(np.max(np.abs(vector))), 1e-300)
-    parts = []
+    out = []
     for j in range(1, model.njoints):
         iv, nv = model.idx_vs[j], model.nvs[j]
         dofs = [d for d in range(iv, iv + nv) if weight[d] > 0.1]
         if dofs:
-            parts.append(f"{_name(model.names[j])} (DoF {', '.join(map(str, dofs))})")
-    return " and ".join(parts) if parts else "(none)"
+            out.append((j, dofs))
+    return out

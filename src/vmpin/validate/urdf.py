@@ -9,8 +9,10 @@ from pathlib import Path
 
 import numpy as np
 
+from vmpin.errors import MissingMeshWarning
+
 from .inertia import _check_inertia
-from .meshes import MissingMeshWarning, _resolve_mesh
+from .meshes import _resolve_mesh
 from .messages import _name, _tag, _Where
 from .numbers import _origin, _scalar, _vector
 

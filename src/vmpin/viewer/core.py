@@ -45,7 +45,7 @@ class Viewer:
                  formulations: Sequence[str] | str | None = None, port: int | None = None,
                  geometry: str = "auto", momenta: bool | str = False, v: np.ndarray | None = None,
                  seed: int = 0) -> None:
-        from ..robot import load
+        from ..loading import load
 
         self.robot = load(robot)
         if isinstance(formulations, str):

@@ -96,7 +96,8 @@ def load_states(robot: Robot, path: str | os.PathLike) -> Trajectory:
         try:
             qs.append(robot.state_space.check_q(item, what=f"state {k}"))
         except InvalidState as exc:
-            raise InvalidState(f"{where}: {exc}") from None
+            raise InvalidState(f"{where}: {exc}", what=exc.what, index=exc.index, value=exc.value,
+                               joint=exc.joint) from None
     name = Path(where).name
     return Trajectory(name, qs, [f"{name} state {k + 1}/{len(qs)}" for k in range(len(qs))],
                       [2.0] * len(qs))

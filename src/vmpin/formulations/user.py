@@ -10,17 +10,13 @@ a model restricted to a subspace, e.g. a planar vehicle), ``tau = T^T tau_pin``.
 from __future__ import annotations
 
 from collections.abc import Callable, Sequence
-from typing import TYPE_CHECKING
 
 import numpy as np
 import pinocchio as pin
 
-from .errors import InvalidFormulation
-from .formulations.base import Expected
-from .state import as_vector
-
-if TYPE_CHECKING:
-    from .robot import Robot
+from ..errors import InvalidFormulation
+from ..state import as_vector
+from .base import Expected
 
 Array = np.ndarray
 
@@ -49,7 +45,7 @@ class UserFormulation:
     summary = "user-supplied M and C"
     expected = Expected(consistent=True, bounded=True, skew=True)
 
-    def __init__(self, robot: Robot, *, inertia: Callable[[Array], Array],
+    def __init__(self, robot: "Robot", *, inertia: Callable[[Array], Array],  # noqa: F821
                  coriolis: Callable[[Array, Array], Array], name: str = "user",
                  nq: int | None = None, nv: int | None = None,
                  to_pinocchio: Callable[[Array, Array], tuple[Array, Array]] | None = None,
@@ -134,6 +130,10 @@ class UserFormulation:
             return q_pin, rng.normal(size=self.nv)
         q, _ = self.from_pinocchio(q_pin, None)
         return self._q(q), rng.normal(size=self.nv)
+
+    def unbounded_coordinates(self) -> dict[int, str]:
+        """The ``unbounded`` velocity indices, each named ``coordinate k``."""
+        return {int(k): f"coordinate {k}" for k in self.unbounded}
 
     def velocity_transform(self, q: Array) -> Array:
         """``T`` (robot nv x nv) from ``to_pinocchio``'s linear velocity map, column by column."""
