@@ -19,7 +19,7 @@ import sys
 import time
 from pathlib import Path
 
-from vmpin import bench, compiled
+from vmpin import bench, kernels
 
 #: (name, why it is here); nv from vmpin.load with a free-flyer root.
 MODELS = (
@@ -51,7 +51,7 @@ def main(argv: list[str] | None = None) -> int:
                     progress=lambda m: print(m, file=sys.stderr, flush=True))
     doc["settings"]["command"] = "python benchmarks/run.py " + " ".join(argv if argv is not None else sys.argv[1:])
     doc["settings"]["wall_s"] = round(time.monotonic() - t0, 1)
-    stem = args.name or ("bench_numpy" if doc["machine"]["backend"] == "numpy" and compiled.numba_installed()
+    stem = args.name or ("bench_numpy" if doc["machine"]["backend"] == "numpy" and kernels.numba_installed()
                          else "bench")
     args.out.mkdir(parents=True, exist_ok=True)
     json_path, png_path = args.out / f"{stem}.json", args.out / f"{stem.replace('bench', 'scaling')}.png"

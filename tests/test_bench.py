@@ -20,11 +20,12 @@ import pytest
 
 import vmpin
 from conftest import rel, robot
-from vmpin import bench, bench_peers, compiled
+from vmpin import bench, bench_peers, kernels
 from vmpin.cli import main
 from vmpin.formulations.links import LinkKinematics
 from vmpin.state import StateSpace
 from vmpin.formulations.velocity_change import congruence
+from vmpin.kernels import link_sums as link_kernels, velocity_change as velocity_kernels
 from vmpin.spatial import force_cross, hat, momentum_skew, motion_cross
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -230,7 +231,7 @@ def test_coriolis_identities_relating_pinocchio_and_the_paper(fast_robot):
 
 
 # --- compiled kernels (numba, optional) against the numpy route ------------------------------------
-needs_numba = pytest.mark.skipif(not compiled.ENABLED, reason="numba not installed: the numpy route is in use")
+needs_numba = pytest.mark.skipif(not kernels.ENABLED, reason="numba not installed: the numpy route is in use")
 
 
 @needs_numba
@@ -242,7 +243,7 @@ def test_compiled_link_sums_equal_the_numpy_route(fast_robot):
     for q, v in _states(fast_robot.formulation("body")):
         Tb = mixed.base_transform(q)
         Td = mixed.base_transform_dot(q, mixed.from_pinocchio(q, v)[1])
-        for kind in (compiled.BODY, compiled.NEWTON_EULER, compiled.MDOT_HALF):
+        for kind in (link_kernels.BODY, link_kernels.NEWTON_EULER, link_kernels.MDOT_HALF):
             assert rel(fast.sums(q, v, kind), slow.sums(q, v, kind)) <= 1e-12
             assert rel(fast.sums(q, v, kind, Tb, Td), slow.sums(q, v, kind, Tb, Td)) <= 1e-12
 
@@ -266,9 +267,9 @@ def test_compiled_state_and_base_kernels_equal_the_python_ones(fast_robot):
         M = pin.crba(f.model, f.model.createData(), f.pinocchio_configuration(q))
         Tb = f.base_transform(q)
         expected = congruence(M.copy(), Tb)
-        np.testing.assert_allclose(compiled.congruence_symmetric(M, Tb), 0.5 * (expected + expected.T),
+        np.testing.assert_allclose(velocity_kernels.congruence_symmetric(M, Tb), 0.5 * (expected + expected.T),
                                    rtol=1e-14, atol=1e-14 * np.abs(M).max())
-        np.testing.assert_allclose(compiled.body_velocity(Tb, v), np.r_[Tb @ v[:6], v[6:]], rtol=1e-15, atol=1e-15)
+        np.testing.assert_allclose(velocity_kernels.body_velocity(Tb, v), np.r_[Tb @ v[:6], v[6:]], rtol=1e-15, atol=1e-15)
 
     bad, v = f.random_state(rng)
     bad[0] = np.nan

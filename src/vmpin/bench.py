@@ -264,16 +264,16 @@ def machine() -> dict[str, Any]:
                                 capture_output=True, text=True, timeout=5).stdout.strip() or "unknown"
     except (OSError, subprocess.SubprocessError):
         commit = "unknown"
-    from . import __version__, compiled
+    from . import __version__, kernels
 
     try:
         import numba
-        numba_version = numba.__version__ if compiled.ENABLED else None
+        numba_version = numba.__version__ if kernels.ENABLED else None
     except ImportError:
         numba_version = None
     return {"cpu": cpu, "cores": os.cpu_count(), "python": platform.python_version(), "pin": pin.__version__,
             "numpy": np.__version__, "vmpin": __version__, "vmpin_commit": commit,
-            "backend": compiled.backend(), "numba": numba_version,
+            "backend": kernels.backend(), "numba": numba_version,
             "load_average": [round(x, 2) for x in os.getloadavg()] if hasattr(os, "getloadavg") else None}
 
 

@@ -34,9 +34,9 @@ def _finite(x: np.ndarray) -> bool:
     overflowing one only sends a finite x down the slow path)."""
     global _all_finite
     if _all_finite is None:
-        from . import compiled            # imported on first use: ``import vmpin`` stays light
+        from .kernels import states as kernels   # imported on first use: ``import vmpin`` stays light
 
-        _all_finite = compiled.all_finite if compiled.ENABLED else (lambda a: math.isfinite(a.sum()))
+        _all_finite = kernels.all_finite if kernels.ENABLED else (lambda a: math.isfinite(a.sum()))
     return _all_finite(x)
 
 
@@ -103,9 +103,9 @@ class StateSpace:
         self._unit_spread[-1] = 1.0 - self._unit_groups[:-1].sum(axis=0)
         self._last_key: bytes | None = None
         self._last_q = np.zeros(0)
-        from . import compiled
+        from .kernels import states as kernels
 
-        self._normalize = compiled.normalize_units if compiled.ENABLED else None
+        self._normalize = kernels.normalize_units if kernels.ENABLED else None
         self._group_ptr = np.concatenate([[0], np.cumsum([len(row) for row in groups])]).astype(np.int64)
         self._group_idx = np.array([i for row in groups for i in row], dtype=np.int64)
         self._scratch = np.empty(model.nq)

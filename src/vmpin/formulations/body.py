@@ -19,7 +19,7 @@ from __future__ import annotations
 import numpy as np
 import pinocchio as pin
 
-from .. import compiled
+from ..kernels import link_sums as kernels
 from ..spatial import momentum_skew
 from .base import Expected, Formulation
 from .links import LinkKinematics, LinkState
@@ -96,8 +96,8 @@ class BodyFormulation(Formulation):
     # --- fast route: world-frame link sums (links.py), optionally after a velocity change --
     #: ``B_i`` of ``C = sum_i J_i^T (oI_i dJ_i - B_i J_i)`` in the world frame (links.py):
     #: ``P_i^T I_i Pdot_i = J_i^T oI_i (dJ_i - (nu_i x) J_i)`` and ``X_i^T W(h_i) X_i = W(X_i^T h_i)``,
-    #: so eq. (7) is ``B_i = oI_i (nu_i x) + W(oI_i nu_i)`` (``compiled.BODY``).
-    link_kind = compiled.BODY
+    #: so eq. (7) is ``B_i = oI_i (nu_i x) + W(oI_i nu_i)`` (``kernels.link_sums.BODY``).
+    link_kind = kernels.BODY
 
     def coriolis_in(self, q: np.ndarray, v: np.ndarray, Tb: np.ndarray | None = None,
                     Tb_dot: np.ndarray | None = None) -> np.ndarray:
@@ -112,7 +112,7 @@ class BodyFormulation(Formulation):
                        Tb_dot: np.ndarray | None = None) -> np.ndarray:
         """Mdot ``= A + A^T`` with ``A = sum P_i^T I_i Pdot_i = sum J_i^T oI_i (dJ_i - (nu_i x) J_i)``
         (with ``Tb``: the Mdot of ``T^T M T``)."""
-        A = self.kinematics.sums(q, v, compiled.MDOT_HALF, Tb, Tb_dot)
+        A = self.kinematics.sums(q, v, kernels.MDOT_HALF, Tb, Tb_dot)
         if Tb is not None and self._base_armature is not None:
             A[:6, :6] += Tb.T @ (self._base_armature[:, None] * Tb_dot)
         return A + A.T

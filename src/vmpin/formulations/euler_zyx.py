@@ -25,7 +25,7 @@ import math
 import numpy as np
 import pinocchio as pin
 
-from .. import compiled
+from ..kernels import euler_zyx as kernels
 from ..errors import SingularConfiguration
 from ..spatial import hat
 from ..state import ROUND_OFF, UNIT_TOLERANCE, as_vector
@@ -66,9 +66,9 @@ class EulerZYXFormulation(VelocityChange):
 
     def _checked(self, q: object) -> tuple[np.ndarray, np.ndarray]:
         """A copy of the checked ``q`` and its Pinocchio q (one compiled call with numba)."""
-        if compiled.ENABLED and type(q) is np.ndarray and q.dtype == np.float64 and q.shape == (self.nq,):
+        if kernels.ENABLED and type(q) is np.ndarray and q.dtype == np.float64 and q.shape == (self.nq,):
             q_copy, q_pin = np.empty(self.nq), np.empty(self.nq + 1)
-            if compiled.euler_zyx_configuration(q, q_copy, q_pin):
+            if kernels.euler_zyx_configuration(q, q_copy, q_pin):
                 self.space.check_q(q_pin, "Pinocchio q of this euler-zyx q")
                 return q_copy, q_pin
         q = as_vector(q, self.nq, "q")
@@ -137,14 +137,14 @@ class EulerZYXFormulation(VelocityChange):
 
     def _prepare(self, q: object) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """As ``VelocityChange._prepare``, with numba in one compiled call plus the joint check."""
-        if not (compiled.ENABLED and type(q) is np.ndarray and q.dtype == np.float64 and q.shape == (self.nq,)):
+        if not (kernels.ENABLED and type(q) is np.ndarray and q.dtype == np.float64 and q.shape == (self.nq,)):
             return super()._prepare(q)
         key = q.tobytes()
         if key == self._prepared_key:
             return self._prepared
         q_copy, q_pin, Tb = np.empty(self.nq), np.empty(self.nq + 1), np.empty((6, 6))
         space = self.space
-        if not compiled.euler_zyx_checked(q, q_copy, q_pin, Tb, space._group_ptr, space._group_idx, space._scratch,
+        if not kernels.euler_zyx_checked(q, q_copy, q_pin, Tb, space._group_ptr, space._group_idx, space._scratch,
                                           UNIT_TOLERANCE, ROUND_OFF):
             return super()._prepare(q)                  # says what is wrong
         self._prepared_key, self._prepared = key, (q_copy, q_pin, Tb)
@@ -152,24 +152,24 @@ class EulerZYXFormulation(VelocityChange):
 
     def _velocity_state(self, q: object, v: object):
         q, q_pin, Tb = self._prepare(q)
-        if compiled.ENABLED and type(v) is np.ndarray and v.dtype == np.float64 and v.shape == (self.nv,):
+        if kernels.ENABLED and type(v) is np.ndarray and v.dtype == np.float64 and v.shape == (self.nv,):
             v_body, Tb_dot = np.empty(self.nv), np.empty((6, 6))
-            if compiled.euler_zyx_velocity(q, v, Tb, v_body, Tb_dot):
+            if kernels.euler_zyx_velocity(q, v, Tb, v_body, Tb_dot):
                 return q_pin, v_body, Tb, Tb_dot
         return super()._velocity_state(q, v)
 
     def _base_transform(self, q: np.ndarray) -> np.ndarray:
-        if not compiled.ENABLED:
+        if not kernels.ENABLED:
             return self.base_transform(q)
         Tb = np.empty((6, 6))
-        compiled.euler_zyx_base(float(q[3]), float(q[4]), float(q[5]), _NO_RATES, False, Tb, Tb)
+        kernels.euler_zyx_base(float(q[3]), float(q[4]), float(q[5]), _NO_RATES, False, Tb, Tb)
         return Tb
 
     def _base_transform_dot(self, q: np.ndarray, v: np.ndarray) -> np.ndarray:
-        if not compiled.ENABLED:
+        if not kernels.ENABLED:
             return self.base_transform_dot(q, v)
         Tb, Td = np.empty((6, 6)), np.empty((6, 6))
-        compiled.euler_zyx_base(float(q[3]), float(q[4]), float(q[5]), v, True, Tb, Td)
+        kernels.euler_zyx_base(float(q[3]), float(q[4]), float(q[5]), v, True, Tb, Td)
         return Td
 
     def from_pinocchio(self, q, v):

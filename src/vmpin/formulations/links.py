@@ -30,7 +30,7 @@ from dataclasses import dataclass
 import numpy as np
 import pinocchio as pin
 
-from .. import compiled
+from ..kernels import link_sums as kernels
 from ..spatial import MOMENTUM_SKEW_MAP, MOTION_CROSS_MAP, motion_cross
 
 #: Name prefix of the probe joints (never part of a user's model).
@@ -211,7 +211,7 @@ class LinkKinematics:
     def sums(self, q: np.ndarray, v: np.ndarray, kind: int, Tb: np.ndarray | None = None,
              Tb_dot: np.ndarray | None = None) -> np.ndarray:
         """``sum_i J_i'^T (oI_i dJ_i' - B_i J_i')`` (nv x nv, a new array) at a checked state, with
-        ``B_i`` of ``kind`` (``vmpin.compiled.BODY``, ``NEWTON_EULER``, ``MDOT_HALF``) and
+        ``B_i`` of ``kind`` (``vmpin.kernels.link_sums.BODY``, ``NEWTON_EULER``, ``MDOT_HALF``) and
         ``J' = J T`` for ``T = blockdiag(Tb, I)``: one compiled call when numba is there,
         else :meth:`world` + :meth:`link_sum`. ``v`` is Pinocchio's (body) velocity."""
         if self._compiled is not None:
@@ -222,9 +222,9 @@ class LinkKinematics:
             return self._compiled(Ja, dJa, v, self._kernel_ints, self._kernel_scale, kind, Tb, Tb_dot,
                                   self._kernel_work, out)
         world = self.world(q, v)
-        if kind == compiled.BODY:
+        if kind == kernels.BODY:
             B = world.cross + world.skew
-        elif kind == compiled.NEWTON_EULER:
+        elif kind == kernels.NEWTON_EULER:
             B = world.cross + world.cross.transpose(0, 2, 1)
         else:
             B = world.cross
@@ -239,8 +239,8 @@ class LinkKinematics:
         return self.link_sum(np.negative(B), JL, JR)
 
     def _build_compiled(self) -> None:
-        """Arguments of :func:`vmpin.compiled.link_sums` (None without numba)."""
-        self._compiled = compiled.link_sums if compiled.ENABLED else None
+        """Arguments of :func:`vmpin.kernels.link_sums.link_sums` (None without numba)."""
+        self._compiled = kernels.link_sums if kernels.ENABLED else None
         model, n, nv = self.model, self.n, self.nv
         parent = np.array([model.parents[i] - 1 for i in self.links], dtype=np.int64)
         owner = np.zeros(nv, dtype=np.int64)
@@ -254,8 +254,8 @@ class LinkKinematics:
         sup_idx = np.concatenate(support).astype(np.int64) if n else np.zeros(0, dtype=np.int64)
         first = (nv + 3 * np.arange(n)).astype(np.int64)
         self._kernel_scale = np.ascontiguousarray(self._x_scale[:, :, 5])   # sqrt(m, m, m, l1, l2, l3)
-        self._kernel_work = np.empty(compiled.work_size(n, nv))
-        self._kernel_ints = compiled.pack_links(n, nv, first, parent, owner, own_start, own_end, sup_ptr, sup_idx)
+        self._kernel_work = np.empty(kernels.work_size(n, nv))
+        self._kernel_ints = kernels.pack_links(n, nv, first, parent, owner, own_start, own_end, sup_ptr, sup_idx)
 
     def world(self, q: np.ndarray, v: np.ndarray) -> WorldLinks:
         """World-frame quantities at ``(q, v)`` (checked), recomputed only when the state changes."""

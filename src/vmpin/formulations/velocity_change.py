@@ -16,7 +16,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .. import compiled
+from ..kernels import velocity_change as kernels
 from .base import Formulation
 from .body import BodyFormulation
 
@@ -66,8 +66,8 @@ class VelocityChange(Formulation):
     def inertia(self, q: np.ndarray) -> np.ndarray:
         _, q_pin, Tb = self._prepare(q)
         M = self.body.inertia_unchecked(q_pin)          # a fresh array: transformed in place
-        if compiled.ENABLED:
-            return compiled.congruence_symmetric(M, Tb)
+        if kernels.ENABLED:
+            return kernels.congruence_symmetric(M, Tb)
         M[:, :6] = M[:, :6] @ Tb
         M[:6, :] = Tb.T @ M[:6, :]
         return symmetric(M)
@@ -106,8 +106,8 @@ class VelocityChange(Formulation):
         """Checked ``q``, ``v``, the base block ``T_b``, Pinocchio's q and the body velocity."""
         q, q_pin, Tb = self._prepare(q)
         v = self.check_v(v)
-        if compiled.ENABLED:
-            return q, v, Tb, q_pin, compiled.body_velocity(Tb, v)
+        if kernels.ENABLED:
+            return q, v, Tb, q_pin, kernels.body_velocity(Tb, v)
         v_body = v.copy()
         v_body[:6] = Tb @ v[:6]
         return q, v, Tb, q_pin, v_body

@@ -1,0 +1,128 @@
+"""Compiled Euler-angle maps (numba); twin of ``vmpin/formulations/euler_zyx.py``
+(``pinocchio_configuration``, ``base_transform``, ``base_transform_dot`` and the state
+check in one call), used there on the hot path when :data:`vmpin.kernels.ENABLED`.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from . import ENABLED, njit
+
+if ENABLED:
+    from .states import normalize_units
+
+    @njit(cache=True, nogil=True)
+    def euler_zyx_base(roll, pitch, yaw, v, with_dot, Tb, Tb_dot):  # pragma: no cover - compiled
+        """euler_zyx.py's ``T_b = blockdiag(R^T, T_Theta^-1)`` (R = Rz Ry Rx) and, when
+        ``with_dot``, ``d/dt T_b = blockdiag(-hat(omega_b) R^T, d/dt T_Theta^-1)`` along ``v``."""
+        sf, cf = np.sin(roll), np.cos(roll)
+        st, ct = np.sin(pitch), np.cos(pitch)
+        sy, cy = np.sin(yaw), np.cos(yaw)
+        for r in range(6):
+            for c in range(6):
+                Tb[r, c] = 0.0
+        # R^T, R = Rz(yaw) Ry(pitch) Rx(roll)
+        Tb[0, 0] = cy * ct
+        Tb[1, 0] = cy * st * sf - sy * cf
+        Tb[2, 0] = cy * st * cf + sy * sf
+        Tb[0, 1] = sy * ct
+        Tb[1, 1] = sy * st * sf + cy * cf
+        Tb[2, 1] = sy * st * cf - cy * sf
+        Tb[0, 2] = -st
+        Tb[1, 2] = ct * sf
+        Tb[2, 2] = ct * cf
+        Tb[3, 3] = 1.0
+        Tb[3, 5] = -st
+        Tb[4, 4] = cf
+        Tb[4, 5] = sf * ct
+        Tb[5, 4] = -sf
+        Tb[5, 5] = cf * ct
+        if not with_dot:
+            return
+        for r in range(6):
+            for c in range(6):
+                Tb_dot[r, c] = 0.0
+        w0 = v[3] + Tb[3, 5] * v[5]              # omega_b = T_Theta^-1 rates
+        w1 = Tb[4, 4] * v[4] + Tb[4, 5] * v[5]
+        w2 = Tb[5, 4] * v[4] + Tb[5, 5] * v[5]
+        for c in range(3):                       # -hat(omega_b) R^T
+            a0, a1, a2 = Tb[0, c], Tb[1, c], Tb[2, c]
+            Tb_dot[0, c] = -(-w2 * a1 + w1 * a2)
+            Tb_dot[1, c] = -(w2 * a0 - w0 * a2)
+            Tb_dot[2, c] = -(-w1 * a0 + w0 * a1)
+        dr, dp = v[3], v[4]
+        Tb_dot[3, 5] = -ct * dp
+        Tb_dot[4, 4] = -sf * dr
+        Tb_dot[4, 5] = cf * ct * dr - sf * st * dp
+        Tb_dot[5, 4] = -cf * dr
+        Tb_dot[5, 5] = -sf * ct * dr - cf * st * dp
+
+    @njit(cache=True, nogil=True)
+    def euler_zyx_configuration(q, q_copy, q_pin):  # pragma: no cover - compiled
+        """euler_zyx.py's Pinocchio q: ``[x y z, quaternion (x y z w) of Rz Ry Rx, joints]``
+        with the sign ``pin.Quaternion(R)`` gives it, and a copy of ``q``. False when an entry
+        is not finite."""
+        for i in range(q.shape[0]):
+            if not np.isfinite(q[i]):
+                return False
+            q_copy[i] = q[i]
+        hr, hp, hy = 0.5 * q[3], 0.5 * q[4], 0.5 * q[5]
+        sr, cr, sp, cp, sy, cy = np.sin(hr), np.cos(hr), np.sin(hp), np.cos(hp), np.sin(hy), np.cos(hy)
+        q_pin[0], q_pin[1], q_pin[2] = q[0], q[1], q[2]
+        q_pin[3] = sr * cp * cy - cr * sp * sy
+        q_pin[4] = cr * sp * cy + sr * cp * sy
+        q_pin[5] = cr * cp * sy - sr * sp * cy
+        q_pin[6] = cr * cp * cy + sr * sp * sy
+        # the sign Eigen's matrix-to-quaternion picks: w > 0 if trace > 0, else the component
+        # of the largest diagonal entry of R > 0
+        d0 = np.cos(q[5]) * np.cos(q[4])
+        d1 = np.sin(q[5]) * np.sin(q[4]) * np.sin(q[3]) + np.cos(q[5]) * np.cos(q[3])
+        d2 = np.cos(q[4]) * np.cos(q[3])
+        if d0 + d1 + d2 > 0:
+            k = 6
+        elif d0 >= d1 and d0 >= d2:
+            k = 3
+        elif d1 >= d2:
+            k = 4
+        else:
+            k = 5
+        if q_pin[k] < 0:
+            for i in range(3, 7):
+                q_pin[i] = -q_pin[i]
+        for i in range(6, q.shape[0]):
+            q_pin[i + 1] = q[i]
+        return True
+
+    @njit(cache=True, nogil=True)
+    def euler_zyx_prepare(q, q_copy, q_pin, Tb):  # pragma: no cover - compiled
+        """:func:`euler_zyx_configuration` and ``T_b`` (:func:`euler_zyx_base`) in one call."""
+        if not euler_zyx_configuration(q, q_copy, q_pin):
+            return False
+        euler_zyx_base(q[3], q[4], q[5], q[:6], False, Tb, Tb)
+        return True
+
+    @njit(cache=True, nogil=True)
+    def euler_zyx_velocity(q, v, Tb, v_body, Tb_dot):  # pragma: no cover - compiled
+        """``v_body = T v`` and ``d/dt T_b`` along ``v`` for a checked euler-zyx ``q``, ``T_b`` of
+        it; False when ``v`` has a non-finite entry."""
+        for i in range(v.shape[0]):
+            if not np.isfinite(v[i]):
+                return False
+            v_body[i] = v[i]
+        for r in range(6):
+            acc = 0.0
+            for k in range(6):
+                acc += Tb[r, k] * v[k]
+            v_body[r] = acc
+        scratch = np.empty((6, 6))
+        euler_zyx_base(q[3], q[4], q[5], v, True, scratch, Tb_dot)
+        return True
+
+    @njit(cache=True, nogil=True)
+    def euler_zyx_checked(q, q_copy, q_pin, Tb, group_ptr, group_idx, scratch, tolerance, round_off):  # pragma: no cover
+        """:func:`euler_zyx_prepare` plus :func:`normalize_units` on the Pinocchio q (the joints'
+        unit groups) in one call: True when ``q`` is a valid state."""
+        if not euler_zyx_prepare(q, q_copy, q_pin, Tb):
+            return False
+        return normalize_units(q_pin, scratch, group_ptr, group_idx, tolerance, round_off) == -1
