@@ -14,7 +14,7 @@ import pytest
 
 import vmpin
 from conftest import robot
-from vmpin.check import check
+from vmpin.checks import check
 from vmpin.formulations.links import LinkKinematics
 from vmpin.spatial import momentum_skew
 
@@ -67,7 +67,7 @@ def test_report_json_schema_and_text():
 
 def test_json_has_no_infinity_for_a_singular_M():
     """cond(M) is inf where sigma_min is exactly 0; JSON has no infinity, so it becomes null."""
-    from vmpin.check import _finite
+    from vmpin.checks.report import _finite
 
     assert _finite({"cond": float("inf"), "x": [np.nan, np.float64(2.0), np.int64(3)], "ok": np.bool_(True)}) \
         == {"cond": None, "x": [None, 2.0, 3], "ok": True}

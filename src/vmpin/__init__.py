@@ -25,7 +25,7 @@ from .formulations import FORMULATIONS, Expected, Formulation, FormulationProtoc
 from .robot import Robot
 from .loading import load
 from .mount import mount
-from .check import Report, check
+from .checks import Report, check
 
 __version__ = "0.1.0"
 

@@ -32,7 +32,7 @@ from typing import Any
 import numpy as np
 import pinocchio as pin
 
-from .boundedness import sample_extremes
+from .checks.boundedness import sample_extremes
 from .loading import load
 from .robot import Robot
 

@@ -6,7 +6,7 @@ import argparse
 import json
 import sys
 
-from ..check import DEFAULT_SAMPLES, check
+from ..checks import DEFAULT_SAMPLES, check
 from ..cli import ExitCode
 from ..progress import progress_printer
 from ..loading import load
@@ -35,7 +35,7 @@ def run(args: argparse.Namespace) -> int:
     report = check(robot, args.formulation, samples=args.samples, seed=args.seed, refine=not args.no_refine,
                    progress=progress_printer("check " + robot.name) if show else None)
     if args.plot:
-        from ..report import plot_report
+        from ..checks.plot import plot_report
 
         plot_report(report, args.plot)
     if args.json:

@@ -26,8 +26,8 @@ from typing import Any
 
 import numpy as np
 
-from .formulations.base import pinocchio_unbounded_coordinates
-from .properties import GROWTH_FACTOR, SINGULAR_TOL
+from ..formulations.base import pinocchio_unbounded_coordinates
+from .tolerances import GROWTH_FACTOR, SINGULAR_TOL
 
 DISTANCES = (1.0, 10.0, 100.0, 1000.0)
 _GRID = np.linspace(-np.pi, np.pi, 25)

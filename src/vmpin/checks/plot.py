@@ -1,52 +1,14 @@
-"""Human-readable output of a check: the table, and the optional plot."""
+"""The optional plot of a check (``vmpin check --plot``): sigma(M) against the base pitch,
+and the skew residual of each formulation. Needs matplotlib (extra ``plot``)."""
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING
+from typing import Any
 
 import numpy as np
 import pinocchio as pin
 
-from .errors import VmpinError
-
-if TYPE_CHECKING:
-    from .check import Report
-
-
-def _mark(holds: bool) -> str:
-    return "yes" if holds else "NO"
-
-
-def format_report(report: Report) -> str:
-    r = report.robot
-    lines = [f"{r.name}: nq={r.nq} nv={r.nv}, {len(r.links)} links, {r.mass:.4g} kg  "
-             f"(source {r.source}; {report.samples} samples, seed {report.seed})", ""]
-    head = f"{'formulation':<14} {'paper':<16} {'consistent':<14} {'bounded (P1)':<14} {'skew (P2)':<14} " \
-           f"{'|Ma+Cv-tau|':>11} {'|N+N^T|':>9} {'d1':>9} {'d2':>9}  verdict"
-    lines += [head, "-" * len(head)]
-    for name, fr in report.formulations.items():
-        e, m = fr.expected, fr.measured
-        cells = [f"{_mark(m.consistent)} (exp {_mark(e.consistent)})", f"{_mark(m.bounded)} (exp {_mark(e.bounded)})",
-                 f"{_mark(m.skew)} (exp {_mark(e.skew)})"]
-        if fr.user:
-            cells = [_mark(m.consistent), _mark(m.bounded), _mark(m.skew)]
-        verdict = "as predicted" if fr.ok and not fr.user else ("holds" if fr.ok else
-                                                                ("FAILS" if fr.user else "UNEXPECTED"))
-        lines.append(f"{name:<14} {fr.section[:16]:<16} {cells[0]:<14} {cells[1]:<14} {cells[2]:<14} "
-                     f"{fr.consistency.max_rel_error:>11.1e} {fr.skew.max_rel_residual:>9.1e} "
-                     f"{fr.bounded.d1:>9.2e} {fr.bounded.d2:>9.2e}  {verdict}")
-    lines += ["", "Property 1 (bounded M), why:"]
-    for name, fr in report.formulations.items():
-        why = f" [prediction: {fr.expected_reason}]" if fr.expected_reason else ""
-        lines.append(f"  {name}: {fr.bounded.reason}{why}")
-    lines += ["", f"tolerances: consistency {_first(report, 'consistency')}, skew {_first(report, 'skew')}, "
-              f"singular M below sigma_min/sigma_max = 1e-10",
-              "everything as predicted" if report.ok else "SOME VERDICTS DIFFER FROM THE PREDICTION"]
-    return "\n".join(lines)
-
-
-def _first(report: Report, what: str) -> str:
-    return ", ".join(sorted({f"{getattr(fr, what).tolerance:g}" for fr in report.formulations.values()}))
+from ..errors import VmpinError
 
 
 def with_pitch(q_pin: np.ndarray, pitch: float) -> np.ndarray:
@@ -57,7 +19,7 @@ def with_pitch(q_pin: np.ndarray, pitch: float) -> np.ndarray:
     return q
 
 
-def plot_report(report: Report, path: str, pitches: np.ndarray | None = None) -> None:
+def plot_report(report: Any, path: str, pitches: np.ndarray | None = None) -> None:
     """sigma_min and sigma_max of M against base pitch (log scale, singular pitches marked),
     and the skew residual of each formulation."""
     try:

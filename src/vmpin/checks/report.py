@@ -1,0 +1,112 @@
+"""The result of ``vmpin.check``: a :class:`Report` of one :class:`FormulationReport` per
+formulation (the predicted verdicts beside the measured ones), and its JSON document.
+
+The table (``str(report)``) is written by ``text.py``.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from ..formulations.base import Expected
+from ..robot import Robot
+from .text import format_report
+
+#: The checks whose verdicts the paper's table predicts (:attr:`FormulationReport.measured`).
+PAPER_CHECKS = ("consistency", "bounded", "skew")
+
+
+def state_record(q: np.ndarray, v: np.ndarray | None = None) -> dict[str, list[float]]:
+    """A state as a report keeps it (the worst state of a check)."""
+    out = {"q": np.asarray(q, dtype=float).tolist()}
+    if v is not None:
+        out["v"] = np.asarray(v, dtype=float).tolist()
+    return out
+
+
+@dataclass
+class FormulationReport:
+    """One formulation's results: ``checks`` maps each check's name (``run.CHECKS``) to its
+    result (``holds``, ``to_dict()``); the paper's three are also attributes."""
+
+    name: str
+    section: str
+    summary: str
+    expected: Expected
+    checks: dict[str, Any]
+    user: bool
+    seconds: float
+    expected_reason: str = ""
+
+    @property
+    def consistency(self) -> Any:
+        return self.checks["consistency"]
+
+    @property
+    def skew(self) -> Any:
+        return self.checks["skew"]
+
+    @property
+    def bounded(self) -> Any:
+        return self.checks["bounded"]
+
+    @property
+    def measured(self) -> Expected:
+        return Expected(self.consistency.holds, self.bounded.holds, self.skew.holds)
+
+    @property
+    def ok(self) -> bool:
+        """Built-in: measured verdicts equal the predicted ones. User: everything holds.
+        A check the paper does not predict must hold in both cases."""
+        others = all(r.holds for name, r in self.checks.items() if name not in PAPER_CHECKS)
+        return others and self.measured == (Expected(True, True, True) if self.user else self.expected)
+
+    def to_dict(self) -> dict[str, Any]:
+        return {"section": self.section, "summary": self.summary, "user": self.user,
+                "expected": vars(self.expected) | ({"reason": self.expected_reason} if self.expected_reason else {}),
+                "measured": vars(self.measured), "ok": self.ok,
+                **{name: result.to_dict() for name, result in self.checks.items()}, "seconds": self.seconds}
+
+
+@dataclass
+class Report:
+    robot: Robot
+    seed: int
+    samples: int
+    formulations: dict[str, FormulationReport]
+
+    @property
+    def ok(self) -> bool:
+        return all(r.ok for r in self.formulations.values())
+
+    def to_dict(self) -> dict[str, Any]:
+        """The JSON document of ``vmpin check --json``; non-finite numbers (cond(M) of a
+        singular M) become ``None``, since JSON has no infinity."""
+        return _finite(self._dict())
+
+    def _dict(self) -> dict[str, Any]:
+        r = self.robot
+        return {"model": {"name": r.name, "source": r.source, "nq": r.nq, "nv": r.nv, "links": r.links,
+                          "mass": r.mass},
+                "seed": self.seed, "samples": self.samples, "ok": self.ok,
+                "formulations": {name: fr.to_dict() for name, fr in self.formulations.items()}}
+
+    def __str__(self) -> str:
+        return format_report(self)
+
+
+def _finite(obj: Any) -> Any:
+    if isinstance(obj, dict):
+        return {k: _finite(v) for k, v in obj.items()}
+    if isinstance(obj, (list, tuple)):
+        return [_finite(v) for v in obj]
+    if isinstance(obj, (float, np.floating)):
+        return float(obj) if np.isfinite(obj) else None
+    if isinstance(obj, np.integer):
+        return int(obj)
+    if isinstance(obj, np.bool_):
+        return bool(obj)
+    return obj

@@ -1,0 +1,106 @@
+"""``vmpin.check``: every formulation's consistency, Property 2 and Property 1, judged.
+
+For each formulation the report holds what the theory predicts (the paper's
+table, ``prediction.py``) beside what was measured. The checks run are those of
+:data:`CHECKS`; adding a check is one file in ``checks/`` (a function whose result has
+``holds`` and ``to_dict()``) and one line there.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable, Iterable, Sequence
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from ..errors import InvalidFormulation, UnknownFormulation
+from ..formulations.base import Formulation
+from ..loading import load
+from ..robot import Robot
+from .boundedness import boundedness
+from .consistency import consistency
+from .prediction import expected_for
+from .report import FormulationReport, Report
+from .skew import skew
+
+DEFAULT_SAMPLES = 100
+_PROTOCOL = ("name", "nq", "nv", "inertia", "coriolis", "random_state", "to_pinocchio", "integrate",
+             "velocity_transform")
+
+
+@dataclass
+class Run:
+    """What the checks of one formulation share: the robot, the sampled states, the generator
+    that drew them (consistency continues it), and the options."""
+
+    robot: Robot
+    states: list[tuple[np.ndarray, np.ndarray]]
+    rng: np.random.Generator
+    seed: int
+    index: int
+    samples: int
+    refine: bool
+
+    def generator(self, k: int) -> np.random.Generator:
+        """A generator of a check's own (``k`` >= 1): adding a check changes no other's numbers."""
+        return np.random.default_rng([self.seed, self.index, k])
+
+
+#: The checks run on every formulation, in the report's order: name -> ``(f, run) -> result``.
+CHECKS: dict[str, Callable[[Any, Run], Any]] = {
+    "consistency": lambda f, run: consistency(f, run.robot, run.states, run.rng),
+    "skew": lambda f, run: skew(f, run.states),
+    "bounded": lambda f, run: boundedness(f, run.robot, run.generator(1), run.samples, refine=run.refine),
+}
+
+
+def check(robot: Robot | str, formulations: Iterable[str | Any] | None = None, *, samples: int = DEFAULT_SAMPLES,
+          seed: int = 0, refine: bool = True, progress: Callable[[str, int, int], None] | None = None) -> Report:
+    """Check ``formulations`` (names, formulation objects, or :class:`UserFormulation`) of ``robot``."""
+    robot = load(robot)
+    if isinstance(samples, bool) or not isinstance(samples, (int, np.integer)) or samples < 1:
+        raise InvalidFormulation(f"samples must be a positive integer, got {samples!r}")
+    chosen = _resolve(robot, formulations)
+    results: dict[str, FormulationReport] = {}
+    for index, f in enumerate(chosen):
+        if progress:
+            progress(f.name, index, len(chosen))
+        start = time.perf_counter()
+        # One generator per formulation and purpose: adding a formulation changes no other's numbers.
+        rng = np.random.default_rng([seed, index])
+        states = [f.random_state(rng) for _ in range(samples)]
+        run = Run(robot, states, rng, seed, index, samples, refine)
+        checks = {name: fn(f, run) for name, fn in CHECKS.items()}
+        expected, why = expected_for(f, robot)
+        results[f.name] = FormulationReport(f.name, getattr(f, "section", "user"), getattr(f, "summary", ""),
+                                            expected, checks, not isinstance(f, Formulation),
+                                            time.perf_counter() - start, why)
+    if progress:
+        progress("", len(chosen), len(chosen))
+    return Report(robot, seed, samples, results)
+
+
+def _resolve(robot: Robot, formulations: Iterable[str | Any] | None) -> Sequence[Any]:
+    if formulations is None:
+        return [robot.formulation(name) for name in robot.formulations()]
+    if isinstance(formulations, str):
+        formulations = [formulations]
+    chosen, names = [], set()
+    for item in formulations:
+        if isinstance(item, str):
+            f = robot.formulation(item)
+        else:
+            missing = [attr for attr in _PROTOCOL if not hasattr(item, attr)]
+            if missing:
+                raise InvalidFormulation(f"{type(item).__name__} lacks {', '.join(missing)} of the formulation "
+                                         "protocol (wrap plain functions in vmpin.UserFormulation)")
+            f = item
+        if f.name in names:
+            raise UnknownFormulation(f"formulation '{f.name}' given twice", name=f.name)
+        names.add(f.name)
+        chosen.append(f)
+    if not chosen:
+        raise UnknownFormulation("no formulation to check")
+    return chosen
