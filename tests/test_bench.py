@@ -20,7 +20,8 @@ import pytest
 
 import vmpin
 from conftest import rel, robot
-from vmpin import bench, bench_peers, kernels
+from vmpin import bench, kernels
+from vmpin.bench import peers as bench_peers
 from vmpin.cli import main
 from vmpin.formulations.links import LinkKinematics
 from vmpin.state import StateSpace
