@@ -1,15 +1,16 @@
 """Command-line interface: ``vmpin models | check | bench | view``.
 
 Each subcommand lives in ``vmpin/commands/<name>.py`` and exposes
-``add_arguments(parser)`` and ``run(args) -> int``. This file only wires them,
-and turns errors into exit codes: a :class:`VmpinError` prints one line and
-returns 2, anything unexpected returns 3 (``--debug`` shows the traceback).
+``add_arguments(parser)`` and ``run(args) -> int``; the table of them and the exit
+codes are in ``vmpin/commands/__init__.py`` (``ExitCode`` is importable from here too).
+This file only wires them, and turns errors into exit codes: a :class:`VmpinError`
+prints one line and returns 2, anything unexpected returns 3 (``--debug`` shows the
+traceback).
 """
 
 from __future__ import annotations
 
 import argparse
-import enum
 import importlib
 import importlib.util
 import sys
@@ -17,23 +18,10 @@ import traceback
 import warnings
 from collections.abc import Sequence
 
+from .commands import COMMANDS, ExitCode
 from .errors import VmpinError
 
-COMMANDS = {
-    "models": "list the models vmpin can load",
-    "check": "check Property 1 (bounded M) and Property 2 (skew Mdot - 2C) per formulation",
-    "bench": "time every formulation beside the raw Pinocchio calls",
-    "view": "show a robot and its singular configurations in a browser (meshcat)",
-}
-
-
-class ExitCode(enum.IntEnum):
-    """Public exit codes of the ``vmpin`` command."""
-
-    OK = 0            #: ran, and everything asked for holds
-    FAILED = 1        #: ran, and a checked property or target does not hold
-    BAD_INPUT = 2     #: bad input or usage (argparse uses 2 as well)
-    INTERNAL = 3      #: internal error
+__all__ = ["COMMANDS", "ExitCode", "build_parser", "main"]
 
 
 def build_parser() -> argparse.ArgumentParser:

@@ -1,1 +1,26 @@
-"""One module per ``vmpin`` subcommand: ``add_arguments(parser)`` and ``run(args) -> int``."""
+"""One module per ``vmpin`` subcommand: ``add_arguments(parser)`` and ``run(args) -> int``.
+
+This file holds what the commands share with ``cli.py``: the table of commands
+(:data:`COMMANDS`; adding a command is one file here and one entry there) and the
+exit codes. ``progress.py`` is the progress line the commands print.
+"""
+
+from __future__ import annotations
+
+import enum
+
+COMMANDS = {
+    "models": "list the models vmpin can load",
+    "check": "check Property 1 (bounded M) and Property 2 (skew Mdot - 2C) per formulation",
+    "bench": "time every formulation beside the raw Pinocchio calls",
+    "view": "show a robot and its singular configurations in a browser (meshcat)",
+}
+
+
+class ExitCode(enum.IntEnum):
+    """Public exit codes of the ``vmpin`` command."""
+
+    OK = 0            #: ran, and everything asked for holds
+    FAILED = 1        #: ran, and a checked property or target does not hold
+    BAD_INPUT = 2     #: bad input or usage (argparse uses 2 as well)
+    INTERNAL = 3      #: internal error

@@ -14,8 +14,8 @@ import json
 import sys
 
 from .. import bench
-from ..cli import ExitCode
 from ..errors import VmpinError
+from . import ExitCode
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:

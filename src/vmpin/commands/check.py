@@ -7,9 +7,9 @@ import json
 import sys
 
 from ..checks import DEFAULT_SAMPLES, check
-from ..cli import ExitCode
-from ..progress import progress_printer
 from ..loading import load
+from . import ExitCode
+from .progress import progress_printer
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:

@@ -5,8 +5,8 @@ from __future__ import annotations
 import argparse
 import json
 
-from ..cli import ExitCode
 from ..sources import bundled_models, example_robot_data_models
+from . import ExitCode
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:

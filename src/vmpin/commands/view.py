@@ -11,8 +11,8 @@ import threading
 from collections.abc import Iterator
 from types import FrameType
 
-from ..cli import ExitCode
 from ..errors import VmpinError
+from . import ExitCode
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
