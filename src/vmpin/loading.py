@@ -20,6 +20,7 @@ from . import validate
 from .errors import InvalidModel, SingularInertia, SingularInertiaWarning, VmpinError
 from .robot import Robot
 from .sources import ModelSource, resolve
+from .state import has_free_flyer_root
 
 ROOTS = ("free-flyer", "fixed")
 MASSLESS = ("warn", "error", "lock")
@@ -94,8 +95,7 @@ def _build_model(src: ModelSource, root: str) -> pin.Model:
                 return pin.buildModelFromUrdf(str(src.path), pin.JointModelFreeFlyer())
             return pin.buildModelFromUrdf(str(src.path))
         model = pin.buildModelFromMJCF(str(src.path))
-        has_own = model.njoints > 1 and model.joints[1].shortname() == "JointModelFreeFlyer"
-        if free_flyer and not has_own:
+        if free_flyer and not has_free_flyer_root(model):
             model = pin.buildModelFromMJCF(str(src.path), pin.JointModelFreeFlyer())
         return model
     except (RuntimeError, ValueError, IndexError, KeyError) as exc:

@@ -14,6 +14,7 @@ import pinocchio as pin
 from .errors import InvalidModel, VmpinError
 from .loading import _check_inertia, load, lock_joints
 from .robot import Robot
+from .state import has_free_flyer_root
 
 
 def mount(arm: str | os.PathLike | Robot, vehicle: str | os.PathLike | Robot | Mapping[str, Any] | pin.Inertia,
@@ -31,7 +32,7 @@ def mount(arm: str | os.PathLike | Robot, vehicle: str | os.PathLike | Robot | M
     vmodel = vehicle_robot.model
     base_frame = vmodel.getFrameId(vehicle_robot.links[0])
     model = pin.appendModel(vmodel, arm_model, base_frame, placement)
-    if not (model.njoints > 1 and model.joints[1].shortname() == "JointModelFreeFlyer"):
+    if not has_free_flyer_root(model):
         raise InvalidModel("the vehicle must have a free-flyer root joint", file=vehicle_robot.source)
     arm_name = arm.name if isinstance(arm, Robot) else Path(os.fspath(arm)).stem
     label = name or f"{arm_name}_on_{vehicle_robot.name}"

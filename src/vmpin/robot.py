@@ -19,7 +19,7 @@ import pinocchio as pin
 
 from .errors import UnknownFormulation
 from .formulations import FORMULATIONS, Formulation
-from .state import StateSpace
+from .state import StateSpace, has_free_flyer_root
 
 
 class Robot:
@@ -67,7 +67,7 @@ class Robot:
 
     @property
     def has_free_flyer(self) -> bool:
-        return self.model.njoints > 1 and self.model.joints[1].shortname() == "JointModelFreeFlyer"
+        return has_free_flyer_root(self.model)
 
     @cached_property
     def state_space(self) -> StateSpace:

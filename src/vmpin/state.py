@@ -8,6 +8,11 @@ Unit-norm groups (free-flyer and spherical quaternions, the (cos, sin) pairs of
 continuous and planar joints) are renormalized when their norm is within
 ``UNIT_TOLERANCE`` of 1 (float round-off from a user's integrator) and refused
 beyond it (a wrong state, not round-off).
+
+Also here: the model facts every layer asks (is a joint a free-flyer, is joint 1 the
+vehicle's free-flyer) and the vehicle's pose in a Pinocchio ``q`` (free-flyer at
+``q[0:7]``: position, quaternion x y z w), its ZYX Euler angles, and ``q`` with a given
+roll, pitch, yaw.
 """
 
 from __future__ import annotations
@@ -27,6 +32,52 @@ ROUND_OFF = 4.0 * np.finfo(float).eps
 _QUATERNION_JOINTS = {"JointModelFreeFlyer": 3, "JointModelSpherical": 0}  # offset in idx_q
 _CIRCLE_JOINTS = {"JointModelRUBX": 0, "JointModelRUBY": 0, "JointModelRUBZ": 0,
                   "JointModelRevoluteUnboundedUnaligned": 0, "JointModelPlanar": 2}
+
+
+# --- model facts and the vehicle's pose ----------------------------------------------------
+def is_free_flyer(model: pin.Model, joint: int) -> bool:
+    """Whether joint ``joint`` of ``model`` is a ``JointModelFreeFlyer``."""
+    return model.joints[joint].shortname() == "JointModelFreeFlyer"
+
+
+def has_free_flyer_root(model: pin.Model) -> bool:
+    """Whether joint 1 is a free-flyer: the vehicle (the paper's ``i = b``)."""
+    return model.njoints > 1 and is_free_flyer(model, 1)
+
+
+def base_placement(q: np.ndarray) -> pin.SE3:
+    """World-from-base placement of a Pinocchio free-flyer ``q`` (position, quaternion x y z w)."""
+    return pin.XYZQUATToSE3(q[:7])
+
+
+def base_rotation(q: np.ndarray) -> np.ndarray:
+    """World-from-base rotation of a Pinocchio free-flyer ``q``, C-ordered (``SE3.rotation`` is
+    a Fortran-ordered view: the same numbers, but products with it round differently)."""
+    return np.ascontiguousarray(base_placement(q).rotation)
+
+
+def base_rpy(q: np.ndarray) -> np.ndarray:
+    """ZYX Euler angles ``(roll, pitch, yaw)`` of the base, ``R = Rz(yaw) Ry(pitch) Rx(roll)``."""
+    return pin.rpy.matrixToRpy(base_rotation(q))
+
+
+def rpy_quaternion(roll: float, pitch: float, yaw: float) -> np.ndarray:
+    """The quaternion (x y z w) of ``Rz(yaw) Ry(pitch) Rx(roll)``, with the sign ``pin.Quaternion``
+    gives it."""
+    return pin.Quaternion(pin.rpy.rpyToMatrix(roll, pitch, yaw)).coeffs()
+
+
+def with_base_rpy(q: np.ndarray, roll: float, pitch: float, yaw: float) -> np.ndarray:
+    """A copy of the Pinocchio ``q`` whose base has these ZYX Euler angles (position and joints kept)."""
+    q = q.copy()
+    q[3:7] = rpy_quaternion(roll, pitch, yaw)
+    return q
+
+
+def with_pitch(q: np.ndarray, pitch: float) -> np.ndarray:
+    """A Pinocchio q whose base has ZYX pitch ``pitch`` (roll and yaw kept)."""
+    roll, _, yaw = base_rpy(q)
+    return with_base_rpy(q, roll, pitch, yaw)
 
 
 def _finite(x: np.ndarray) -> bool:
@@ -90,7 +141,7 @@ class StateSpace:
         self._circle_slices = np.array([np.arange(i, i + 2) for _, i in circles], dtype=int).reshape(-1, 2)
         self._neutral = pin.neutral(model)
         self._free_flyers = [(model.joints[j].idx_q, model.joints[j].idx_v) for j in range(1, model.njoints)
-                             if model.joints[j].shortname() == "JointModelFreeFlyer"]
+                             if is_free_flyer(model, j)]
         self._spherical = [model.joints[j].idx_q for j in range(1, model.njoints)
                            if model.joints[j].shortname() == "JointModelSpherical"]
         # Fast check: every unit group's squared norm is one product with a 0/1 matrix.
@@ -145,17 +196,6 @@ class StateSpace:
                 out /= norms @ self._unit_spread   # each entry by its group's norm (others by 1)
         self._last_key, self._last_q = key, out.copy()
         return out
-
-    def is_valid(self, q: np.ndarray) -> bool:
-        """Whether :meth:`check_q` would accept the float64 array ``q`` (numba: one call, no copy
-        kept); :meth:`check_q` says why not."""
-        if self._normalize is None or q.shape != (self.model.nq,):
-            try:
-                self.check_q(q)
-            except InvalidState:
-                return False
-            return True
-        return self._normalize(q, self._scratch, self._group_ptr, self._group_idx, UNIT_TOLERANCE, ROUND_OFF) == -1
 
     def _check_q_slow(self, q: object, what: str) -> np.ndarray:
         """Group by group, with the message naming the joint and the norm."""

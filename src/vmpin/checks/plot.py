@@ -1,22 +1,15 @@
-"""The optional plot of a check (``vmpin check --plot``): sigma(M) against the base pitch,
-and the skew residual of each formulation. Needs matplotlib (extra ``plot``)."""
+"""The optional plot of a check (``vmpin check --plot``): sigma(M) against the base pitch
+(``state.with_pitch``), and the skew residual of each formulation. Needs matplotlib (extra
+``plot``)."""
 
 from __future__ import annotations
 
 from typing import Any
 
 import numpy as np
-import pinocchio as pin
 
 from ..errors import VmpinError
-
-
-def with_pitch(q_pin: np.ndarray, pitch: float) -> np.ndarray:
-    """A Pinocchio q whose base has ZYX pitch ``pitch`` (roll and yaw kept)."""
-    roll, _, yaw = pin.rpy.matrixToRpy(pin.XYZQUATToSE3(q_pin[:7]).rotation)
-    q = q_pin.copy()
-    q[3:7] = pin.Quaternion(pin.rpy.rpyToMatrix(roll, pitch, yaw)).coeffs()
-    return q
+from ..state import with_pitch
 
 
 def plot_report(report: Any, path: str, pitches: np.ndarray | None = None) -> None:

@@ -7,7 +7,8 @@ velocity ``v = [xdot, ydot, zdot, roll rate, pitch rate, yaw rate, qdot]`` with
 
     T_Theta^-1 = [[1, 0, -s_th], [0, c_ph, s_ph c_th], [0, -s_ph, c_ph c_th]]
 
-is defined everywhere; ``M' = T^T M T`` therefore stays exact at pitch = +-pi/2,
+is defined everywhere (Pinocchio's ``pin.rpy.computeRpyJacobian(rpy, pin.LOCAL)``, the
+same angle order); ``M' = T^T M T`` therefore stays exact at pitch = +-pi/2,
 where it is singular (``T_Theta``, eq. 5, and ``J``, eq. 4, are undefined there):
 Property 1 fails. Property 2 holds for ``C' = T^T (C T + M Tdot)``. Only
 :meth:`T_theta`, :meth:`J` and :meth:`from_pinocchio` (which need ``T_Theta``) raise
@@ -20,35 +21,19 @@ independent check of M (tests).
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 import pinocchio as pin
 
-from ..kernels import euler_zyx as kernels
 from ..errors import SingularConfiguration
+from ..kernels import euler_zyx as kernels
 from ..spatial import hat
-from ..state import ROUND_OFF, UNIT_TOLERANCE, as_vector
+from ..state import ROUND_OFF, UNIT_TOLERANCE, as_vector, base_placement, rpy_quaternion
 from .base import Expected
 from .velocity_change import VelocityChange
 
 _NO_RATES = np.zeros(6)
 #: |cos(pitch)| below which T_Theta (eq. 5) is refused.
 SINGULAR_COS = 1e-9
-
-
-def euler_rates_to_body(roll: float, pitch: float) -> np.ndarray:
-    """``T_Theta^-1``: Euler-angle rates -> body angular velocity (defined everywhere)."""
-    sf, cf, st, ct = math.sin(roll), math.cos(roll), math.sin(pitch), math.cos(pitch)
-    return np.array([[1.0, 0.0, -st], [0.0, cf, sf * ct], [0.0, -sf, cf * ct]])
-
-
-def euler_rates_to_body_dot(roll: float, pitch: float, roll_rate: float, pitch_rate: float) -> np.ndarray:
-    """``d/dt T_Theta^-1``."""
-    sf, cf, st, ct = math.sin(roll), math.cos(roll), math.sin(pitch), math.cos(pitch)
-    d_roll = np.array([[0.0, 0.0, 0.0], [0.0, -sf, cf * ct], [0.0, -cf, -sf * ct]])
-    d_pitch = np.array([[0.0, 0.0, -ct], [0.0, 0.0, -sf * st], [0.0, 0.0, -cf * st]])
-    return roll_rate * d_roll + pitch_rate * d_pitch
 
 
 class EulerZYXFormulation(VelocityChange):
@@ -77,21 +62,22 @@ class EulerZYXFormulation(VelocityChange):
         return q.copy(), q_pin
 
     def pinocchio_configuration(self, q: np.ndarray) -> np.ndarray:
-        R = pin.rpy.rpyToMatrix(q[3], q[4], q[5])
-        return np.concatenate([q[:3], pin.Quaternion(R).coeffs(), q[6:]])
+        return np.concatenate([q[:3], rpy_quaternion(q[3], q[4], q[5]), q[6:]])
 
     # --- the paper's kinematics (eq. 4, 5) ------------------------------------------------
     def T_theta(self, q: np.ndarray) -> np.ndarray:
-        """eq. (5): body angular velocity -> Euler-angle rates; undefined at pitch = +-pi/2."""
+        """eq. (5): body angular velocity -> Euler-angle rates; undefined at pitch = +-pi/2.
+
+        Fossen's ``T_Theta`` for ``Theta = (roll, pitch, yaw)`` is Pinocchio's
+        ``computeRpyJacobianInverse(rpy, LOCAL)`` (same angle order, ``R = Rz Ry Rx``)."""
         q = self.check_q(q)
-        roll, pitch = q[3], q[4]
+        pitch = q[4]
         ct = np.cos(pitch)
         if abs(ct) < SINGULAR_COS:
             raise SingularConfiguration(
                 f"T_Theta (eq. 5) is undefined at pitch = {pitch:.17g} rad (cos(pitch) = {ct:.3g}, "
                 "pitch = +-pi/2): the Euler-angle kinematics are singular there")
-        sf, cf, tt = np.sin(roll), np.cos(roll), np.tan(pitch)
-        return np.array([[1.0, sf * tt, cf * tt], [0.0, cf, -sf], [0.0, sf / ct, cf / ct]])
+        return pin.rpy.computeRpyJacobianInverse(q[3:6], pin.LOCAL)
 
     def J(self, q: np.ndarray) -> np.ndarray:
         """eq. (4): ``blockdiag(R, T_Theta, I)``, body velocity -> ``d/dt [p, Theta, q_joints]``."""
@@ -120,19 +106,21 @@ class EulerZYXFormulation(VelocityChange):
         return out
 
     # --- velocity change ------------------------------------------------------------------
+    # T_Theta^-1 (Euler-angle rates -> body angular velocity, defined everywhere) is Pinocchio's
+    # computeRpyJacobian(rpy, LOCAL), its time derivative computeRpyJacobianTimeDerivative; the
+    # hot path computes the same in one compiled call (kernels/euler_zyx.py).
     def base_transform(self, q: np.ndarray) -> np.ndarray:
         Tb = np.zeros((6, 6))
         Tb[:3, :3] = pin.rpy.rpyToMatrix(q[3], q[4], q[5]).T
-        Tb[3:, 3:] = euler_rates_to_body(float(q[3]), float(q[4]))
+        Tb[3:, 3:] = pin.rpy.computeRpyJacobian(q[3:6], pin.LOCAL)
         return Tb
 
     def base_transform_dot(self, q: np.ndarray, v: np.ndarray) -> np.ndarray:
         Rt = pin.rpy.rpyToMatrix(q[3], q[4], q[5]).T
-        roll, pitch = float(q[3]), float(q[4])
-        omega_b = euler_rates_to_body(roll, pitch) @ v[3:6]
+        omega_b = pin.rpy.computeRpyJacobian(q[3:6], pin.LOCAL) @ v[3:6]
         Td = np.zeros((6, 6))
         Td[:3, :3] = -hat(omega_b) @ Rt
-        Td[3:, 3:] = euler_rates_to_body_dot(roll, pitch, float(v[3]), float(v[4]))
+        Td[3:, 3:] = pin.rpy.computeRpyJacobianTimeDerivative(q[3:6], v[3:6], pin.LOCAL)
         return Td
 
     def _prepare(self, q: object) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -174,7 +162,7 @@ class EulerZYXFormulation(VelocityChange):
 
     def from_pinocchio(self, q, v):
         q_pin = self.space.check_q(q)
-        R = pin.XYZQUATToSE3(q_pin[:7]).rotation
+        R = base_placement(q_pin).rotation
         q_out = np.concatenate([q_pin[:3], pin.rpy.matrixToRpy(R), q_pin[7:]])
         if v is None:
             return q_out, None

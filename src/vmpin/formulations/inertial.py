@@ -10,16 +10,11 @@ shrinks: Property 1 fails. Property 2 holds (congruence, math.md).
 from __future__ import annotations
 
 import numpy as np
-import pinocchio as pin
 
 from ..spatial import motion_cross
+from ..state import base_placement
 from .base import Expected
 from .velocity_change import VelocityChange
-
-
-def base_placement(q: np.ndarray) -> pin.SE3:
-    """World-from-base placement of a Pinocchio free-flyer ``q``."""
-    return pin.XYZQUATToSE3(q[:7])
 
 
 class InertialFormulation(VelocityChange):

@@ -9,16 +9,11 @@ Property 1 holds; Property 2 holds for ``C' = T^T (C T + M Tdot)``.
 from __future__ import annotations
 
 import numpy as np
-import pinocchio as pin
 
 from ..spatial import hat
+from ..state import base_rotation
 from .base import Expected
 from .velocity_change import VelocityChange
-
-
-def base_rotation(q: np.ndarray) -> np.ndarray:
-    """World-from-base rotation of a Pinocchio free-flyer ``q`` (quaternion x y z w at q[3:7])."""
-    return pin.Quaternion(q[6], q[3], q[4], q[5]).toRotationMatrix()
 
 
 class MixedFormulation(VelocityChange):

@@ -1,6 +1,13 @@
 """Compiled Euler-angle maps (numba); twin of ``vmpin/formulations/euler_zyx.py``
 (``pinocchio_configuration``, ``base_transform``, ``base_transform_dot`` and the state
 check in one call), used there on the hot path when :data:`vmpin.kernels.ENABLED`.
+
+The numpy twin takes ``T_Theta^-1`` and its time derivative from Pinocchio
+(``pin.rpy.computeRpyJacobian(rpy, pin.LOCAL)``, ``computeRpyJacobianTimeDerivative``); these
+kernels write the same entries out by hand (equal to round-off, ``tests/test_bench.py``)
+because the hot path computes ``T_b``, ``d/dt T_b``, the quaternion and the joints'
+unit-norm check in one compiled call (``euler_zyx_checked``, ``euler_zyx_velocity``), and
+compiled code cannot call Pinocchio's Python bindings.
 """
 
 from __future__ import annotations

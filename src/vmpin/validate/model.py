@@ -6,6 +6,7 @@ from __future__ import annotations
 import numpy as np
 
 from vmpin.errors import InvalidModel, SingularInertia
+from vmpin.state import is_free_flyer
 
 from .limits import SINGULAR_REL_TOL
 from .messages import _name
@@ -49,7 +50,7 @@ def singular_joints(model, *, samples: int = 2, seed: int = 0) -> list[int]:
 
 
 def _is_vehicle(model, joint: int) -> bool:
-    return model.parents[joint] == 0 and model.joints[joint].shortname() == "JointModelFreeFlyer"
+    return model.parents[joint] == 0 and is_free_flyer(model, joint)
 
 
 def _mass_matrices(model, samples: int, seed: int) -> list[np.ndarray]:

@@ -24,6 +24,7 @@ import numpy as np
 import pinocchio as pin
 
 from ..errors import ViewerError
+from ..state import base_rpy
 from .objects import translation
 
 if TYPE_CHECKING:
@@ -75,7 +76,7 @@ def velocities(robot: Robot, trajectory: Trajectory | None, v: np.ndarray | None
     if trajectory is None:
         return [v if v is not None else np.random.default_rng(seed).normal(size=robot.nv)]
     if v is None and trajectory.name == "pitch-sweep" and robot.has_free_flyer:
-        pitches = [pin.rpy.matrixToRpy(pin.Quaternion(q[3:7]).matrix())[1] for q in trajectory.qs]
+        pitches = [base_rpy(q)[1] for q in trajectory.qs]
         seconds = max(sum(trajectory.durations[:-1]) / fps, 1e-9)
         v = np.zeros(robot.nv)
         v[4] = (pitches[-1] - pitches[0]) / seconds    # free flyer v = [v_lin, omega] in the base frame

@@ -13,6 +13,7 @@ import numpy as np
 import pinocchio as pin
 
 from ..errors import InvalidState, ViewerError
+from ..state import with_base_rpy
 
 if TYPE_CHECKING:
     from ..robot import Robot
@@ -50,9 +51,7 @@ def pitch_sweep(robot: Robot, q: np.ndarray | None = None, frames: int = 61,
         half + near, half - near]), 12))
     qs, labels, durations = [], [], []
     for pitch in pitches:
-        q_k = q0.copy()
-        q_k[3:7] = pin.Quaternion(pin.rpy.rpyToMatrix(0.0, float(pitch), 0.0)).coeffs()
-        qs.append(q_k)
+        qs.append(with_base_rpy(q0, 0.0, float(pitch), 0.0))
         labels.append(f"pitch {np.degrees(pitch):+7.2f} deg")
         durations.append(4.0 if abs(abs(pitch) - half) < 1e-9 else 1.0)
     return Trajectory("pitch-sweep", qs, labels, durations)

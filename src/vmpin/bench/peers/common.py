@@ -8,9 +8,9 @@ import re
 from collections.abc import Callable
 
 import numpy as np
-import pinocchio as pin
 
 from ...robot import Robot
+from ...state import base_placement
 
 
 def urdf_text(robot: Robot) -> str:
@@ -47,7 +47,7 @@ def mixed_states(robot: Robot, pstates):
     out = []
     for q, v in pstates:
         _, v_mixed = mixed.from_pinocchio(q, v)
-        out.append((pin.XYZQUATToSE3(q[:7]).homogeneous, angles(q), v_mixed[:6].copy(), v_mixed[6:].copy()))
+        out.append((base_placement(q).homogeneous, angles(q), v_mixed[:6].copy(), v_mixed[6:].copy()))
     return out
 
 

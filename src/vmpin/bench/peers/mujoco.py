@@ -4,9 +4,9 @@ matrix: ``qfrc_bias`` after ``mj_rne`` is timed as its ``C v``)."""
 from __future__ import annotations
 
 import numpy as np
-import pinocchio as pin
 
 from ...robot import Robot
+from ...state import base_rotation
 from .common import joint_coordinates, urdf_text
 
 MODULE = "mujoco"
@@ -36,7 +36,7 @@ def build(robot: Robot, pstates):
         qpos, qvel = np.zeros(m.nq), np.zeros(m.nv)
         qpos[:3], qpos[3:7] = q[:3], [q[6], q[3], q[4], q[5]]       # MuJoCo quaternion is w x y z
         qpos[qadr] = angles(q)
-        R = pin.Quaternion(q[6], q[3], q[4], q[5]).toRotationMatrix()
+        R = base_rotation(q)
         qvel[:3], qvel[3:6] = R @ v[:3], v[3:6]                       # world linear, body angular
         qvel[dadr] = v[6:]
         states.append((qpos, qvel))
