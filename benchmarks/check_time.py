@@ -1,13 +1,18 @@
-"""Wall time of the main job: ``vmpin.check`` on falcon_bravo7_no_ee with default samples.
+"""Wall time of the main job: ``vmpin check MODEL`` with the default sample count.
 
-    python benchmarks/check_time.py            # writes benchmarks/results/check_time.json
+    python benchmarks/check_time.py                    # writes benchmarks/results/check_time.json
+    python benchmarks/check_time.py --repeat 3 --out /tmp/check_time.json
 
-Each run is a fresh process (``python -m vmpin check``), so import and model
-loading count, as they do for a user. Reported, never asserted.
+Each run is a fresh process (``python -m vmpin check``), so import, model loading and
+(with numba) loading the compiled functions from numba's disk cache count, as they do
+for a user. Both routes: numba (the default) and numpy (``VMPIN_NO_NUMBA=1``). The
+default sample count is ``vmpin.checks.DEFAULT_SAMPLES`` at the commit measured (it is
+recorded). Reported, never asserted.
 """
 
 from __future__ import annotations
 
+import argparse
 import json
 import os
 import platform
@@ -18,26 +23,47 @@ import time
 from pathlib import Path
 
 RESULTS = Path(__file__).resolve().parent / "results" / "check_time.json"
+MODELS = ("falcon_bravo7_no_ee", "talos")
 
 
-def main(repeat: int = 5) -> None:
-    runs = {}
-    for route, env in (("numba", {}), ("numpy", {"VMPIN_NO_NUMBA": "1"})):
-        times = []
-        for _ in range(repeat):
-            start = time.perf_counter()
-            out = subprocess.run([sys.executable, "-m", "vmpin", "check", "falcon_bravo7_no_ee"],
-                                 capture_output=True, text=True, env={**os.environ, **env})
-            times.append(time.perf_counter() - start)
-            if out.returncode != 0:
-                raise SystemExit(f"vmpin check failed ({out.returncode}): {out.stderr.strip()}")
-        runs[route] = {"median_s": statistics.median(times), "min_s": min(times), "max_s": max(times)}
-    doc = {"command": "python -m vmpin check falcon_bravo7_no_ee", "repeat": repeat,
+def _run(model: str, env: dict[str, str]) -> float:
+    start = time.perf_counter()
+    out = subprocess.run([sys.executable, "-m", "vmpin", "check", model], capture_output=True, text=True,
+                         env={**os.environ, **env})
+    elapsed = time.perf_counter() - start
+    if out.returncode != 0:
+        raise SystemExit(f"vmpin check {model} failed ({out.returncode}): {out.stderr.strip()[-400:]}")
+    return elapsed
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--repeat", type=int, default=5, help="fresh processes per model and route")
+    parser.add_argument("--models", nargs="*", default=list(MODELS))
+    parser.add_argument("--out", type=Path, default=RESULTS)
+    args = parser.parse_args(argv)
+    from vmpin.checks import DEFAULT_SAMPLES
+
+    load_start = os.getloadavg()
+    runs: dict[str, dict[str, dict[str, float]]] = {}
+    for model in args.models:
+        runs[model] = {}
+        for route, env in (("numba", {}), ("numpy", {"VMPIN_NO_NUMBA": "1"})):
+            _run(model, env)                              # warms the OS file cache and numba's disk cache
+            times = [_run(model, env) for _ in range(args.repeat)]
+            runs[model][route] = {"median_s": round(statistics.median(times), 3), "min_s": round(min(times), 3),
+                                  "max_s": round(max(times), 3)}
+            print(f"{model} {route}: {runs[model][route]}", file=sys.stderr, flush=True)
+    doc = {"command": "python -m vmpin check MODEL", "default_samples": DEFAULT_SAMPLES, "repeat": args.repeat,
            "machine": {"cores": os.cpu_count(), "python": platform.python_version(),
-                       "load_average": os.getloadavg()}, "routes": runs}
-    RESULTS.write_text(json.dumps(doc, indent=1) + "\n")
+                       "load_average": [round(x, 2) for x in load_start],
+                       "load_average_end": [round(x, 2) for x in os.getloadavg()]},
+           "models": runs}
+    args.out.parent.mkdir(parents=True, exist_ok=True)
+    args.out.write_text(json.dumps(doc, indent=1) + "\n")
     print(json.dumps(doc, indent=1))
+    return 0
 
 
 if __name__ == "__main__":
-    main(int(sys.argv[1]) if len(sys.argv) > 1 else 5)
+    sys.exit(main())

@@ -20,13 +20,11 @@ import pytest
 
 import vmpin
 from conftest import rel, robot
-from vmpin import bench, kernels
+from vmpin import bench
 from vmpin.bench import peers as bench_peers
 from vmpin.cli import main
-from vmpin.formulations.links import LinkKinematics
 from vmpin.state import StateSpace
 from vmpin.formulations.velocity_change import congruence
-from vmpin.kernels import link_sums as link_kernels, velocity_change as velocity_kernels
 from vmpin.spatial import force_cross, hat, momentum_skew, motion_cross
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -229,61 +227,3 @@ def test_coriolis_identities_relating_pinocchio_and_the_paper(fast_robot):
         assert rel(Cp + 0.5 * np.einsum("nai,nab,nbj->ij", s.P, D, s.P), Cb) <= 1e-9
         if np.abs(Cb - ne.coriolis(q, v)).max() > 1e-6 * np.abs(Cb).max():
             assert rel((Cb + ne.coriolis(q, v)) / 2, Cp) > 1e-3
-
-
-# --- compiled kernels (numba, optional) against the numpy route ------------------------------------
-needs_numba = pytest.mark.skipif(not kernels.ENABLED, reason="numba not installed: the numpy route is in use")
-
-
-@needs_numba
-def test_compiled_link_sums_equal_the_numpy_route(fast_robot):
-    fast = LinkKinematics(fast_robot.model)
-    slow = LinkKinematics(fast_robot.model)
-    slow._compiled = None
-    mixed = fast_robot.formulation("mixed")
-    for q, v in _states(fast_robot.formulation("body")):
-        Tb = mixed.base_transform(q)
-        Td = mixed.base_transform_dot(q, mixed.from_pinocchio(q, v)[1])
-        for kind in (link_kernels.BODY, link_kernels.NEWTON_EULER, link_kernels.MDOT_HALF):
-            assert rel(fast.sums(q, v, kind), slow.sums(q, v, kind)) <= 1e-12
-            assert rel(fast.sums(q, v, kind, Tb, Td), slow.sums(q, v, kind, Tb, Td)) <= 1e-12
-
-
-@needs_numba
-def test_compiled_state_and_base_kernels_equal_the_python_ones(fast_robot):
-    space = StateSpace(fast_robot.model)
-    plain = StateSpace(fast_robot.model)
-    plain._normalize = None
-    f = fast_robot.formulation("euler-zyx")
-    rng = np.random.default_rng(4)
-    for _ in range(3):
-        q_pin = space.random_configuration(rng)
-        q_pin[3:7] *= 1 + 1e-9
-        assert np.abs(space.check_q(q_pin) - plain.check_q(q_pin)).max() <= 1e-15
-        q, v = f.random_state(rng)
-        np.testing.assert_allclose(f._base_transform(q), f.base_transform(q), rtol=0, atol=1e-15)
-        np.testing.assert_allclose(f._base_transform_dot(q, v), f.base_transform_dot(q, v), rtol=0,
-                                   atol=1e-14 * (1 + np.abs(v).max()))
-        np.testing.assert_allclose(f._checked(q)[1], f.pinocchio_configuration(q), rtol=0, atol=1e-15)
-        M = pin.crba(f.model, f.model.createData(), f.pinocchio_configuration(q))
-        Tb = f.base_transform(q)
-        expected = congruence(M.copy(), Tb)
-        np.testing.assert_allclose(velocity_kernels.congruence_symmetric(M, Tb), 0.5 * (expected + expected.T),
-                                   rtol=1e-14, atol=1e-14 * np.abs(M).max())
-        np.testing.assert_allclose(velocity_kernels.body_velocity(Tb, v), np.r_[Tb @ v[:6], v[6:]], rtol=1e-15, atol=1e-15)
-
-    bad, v = f.random_state(rng)
-    bad[0] = np.nan
-    with pytest.raises(vmpin.InvalidState):
-        f.inertia(bad)
-    q, v = f.random_state(rng)
-    v_bad = v.copy()
-    v_bad[-1] = np.inf
-    with pytest.raises(vmpin.InvalidState, match="must be finite"):
-        f.coriolis(q, v_bad)
-    if fast_robot.state_space._circles:                # a (cos, sin) pair of norm 2 is refused, by name
-        name, i = fast_robot.state_space._circles[0]
-        q2 = q.copy()
-        q2[i - 1:i + 1] *= 2.0                         # euler-zyx q has one entry less than Pinocchio's
-        with pytest.raises(vmpin.InvalidState, match=name):
-            f.inertia(q2)

@@ -130,7 +130,7 @@ class StateSpace:
             # Tangent-space sampling ranges: finite 1-DoF limits where Pinocchio has them.
             for k in range(nv):
                 if nv == 1 and joint.nq == 1 and np.isfinite(lo[iq]) and np.isfinite(hi[iq]) \
-                        and hi[iq] - lo[iq] < 1e3:
+                        and float(hi[iq]) - float(lo[iq]) < 1e3:     # Python floats: +-1.8e308 gives inf, no warning
                     self._sample_lo.append(lo[iq]), self._sample_hi.append(hi[iq])
                 else:
                     self._sample_lo.append(-np.pi), self._sample_hi.append(np.pi)

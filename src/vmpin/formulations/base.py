@@ -61,7 +61,7 @@ class Formulation:
     def __init__(self, robot: "Robot") -> None:   # noqa: F821 - vmpin.robot.Robot, not imported (it imports us)
         self.robot = robot
         self.model = robot.model
-        self.data = robot.model.createData()
+        self.data = robot.data          # one pin.Data per robot (its size is cubic in nv), shared
         self.space = robot.state_space
 
     def __repr__(self) -> str:

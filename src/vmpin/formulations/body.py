@@ -19,31 +19,35 @@ from __future__ import annotations
 import numpy as np
 import pinocchio as pin
 
-from ..kernels import link_sums as kernels
+from ..kernels import layout
 from ..spatial import momentum_skew
 from .base import Expected, Formulation
 from .links import LinkKinematics, LinkState
 
 
 class BodyFormulation(Formulation):
-    """``M``, ``C`` from the paper's ``P_i`` and ``W_i`` (eq. 6, 7, 13, 19)."""
+    """``M``, ``C`` from the paper's ``P_i`` and ``W_i`` (eq. 6, 7, 13, 19).
+
+    ``route`` picks how the link sums are computed (``links.py``: ``"auto"``, ``"compiled"``,
+    ``"pinocchio"``, ``"numpy"``); ``inertias`` (n, 6, 6) replaces the rigid links' inertias
+    (joint frames), e.g. ``I_i + A_i`` with a fluid's added mass.
+    """
 
     name = "body"
     section = "3.2-3.3"
     summary = "paper's quasi-velocities, C = sum P^T (I Pdot - W(h) P)"
     expected = Expected(consistent=True, bounded=True, skew=True)
 
-    def __init__(self, robot) -> None:
+    def __init__(self, robot, *, route: str = "auto", inertias: np.ndarray | None = None) -> None:
         super().__init__(robot)
-        self.kinematics = LinkKinematics(self.model)
         self.armature = np.array(self.model.armature, dtype=float).copy()
-        arm6 = self.armature[:6] if self.nv >= 6 else np.zeros(0)
-        self._base_armature = arm6.copy() if np.any(arm6 != 0) else None
+        self.kinematics = LinkKinematics(self.model, inertias, armature=self.armature, data=self.data,
+                                         space=self.space, route=route)
 
     # --- the paper's objects, in link order -------------------------------------------
     @property
     def link_inertias(self) -> np.ndarray:
-        """``I_i`` (nlinks, 6, 6), spatial inertia of link i in its joint frame."""
+        """``I_i`` (nlinks, 6, 6), inertia of link i in its joint frame (what the sums use)."""
         return self.kinematics.inertias
 
     def P(self, q: np.ndarray) -> np.ndarray:
@@ -68,9 +72,10 @@ class BodyFormulation(Formulation):
 
     # --- dynamics ---------------------------------------------------------------------
     def inertia(self, q: np.ndarray) -> np.ndarray:
-        """eq. (6): Pinocchio's CRBA computes exactly ``sum P_i^T I_i P_i + armature``
-        (tests compare it with :meth:`inertia_from_links`)."""
-        return self.inertia_unchecked(self.check_q(q))
+        """eq. (6), ``sum P_i^T I_i P_i + armature``, as composite sums over links (what
+        Pinocchio's CRBA computes for rigid links: tests compare both, and
+        :meth:`inertia_from_links`). The state is checked in the same call."""
+        return self.kinematics.inertia(q)
 
     def inertia_from_links(self, q: np.ndarray) -> np.ndarray:
         """eq. (6) summed explicitly over links."""
@@ -78,14 +83,15 @@ class BodyFormulation(Formulation):
         return np.einsum("nai,nab,nbj->ij", P, self.link_inertias, P) + np.diag(self.armature)
 
     def coriolis(self, q: np.ndarray, v: np.ndarray) -> np.ndarray:
-        return self.coriolis_unchecked(self.check_q(q), self.check_v(v))
+        return self.kinematics.sums(q, v, self.link_kind)
 
     def inertia_dot(self, q: np.ndarray, v: np.ndarray) -> np.ndarray:
-        return self.inertia_dot_unchecked(self.check_q(q), self.check_v(v))
+        A = self.kinematics.sums(q, v, layout.MDOT_HALF)
+        return A + A.T
 
     # Unchecked variants take Pinocchio states that were already validated.
     def inertia_unchecked(self, q: np.ndarray) -> np.ndarray:
-        return pin.crba(self.model, self.data, q)
+        return self.kinematics.inertia(q)
 
     def coriolis_unchecked(self, q: np.ndarray, v: np.ndarray) -> np.ndarray:
         return self.coriolis_in(q, v)
@@ -93,28 +99,25 @@ class BodyFormulation(Formulation):
     def inertia_dot_unchecked(self, q: np.ndarray, v: np.ndarray) -> np.ndarray:
         return self.inertia_dot_in(q, v)
 
-    # --- fast route: world-frame link sums (links.py), optionally after a velocity change --
-    #: ``B_i`` of ``C = sum_i J_i^T (oI_i dJ_i - B_i J_i)`` in the world frame (links.py):
+    # --- world-frame link sums (links.py), optionally after a velocity change -------------
+    #: ``B_i`` of ``C = sum_i J_i^T (oI_i dJ_i - B_i J_i)`` in the world frame (link_sums.py):
     #: ``P_i^T I_i Pdot_i = J_i^T oI_i (dJ_i - (nu_i x) J_i)`` and ``X_i^T W(h_i) X_i = W(X_i^T h_i)``,
-    #: so eq. (7) is ``B_i = oI_i (nu_i x) + W(oI_i nu_i)`` (``kernels.link_sums.BODY``).
-    link_kind = kernels.BODY
+    #: so eq. (7) is ``B_i = oI_i (nu_i x) + W(oI_i nu_i)`` (``layout.BODY``).
+    link_kind = layout.BODY
 
-    def coriolis_in(self, q: np.ndarray, v: np.ndarray, Tb: np.ndarray | None = None,
-                    Tb_dot: np.ndarray | None = None) -> np.ndarray:
-        """C at a checked Pinocchio state; with ``Tb``, ``Tb_dot`` the C of ``v_body = T v'``:
+    def coriolis_in(self, q: np.ndarray, v: np.ndarray, T: np.ndarray | None = None) -> np.ndarray:
+        """C at a Pinocchio state; with ``T`` (``[T_b, d/dt T_b]``) the C of ``v_body = T v'``:
         ``T^T (C T + M Tdot)`` (``velocity_change.py``), from the same sums with ``J' = J T``."""
-        C = self.kinematics.sums(q, v, self.link_kind, Tb, Tb_dot)
-        if Tb is not None and self._base_armature is not None:
-            C[:6, :6] += Tb.T @ (self._base_armature[:, None] * Tb_dot)
-        return C
+        return self.kinematics.sums(q, v, self.link_kind, T=T)
 
-    def inertia_dot_in(self, q: np.ndarray, v: np.ndarray, Tb: np.ndarray | None = None,
-                       Tb_dot: np.ndarray | None = None) -> np.ndarray:
+    def inertia_in(self, q: np.ndarray, T: np.ndarray | None = None) -> np.ndarray:
+        """M at a Pinocchio configuration; with ``T`` the ``T^T M T`` of a velocity change."""
+        return self.kinematics.inertia(q, T)
+
+    def inertia_dot_in(self, q: np.ndarray, v: np.ndarray, T: np.ndarray | None = None) -> np.ndarray:
         """Mdot ``= A + A^T`` with ``A = sum P_i^T I_i Pdot_i = sum J_i^T oI_i (dJ_i - (nu_i x) J_i)``
-        (with ``Tb``: the Mdot of ``T^T M T``)."""
-        A = self.kinematics.sums(q, v, kernels.MDOT_HALF, Tb, Tb_dot)
-        if Tb is not None and self._base_armature is not None:
-            A[:6, :6] += Tb.T @ (self._base_armature[:, None] * Tb_dot)
+        (with ``T``: the Mdot of ``T^T M T``)."""
+        A = self.kinematics.sums(q, v, layout.MDOT_HALF, T=T)
         return A + A.T
 
     def _coriolis(self, links: LinkState) -> np.ndarray:
@@ -122,4 +125,3 @@ class BodyFormulation(Formulation):
         I = self.link_inertias
         G = I @ links.Pdot - momentum_skew(self._momenta(links)) @ links.P
         return np.einsum("nai,naj->ij", links.P, G)
-

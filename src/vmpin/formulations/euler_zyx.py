@@ -25,13 +25,11 @@ import numpy as np
 import pinocchio as pin
 
 from ..errors import SingularConfiguration
-from ..kernels import euler_zyx as kernels
 from ..spatial import hat
-from ..state import ROUND_OFF, UNIT_TOLERANCE, as_vector, base_placement, rpy_quaternion
+from ..state import as_vector, base_placement, rpy_quaternion
 from .base import Expected
 from .velocity_change import VelocityChange
 
-_NO_RATES = np.zeros(6)
 #: |cos(pitch)| below which T_Theta (eq. 5) is refused.
 SINGULAR_COS = 1e-9
 
@@ -41,25 +39,17 @@ class EulerZYXFormulation(VelocityChange):
     section = "3.1"
     summary = "position and ZYX Euler angles, their time derivatives"
     expected = Expected(consistent=True, bounded=False, skew=True)
+    state_kernel = "euler_zyx.euler_zyx_state"
 
     @property
     def nq(self) -> int:
         return self.model.nq - 1
 
     def check_q(self, q: object) -> np.ndarray:
-        return self._checked(q)[0]
-
-    def _checked(self, q: object) -> tuple[np.ndarray, np.ndarray]:
-        """A copy of the checked ``q`` and its Pinocchio q (one compiled call with numba)."""
-        if kernels.ENABLED and type(q) is np.ndarray and q.dtype == np.float64 and q.shape == (self.nq,):
-            q_copy, q_pin = np.empty(self.nq), np.empty(self.nq + 1)
-            if kernels.euler_zyx_configuration(q, q_copy, q_pin):
-                self.space.check_q(q_pin, "Pinocchio q of this euler-zyx q")
-                return q_copy, q_pin
+        """A finite copy of ``q`` whose Pinocchio q passes Pinocchio's checks (the joints' unit norms)."""
         q = as_vector(q, self.nq, "q")
-        q_pin = self.pinocchio_configuration(q)
-        self.space.check_q(q_pin, "Pinocchio q of this euler-zyx q")
-        return q.copy(), q_pin
+        self.space.check_q(self.pinocchio_configuration(q), "Pinocchio q of this euler-zyx q")
+        return q.copy()
 
     def pinocchio_configuration(self, q: np.ndarray) -> np.ndarray:
         return np.concatenate([q[:3], rpy_quaternion(q[3], q[4], q[5]), q[6:]])
@@ -108,7 +98,7 @@ class EulerZYXFormulation(VelocityChange):
     # --- velocity change ------------------------------------------------------------------
     # T_Theta^-1 (Euler-angle rates -> body angular velocity, defined everywhere) is Pinocchio's
     # computeRpyJacobian(rpy, LOCAL), its time derivative computeRpyJacobianTimeDerivative; the
-    # hot path computes the same in one compiled call (kernels/euler_zyx.py).
+    # hot path computes the same in one compiled call (kernels/euler_zyx.py, ``state_kernel``).
     def base_transform(self, q: np.ndarray) -> np.ndarray:
         Tb = np.zeros((6, 6))
         Tb[:3, :3] = pin.rpy.rpyToMatrix(q[3], q[4], q[5]).T
@@ -121,43 +111,6 @@ class EulerZYXFormulation(VelocityChange):
         Td = np.zeros((6, 6))
         Td[:3, :3] = -hat(omega_b) @ Rt
         Td[3:, 3:] = pin.rpy.computeRpyJacobianTimeDerivative(q[3:6], v[3:6], pin.LOCAL)
-        return Td
-
-    def _prepare(self, q: object) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """As ``VelocityChange._prepare``, with numba in one compiled call plus the joint check."""
-        if not (kernels.ENABLED and type(q) is np.ndarray and q.dtype == np.float64 and q.shape == (self.nq,)):
-            return super()._prepare(q)
-        key = q.tobytes()
-        if key == self._prepared_key:
-            return self._prepared
-        q_copy, q_pin, Tb = np.empty(self.nq), np.empty(self.nq + 1), np.empty((6, 6))
-        space = self.space
-        if not kernels.euler_zyx_checked(q, q_copy, q_pin, Tb, space._group_ptr, space._group_idx, space._scratch,
-                                          UNIT_TOLERANCE, ROUND_OFF):
-            return super()._prepare(q)                  # says what is wrong
-        self._prepared_key, self._prepared = key, (q_copy, q_pin, Tb)
-        return self._prepared
-
-    def _velocity_state(self, q: object, v: object):
-        q, q_pin, Tb = self._prepare(q)
-        if kernels.ENABLED and type(v) is np.ndarray and v.dtype == np.float64 and v.shape == (self.nv,):
-            v_body, Tb_dot = np.empty(self.nv), np.empty((6, 6))
-            if kernels.euler_zyx_velocity(q, v, Tb, v_body, Tb_dot):
-                return q_pin, v_body, Tb, Tb_dot
-        return super()._velocity_state(q, v)
-
-    def _base_transform(self, q: np.ndarray) -> np.ndarray:
-        if not kernels.ENABLED:
-            return self.base_transform(q)
-        Tb = np.empty((6, 6))
-        kernels.euler_zyx_base(float(q[3]), float(q[4]), float(q[5]), _NO_RATES, False, Tb, Tb)
-        return Tb
-
-    def _base_transform_dot(self, q: np.ndarray, v: np.ndarray) -> np.ndarray:
-        if not kernels.ENABLED:
-            return self.base_transform_dot(q, v)
-        Tb, Td = np.empty((6, 6)), np.empty((6, 6))
-        kernels.euler_zyx_base(float(q[3]), float(q[4]), float(q[5]), v, True, Tb, Td)
         return Td
 
     def from_pinocchio(self, q, v):

@@ -1,26 +1,28 @@
-"""The paper's per-link objects: ``P_i``, ``Pdot_i``, ``I_i``, ``h_i``, ``W_i``.
+"""The paper's per-link objects: ``P_i``, ``Pdot_i``, ``I_i``, ``h_i``, ``W_i``, and the sums over
+links that M and C are made of.
 
-``P_i(q)`` (eq. 19) maps the velocity ``v = [nu_b^b; qdot]`` to the twist of link
-``i`` in its own frame; it is Pinocchio's joint Jacobian in ``LOCAL`` frame.
-Link ``i`` is the body carried by joint ``i`` (``i = 1`` is the vehicle).
+``P_i(q)`` (eq. 19) maps the velocity ``v = [nu_b^b; qdot]`` to the twist of link ``i`` in
+its own frame; it is Pinocchio's joint Jacobian in ``LOCAL`` frame. Link ``i`` is the body
+carried by joint ``i`` (``i = 1`` is the vehicle); ``I_i`` its 6x6 inertia in the joint frame.
 
-Two routes compute them. :meth:`LinkKinematics.compute_reference` asks Pinocchio
-for each link's ``LOCAL`` Jacobian and its time variation one at a time: the
-straightforward route, kept for the tests. :meth:`LinkKinematics.compute` is the
-fast one, with no Python loop over Pinocchio's per-joint data (1-2 us an
-element, math.md). It runs ``computeJointJacobiansTimeVariation`` once on a
-*probe model*: the robot plus a massless spherical joint, at rest, at every
-link's centre of mass along its principal axes. The probes are leaves, so the
-robot's own columns of ``data.J``/``data.dJ`` are unchanged, and the probe
-columns of link ``i`` are ``Ad(oM_c) [0; I3] = [hat(c) E; E]``: every link's
-placement, in bulk, in one array. Then ``X_i = Ad(oMi^-1)``, ``P_i = X_i J_i``
-and ``Pdot_i = X_i dJ_i - (P_i v) x P_i`` with batched numpy.
+The link inertias are an input (:class:`LinkKinematics` ``inertias=``, or
+:meth:`LinkKinematics.set_inertias`): any symmetric 6x6 per link, by default the rigid
+bodies' ``model.inertias[i].matrix()``; a fluid's added mass ``A_i`` enters as ``I_i + A_i``
+and every sum below (M, C, Mdot) and the momenta ``h_i = I_i P_i v`` use it.
 
-:meth:`LinkKinematics.link_sum` evaluates the sums the formulations need,
-``sum_i J_i^T [oI_i | B_i] [dJ_i; J_i]`` (``J_i`` the world Jacobian masked to link
-i's support, ``oI_i`` its world inertia), without forming the dense per-link
-``6 x nv`` products: like CRBA, the sum over links is a sum over each joint's
-subtree (composite quantities), and only ``nv x nv`` and ``n x 72`` arrays appear.
+Three routes compute the same numbers (``docs/performance.md``):
+
+- ``"compiled"``: forward kinematics and the sums in compiled code (``kernels/kinematics.py``,
+  ``kernels/link_sums.py``), for models whose joints the kernel knows (free-flyer, revolute,
+  continuous, prismatic, spherical, planar, translation);
+- ``"pinocchio"``: Pinocchio's kinematics (one ``computeJointJacobians`` pass on the robot's
+  own ``pin.Data``, placements read in bulk: ``pinocchio_kinematics.py``), then the compiled
+  sums: every joint type;
+- ``"numpy"``: Pinocchio's kinematics, then the sums in numpy (``link_sums.py``): the readable
+  twin, and what runs without numba.
+
+:meth:`LinkKinematics.compute_reference` asks Pinocchio for each link's ``LOCAL`` Jacobian
+and its time variation one at a time: the straightforward route, kept for the tests.
 """
 
 from __future__ import annotations
@@ -30,12 +32,19 @@ from dataclasses import dataclass
 import numpy as np
 import pinocchio as pin
 
-from ..kernels import link_sums as kernels
-from ..spatial import MOMENTUM_SKEW_MAP, MOTION_CROSS_MAP, motion_cross
+from .. import kernels
+from ..errors import InvalidModel
+from ..kernels import layout
+from ..kernels.kinematics import joint_code, motion_subspace
+from ..spatial import motion_cross
+from ..state import ROUND_OFF, UNIT_TOLERANCE, StateSpace
+from . import link_sums
+from .pinocchio_kinematics import PinocchioKinematics
 
-#: Name prefix of the probe joints (never part of a user's model).
-PROBE_PREFIX = "_vmpin_probe_"
-_NO_TRANSFORM = np.zeros((0, 0))
+ROUTES = ("auto", "compiled", "pinocchio", "numpy")
+_NO_CHANGE = np.zeros((0, 6, 6))
+#: Largest |I - I^T| / |I| of an input link inertia (round-off of a user's sum I + A).
+SYMMETRY_TOLERANCE = 1e-12
 
 
 @dataclass
@@ -47,155 +56,150 @@ class LinkState:
     twist: np.ndarray    #: (n, 6) body twists P_i v
 
 
-@dataclass
-class WorldLinks:
-    """World-frame link quantities at one state (internal buffers: read, never keep)."""
-
-    JR: np.ndarray       #: (12, nv) ``[dJ; J]``, the world Jacobian and its time derivative
-    inertia: np.ndarray  #: (n, 6, 6) world spatial inertias oI_i
-    cross: np.ndarray    #: (n, 6, 6) ``oI_i (nu_i x)``, nu_i the world twist of link i
-    skew: np.ndarray     #: (n, 6, 6) ``W(oI_i nu_i)``, eq. (13) in the world frame
-
-    @property
-    def J(self) -> np.ndarray:
-        return self.JR[6:]
-
-    @property
-    def dJ(self) -> np.ndarray:
-        return self.JR[:6]
-
-
-def _principal_placement(inertia: pin.Inertia) -> tuple[pin.SE3, np.ndarray]:
-    """Centre-of-mass principal frame of a link (rotation with det +1) and the diagonal
-    ``(m, m, m, l1, l2, l3)`` of its spatial inertia there."""
-    lam, E = np.linalg.eigh(np.asarray(inertia.inertia))
-    if np.linalg.det(E) < 0:
-        E[:, 0] = -E[:, 0]
-    d = np.concatenate([np.full(3, inertia.mass), np.maximum(lam, 0.0)])
-    return pin.SE3(E, np.asarray(inertia.lever)), d
-
-
-def _inverse_action_index(nv_probe: int, first: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Flat indices into ``data.J.T`` (C order) of ``X = Ad(g^-1) = [[E^T, (hat(c) E)^T], [0, E^T]]``
-    from probe blocks ``[hat(c) E; E]`` at columns ``first[k]..first[k]+2``, and the mask of
-    the structurally zero lower-left block."""
-    rows = np.zeros((6, 6), dtype=int)   # row of the probe block (0..5)
-    cols = np.zeros((6, 6), dtype=int)   # column within the block (0..2)
-    zero = np.zeros((6, 6), dtype=bool)
-    for r in range(6):
-        for c in range(6):
-            if r < 3 and c < 3:          # E^T: X[r, c] = E[c, r] = block[3 + c, r]
-                rows[r, c], cols[r, c] = 3 + c, r
-            elif r < 3:                  # (hat(c) E)^T: X[r, c] = (hat(c) E)[c - 3, r] = block[c - 3, r]
-                rows[r, c], cols[r, c] = c - 3, r
-            elif c >= 3:                 # E^T: X[r, c] = E[c - 3, r - 3] = block[c, r - 3]
-                rows[r, c], cols[r, c] = c, r - 3
-            else:
-                zero[r, c] = True
-    # data.J is (6, nv_probe); its transpose is C-contiguous: element (col, row) at col * 6 + row.
-    index = (first[:, None, None] + cols[None]) * 6 + rows[None]
-    return np.where(zero[None], 0, index), zero
+def rigid_inertias(model: pin.Model) -> np.ndarray:
+    """``(n, 6, 6)`` spatial inertias of links 1..n in their joint frames (not diagonal)."""
+    n = model.njoints - 1
+    return np.array([model.inertias[i].matrix() for i in range(1, model.njoints)]).reshape(n, 6, 6)
 
 
 class LinkKinematics:
-    """Computes :class:`LinkState` (and the link sums of :meth:`link_sum`) for one Pinocchio model."""
+    """:class:`LinkState` and the sums over links (M, C, Mdot) for one Pinocchio model.
 
-    def __init__(self, model: pin.Model) -> None:
+    ``inertias`` (n, 6, 6): the link inertias in the joint frames (default: the model's rigid
+    bodies); ``armature`` (nv,): added to M's diagonal (default none); ``data``: the
+    ``pin.Data`` Pinocchio's passes write into (default: a new one; formulations pass the
+    robot's, so a robot holds one); ``route``: ``"auto"`` (compiled when numba is there and
+    every joint is one the kernel knows, else ``"pinocchio"``; ``"numpy"`` without numba) or
+    one of :data:`ROUTES` to force it.
+    """
+
+    def __init__(self, model: pin.Model, inertias: np.ndarray | None = None, *, armature: np.ndarray | None = None,
+                 data: pin.Data | None = None, space: StateSpace | None = None, route: str = "auto") -> None:
+        if route not in ROUTES:
+            raise ValueError(f"route must be one of {ROUTES}, got {route!r}")
         self.model = model
-        self.data = model.createData()
+        self.data = model.createData() if data is None else data
+        self.space = StateSpace(model) if space is None else space
         self.links = list(range(1, model.njoints))
         n, nv = len(self.links), model.nv
         self.n, self.nv = n, nv
-        #: (n, 6, 6) spatial inertias I_i in the joint frames (not diagonal: math.md)
-        self.inertias = np.array([model.inertias[i].matrix() for i in self.links]).reshape(n, 6, 6)
-        mask = np.zeros((n, nv))
-        for k, i in enumerate(self.links):
-            for j in model.supports[i]:
-                if j > 0:
-                    joint = model.joints[j]
-                    mask[k, joint.idx_v:joint.idx_v + joint.nv] = 1.0
-        self._mask = mask[:, None, :]
-        self._build_probe()
-        self._build_link_sum(mask)
-        self._key: bytes | None = None
-        self._probe_key: bytes | None = None
-        self._probe: tuple[np.ndarray, np.ndarray | None] = (np.zeros(0), None)
-        self._build_compiled()
-
-    # --- set-up -------------------------------------------------------------------------
-    def _build_probe(self) -> None:
-        model, n, nv = self.model, self.n, self.nv
-        probe = pin.Model(model)
-        scale = np.zeros((n, 6, 6))
-        to_joint = np.zeros((n, 6, 6))
-        for k, i in enumerate(self.links):
-            placement, d = _principal_placement(model.inertias[i])
-            probe.addJoint(i, pin.JointModelSpherical(), placement, f"{PROBE_PREFIX}{i}")
-            scale[k] = np.sqrt(d)[:, None]
-            to_joint[k] = placement.action          # X_joint = Ad(placement) X_principal
-        first = nv + 3 * np.arange(n)
-        index, zero = _inverse_action_index(probe.nv, first)
-        scale[:, zero] = 0.0
-        self._probe_model = probe
-        self._probe_data = probe.createData()
-        self._qa = pin.neutral(probe)
-        self._va = np.zeros(probe.nv)
-        self._qa_head, self._va_head = self._qa[:model.nq], self._va[:nv]
-        # data.J / data.dJ are views of Pinocchio's own buffers, updated in place by every pass
-        self._J, self._dJ = self._probe_data.J, self._probe_data.dJ
-        self._x_index = index
-        self._x_keep = (~zero).astype(float)[None]  # zeroes the lower-left block
-        self._x_scale = scale                       # sqrt(diag) rows, and the zero block
-        self._to_joint = to_joint
-        self._X = np.empty((n, 6, 6))
-
-    def _build_link_sum(self, mask: np.ndarray) -> None:
-        n, nv, model = self.n, self.nv, self.model
-        owner = np.zeros(nv, dtype=int)             # link (0-based) whose joint owns column b
+        pin.forwardKinematics(model, self.data, pin.neutral(model))     # data.joints[i].S: some joint axes
+        codes = [joint_code(model.joints[i], lambda i=i: self.data.joints[i].S) for i in self.links]
+        known = all(code >= 0 for code, _ in codes)
+        if route == "auto":
+            route = ("compiled" if known else "pinocchio") if kernels.ENABLED else "numpy"
+        if route in ("compiled", "pinocchio") and not kernels.ENABLED:
+            raise ValueError(f"route {route!r} needs numba (VMPIN_NO_NUMBA is set, or numba is missing)")
+        if route == "compiled" and not known:
+            raise ValueError("route 'compiled' needs joints the kernel knows; this model has "
+                             + ", ".join(sorted({model.joints[i].shortname() for i, (c, _) in zip(self.links, codes)
+                                                 if c < 0})))
+        self.route = route
+        #: Pinocchio's dJ is needed (a joint whose motion subspace is not constant): not nu x J
+        self.dj_from_pinocchio = not known
+        self.pinocchio = PinocchioKinematics(model, self.data)
+        owner = np.zeros(nv, dtype=int)
+        support_t = np.zeros((nv, n))
         for k, i in enumerate(self.links):
             joint = model.joints[i]
             owner[joint.idx_v:joint.idx_v + joint.nv] = k
-        #: support[i, b] = 1 when column b moves link i; subtree sums are support.T @ (n, ...)
-        self._support_t = np.ascontiguousarray(mask.T)
-        # upper[a, b]: a supports the owner of b (the deeper link is b's); lower: the reverse, strictly.
-        self._upper = mask[owner].T.astype(bool)
-        self._lower_f = (mask[owner].astype(bool) & (owner[:, None] != owner[None, :])).astype(float)
-        self._E = np.zeros((n, 6, 12))
-        self._oI = np.empty((n, 6, 6))
-        self._JR = np.empty((12, nv))
-        self._Xs = np.empty((n, 6, 6))
-        self._Vm = np.empty((nv, n))
+            for j in model.supports[i]:
+                if j > 0:
+                    support_t[model.joints[j].idx_v:model.joints[j].idx_v + model.joints[j].nv, k] = 1.0
+        self._owner, self._support_t = owner, support_t
+        self._mask = support_t.T[:, None, :]
+        self._composite = link_sums.CompositeSums(support_t, owner)
+        subspaces = np.zeros((nv, 6))
+        for k, (code, axis) in enumerate(codes):
+            if code >= 0:
+                joint = model.joints[self.links[k]]
+                subspaces[joint.idx_v:joint.idx_v + joint.nv] = motion_subspace(code, axis).T
+        self._armature = np.zeros(nv) if armature is None else np.array(armature, dtype=float).reshape(nv)
+        groups = [list(range(s[0], s[0] + len(s))) for s in (*self.space._quat_slices, *self.space._circle_slices)]
+        self._ints, self._buf = layout.pack(model, rigid_inertias(model), self._armature,
+                                            np.array([c for c, _ in codes]), np.array([a for _, a in codes]).reshape(n, 3),
+                                            subspaces, groups, UNIT_TOLERANCE, ROUND_OFF, self.dj_from_pinocchio)
+        self._link_inertias = layout.table(self._ints, self._buf, layout.LINK_CONST)[:, layout.INERTIA:layout.INERTIA + 36]
+        self._oM = layout.table(self._ints, self._buf, layout.LINK_STATE)[:, layout.OM:layout.OM + 12]
+        self._J = layout.table(self._ints, self._buf, layout.COLUMN_STATE)[:, layout.JAC:layout.JAC + 6].T
+        self._key: bytes | None = None          # the state whose Pinocchio pass is in self.data (numpy route)
+        self._kernels = None
+        if route in ("compiled", "pinocchio"):
+            from ..kernels import link_sums as compiled
 
-    # --- the probe pass -----------------------------------------------------------------
-    def _probe_pass(self, q: np.ndarray, v: np.ndarray | None) -> tuple[np.ndarray, np.ndarray | None]:
-        """Probe-model Jacobians at ``(q, v)``: ``data.J`` (and ``data.dJ`` when ``v`` is given)."""
-        key = q.tobytes() + (b"" if v is None else v.tobytes())
-        if key == self._probe_key:
-            return self._probe
-        self._probe_key = self._key = None
-        np.copyto(self._qa_head, q)
-        if v is None:
-            pin.computeJointJacobians(self._probe_model, self._probe_data, self._qa)
-            self._probe = (self._J, None)
+            self._kernels = compiled
+        if inertias is not None:
+            self.set_inertias(inertias)
+
+    # --- the link inertias (the seam for added mass) ------------------------------------------
+    @property
+    def _inertias(self) -> np.ndarray:
+        return self._link_inertias.reshape(self.n, 6, 6)
+
+    @property
+    def inertias(self) -> np.ndarray:
+        """``I_i`` (n, 6, 6) in the joint frames, as the sums use them (a read-only copy)."""
+        out = self._inertias.copy()
+        out.flags.writeable = False
+        return out
+
+    def set_inertias(self, inertias: np.ndarray) -> None:
+        """Use ``inertias`` (n, 6, 6), symmetric (to round-off), finite, in the joint frames."""
+        I = np.asarray(inertias, dtype=float)
+        if I.shape != (self.n, 6, 6):
+            raise InvalidModel(f"link inertias must have shape ({self.n}, 6, 6), got {I.shape}",
+                               element="inertias", value=I.shape)
+        bad = np.flatnonzero(~np.isfinite(I).all(axis=(1, 2)))
+        if bad.size:
+            k = int(bad[0])
+            raise InvalidModel(f"the inertia of link {k + 1} ('{self.model.names[k + 1]}') is not finite",
+                               element="inertias", value=k + 1)
+        asym = np.abs(I - I.transpose(0, 2, 1)).max(axis=(1, 2)) / np.maximum(np.abs(I).max(axis=(1, 2)), 1e-300)
+        if np.any(asym > SYMMETRY_TOLERANCE):
+            k = int(np.argmax(asym))
+            raise InvalidModel(f"the inertia of link {k + 1} ('{self.model.names[k + 1]}') is not symmetric "
+                               f"(|I - I^T| / |I| = {asym[k]:.2g}); symmetrize it first",
+                               element="inertias", value=k + 1)
+        self._link_inertias[:] = (0.5 * (I + I.transpose(0, 2, 1))).reshape(self.n, 36)
+        self._buf[self._ints[layout.KEY]] = 0.0            # world inertias are stale
+        self._key = None
+
+    # --- kinematics ---------------------------------------------------------------------------
+    def _pinocchio_pass(self, q: np.ndarray, v: np.ndarray | None) -> None:
+        """Pinocchio's pass at a checked state (``v`` only when its dJ is needed)."""
+        self.pinocchio.update(q, v if self.dj_from_pinocchio else None)
+        self._key = None                                    # self.data holds this pass now
+
+    def _kinematics(self, q: np.ndarray, v: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
+        """Placements (n, 12) and world Jacobian (6, nv) at a checked ``q`` (copies)."""
+        if self.route == "compiled":
+            status = self._kernels.kinematics_fk(q, self._ints, self._buf)
+            if status != 0:
+                raise AssertionError("a checked q was refused by the kinematics kernel")
+            return self._oM.copy(), self._J.copy()
+        self._pinocchio_pass(q, v)
+        return self.pinocchio.placements()[1:].copy(), np.array(self.pinocchio.J)
+
+    def _world(self, q: np.ndarray, v: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """``X_i``, ``J``, ``dJ`` and the world twists ``nu_i`` at a checked state."""
+        oM, J = self._kinematics(q, v)
+        nu = link_sums.twists(J, v, self._support_t)
+        if self.dj_from_pinocchio:
+            dJ = np.array(self.pinocchio.dJ)
         else:
-            np.copyto(self._va_head, v)
-            pin.computeJointJacobiansTimeVariation(self._probe_model, self._probe_data, self._qa, self._va)
-            self._probe = (self._J, self._dJ)
-        self._probe_key = key
-        return self._probe
+            dJ = link_sums.jacobian_rate(J, nu, self._owner)
+        return link_sums.inverse_actions(oM), J, dJ, nu
 
     def compute(self, q: np.ndarray, v: np.ndarray | None = None) -> LinkState:
-        """Fast route (probe model + batched numpy); ``q``, ``v`` already checked."""
-        nv = self.nv
-        Ja, dJa = self._probe_pass(q, v)
-        X = np.take(Ja.T, self._x_index, out=self._X)
-        X *= self._x_keep
-        X = self._to_joint @ X                      # Ad(oMi^-1), joint frames
-        P = X @ (Ja[:, :nv] * self._mask)
+        """``P_i``, ``Pdot_i``, twists at ``(q, v)`` (checked): ``P_i = X_i J_i``,
+        ``Pdot_i = X_i dJ_i - (P_i v) x P_i`` with ``X_i = Ad(oM_i^-1)``."""
+        v0 = np.zeros(self.nv) if v is None else v
+        X, J, dJ, _ = self._world(q, v0)
+        P = X @ (J * self._mask)
         if v is None:
             return LinkState(P, np.zeros_like(P), np.zeros(P.shape[:2]))
         twist = P @ v
-        Pdot = X @ (dJa[:, :nv] * self._mask) - motion_cross(twist) @ P
+        Pdot = X @ (dJ * self._mask) - motion_cross(twist) @ P
         return LinkState(P, Pdot, twist)
 
     def compute_reference(self, q: np.ndarray, v: np.ndarray | None = None) -> LinkState:
@@ -203,98 +207,89 @@ class LinkKinematics:
         model, data = self.model, self.data
         v0 = np.zeros(model.nv) if v is None else v
         pin.computeJointJacobiansTimeVariation(model, data, q, v0)
+        self._key = None
         P = np.array([pin.getJointJacobian(model, data, i, pin.LOCAL) for i in self.links])
         Pdot = np.array([pin.getJointJacobianTimeVariation(model, data, i, pin.LOCAL) for i in self.links])
         return LinkState(P, Pdot, P @ v0)
 
-    # --- world-frame route for M-, C- and Mdot-like sums ----------------------------------
-    def sums(self, q: np.ndarray, v: np.ndarray, kind: int, Tb: np.ndarray | None = None,
-             Tb_dot: np.ndarray | None = None) -> np.ndarray:
-        """``sum_i J_i'^T (oI_i dJ_i' - B_i J_i')`` (nv x nv, a new array) at a checked state, with
-        ``B_i`` of ``kind`` (``vmpin.kernels.link_sums.BODY``, ``NEWTON_EULER``, ``MDOT_HALF``) and
-        ``J' = J T`` for ``T = blockdiag(Tb, I)``: one compiled call when numba is there,
-        else :meth:`world` + :meth:`link_sum`. ``v`` is Pinocchio's (body) velocity."""
-        if self._compiled is not None:
-            Ja, dJa = self._probe_pass(q, v)
-            out = np.empty((self.nv, self.nv))
-            if Tb is None:
-                Tb = Tb_dot = _NO_TRANSFORM
-            return self._compiled(Ja, dJa, v, self._kernel_ints, self._kernel_scale, kind, Tb, Tb_dot,
-                                  self._kernel_work, out)
-        world = self.world(q, v)
-        if kind == kernels.BODY:
-            B = world.cross + world.skew
-        elif kind == kernels.NEWTON_EULER:
-            B = world.cross + world.cross.transpose(0, 2, 1)
-        else:
-            B = world.cross
-        if Tb is None:
-            JL, JR = world.J, world.JR
-        else:
-            JR = world.JR.copy()
-            J6, dJ6 = world.J[:, :6], world.dJ[:, :6]
-            JR[6:, :6] = J6 @ Tb
-            JR[:6, :6] = dJ6 @ Tb + J6 @ Tb_dot
-            JL = JR[6:]
-        return self.link_sum(np.negative(B), JL, JR)
+    # --- the sums: M, C, Mdot -----------------------------------------------------------------
+    def _fast(self, q: object) -> bool:
+        return (self.route == "compiled" and type(q) is np.ndarray and q.dtype == np.float64
+                and q.shape == (self.model.nq,) and q.flags.c_contiguous)
 
-    def _build_compiled(self) -> None:
-        """Arguments of :func:`vmpin.kernels.link_sums.link_sums` (None without numba)."""
-        self._compiled = kernels.link_sums if kernels.ENABLED else None
-        model, n, nv = self.model, self.n, self.nv
-        parent = np.array([model.parents[i] - 1 for i in self.links], dtype=np.int64)
-        owner = np.zeros(nv, dtype=np.int64)
-        own_start, own_end = np.zeros(n, dtype=np.int64), np.zeros(n, dtype=np.int64)
-        for k, i in enumerate(self.links):
-            joint = model.joints[i]
-            owner[joint.idx_v:joint.idx_v + joint.nv] = k
-            own_start[k], own_end[k] = joint.idx_v, joint.idx_v + joint.nv
-        support = [np.flatnonzero(self._support_t[:, k]) for k in range(n)]
-        sup_ptr = np.concatenate([[0], np.cumsum([len(s) for s in support])]).astype(np.int64)
-        sup_idx = np.concatenate(support).astype(np.int64) if n else np.zeros(0, dtype=np.int64)
-        first = (nv + 3 * np.arange(n)).astype(np.int64)
-        self._kernel_scale = np.ascontiguousarray(self._x_scale[:, :, 5])   # sqrt(m, m, m, l1, l2, l3)
-        self._kernel_work = np.empty(kernels.work_size(n, nv))
-        self._kernel_ints = kernels.pack_links(n, nv, first, parent, owner, own_start, own_end, sup_ptr, sup_idx)
+    def inertia(self, q: object, T: np.ndarray | None = None) -> np.ndarray:
+        """``M = sum_i P_i^T I_i P_i + diag(armature)`` (eq. 6), or with ``T`` (``T[0] = T_b`` of a
+        velocity change ``v_body = blockdiag(T_b, I) v'``) ``T^T M T``. ``q`` is checked here
+        (in the kernel when compiled: a bad one then goes through :class:`StateSpace`'s check,
+        which says what is wrong)."""
+        T = _NO_CHANGE if T is None else T
+        out = np.empty((self.nv, self.nv))
+        if self._fast(q) and self._kernels.inertia_fk(q, self._ints, self._buf, T, out) == 0:
+            return out
+        q = self.space.check_q(q)
+        if self.route == "compiled":
+            self._kernels.inertia_fk(q, self._ints, self._buf, T, out)
+            return out
+        self._pinocchio_pass(q, None)
+        if self.route == "pinocchio":
+            self._kernels.inertia_given(self.pinocchio.placements(), self.pinocchio.J, self._ints, self._buf, T, out)
+            return out
+        X = link_sums.inverse_actions(self.pinocchio.placements()[1:])
+        J = _change_columns(np.array(self.pinocchio.J), T)
+        M = self._composite(link_sums.world_inertias(X, self._inertias), None, J, J)
+        return M + _change_armature(self._armature, T, rates=False)
 
-    def world(self, q: np.ndarray, v: np.ndarray) -> WorldLinks:
-        """World-frame quantities at ``(q, v)`` (checked), recomputed only when the state changes."""
-        Ja, dJa = self._probe_pass(q, v)
-        key = self._probe_key
-        if key == self._key:
-            return self._world
-        n, nv = self.n, self.nv
-        JR = self._JR
-        JR[:6] = dJa[:, :nv]
-        JR[6:] = Ja[:, :nv]
-        J = JR[6:]
-        # oI_i = X^T diag(d) X = Xs^T Xs with X = Ad(oM_c^-1) at the principal frame
-        Xs = np.take(Ja.T, self._x_index, out=self._Xs)
-        Xs *= self._x_scale
-        oI = np.matmul(Xs.transpose(0, 2, 1), Xs, out=self._oI)
-        nu = J @ np.multiply(self._support_t, v[:, None], out=self._Vm)      # (6, n) world twists
-        h = np.matmul(oI, nu.T[:, :, None])[:, :, 0]                          # world momenta
-        cross = np.matmul(oI, (nu.T @ MOTION_CROSS_MAP).reshape(n, 6, 6))
-        skew = (h @ MOMENTUM_SKEW_MAP).reshape(n, 6, 6)
-        self._world = WorldLinks(JR, oI, cross, skew)
-        self._key = key
-        return self._world
+    def sums(self, q: object, v: object, kind: int, Tb: np.ndarray | None = None, Tb_dot: np.ndarray | None = None,
+             *, T: np.ndarray | None = None) -> np.ndarray:
+        """``sum_i J_i'^T (oI_i dJ_i' - B_i J_i')`` (nv x nv, a new array) with ``B_i`` of ``kind``
+        (``vmpin.kernels.layout.BODY``: the paper's C, ``NEWTON_EULER``, ``MDOT_HALF``: Mdot =
+        A + A^T) and ``J' = J T`` for ``T = blockdiag(Tb, I)`` (``Tb``, ``Tb_dot``, or both stacked
+        in ``T``), plus the armature's ``T^T diag(a) Tdot``: ``T^T (C T + M Tdot)``. ``v`` is
+        Pinocchio's (body) velocity; ``q``, ``v`` are checked here, as in :meth:`inertia`."""
+        if T is None:
+            T = _NO_CHANGE if Tb is None else np.stack([Tb, Tb_dot])
+        out = np.empty((self.nv, self.nv))
+        if self._fast(q) and type(v) is np.ndarray and v.dtype == np.float64 and v.shape == (self.nv,) \
+                and self._kernels.sums_fk(q, v, self._ints, self._buf, kind, T, out) == 0:
+            return out
+        q, v = self.space.check_q(q), self.space.check_v(v)
+        if self.route == "compiled":
+            self._kernels.sums_fk(q, v, self._ints, self._buf, kind, T, out)
+            return out
+        self._pinocchio_pass(q, v)
+        if self.route == "pinocchio":
+            dJ = self.pinocchio.dJ if self.dj_from_pinocchio else self.pinocchio.J[:0]
+            self._kernels.sums_given(self.pinocchio.placements(), self.pinocchio.J, dJ, v, self._ints, self._buf,
+                                     kind, T, out)
+            return out
+        return self._numpy_sums(q, v, kind, T)
 
-    def link_sum(self, B: np.ndarray, JL: np.ndarray, JR: np.ndarray) -> np.ndarray:
-        """``sum_i JL_i^T [oI_i | B_i] JR_i`` (nv x nv), ``JL_i``/``JR_i`` masked to link i's support.
+    def _numpy_sums(self, q: np.ndarray, v: np.ndarray, kind: int, T: np.ndarray) -> np.ndarray:
+        """The numpy twin of ``kernels.link_sums.velocity_sum`` after Pinocchio's pass."""
+        J = np.array(self.pinocchio.J)
+        nu = link_sums.twists(J, v, self._support_t)
+        dJ = np.array(self.pinocchio.dJ) if self.dj_from_pinocchio else link_sums.jacobian_rate(J, nu, self._owner)
+        oI = link_sums.world_inertias(link_sums.inverse_actions(self.pinocchio.placements()[1:]), self._inertias)
+        B = link_sums.coupling(kind, oI, nu)
+        JL = _change_columns(J, T)
+        JR = np.concatenate([_change_columns(dJ, T, J), JL])
+        return self._composite(oI, np.negative(B), JL, JR) + _change_armature(self._armature, T, rates=True)
 
-        ``B`` (n, 6, 6) and ``oI`` come from :meth:`world` at the same state; ``JL`` (6, nv)
-        and ``JR`` (12, nv) are world Jacobians (``[dJ; J]``) possibly times a velocity change.
-        Entry ``(a, b)`` only involves links supported by both columns: the subtree of the
-        deeper one, so each column needs one composite ``sum_{i in subtree} [oI_i | B_i]``.
-        """
-        n, nv = self.n, self.nv
-        E = self._E
-        E[:, :, :6] = self._oI
-        E[:, :, 6:] = B
-        Ecol = (self._support_t @ E.reshape(n, 72)).reshape(nv, 6, 12)   # composite of each column's link
-        f = np.matmul(Ecol, JR.T[:, :, None])[:, :, 0]                    # column b deeper: J_a^T f_b
-        out = np.matmul(JL.T[:, None, :], Ecol)[:, 0, :] @ JR             # row a deeper
-        out *= self._lower_f
-        np.copyto(out, JL.T @ f.T, where=self._upper)
-        return out
+
+def _change_columns(A: np.ndarray, T: np.ndarray, J: np.ndarray | None = None) -> np.ndarray:
+    """``A T`` (``J`` None) or ``A T + J Tdot`` for ``T = blockdiag(T[0], I)``: only the base columns change."""
+    if T.shape[0] == 0:
+        return A
+    out = A.copy()
+    out[:, :6] = A[:, :6] @ T[0] if J is None else A[:, :6] @ T[0] + J[:, :6] @ T[1]
+    return out
+
+
+def _change_armature(armature: np.ndarray, T: np.ndarray, rates: bool) -> np.ndarray:
+    """``T^T diag(a) T`` (or ``T^T diag(a) Tdot`` when ``rates``: zero without a change)."""
+    nv = len(armature)
+    if T.shape[0] == 0:
+        return np.zeros((nv, nv)) if rates else np.diag(armature)
+    out = np.zeros((nv, nv)) if rates else np.diag(armature)
+    out[:6, :6] = T[0].T @ (armature[:6, None] * T[1 if rates else 0])
+    return out

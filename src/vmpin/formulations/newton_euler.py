@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..kernels import link_sums as kernels
+from ..kernels import layout
 from ..spatial import force_cross
 from .base import Expected
 from .body import BodyFormulation
@@ -27,7 +27,7 @@ class NewtonEulerFormulation(BodyFormulation):
 
     #: World-frame ``B_i`` (links.py): ``P^T (I Pdot + (nu x*) I P) = J^T oI dJ - J^T (oI (nu x) - (nu x*) oI) J``
     #: and ``(nu x*) oI = -(oI (nu x))^T``, so ``B_i = oI (nu x) + (oI (nu x))^T``.
-    link_kind = kernels.NEWTON_EULER
+    link_kind = layout.NEWTON_EULER
 
     def _coriolis(self, links: LinkState) -> np.ndarray:
         I = self.link_inertias

@@ -24,5 +24,14 @@ class PinocchioFormulation(BodyFormulation):
     summary = "pin.crba and pin.computeCoriolisMatrix"
     expected = Expected(consistent=True, bounded=True, skew=True)
 
+    def inertia(self, q: np.ndarray) -> np.ndarray:
+        return self.inertia_unchecked(self.check_q(q))
+
+    def coriolis(self, q: np.ndarray, v: np.ndarray) -> np.ndarray:
+        return self.coriolis_unchecked(self.check_q(q), self.check_v(v))
+
+    def inertia_unchecked(self, q: np.ndarray) -> np.ndarray:
+        return pin.crba(self.model, self.data, q)
+
     def coriolis_unchecked(self, q: np.ndarray, v: np.ndarray) -> np.ndarray:
         return pin.computeCoriolisMatrix(self.model, self.data, q, v).copy()

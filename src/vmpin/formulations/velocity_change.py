@@ -6,31 +6,46 @@ velocities change):
     M' = T^T M T,    C' = T^T (C T + M Tdot),    Mdot' = Tdot^T M T + T^T Mdot T + T^T M Tdot
 
 ``Mdot' - 2C' = T^T (Mdot - 2C) T + (Tdot^T M T - T^T M Tdot)`` stays skew, but
-``M'`` is bounded only if ``T`` is (math.md's table). ``M``, ``C``, ``Mdot`` are the
-paper's W-form ones (:class:`~vmpin.formulations.body.BodyFormulation`); the block
-structure keeps the congruence to a few 6 x 6 products. Subclasses give ``T_b``
-and ``d/dt T_b``.
+``M'`` is bounded only if ``T`` is (the table in docs/performance.md's neighbour, the README).
+``M``, ``C``, ``Mdot`` are the paper's W-form ones
+(:class:`~vmpin.formulations.body.BodyFormulation`), and each primed matrix is the same link
+sum with ``J' = J T`` (``links.py``): no congruence of nv x nv matrices is formed.
+Subclasses give ``T_b`` and ``d/dt T_b`` (numpy, the readable route); with numba, a
+compiled twin (``vmpin/kernels/velocity_change.py``, ``kernels/euler_zyx.py``) computes
+``T_b``, ``d/dt T_b``, the body velocity (and euler-zyx's Pinocchio q) in one call.
 """
 
 from __future__ import annotations
 
 import numpy as np
 
-from ..kernels import velocity_change as kernels
+from .. import kernels
+from ..errors import InvalidState
 from .base import Formulation
 from .body import BodyFormulation
+
+_NO_VELOCITY = np.zeros(0)
 
 
 class VelocityChange(Formulation):
     """Base of ``mixed``, ``inertial`` and ``euler-zyx``: the body formulation seen through ``T``."""
 
     requires_free_flyer = True          # T changes the vehicle's six velocities
+    #: name of the compiled ``(q, v, q_pin, T, v_body, with_rates) -> ok`` in ``vmpin.kernels``
+    #: (``"module.function"``), or None: the numpy route only
+    state_kernel: str | None = None
 
     def __init__(self, robot) -> None:
         super().__init__(robot)
         self.body = BodyFormulation(robot)
         self._prepared_key: bytes | None = None
         self._prepared: tuple[np.ndarray, np.ndarray, np.ndarray] = ()  # type: ignore[assignment]
+        self._kernel = None
+        if kernels.ENABLED and self.state_kernel is not None:
+            import importlib
+
+            module, function = self.state_kernel.rsplit(".", 1)
+            self._kernel = getattr(importlib.import_module(f"vmpin.kernels.{module}"), function)
 
     # --- what a subclass defines ------------------------------------------------------
     def base_transform(self, q: np.ndarray) -> np.ndarray:
@@ -64,13 +79,8 @@ class VelocityChange(Formulation):
 
     # --- dynamics ---------------------------------------------------------------------
     def inertia(self, q: np.ndarray) -> np.ndarray:
-        _, q_pin, Tb = self._prepare(q)
-        M = self.body.inertia_unchecked(q_pin)          # a fresh array: transformed in place
-        if kernels.ENABLED:
-            return kernels.congruence_symmetric(M, Tb)
-        M[:, :6] = M[:, :6] @ Tb
-        M[:6, :] = Tb.T @ M[:6, :]
-        return symmetric(M)
+        """``T^T M T``, as the body formulation's link sum with ``J' = J T``."""
+        return self._through(lambda q_pin, _, T: self.body.inertia_in(q_pin, T), q, None)
 
     def inertia_from_links(self, q: np.ndarray) -> np.ndarray:
         q = self.check_q(q)
@@ -78,13 +88,37 @@ class VelocityChange(Formulation):
 
     def coriolis(self, q: np.ndarray, v: np.ndarray) -> np.ndarray:
         """``T^T (C T + M Tdot)``, as the body formulation's link sums with ``J' = J T`` (body.py)."""
-        q_pin, v_body, Tb, Tb_dot = self._velocity_state(q, v)
-        return self.body.coriolis_in(q_pin, v_body, Tb, Tb_dot)
+        return self._through(self.body.coriolis_in, q, v)
 
     def inertia_dot(self, q: np.ndarray, v: np.ndarray) -> np.ndarray:
         """``d/dt (T^T M T)``, from the body formulation's link sums with ``J' = J T``."""
-        q_pin, v_body, Tb, Tb_dot = self._velocity_state(q, v)
-        return self.body.inertia_dot_in(q_pin, v_body, Tb, Tb_dot)
+        return self._through(self.body.inertia_dot_in, q, v)
+
+    def _through(self, body_sum, q: object, v: object) -> np.ndarray:
+        """``body_sum(q_pin, v_body, T)``: the compiled state kernel's inputs when it has them,
+        else (or when the link kernel refuses the state) the checked numpy route's, whose
+        checks say what is wrong in this formulation's own terms."""
+        fast = self._fast_state(q, v)
+        if fast is not None:
+            try:
+                return body_sum(*fast)
+            except InvalidState:
+                pass
+        return body_sum(*self._velocity_state(q, v))
+
+    def _fast_state(self, q: object, v: object) -> tuple[np.ndarray, np.ndarray, np.ndarray] | None:
+        """``(q_pin, v_body, T)`` (``T = [T_b, d/dt T_b]``) from the compiled twin, or None (no
+        numba, an input that is not a float vector of the right size, or a non-finite entry:
+        the numpy route then checks it and says what is wrong). The unit norms of ``q_pin``
+        are checked by the link kernel, in the same call as the sums."""
+        if self._kernel is None or not _float_vector(q, self.nq) or (v is not None and not _float_vector(v, self.nv)):
+            return None
+        T = np.empty((2, 6, 6))
+        q_pin = q if self.nq == self.model.nq else np.empty(self.model.nq)
+        v_body = _NO_VELOCITY if v is None else np.empty(self.nv)
+        if not self._kernel(q, _NO_VELOCITY if v is None else v, q_pin, T, v_body, v is not None):
+            return None
+        return q_pin, v_body, T
 
     def _prepare(self, q: object) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Checked ``q``, Pinocchio's q and ``T_b``; the last one is reused while the bytes of
@@ -92,37 +126,25 @@ class VelocityChange(Formulation):
         key = q.tobytes() if type(q) is np.ndarray and q.dtype == np.float64 and q.shape == (self.nq,) else None
         if key is not None and key == self._prepared_key:
             return self._prepared
-        qc, q_pin = self._checked(q)                    # qc is a copy: never the caller's array
-        prepared = (qc, q_pin, self._base_transform(qc))
+        qc = self.check_q(q)                            # a copy: never the caller's array
+        prepared = (qc, self.pinocchio_configuration(qc), self.base_transform(qc))
         self._prepared_key, self._prepared = key, prepared
         return prepared
 
-    def _checked(self, q: object) -> tuple[np.ndarray, np.ndarray]:
-        """A checked copy of ``q`` and Pinocchio's q of it (euler-zyx computes the second while checking)."""
-        q = self.check_q(q)
-        return q, self.pinocchio_configuration(q)
-
-    def _body_state(self, q: object, v: object):
-        """Checked ``q``, ``v``, the base block ``T_b``, Pinocchio's q and the body velocity."""
+    def _velocity_state(self, q: object, v: object) -> tuple[np.ndarray, np.ndarray | None, np.ndarray]:
+        """Pinocchio's q, the body velocity and ``T = [T_b, d/dt T_b]`` of a state (numpy;
+        ``v`` None: ``T = [T_b]`` and no velocity)."""
         q, q_pin, Tb = self._prepare(q)
+        if v is None:
+            return q_pin, None, Tb[None]
         v = self.check_v(v)
-        if kernels.ENABLED:
-            return q, v, Tb, q_pin, kernels.body_velocity(Tb, v)
         v_body = v.copy()
         v_body[:6] = Tb @ v[:6]
-        return q, v, Tb, q_pin, v_body
+        return q_pin, v_body, np.stack([Tb, self.base_transform_dot(q, v)])
 
-    def _velocity_state(self, q: object, v: object) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-        """Pinocchio's q, the body velocity, ``T_b`` and ``d/dt T_b`` of a state."""
-        q, v, Tb, q_pin, v_body = self._body_state(q, v)
-        return q_pin, v_body, Tb, self._base_transform_dot(q, v)
 
-    # Hot-path hooks: subclasses may compute the same T_b, d/dt T_b faster (euler_zyx.py).
-    def _base_transform(self, q: np.ndarray) -> np.ndarray:
-        return self.base_transform(q)
-
-    def _base_transform_dot(self, q: np.ndarray, v: np.ndarray) -> np.ndarray:
-        return self.base_transform_dot(q, v)
+def _float_vector(x: object, size: int) -> bool:
+    return type(x) is np.ndarray and x.dtype == np.float64 and x.shape == (size,) and x.flags.c_contiguous
 
 
 def symmetric(A: np.ndarray) -> np.ndarray:

@@ -1,13 +1,13 @@
 """Compiled Euler-angle maps (numba); twin of ``vmpin/formulations/euler_zyx.py``
-(``pinocchio_configuration``, ``base_transform``, ``base_transform_dot`` and the state
-check in one call), used there on the hot path when :data:`vmpin.kernels.ENABLED`.
+(``pinocchio_configuration``, ``base_transform``, ``base_transform_dot`` in one call), used
+there on the hot path when :data:`vmpin.kernels.ENABLED`.
 
 The numpy twin takes ``T_Theta^-1`` and its time derivative from Pinocchio
 (``pin.rpy.computeRpyJacobian(rpy, pin.LOCAL)``, ``computeRpyJacobianTimeDerivative``); these
 kernels write the same entries out by hand (equal to round-off, ``tests/test_bench.py``)
-because the hot path computes ``T_b``, ``d/dt T_b``, the quaternion and the joints'
-unit-norm check in one compiled call (``euler_zyx_checked``, ``euler_zyx_velocity``), and
-compiled code cannot call Pinocchio's Python bindings.
+because the hot path computes ``T_b``, ``d/dt T_b``, the quaternion and the body velocity in
+one compiled call (``euler_zyx_state``; the joints' unit norms are checked by the link kernel
+next), and compiled code cannot call Pinocchio's Python bindings.
 """
 
 from __future__ import annotations
@@ -17,8 +17,6 @@ import numpy as np
 from . import ENABLED, njit
 
 if ENABLED:
-    from .states import normalize_units
-
     @njit(cache=True, nogil=True)
     def euler_zyx_base(roll, pitch, yaw, v, with_dot, Tb, Tb_dot):  # pragma: no cover - compiled
         """euler_zyx.py's ``T_b = blockdiag(R^T, T_Theta^-1)`` (R = Rz Ry Rx) and, when
@@ -102,34 +100,26 @@ if ENABLED:
         return True
 
     @njit(cache=True, nogil=True)
-    def euler_zyx_prepare(q, q_copy, q_pin, Tb):  # pragma: no cover - compiled
-        """:func:`euler_zyx_configuration` and ``T_b`` (:func:`euler_zyx_base`) in one call."""
+    def euler_zyx_state(q, v, q_pin, T, v_body, with_rates):  # pragma: no cover - compiled
+        """euler_zyx.py's Pinocchio q (:func:`euler_zyx_configuration`), ``T[0] = T_b`` and, when
+        ``with_rates``, ``T[1] = d/dt T_b`` along ``v`` and ``v_body = blockdiag(T_b, I) v``
+        (:func:`euler_zyx_base`), in one call (the signature of ``kernels/velocity_change.py``).
+        False when an entry of ``q`` or ``v`` is not finite."""
+        q_copy = np.empty(q.shape[0])
         if not euler_zyx_configuration(q, q_copy, q_pin):
             return False
-        euler_zyx_base(q[3], q[4], q[5], q[:6], False, Tb, Tb)
-        return True
-
-    @njit(cache=True, nogil=True)
-    def euler_zyx_velocity(q, v, Tb, v_body, Tb_dot):  # pragma: no cover - compiled
-        """``v_body = T v`` and ``d/dt T_b`` along ``v`` for a checked euler-zyx ``q``, ``T_b`` of
-        it; False when ``v`` has a non-finite entry."""
+        if not with_rates:
+            euler_zyx_base(q[3], q[4], q[5], q[:6], False, T[0], T[0])
+            return True
         for i in range(v.shape[0]):
             if not np.isfinite(v[i]):
                 return False
+        euler_zyx_base(q[3], q[4], q[5], v, True, T[0], T[1])
+        for i in range(v.shape[0]):
             v_body[i] = v[i]
         for r in range(6):
             acc = 0.0
             for k in range(6):
-                acc += Tb[r, k] * v[k]
+                acc += T[0, r, k] * v[k]
             v_body[r] = acc
-        scratch = np.empty((6, 6))
-        euler_zyx_base(q[3], q[4], q[5], v, True, scratch, Tb_dot)
         return True
-
-    @njit(cache=True, nogil=True)
-    def euler_zyx_checked(q, q_copy, q_pin, Tb, group_ptr, group_idx, scratch, tolerance, round_off):  # pragma: no cover
-        """:func:`euler_zyx_prepare` plus :func:`normalize_units` on the Pinocchio q (the joints'
-        unit groups) in one call: True when ``q`` is a valid state."""
-        if not euler_zyx_prepare(q, q_copy, q_pin, Tb):
-            return False
-        return normalize_units(q_pin, scratch, group_ptr, group_idx, tolerance, round_off) == -1

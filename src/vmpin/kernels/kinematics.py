@@ -1,0 +1,182 @@
+"""Compiled forward kinematics (numba) for the common joints; the reference is Pinocchio's
+own (``pin.forwardKinematics``, ``pin.computeJointJacobians``: ``tests/test_kinematics.py``
+compares placements and world Jacobians to round-off), which also stays the route for every
+other joint type (``vmpin/formulations/links.py`` picks it when :func:`joint_code` is -1).
+
+For link ``k`` with parent ``p``: ``oM_k = oM_p * jM_k * X_J(q_k)`` (``jM_k`` Pinocchio's
+``jointPlacements``), and each of its velocity columns ``b`` is ``J_b = Ad(oM_k) S_b`` with
+the joint's motion subspace ``S`` in the joint frame (constant for every joint here, so the
+time derivative is ``dJ_b = nu_k x J_b``, ``nu_k`` the world twist of link k).
+
+Joint transforms ``X_J`` (Pinocchio's conventions, quaternions ``x y z w``):
+
+- free-flyer ``(p, quat)``: ``(R(quat), p)``, ``S = I_6``;
+- revolute about a unit axis ``a`` (RX, RY, RZ, unaligned): ``R = I + s hat(a) + (1 - c) hat(a)^2``
+  with ``(c, s) = (cos q, sin q)``; unbounded (RUBX/Y/Z, unaligned: ``q = (c, s)``) the same;
+  ``S = [0; a]``;
+- prismatic (PX, PY, PZ, unaligned): ``p = a q``, ``S = [a; 0]``;
+- spherical ``(quat)``: ``R(quat)``, ``S = [0; I_3]``;
+- planar ``(x, y, c, s)``: ``R = Rz(c, s)``, ``p = (x, y, 0)``, ``S = [e_vx, e_vy, e_wz]``;
+- translation ``(x, y, z)``: ``p = q``, ``S = [I_3; 0]``.
+
+Placements are stored as Pinocchio's ``SE3`` is in memory: the rotation column-major
+(9 floats), then the translation (3).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from . import ENABLED, njit
+from . import layout as L
+
+FREE_FLYER, REVOLUTE, REVOLUTE_UNBOUNDED, PRISMATIC, SPHERICAL, PLANAR, TRANSLATION = range(7)
+#: Pinocchio joint shortname -> (code, fixed axis or None: the joint model's own ``axis``)
+_CODES = {
+    "JointModelFreeFlyer": (FREE_FLYER, None),
+    "JointModelRX": (REVOLUTE, (1.0, 0.0, 0.0)), "JointModelRY": (REVOLUTE, (0.0, 1.0, 0.0)),
+    "JointModelRZ": (REVOLUTE, (0.0, 0.0, 1.0)), "JointModelRevoluteUnaligned": (REVOLUTE, None),
+    "JointModelRUBX": (REVOLUTE_UNBOUNDED, (1.0, 0.0, 0.0)), "JointModelRUBY": (REVOLUTE_UNBOUNDED, (0.0, 1.0, 0.0)),
+    "JointModelRUBZ": (REVOLUTE_UNBOUNDED, (0.0, 0.0, 1.0)),
+    "JointModelRevoluteUnboundedUnaligned": (REVOLUTE_UNBOUNDED, None),
+    "JointModelPX": (PRISMATIC, (1.0, 0.0, 0.0)), "JointModelPY": (PRISMATIC, (0.0, 1.0, 0.0)),
+    "JointModelPZ": (PRISMATIC, (0.0, 0.0, 1.0)), "JointModelPrismaticUnaligned": (PRISMATIC, None),
+    "JointModelSpherical": (SPHERICAL, None),
+    "JointModelPlanar": (PLANAR, None),
+    "JointModelTranslation": (TRANSLATION, None),
+}
+
+
+def joint_code(joint, motion=None) -> tuple[int, np.ndarray]:
+    """``(code, axis)`` of a ``pin.JointModel``; code -1 for a type this kernel does not know
+    (composite, mimic, spherical ZYX, helical, universal, ...): Pinocchio computes those.
+    The axis of an unaligned joint is its model's ``axis`` or, where the bindings do not
+    expose it (unbounded unaligned), read from ``motion()``: the joint's motion subspace
+    (``data.joints[i].S`` after a Pinocchio pass)."""
+    code, axis = _CODES.get(joint.shortname(), (-1, None))
+    if code in (REVOLUTE, REVOLUTE_UNBOUNDED, PRISMATIC) and axis is None:
+        axis = getattr(joint.extract(), "axis", None)
+        if axis is None:
+            if motion is None:
+                raise ValueError(f"{joint.shortname()}: give its motion subspace to read the axis")
+            S = np.asarray(motion(), dtype=float).reshape(6)
+            axis = S[3:] if code == REVOLUTE_UNBOUNDED else S[:3]
+    return code, np.zeros(3) if axis is None else np.array(axis, dtype=float)
+
+
+def motion_subspace(code: int, axis: np.ndarray) -> np.ndarray:
+    """``S`` (6, nv_j) of a joint in its own frame (twists ``[linear; angular]``)."""
+    e = np.eye(6)
+    if code == FREE_FLYER:
+        return e
+    if code in (REVOLUTE, REVOLUTE_UNBOUNDED):
+        return np.concatenate([np.zeros(3), axis])[:, None]
+    if code == PRISMATIC:
+        return np.concatenate([axis, np.zeros(3)])[:, None]
+    if code == SPHERICAL:
+        return e[:, 3:]
+    if code == PLANAR:
+        return e[:, [0, 1, 5]]
+    if code == TRANSLATION:
+        return e[:, :3]
+    raise ValueError(f"no motion subspace for joint code {code}")
+
+
+if ENABLED:
+    from .states import normalize_units
+
+    _OPTIONS = dict(cache=True, nogil=True, error_model="numpy")
+
+    @njit(inline="always", **_OPTIONS)
+    def _quaternion_rotation(x, y, z, w, R):  # pragma: no cover - compiled
+        """``R`` (3x3) of a unit quaternion ``x y z w`` (Eigen's ``toRotationMatrix``)."""
+        tx, ty, tz = 2.0 * x, 2.0 * y, 2.0 * z
+        twx, twy, twz = tx * w, ty * w, tz * w
+        txx, txy, txz = tx * x, ty * x, tz * x
+        tyy, tyz, tzz = ty * y, tz * y, tz * z
+        R[0, 0], R[0, 1], R[0, 2] = 1.0 - (tyy + tzz), txy - twz, txz + twy
+        R[1, 0], R[1, 1], R[1, 2] = txy + twz, 1.0 - (txx + tzz), tyz - twx
+        R[2, 0], R[2, 1], R[2, 2] = txz - twy, tyz + twx, 1.0 - (txx + tyy)
+
+    @njit(inline="always", **_OPTIONS)
+    def _axis_rotation(x, y, z, c, s, R):  # pragma: no cover - compiled
+        """``R = I + s hat(a) + (1 - c) hat(a)^2`` (Rodrigues) for a unit axis ``a = (x, y, z)``."""
+        t = 1.0 - c
+        R[0, 0], R[0, 1], R[0, 2] = 1.0 - t * (y * y + z * z), t * x * y - s * z, t * x * z + s * y
+        R[1, 0], R[1, 1], R[1, 2] = t * x * y + s * z, 1.0 - t * (x * x + z * z), t * y * z - s * x
+        R[2, 0], R[2, 1], R[2, 2] = t * x * z - s * y, t * y * z + s * x, 1.0 - t * (x * x + y * y)
+
+    @njit(inline="always", **_OPTIONS)
+    def joint_transform(code, q, i, ax, ay, az, R, p):  # pragma: no cover - compiled
+        """``X_J = (R, p)`` of one joint whose (normalized) configuration starts at ``q[i]``;
+        ``(ax, ay, az)`` its axis (revolute, prismatic)."""
+        for r in range(3):
+            p[r] = 0.0
+            for c in range(3):
+                R[r, c] = 1.0 if r == c else 0.0
+        if code == FREE_FLYER:
+            p[0], p[1], p[2] = q[i], q[i + 1], q[i + 2]
+            _quaternion_rotation(q[i + 3], q[i + 4], q[i + 5], q[i + 6], R)
+        elif code == REVOLUTE:
+            _axis_rotation(ax, ay, az, np.cos(q[i]), np.sin(q[i]), R)
+        elif code == REVOLUTE_UNBOUNDED:
+            _axis_rotation(ax, ay, az, q[i], q[i + 1], R)
+        elif code == PRISMATIC:
+            p[0], p[1], p[2] = ax * q[i], ay * q[i], az * q[i]
+        elif code == SPHERICAL:
+            _quaternion_rotation(q[i], q[i + 1], q[i + 2], q[i + 3], R)
+        elif code == PLANAR:
+            c, s = q[i + 2], q[i + 3]
+            R[0, 0], R[0, 1], R[1, 0], R[1, 1] = c, -s, s, c
+            p[0], p[1] = q[i], q[i + 1]
+        elif code == TRANSLATION:
+            p[0], p[1], p[2] = q[i], q[i + 1], q[i + 2]
+
+    @njit(**_OPTIONS)
+    def forward_kinematics(q, ints, buf):  # pragma: no cover - compiled
+        """World placements ``oM`` and Jacobian ``J`` at ``q`` into ``buf``'s state tables (layout.py).
+
+        Returns 0 when done, 1 when ``q`` has a non-finite entry, 2 when a unit group
+        (quaternion, (cos, sin) pair) is off by more than the tolerance (the caller's check
+        then says which); the normalized ``q`` is left at ``buf[QN]``."""
+        n, nv, nq = ints[L.N], ints[L.NV], ints[L.NQ]
+        qn = buf[ints[L.QN]:ints[L.QN] + nq]
+        gp = ints[ints[L.GROUP_PTR]:ints[L.GROUP_PTR] + ints[L.NGROUPS] + 1]
+        gi = ints[ints[L.GROUP_IDX]:ints[L.GROUP_IDX] + gp[-1]]
+        status = normalize_units(q, qn, gp, gi, buf[L.TOLERANCE], buf[L.ROUND_OFF])
+        if status != -1:
+            return 1 if status == -2 else 2
+        li, owner, sup, lc, cc, ls, cs = L.tables(ints, buf)
+        RJ, pJ = np.empty((3, 3)), np.empty(3)
+        A, a = np.empty((3, 3)), np.empty(3)
+        P, M, X, S, J = L.PLACEMENT, L.OM, L.AXIS, L.S_LOCAL, L.JAC
+        for k in range(n):
+            joint_transform(li[k, L.JTYPE], qn, li[k, L.IDX_Q], lc[k, X], lc[k, X + 1], lc[k, X + 2], RJ, pJ)
+            for r in range(3):                        # (A, a) = jM_k * X_J, jM_k's rotation column-major
+                acc = lc[k, P + 9 + r]
+                for c in range(3):
+                    acc += lc[k, P + 3 * c + r] * pJ[c]
+                    A[r, c] = lc[k, P + r] * RJ[0, c] + lc[k, P + 3 + r] * RJ[1, c] + lc[k, P + 6 + r] * RJ[2, c]
+                a[r] = acc
+            par = li[k, L.PARENT]
+            for r in range(3):                        # oM_k = oM_parent * (A, a)
+                if par < 0:
+                    ls[k, M + 9 + r] = a[r]
+                    for c in range(3):
+                        ls[k, M + 3 * c + r] = A[r, c]
+                else:
+                    R0, R1, R2 = ls[par, M + r], ls[par, M + 3 + r], ls[par, M + 6 + r]
+                    ls[k, M + 9 + r] = ls[par, M + 9 + r] + R0 * a[0] + R1 * a[1] + R2 * a[2]
+                    for c in range(3):
+                        ls[k, M + 3 * c + r] = R0 * A[0, c] + R1 * A[1, c] + R2 * A[2, c]
+            px, py, pz = ls[k, M + 9], ls[k, M + 10], ls[k, M + 11]
+            for b in range(li[k, L.IDX_V], li[k, L.IDX_V] + li[k, L.NV_J]):   # J_b = Ad(oM_k) S_b
+                for r in range(3):
+                    R0, R1, R2 = ls[k, M + r], ls[k, M + 3 + r], ls[k, M + 6 + r]
+                    cs[b, J + r] = R0 * cc[b, S] + R1 * cc[b, S + 1] + R2 * cc[b, S + 2]
+                    cs[b, J + 3 + r] = R0 * cc[b, S + 3] + R1 * cc[b, S + 4] + R2 * cc[b, S + 5]
+                wx, wy, wz = cs[b, J + 3], cs[b, J + 4], cs[b, J + 5]
+                cs[b, J] += py * wz - pz * wy
+                cs[b, J + 1] += pz * wx - px * wz
+                cs[b, J + 2] += px * wy - py * wx
+        return 0

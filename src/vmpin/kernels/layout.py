@@ -1,0 +1,129 @@
+"""The two packed arrays every link kernel reads: ``ints`` (int64) and ``buf`` (float64), each
+a short header of offsets followed by tables with one row per link or per velocity column.
+
+Why tables in two arrays: numba's dispatcher costs ~0.1 us per array argument and each
+array view made inside a kernel ~0.03 us (measured: 0.16 us for one argument, 0.63 us for
+eight), against ~5 us for a whole C on a 12-DoF robot. A kernel makes one 2-D view per
+table, once, and indexes rows by link or column. :func:`pack` is plain numpy (no numba
+needed), so the layout is the same on every route. Nothing here is cubic in ``nv``: the
+widest rows are 126 floats per link and 30 per column.
+
+Link ``k`` (0-based) is Pinocchio joint ``k + 1``; parents come before children
+(Pinocchio's order), so one forward pass computes placements and one backward pass the
+subtree (composite) sums.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from . import ENABLED, njit
+
+#: What a link sum computes (``link_sums.py``; ``vmpin/formulations/link_sums.py``): ``B_i`` of
+#: ``sum_i J_i^T (oI_i dJ_i - B_i J_i)``: the paper's C (eq. 7), the Newton-Euler C, half of Mdot.
+BODY, NEWTON_EULER, MDOT_HALF = 0, 1, 2
+
+# --- ints header: sizes, flags, offsets (into ints, then into buf) ----------------------------
+N, NV, NQ, NGROUPS, DJ_GIVEN = range(5)
+LINK_INTS, OWNER, SUP_IDX, GROUP_PTR, GROUP_IDX = range(5, 10)        # offsets into ints
+LINK_CONST, COLUMN_CONST, KEY, QN, LINK_STATE, COLUMN_STATE = range(10, 16)  # offsets into buf
+HEADER = 16
+
+# --- link int table (n rows) ------------------------------------------------------------------
+PARENT, JTYPE, IDX_Q, IDX_V, NV_J, SUP_START, SUP_END = range(7)
+LINK_INTS_WIDTH = 7
+# --- link constants (n rows): placement jM (rotation column-major, translation), axis, inertia
+PLACEMENT, AXIS, INERTIA = 0, 12, 15
+LINK_CONST_WIDTH = 51
+# --- column constants (nv rows): motion subspace column in the joint frame, armature ------------
+S_LOCAL, ARMATURE = 0, 6
+COLUMN_CONST_WIDTH = 7
+# --- link state (n rows): world placement, world inertia, world twist, composite [oI | -B] -----
+OM, OI, NU, COMPOSITE = 0, 12, 48, 54
+LINK_STATE_WIDTH = 126
+# --- column state (nv rows): J, dJ (world), J' = J T, [dJ'; J'] ---------------------------------
+JAC, DJAC, JL, JR = 0, 6, 12, 18
+COLUMN_STATE_WIDTH = 30
+#: buf[0:2]: the unit-norm tolerance and round-off of ``vmpin.state``
+TOLERANCE, ROUND_OFF = 0, 1
+
+
+def pack(model, inertias: np.ndarray, armature: np.ndarray, joint_types: np.ndarray, axes: np.ndarray,
+         motion_subspaces: np.ndarray, unit_groups: list[list[int]], tolerance: float, round_off: float,
+         dj_given: bool) -> tuple[np.ndarray, np.ndarray]:
+    """``(ints, buf)`` for ``model`` (a ``pin.Model``).
+
+    ``inertias`` (n, 6, 6) link inertias in the joint frames; ``armature`` (nv,);
+    ``joint_types`` (n,) codes of ``kinematics.py`` (-1: Pinocchio computes the kinematics);
+    ``axes`` (n, 3) joint axes (revolute, prismatic); ``motion_subspaces`` (nv, 6): column
+    ``b`` of its joint's constant motion subspace ``S`` in the joint frame; ``unit_groups``
+    the indices of q of each unit-norm group (quaternions, (cos, sin) pairs); ``tolerance``,
+    ``round_off`` as in ``vmpin.state``; ``dj_given``: Pinocchio's ``dJ`` is copied in
+    (joints whose motion subspace is not constant) instead of ``nu x J``.
+    """
+    n, nv, nq = model.njoints - 1, model.nv, model.nq
+    links = range(1, model.njoints)
+    link_ints = np.zeros((n, LINK_INTS_WIDTH), dtype=np.int64)
+    owner = np.zeros(nv, dtype=np.int64)
+    support: list[int] = []             # per link: the columns that move it (its ancestors' and its own)
+    for k, i in enumerate(links):
+        joint = model.joints[i]
+        link_ints[k, [PARENT, JTYPE, IDX_Q, IDX_V, NV_J]] = (model.parents[i] - 1, joint_types[k], joint.idx_q,
+                                                            joint.idx_v, joint.nv)
+        owner[joint.idx_v:joint.idx_v + joint.nv] = k
+        cols = [c for j in model.supports[i] if j > 0
+                for c in range(model.joints[j].idx_v, model.joints[j].idx_v + model.joints[j].nv)]
+        link_ints[k, SUP_START], link_ints[k, SUP_END] = len(support), len(support) + len(cols)
+        support += cols
+    group_ptr = np.concatenate([[0], np.cumsum([len(g) for g in unit_groups])]).astype(np.int64)
+    group_idx = np.array([i for g in unit_groups for i in g], dtype=np.int64)
+    int_parts = (link_ints.ravel(), owner, np.array(support, dtype=np.int64), group_ptr, group_idx)
+
+    link_const = np.zeros((n, LINK_CONST_WIDTH))
+    for k, i in enumerate(links):
+        M = model.jointPlacements[i]
+        link_const[k, PLACEMENT:PLACEMENT + 9] = np.asarray(M.rotation).ravel(order="F")  # as Pinocchio's SE3
+        link_const[k, PLACEMENT + 9:PLACEMENT + 12] = M.translation
+    link_const[:, AXIS:AXIS + 3] = axes
+    link_const[:, INERTIA:INERTIA + 36] = np.asarray(inertias, float).reshape(n, 36)
+    column_const = np.zeros((nv, COLUMN_CONST_WIDTH))
+    column_const[:, S_LOCAL:S_LOCAL + 6] = motion_subspaces
+    column_const[:, ARMATURE] = armature
+    parts = [np.array([tolerance, round_off]), link_const.ravel(), column_const.ravel(), np.zeros(1 + nq),
+             np.zeros(nq), np.zeros(n * LINK_STATE_WIDTH), np.zeros(nv * COLUMN_STATE_WIDTH)]
+
+    ints = np.zeros(HEADER + sum(len(a) for a in int_parts), dtype=np.int64)
+    ints[N], ints[NV], ints[NQ], ints[NGROUPS], ints[DJ_GIVEN] = n, nv, nq, len(unit_groups), int(dj_given)
+    offset = HEADER
+    for slot, part in zip(range(LINK_INTS, GROUP_IDX + 1), int_parts):
+        ints[slot] = offset
+        ints[offset:offset + len(part)] = part
+        offset += len(part)
+    starts = np.concatenate([[0], np.cumsum([len(p) for p in parts])[:-1]]).astype(np.int64)
+    ints[LINK_CONST:COLUMN_STATE + 1] = starts[1:]
+    return ints, np.concatenate(parts)
+
+
+def table(ints: np.ndarray, buf: np.ndarray, slot: int) -> np.ndarray:
+    """A numpy view of one table of ``buf`` (``LINK_CONST``, ``COLUMN_CONST``, ``LINK_STATE``,
+    ``COLUMN_STATE``): the Python side reads what the kernels leave there."""
+    rows, width = {LINK_CONST: (ints[N], LINK_CONST_WIDTH), COLUMN_CONST: (ints[NV], COLUMN_CONST_WIDTH),
+                   LINK_STATE: (ints[N], LINK_STATE_WIDTH), COLUMN_STATE: (ints[NV], COLUMN_STATE_WIDTH)}[slot]
+    start = int(ints[slot])
+    return buf[start:start + int(rows * width)].reshape(int(rows), width)
+
+
+if ENABLED:
+    @njit(cache=True, nogil=True, inline="always")
+    def tables(ints, buf):  # pragma: no cover - compiled
+        """The compiled twin of :func:`table`: one view per table (link ints, column owners,
+        supports, link and column constants, link and column state), made once per kernel call."""
+        n, nv = ints[N], ints[NV]
+        li = ints[ints[LINK_INTS]:ints[LINK_INTS] + n * LINK_INTS_WIDTH].reshape((n, LINK_INTS_WIDTH))
+        owner = ints[ints[OWNER]:ints[OWNER] + nv]
+        sup = ints[ints[SUP_IDX]:]
+        lc = buf[ints[LINK_CONST]:ints[LINK_CONST] + n * LINK_CONST_WIDTH].reshape((n, LINK_CONST_WIDTH))
+        cc = buf[ints[COLUMN_CONST]:ints[COLUMN_CONST] + nv * COLUMN_CONST_WIDTH].reshape((nv, COLUMN_CONST_WIDTH))
+        ls = buf[ints[LINK_STATE]:ints[LINK_STATE] + n * LINK_STATE_WIDTH].reshape((n, LINK_STATE_WIDTH))
+        cs = buf[ints[COLUMN_STATE]:ints[COLUMN_STATE] + nv * COLUMN_STATE_WIDTH].reshape((nv, COLUMN_STATE_WIDTH))
+        return li, owner, sup, lc, cc, ls, cs

@@ -1,0 +1,91 @@
+"""The compiled twins of the formulations' numpy code (``vmpin/kernels/``) against it: the
+velocity-change kernels against ``base_transform``, ``base_transform_dot`` and ``to_pinocchio``
+of euler-zyx, mixed and inertial; the state check against the group-by-group one; and bad
+states through the compiled hot paths, which must say what is wrong as the slow path does.
+
+Tolerances: 1e-15 absolute on rotations and unit quaternions (entries of size 1, a few
+roundings each); 1e-14 relative to |v| on the time derivatives (one product more).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pinocchio as pin
+import pytest
+
+import vmpin
+from conftest import robot
+from vmpin import kernels
+from vmpin.state import StateSpace
+
+ROBOTS = ["falcon_bravo7_no_ee", "talos", "ball_wrist_rov", "planar_floating", "space_robot_arm7"]
+CHANGES = ["euler-zyx", "mixed", "inertial"]
+pytestmark = pytest.mark.skipif(not kernels.ENABLED, reason="numba is off: the numpy route is in use")
+
+
+@pytest.mark.parametrize("change", CHANGES)
+@pytest.mark.parametrize("name", ROBOTS)
+def test_compiled_base_transforms_equal_the_numpy_ones(name, change):
+    f = robot(name).formulation(change)
+    rng = np.random.default_rng(4)
+    for _ in range(3):
+        q, v = f.random_state(rng)
+        q_pin, v_body, T = f._fast_state(q, v)
+        q_ref, v_ref = f.to_pinocchio(q, v)
+        np.testing.assert_allclose(q_pin, q_ref, rtol=0, atol=1e-15)
+        np.testing.assert_allclose(T[0], f.base_transform(f.check_q(q)), rtol=0, atol=1e-15 * (1 + np.abs(q[:3]).max()))
+        np.testing.assert_allclose(T[1], f.base_transform_dot(f.check_q(q), v), rtol=0,
+                                   atol=1e-14 * (1 + np.abs(v).max()) * (1 + np.abs(q[:3]).max()))
+        np.testing.assert_allclose(v_body, v_ref, rtol=0, atol=1e-14 * (1 + np.abs(v).max()) * (1 + np.abs(q[:3]).max()))
+        q_only = f._fast_state(q, None)
+        np.testing.assert_array_equal(q_only[2][0], T[0])
+
+
+@pytest.mark.parametrize("name", ROBOTS)
+def test_compiled_state_check_equals_the_group_by_group_one(name):
+    space, plain = StateSpace(robot(name).model), StateSpace(robot(name).model)
+    plain._normalize = None
+    rng = np.random.default_rng(4)
+    for _ in range(3):
+        q = space.random_configuration(rng)
+        q[3:7] *= 1 + 1e-9                            # within the tolerance: renormalized
+        assert np.abs(space.check_q(q) - plain.check_q(q)).max() <= 1e-15
+        assert np.abs(space.check_q(q) - space._check_q_slow(q, "q")).max() <= 1e-15
+
+
+@pytest.mark.parametrize("formulation", ["body", *CHANGES])
+@pytest.mark.parametrize("name", ROBOTS)
+def test_bad_states_through_the_compiled_paths_say_what_is_wrong(name, formulation):
+    r = robot(name)
+    f = r.formulation(formulation)
+    q, v = f.random_state(np.random.default_rng(5))
+    bad = q.copy()
+    bad[0] = np.nan
+    for call in (lambda: f.inertia(bad), lambda: f.coriolis(bad, v), lambda: f.inertia_dot(bad, v)):
+        with pytest.raises(vmpin.InvalidState, match=r"q\[0\] is nan"):
+            call()
+    v_bad = v.copy()
+    v_bad[-1] = np.inf
+    with pytest.raises(vmpin.InvalidState, match=rf"v\[{f.nv - 1}\] is inf"):
+        f.coriolis(q, v_bad)
+    with pytest.raises(vmpin.InvalidState, match="shape"):
+        f.coriolis(q, v[:-1])
+    if formulation != "euler-zyx":                   # a quaternion of norm 1.1 is refused, by joint
+        q2 = q.copy()
+        q2[3:7] *= 1.1
+        with pytest.raises(vmpin.InvalidState, match="quaternion of joint"):
+            f.inertia(q2)
+    if r.state_space._circles:                        # a (cos, sin) pair of norm 2 is refused, by name
+        joint, i = r.state_space._circles[0]
+        q3 = q.copy()
+        shift = 1 if formulation == "euler-zyx" else 0   # euler-zyx q has one entry less than Pinocchio's
+        q3[i - shift:i - shift + 2] *= 2.0
+        with pytest.raises(vmpin.InvalidState, match=joint):
+            f.coriolis(q3, v)
+    # inputs that are not float64 C vectors take the checked path and give the same numbers (to
+    # round-off: the group-by-group check renormalizes even a unit quaternion, changing last bits)
+    M = f.inertia(q)
+    assert np.abs(f.inertia(list(q)) - M).max() <= 1e-14 * np.abs(M).max()
+    Q = np.stack([q, q], axis=1)                      # a non-contiguous column
+    C = f.coriolis(q, v)
+    assert np.abs(f.coriolis(Q[:, 0], v) - C).max() <= 1e-14 * np.abs(C).max()

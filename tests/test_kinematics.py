@@ -1,0 +1,158 @@
+"""Forward kinematics: the compiled kernel (``kernels/kinematics.py``) and the bulk read of
+Pinocchio's own (``formulations/pinocchio_kinematics.py``) against Pinocchio's
+``forwardKinematics`` / ``computeJointJacobians`` / ``computeJointJacobiansTimeVariation``.
+
+Tolerance 1e-13 relative to the largest entry: a placement is a product of at most ~10
+rotations and translations (one per joint on the path), each exact to a few ulps, so the
+round-off is ~10 eps ~ 2e-15; 1e-13 leaves room for the different order of operations.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pinocchio as pin
+import pytest
+
+import vmpin
+from conftest import robot
+from vmpin import kernels
+from vmpin.bench.models import chain, tree
+from vmpin.formulations import links, pinocchio_kinematics
+from vmpin.formulations.links import LinkKinematics
+from vmpin.kernels import layout
+from vmpin.kernels.kinematics import joint_code
+
+DATA = Path(__file__).parent / "data" / "performance"
+TOL = 1e-13
+needs_numba = pytest.mark.skipif(not kernels.ENABLED, reason="numba is off: the numpy route is in use")
+
+
+def every_joint(tree_shaped: bool = False) -> pin.Model:
+    """A free-flyer carrying every joint type the compiled kernel knows (the unaligned continuous one
+    comes from a URDF: rov_odd_axes), at odd placements
+    (a chain, or each joint on its own branch)."""
+    rng = np.random.default_rng(5)
+    model = pin.Model()
+    base = model.addJoint(0, pin.JointModelFreeFlyer(), pin.SE3.Identity(), "vehicle")
+    model.appendBodyToJoint(base, pin.Inertia.Random(), pin.SE3.Identity())
+    axis = np.array([0.36, -0.48, 0.8])
+    joints = [pin.JointModelTranslation(), pin.JointModelSpherical(), pin.JointModelPlanar(), pin.JointModelPX(),
+              pin.JointModelPrismaticUnaligned(axis), pin.JointModelRUBY(),
+              pin.JointModelRUBZ(), pin.JointModelRX(),
+              pin.JointModelRevoluteUnaligned(np.array([0.6, 0.0, 0.8])), pin.JointModelFreeFlyer()]
+    parent = base
+    for k, joint in enumerate(joints):
+        placement = pin.SE3(pin.rpy.rpyToMatrix(*rng.uniform(-1, 1, 3)), rng.uniform(-0.5, 0.5, 3))
+        j = model.addJoint(base if tree_shaped else parent, joint, placement, f"j{k}")
+        model.appendBodyToJoint(j, pin.Inertia.Random(), pin.SE3.Identity())
+        parent = j
+    return model
+
+
+def _models():
+    out = {name: robot(name).model for name in ("falcon_bravo7_no_ee", "talos", "ball_wrist_rov", "planar_floating",
+                                                  "borinot", "centauro")}
+    out.update({p.stem: vmpin.load(p).model for p in sorted(DATA.iterdir())})
+    out.update(every_joint_chain=every_joint(), every_joint_tree=every_joint(True), chain_30=chain(30).model,
+               tree_42=tree(6).model)
+    return out
+
+
+MODELS = _models()
+
+
+def _configurations(model: pin.Model, count: int = 3) -> list[np.ndarray]:
+    space = vmpin.state.StateSpace(model)
+    rng = np.random.default_rng(1)
+    return [space.random_configuration(rng) for _ in range(count)]
+
+
+def _pinocchio_placements(data: pin.Data) -> np.ndarray:
+    return pinocchio_kinematics.element_copy(data)[1:]
+
+
+@needs_numba
+@pytest.mark.parametrize("name", list(MODELS))
+def test_compiled_placements_and_jacobians_equal_pinocchio(name):
+    model = MODELS[name]
+    lk, data = LinkKinematics(model, route="compiled"), model.createData()
+    rng = np.random.default_rng(2)
+    for q in _configurations(model):
+        oM, J = lk._kinematics(q)
+        pin.computeJointJacobians(model, data, q)
+        ref = _pinocchio_placements(data)
+        assert np.abs(oM - ref).max() <= TOL * max(1.0, np.abs(ref).max())
+        assert np.abs(J - data.J).max() <= TOL * np.abs(data.J).max()
+        # dJ = nu x J (constant motion subspaces) against Pinocchio's time variation
+        v = rng.normal(size=model.nv)
+        X, _, dJ, _ = lk._world(q, v)
+        pin.computeJointJacobiansTimeVariation(model, data, q, v)
+        assert np.abs(dJ - data.dJ).max() <= TOL * (np.abs(data.dJ).max() + np.abs(data.J).max())
+
+
+@pytest.mark.parametrize("name", list(MODELS))
+def test_bulk_view_of_pinocchio_placements_is_pinocchio_element_by_element(name):
+    model = MODELS[name]
+    data = model.createData()
+    view = pinocchio_kinematics.placement_view(model, data)
+    assert view is not None, "the layout check failed on this build: the element-by-element route runs"
+    assert not view.flags.writeable
+    for q in _configurations(model):
+        pin.forwardKinematics(model, data, q)
+        np.testing.assert_array_equal(view, pinocchio_kinematics.element_copy(data))
+
+
+def test_placements_element_by_element_when_the_layout_check_fails(monkeypatch):
+    """Another Pinocchio build may lay data.oMi out differently: then the copy route, same numbers."""
+    model = MODELS["rov_odd_axes"]
+    q = _configurations(model)[0]
+    v = np.random.default_rng(3).normal(size=model.nv)
+    bulk = LinkKinematics(model, route="numpy")
+    monkeypatch.setattr(pinocchio_kinematics, "placement_view", lambda model, data: None)
+    copied = LinkKinematics(model, route="numpy")
+    assert bulk.pinocchio.bulk and not copied.pinocchio.bulk
+    np.testing.assert_array_equal(copied.inertia(q), bulk.inertia(q))
+    np.testing.assert_array_equal(copied.sums(q, v, layout.BODY), bulk.sums(q, v, layout.BODY))
+
+
+def unknown_joints() -> pin.Model:
+    """Joints the compiled kernel does not know: spherical ZYX, universal, helical."""
+    model = pin.Model()
+    base = model.addJoint(0, pin.JointModelFreeFlyer(), pin.SE3.Identity(), "vehicle")
+    model.appendBodyToJoint(base, pin.Inertia.Random(), pin.SE3.Identity())
+    parent = base
+    for k, joint in enumerate([pin.JointModelSphericalZYX(), pin.JointModelUniversal(np.array([1.0, 0, 0]),
+                                                                                      np.array([0, 1.0, 0])),
+                               pin.JointModelHX(0.05), pin.JointModelRZ()]):
+        parent = model.addJoint(parent, joint, pin.SE3(np.eye(3), np.array([0.2, 0.0, 0.1])), f"j{k}")
+        model.appendBodyToJoint(parent, pin.Inertia.Random(), pin.SE3.Identity())
+    return model
+
+
+def test_unknown_joint_types_take_pinocchio_kinematics_never_a_wrong_number():
+    model = unknown_joints()
+    assert [joint_code(model.joints[i])[0] for i in range(2, 5)] == [-1, -1, -1]
+    lk = LinkKinematics(model, armature=model.armature)
+    assert lk.route == ("pinocchio" if kernels.ENABLED else "numpy") and lk.dj_from_pinocchio
+    if kernels.ENABLED:
+        with pytest.raises(ValueError, match="JointModelSphericalZYX"):
+            LinkKinematics(model, route="compiled")
+    data = model.createData()
+    rng = np.random.default_rng(4)
+    for q in _configurations(model):
+        v = rng.normal(size=model.nv)
+        np.testing.assert_allclose(lk.inertia(q), pin.crba(model, data, q), rtol=0,
+                                   atol=1e-13 * np.abs(pin.crba(model, data, q)).max())
+        ref = lk.compute_reference(q, v)                 # Pinocchio's per-link LOCAL Jacobians and dJ
+        C = np.einsum("nai,naj->ij", ref.P, lk.inertias @ ref.Pdot
+                      - vmpin.spatial.momentum_skew(np.einsum("nab,nb->na", lk.inertias, ref.twist)) @ ref.P)
+        assert np.abs(lk.sums(q, v, layout.BODY) - C).max() <= 1e-12 * np.abs(C).max()
+
+
+def test_routes_are_chosen_by_joint_types_and_numba():
+    assert LinkKinematics(MODELS["every_joint_tree"]).route == ("compiled" if kernels.ENABLED else "numpy")
+    with pytest.raises(ValueError, match="route must be one of"):
+        LinkKinematics(MODELS["chain_30"], route="fast")
+    assert set(links.ROUTES) == {"auto", "compiled", "pinocchio", "numpy"}
