@@ -23,22 +23,40 @@ CHANGES = ["euler-zyx", "mixed", "inertial"]
 pytestmark = pytest.mark.skipif(not kernels.ENABLED, reason="numba is off: the numpy route is in use")
 
 
+def _state_kernel(change: str):
+    from vmpin.kernels.euler_zyx import euler_zyx_state
+    from vmpin.kernels.velocity_change import inertial_state, mixed_state
+
+    return {"mixed": mixed_state, "inertial": inertial_state, "euler-zyx": euler_zyx_state}[change]
+
+
+def _run(f, q, v):
+    """The compiled state kernel of ``f``: ``(q_pin, v_body, T)``."""
+    T, q_pin = np.empty((2, 6, 6)), (q.copy() if f.nq == f.model.nq else np.empty(f.model.nq))
+    v_body = np.empty(f.nv) if v is not None else np.zeros(0)
+    assert _state_kernel(f.name)(q, np.zeros(0) if v is None else v, q_pin, T, v_body, v is not None)
+    return q_pin, v_body, T
+
+
 @pytest.mark.parametrize("change", CHANGES)
 @pytest.mark.parametrize("name", ROBOTS)
 def test_compiled_base_transforms_equal_the_numpy_ones(name, change):
     f = robot(name).formulation(change)
+    assert f.change_code is not None
     rng = np.random.default_rng(4)
     for _ in range(3):
         q, v = f.random_state(rng)
-        q_pin, v_body, T = f._fast_state(q, v)
+        q_pin, v_body, T = _run(f, q, v)
         q_ref, v_ref = f.to_pinocchio(q, v)
         np.testing.assert_allclose(q_pin, q_ref, rtol=0, atol=1e-15)
         np.testing.assert_allclose(T[0], f.base_transform(f.check_q(q)), rtol=0, atol=1e-15 * (1 + np.abs(q[:3]).max()))
         np.testing.assert_allclose(T[1], f.base_transform_dot(f.check_q(q), v), rtol=0,
                                    atol=1e-14 * (1 + np.abs(v).max()) * (1 + np.abs(q[:3]).max()))
         np.testing.assert_allclose(v_body, v_ref, rtol=0, atol=1e-14 * (1 + np.abs(v).max()) * (1 + np.abs(q[:3]).max()))
-        q_only = f._fast_state(q, None)
-        np.testing.assert_array_equal(q_only[2][0], T[0])
+        np.testing.assert_array_equal(_run(f, q, None)[2][0], T[0])
+        bad = q.copy()
+        bad[4] = np.nan
+        assert not _state_kernel(change)(bad, v, q_pin, T, v_body, True)
 
 
 @pytest.mark.parametrize("name", ROBOTS)

@@ -105,7 +105,7 @@ class BodyFormulation(Formulation):
     #: so eq. (7) is ``B_i = oI_i (nu_i x) + W(oI_i nu_i)`` (``layout.BODY``).
     link_kind = layout.BODY
 
-    def coriolis_in(self, q: np.ndarray, v: np.ndarray, T: np.ndarray | None = None) -> np.ndarray:
+    def coriolis_in(self, q: np.ndarray, v: np.ndarray | None, T: np.ndarray | None = None) -> np.ndarray:
         """C at a Pinocchio state; with ``T`` (``[T_b, d/dt T_b]``) the C of ``v_body = T v'``:
         ``T^T (C T + M Tdot)`` (``velocity_change.py``), from the same sums with ``J' = J T``."""
         return self.kinematics.sums(q, v, self.link_kind, T=T)

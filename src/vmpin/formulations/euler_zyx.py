@@ -39,7 +39,6 @@ class EulerZYXFormulation(VelocityChange):
     section = "3.1"
     summary = "position and ZYX Euler angles, their time derivatives"
     expected = Expected(consistent=True, bounded=False, skew=True)
-    state_kernel = "euler_zyx.euler_zyx_state"
 
     @property
     def nq(self) -> int:
@@ -98,7 +97,7 @@ class EulerZYXFormulation(VelocityChange):
     # --- velocity change ------------------------------------------------------------------
     # T_Theta^-1 (Euler-angle rates -> body angular velocity, defined everywhere) is Pinocchio's
     # computeRpyJacobian(rpy, LOCAL), its time derivative computeRpyJacobianTimeDerivative; the
-    # hot path computes the same in one compiled call (kernels/euler_zyx.py, ``state_kernel``).
+    # hot path computes the same in one compiled call (kernels/euler_zyx.py, inside the link kernel).
     def base_transform(self, q: np.ndarray) -> np.ndarray:
         Tb = np.zeros((6, 6))
         Tb[:3, :3] = pin.rpy.rpyToMatrix(q[3], q[4], q[5]).T

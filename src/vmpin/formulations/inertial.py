@@ -22,7 +22,6 @@ class InertialFormulation(VelocityChange):
     section = "3.2 text"
     summary = "base spatial twist at the world origin"
     expected = Expected(consistent=True, bounded=False, skew=True)
-    state_kernel = "velocity_change.inertial_state"
 
     def base_transform(self, q: np.ndarray) -> np.ndarray:
         return base_placement(q).inverse().action          # Ad(g^-1)

@@ -36,6 +36,7 @@ from .. import kernels
 from ..errors import InvalidModel
 from ..kernels import layout
 from ..kernels.kinematics import joint_code, motion_subspace
+from ..kernels.velocity_change import GIVEN, NONE
 from ..spatial import motion_cross
 from ..state import ROUND_OFF, UNIT_TOLERANCE, StateSpace
 from . import link_sums
@@ -43,6 +44,7 @@ from .pinocchio_kinematics import PinocchioKinematics
 
 ROUTES = ("auto", "compiled", "pinocchio", "numpy")
 _NO_CHANGE = np.zeros((0, 6, 6))
+_FLOAT = np.dtype(np.float64)
 #: Largest |I - I^T| / |I| of an input link inertia (round-off of a user's sum I + A).
 SYMMETRY_TOLERANCE = 1e-12
 
@@ -118,16 +120,19 @@ class LinkKinematics:
         groups = [list(range(s[0], s[0] + len(s))) for s in (*self.space._quat_slices, *self.space._circle_slices)]
         self._ints, self._buf = layout.pack(model, rigid_inertias(model), self._armature,
                                             np.array([c for c, _ in codes]), np.array([a for _, a in codes]).reshape(n, 3),
-                                            subspaces, groups, UNIT_TOLERANCE, ROUND_OFF, self.dj_from_pinocchio)
+                                            subspaces, groups, UNIT_TOLERANCE, ROUND_OFF, self.dj_from_pinocchio,
+                                            rigid=True)
         self._link_inertias = layout.table(self._ints, self._buf, layout.LINK_CONST)[:, layout.INERTIA:layout.INERTIA + 36]
         self._oM = layout.table(self._ints, self._buf, layout.LINK_STATE)[:, layout.OM:layout.OM + 12]
         self._J = layout.table(self._ints, self._buf, layout.COLUMN_STATE)[:, layout.JAC:layout.JAC + 6].T
-        self._key: bytes | None = None          # the state whose Pinocchio pass is in self.data (numpy route)
+        self._T = layout.change(self._ints, self._buf)
+        self._square = (nv, nv)
         self._kernels = None
         if route in ("compiled", "pinocchio"):
-            from ..kernels import link_sums as compiled
+            from ..kernels import links as compiled
 
             self._kernels = compiled
+        self._fk = route == "compiled"              # the compiled forward kinematics checks q itself
         if inertias is not None:
             self.set_inertias(inertias)
 
@@ -161,14 +166,13 @@ class LinkKinematics:
                                f"(|I - I^T| / |I| = {asym[k]:.2g}); symmetrize it first",
                                element="inertias", value=k + 1)
         self._link_inertias[:] = (0.5 * (I + I.transpose(0, 2, 1))).reshape(self.n, 36)
+        layout.link_ints(self._ints)[:, layout.RIGID] = 0    # the general 6x6 form from now on
         self._buf[self._ints[layout.KEY]] = 0.0            # world inertias are stale
-        self._key = None
 
     # --- kinematics ---------------------------------------------------------------------------
     def _pinocchio_pass(self, q: np.ndarray, v: np.ndarray | None) -> None:
         """Pinocchio's pass at a checked state (``v`` only when its dJ is needed)."""
         self.pinocchio.update(q, v if self.dj_from_pinocchio else None)
-        self._key = None                                    # self.data holds this pass now
 
     def _kinematics(self, q: np.ndarray, v: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
         """Placements (n, 12) and world Jacobian (6, nv) at a checked ``q`` (copies)."""
@@ -207,33 +211,37 @@ class LinkKinematics:
         model, data = self.model, self.data
         v0 = np.zeros(model.nv) if v is None else v
         pin.computeJointJacobiansTimeVariation(model, data, q, v0)
-        self._key = None
         P = np.array([pin.getJointJacobian(model, data, i, pin.LOCAL) for i in self.links])
         Pdot = np.array([pin.getJointJacobianTimeVariation(model, data, i, pin.LOCAL) for i in self.links])
         return LinkState(P, Pdot, P @ v0)
 
     # --- the sums: M, C, Mdot -----------------------------------------------------------------
-    def _fast(self, q: object) -> bool:
-        return (self.route == "compiled" and type(q) is np.ndarray and q.dtype == np.float64
-                and q.shape == (self.model.nq,) and q.flags.c_contiguous)
+    def _give(self, T: np.ndarray | None) -> int:
+        """The change code of the kernels for ``T`` (None: none), ``T`` copied into ``buf``."""
+        if T is None:
+            return NONE
+        self._T[:len(T)] = T
+        return GIVEN
 
     def inertia(self, q: object, T: np.ndarray | None = None) -> np.ndarray:
         """``M = sum_i P_i^T I_i P_i + diag(armature)`` (eq. 6), or with ``T`` (``T[0] = T_b`` of a
         velocity change ``v_body = blockdiag(T_b, I) v'``) ``T^T M T``. ``q`` is checked here
         (in the kernel when compiled: a bad one then goes through :class:`StateSpace`'s check,
         which says what is wrong)."""
-        T = _NO_CHANGE if T is None else T
-        out = np.empty((self.nv, self.nv))
-        if self._fast(q) and self._kernels.inertia_fk(q, self._ints, self._buf, T, out) == 0:
+        out = np.empty(self._square)
+        change = self._give(T)
+        if self._fk and _vector(q) and self._kernels.inertia_fk(q, self._ints, self._buf, change, out) == 0:
             return out
         q = self.space.check_q(q)
-        if self.route == "compiled":
-            self._kernels.inertia_fk(q, self._ints, self._buf, T, out)
+        if self._fk:
+            self._kernels.inertia_fk(q, self._ints, self._buf, change, out)
             return out
         self._pinocchio_pass(q, None)
         if self.route == "pinocchio":
-            self._kernels.inertia_given(self.pinocchio.placements(), self.pinocchio.J, self._ints, self._buf, T, out)
+            self._kernels.inertia_given(self.pinocchio.placements(), self.pinocchio.J, self._ints, self._buf, change,
+                                        out)
             return out
+        T = _NO_CHANGE if T is None else T
         X = link_sums.inverse_actions(self.pinocchio.placements()[1:])
         J = _change_columns(np.array(self.pinocchio.J), T)
         M = self._composite(link_sums.world_inertias(X, self._inertias), None, J, J)
@@ -246,23 +254,42 @@ class LinkKinematics:
         A + A^T) and ``J' = J T`` for ``T = blockdiag(Tb, I)`` (``Tb``, ``Tb_dot``, or both stacked
         in ``T``), plus the armature's ``T^T diag(a) Tdot``: ``T^T (C T + M Tdot)``. ``v`` is
         Pinocchio's (body) velocity; ``q``, ``v`` are checked here, as in :meth:`inertia`."""
-        if T is None:
-            T = _NO_CHANGE if Tb is None else np.stack([Tb, Tb_dot])
-        out = np.empty((self.nv, self.nv))
-        if self._fast(q) and type(v) is np.ndarray and v.dtype == np.float64 and v.shape == (self.nv,) \
-                and self._kernels.sums_fk(q, v, self._ints, self._buf, kind, T, out) == 0:
+        if T is None and Tb is not None:
+            T = np.stack([Tb, Tb_dot])
+        out = np.empty(self._square)
+        change = self._give(T)
+        if self._fk and _vector(q) and _vector(v) \
+                and self._kernels.sums_fk(q, v, self._ints, self._buf, kind, change, out) == 0:
             return out
         q, v = self.space.check_q(q), self.space.check_v(v)
-        if self.route == "compiled":
-            self._kernels.sums_fk(q, v, self._ints, self._buf, kind, T, out)
+        if self._fk:
+            self._kernels.sums_fk(q, v, self._ints, self._buf, kind, change, out)
             return out
         self._pinocchio_pass(q, v)
         if self.route == "pinocchio":
             dJ = self.pinocchio.dJ if self.dj_from_pinocchio else self.pinocchio.J[:0]
             self._kernels.sums_given(self.pinocchio.placements(), self.pinocchio.J, dJ, v, self._ints, self._buf,
-                                     kind, T, out)
+                                     kind, change, out)
             return out
-        return self._numpy_sums(q, v, kind, T)
+        return self._numpy_sums(q, v, kind, _NO_CHANGE if T is None else T)
+
+    # --- one compiled call from another formulation's own (q, v) ---------------------------------
+    def changed_inertia(self, q: object, change: int) -> np.ndarray | None:
+        """``T^T M T`` for the velocity change ``change`` (``vmpin.kernels.velocity_change.CHANGES``)
+        at that formulation's ``q``, in one compiled call; None when the route is not
+        ``"compiled"`` or the kernel refuses the state (the formulation's own checks then say why)."""
+        if not (self._fk and _vector(q)):
+            return None
+        out = np.empty(self._square)
+        return out if self._kernels.inertia_fk(q, self._ints, self._buf, change, out) == 0 else None
+
+    def changed_sums(self, q: object, v: object, kind: int, change: int) -> np.ndarray | None:
+        """The sums of ``kind`` for the velocity change ``change`` at that formulation's ``(q, v)``,
+        in one compiled call; None as in :meth:`changed_inertia`."""
+        if not (self._fk and _vector(q) and _vector(v)):
+            return None
+        out = np.empty(self._square)
+        return out if self._kernels.sums_fk(q, v, self._ints, self._buf, kind, change, out) == 0 else None
 
     def _numpy_sums(self, q: np.ndarray, v: np.ndarray, kind: int, T: np.ndarray) -> np.ndarray:
         """The numpy twin of ``kernels.link_sums.velocity_sum`` after Pinocchio's pass."""
@@ -274,6 +301,12 @@ class LinkKinematics:
         JL = _change_columns(J, T)
         JR = np.concatenate([_change_columns(dJ, T, J), JL])
         return self._composite(oI, np.negative(B), JL, JR) + _change_armature(self._armature, T, rates=True)
+
+
+def _vector(x: object) -> bool:
+    """A float64 C-contiguous 1-d array (what the kernels were compiled for; their length and
+    entries are checked in the kernel)."""
+    return type(x) is np.ndarray and x.dtype is _FLOAT and x.ndim == 1 and x.flags.c_contiguous
 
 
 def _change_columns(A: np.ndarray, T: np.ndarray, J: np.ndarray | None = None) -> np.ndarray:

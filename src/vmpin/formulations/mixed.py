@@ -21,7 +21,6 @@ class MixedFormulation(VelocityChange):
     section = "iDynTree mixed"
     summary = "base velocity [pdot, omega] in the world frame"
     expected = Expected(consistent=True, bounded=True, skew=True)
-    state_kernel = "velocity_change.mixed_state"
 
     def base_transform(self, q: np.ndarray) -> np.ndarray:
         Rt = base_rotation(q).T

@@ -10,42 +10,32 @@ velocities change):
 ``M``, ``C``, ``Mdot`` are the paper's W-form ones
 (:class:`~vmpin.formulations.body.BodyFormulation`), and each primed matrix is the same link
 sum with ``J' = J T`` (``links.py``): no congruence of nv x nv matrices is formed.
-Subclasses give ``T_b`` and ``d/dt T_b`` (numpy, the readable route); with numba, a
-compiled twin (``vmpin/kernels/velocity_change.py``, ``kernels/euler_zyx.py``) computes
-``T_b``, ``d/dt T_b``, the body velocity (and euler-zyx's Pinocchio q) in one call.
+Subclasses give ``T_b`` and ``d/dt T_b`` (numpy, the readable route); with numba, their
+compiled twins (``vmpin/kernels/velocity_change.py``, ``kernels/euler_zyx.py``) run inside the
+link kernel, so M or C of these formulations is one compiled call too.
 """
 
 from __future__ import annotations
 
 import numpy as np
 
-from .. import kernels
-from ..errors import InvalidState
+from ..kernels.layout import MDOT_HALF
+from ..kernels.velocity_change import CHANGES
 from .base import Formulation
 from .body import BodyFormulation
-
-_NO_VELOCITY = np.zeros(0)
-
 
 class VelocityChange(Formulation):
     """Base of ``mixed``, ``inertial`` and ``euler-zyx``: the body formulation seen through ``T``."""
 
     requires_free_flyer = True          # T changes the vehicle's six velocities
-    #: name of the compiled ``(q, v, q_pin, T, v_body, with_rates) -> ok`` in ``vmpin.kernels``
-    #: (``"module.function"``), or None: the numpy route only
-    state_kernel: str | None = None
 
     def __init__(self, robot) -> None:
         super().__init__(robot)
         self.body = BodyFormulation(robot)
         self._prepared_key: bytes | None = None
         self._prepared: tuple[np.ndarray, np.ndarray, np.ndarray] = ()  # type: ignore[assignment]
-        self._kernel = None
-        if kernels.ENABLED and self.state_kernel is not None:
-            import importlib
-
-            module, function = self.state_kernel.rsplit(".", 1)
-            self._kernel = getattr(importlib.import_module(f"vmpin.kernels.{module}"), function)
+        #: code of the compiled twin of T_b, d/dt T_b (vmpin.kernels.velocity_change.CHANGES), or None
+        self.change_code = CHANGES.get(self.name) if self.body.kinematics.route == "compiled" else None
 
     # --- what a subclass defines ------------------------------------------------------
     def base_transform(self, q: np.ndarray) -> np.ndarray:
@@ -78,9 +68,17 @@ class VelocityChange(Formulation):
         return self.pinocchio_configuration(q), v_pin
 
     # --- dynamics ---------------------------------------------------------------------
+    # Each is one compiled call from this formulation's own (q, v) when the link kernels have a
+    # twin of T_b (``change_code``); else, or when that call refuses the state, the numpy route
+    # (whose checks say what is wrong, in this formulation's terms) with the same link sums.
     def inertia(self, q: np.ndarray) -> np.ndarray:
         """``T^T M T``, as the body formulation's link sum with ``J' = J T``."""
-        return self._through(lambda q_pin, _, T: self.body.inertia_in(q_pin, T), q, None)
+        if self.change_code is not None:
+            M = self.body.kinematics.changed_inertia(q, self.change_code)
+            if M is not None:
+                return M
+        q_pin, _, T = self._velocity_state(q, None)
+        return self.body.inertia_in(q_pin, T)
 
     def inertia_from_links(self, q: np.ndarray) -> np.ndarray:
         q = self.check_q(q)
@@ -88,37 +86,19 @@ class VelocityChange(Formulation):
 
     def coriolis(self, q: np.ndarray, v: np.ndarray) -> np.ndarray:
         """``T^T (C T + M Tdot)``, as the body formulation's link sums with ``J' = J T`` (body.py)."""
-        return self._through(self.body.coriolis_in, q, v)
+        if self.change_code is not None:
+            C = self.body.kinematics.changed_sums(q, v, self.body.link_kind, self.change_code)
+            if C is not None:
+                return C
+        return self.body.coriolis_in(*self._velocity_state(q, v))
 
     def inertia_dot(self, q: np.ndarray, v: np.ndarray) -> np.ndarray:
         """``d/dt (T^T M T)``, from the body formulation's link sums with ``J' = J T``."""
-        return self._through(self.body.inertia_dot_in, q, v)
-
-    def _through(self, body_sum, q: object, v: object) -> np.ndarray:
-        """``body_sum(q_pin, v_body, T)``: the compiled state kernel's inputs when it has them,
-        else (or when the link kernel refuses the state) the checked numpy route's, whose
-        checks say what is wrong in this formulation's own terms."""
-        fast = self._fast_state(q, v)
-        if fast is not None:
-            try:
-                return body_sum(*fast)
-            except InvalidState:
-                pass
-        return body_sum(*self._velocity_state(q, v))
-
-    def _fast_state(self, q: object, v: object) -> tuple[np.ndarray, np.ndarray, np.ndarray] | None:
-        """``(q_pin, v_body, T)`` (``T = [T_b, d/dt T_b]``) from the compiled twin, or None (no
-        numba, an input that is not a float vector of the right size, or a non-finite entry:
-        the numpy route then checks it and says what is wrong). The unit norms of ``q_pin``
-        are checked by the link kernel, in the same call as the sums."""
-        if self._kernel is None or not _float_vector(q, self.nq) or (v is not None and not _float_vector(v, self.nv)):
-            return None
-        T = np.empty((2, 6, 6))
-        q_pin = q if self.nq == self.model.nq else np.empty(self.model.nq)
-        v_body = _NO_VELOCITY if v is None else np.empty(self.nv)
-        if not self._kernel(q, _NO_VELOCITY if v is None else v, q_pin, T, v_body, v is not None):
-            return None
-        return q_pin, v_body, T
+        if self.change_code is not None:
+            A = self.body.kinematics.changed_sums(q, v, MDOT_HALF, self.change_code)
+            if A is not None:
+                return A + A.T
+        return self.body.inertia_dot_in(*self._velocity_state(q, v))
 
     def _prepare(self, q: object) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Checked ``q``, Pinocchio's q and ``T_b``; the last one is reused while the bytes of
@@ -141,10 +121,6 @@ class VelocityChange(Formulation):
         v_body = v.copy()
         v_body[:6] = Tb @ v[:6]
         return q_pin, v_body, np.stack([Tb, self.base_transform_dot(q, v)])
-
-
-def _float_vector(x: object, size: int) -> bool:
-    return type(x) is np.ndarray and x.dtype == np.float64 and x.shape == (size,) and x.flags.c_contiguous
 
 
 def symmetric(A: np.ndarray) -> np.ndarray:

@@ -6,8 +6,8 @@ The numpy twin takes ``T_Theta^-1`` and its time derivative from Pinocchio
 (``pin.rpy.computeRpyJacobian(rpy, pin.LOCAL)``, ``computeRpyJacobianTimeDerivative``); these
 kernels write the same entries out by hand (equal to round-off, ``tests/test_bench.py``)
 because the hot path computes ``T_b``, ``d/dt T_b``, the quaternion and the body velocity in
-one compiled call (``euler_zyx_state``; the joints' unit norms are checked by the link kernel
-next), and compiled code cannot call Pinocchio's Python bindings.
+one compiled call (``euler_zyx_state``, inlined into the link kernels of ``links.py``, which
+check the joints' unit norms next), and compiled code cannot call Pinocchio's Python bindings.
 """
 
 from __future__ import annotations
@@ -17,7 +17,7 @@ import numpy as np
 from . import ENABLED, njit
 
 if ENABLED:
-    @njit(cache=True, nogil=True)
+    @njit(cache=True, nogil=True, inline="always")
     def euler_zyx_base(roll, pitch, yaw, v, with_dot, Tb, Tb_dot):  # pragma: no cover - compiled
         """euler_zyx.py's ``T_b = blockdiag(R^T, T_Theta^-1)`` (R = Rz Ry Rx) and, when
         ``with_dot``, ``d/dt T_b = blockdiag(-hat(omega_b) R^T, d/dt T_Theta^-1)`` along ``v``."""
@@ -63,15 +63,13 @@ if ENABLED:
         Tb_dot[5, 4] = -cf * dr
         Tb_dot[5, 5] = -sf * ct * dr - cf * st * dp
 
-    @njit(cache=True, nogil=True)
-    def euler_zyx_configuration(q, q_copy, q_pin):  # pragma: no cover - compiled
+    @njit(cache=True, nogil=True, inline="always")
+    def euler_zyx_configuration(q, q_pin):  # pragma: no cover - compiled
         """euler_zyx.py's Pinocchio q: ``[x y z, quaternion (x y z w) of Rz Ry Rx, joints]``
-        with the sign ``pin.Quaternion(R)`` gives it, and a copy of ``q``. False when an entry
-        is not finite."""
+        with the sign ``pin.Quaternion(R)`` gives it. False when an entry is not finite."""
         for i in range(q.shape[0]):
             if not np.isfinite(q[i]):
                 return False
-            q_copy[i] = q[i]
         hr, hp, hy = 0.5 * q[3], 0.5 * q[4], 0.5 * q[5]
         sr, cr, sp, cp, sy, cy = np.sin(hr), np.cos(hr), np.sin(hp), np.cos(hp), np.sin(hy), np.cos(hy)
         q_pin[0], q_pin[1], q_pin[2] = q[0], q[1], q[2]
@@ -99,14 +97,14 @@ if ENABLED:
             q_pin[i + 1] = q[i]
         return True
 
-    @njit(cache=True, nogil=True)
+    @njit(cache=True, nogil=True, inline="always")
     def euler_zyx_state(q, v, q_pin, T, v_body, with_rates):  # pragma: no cover - compiled
         """euler_zyx.py's Pinocchio q (:func:`euler_zyx_configuration`), ``T[0] = T_b`` and, when
         ``with_rates``, ``T[1] = d/dt T_b`` along ``v`` and ``v_body = blockdiag(T_b, I) v``
-        (:func:`euler_zyx_base`), in one call (the signature of ``kernels/velocity_change.py``).
+        (:func:`euler_zyx_base`), in one call (the signature of ``kernels/velocity_change.py``,
+        whose ``base_state`` picks it for ``EULER_ZYX``).
         False when an entry of ``q`` or ``v`` is not finite."""
-        q_copy = np.empty(q.shape[0])
-        if not euler_zyx_configuration(q, q_copy, q_pin):
+        if not euler_zyx_configuration(q, q_pin):
             return False
         if not with_rates:
             euler_zyx_base(q[3], q[4], q[5], q[:6], False, T[0], T[0])

@@ -86,89 +86,88 @@ if ENABLED:
     from .states import normalize_units
 
     _OPTIONS = dict(cache=True, nogil=True, error_model="numpy")
+    # scratch offsets (layout.SCRATCH): X_J = (RJ, pJ), then jM * X_J = (A, a), rotations row-major
+    _RJ, _PJ, _A, _AP = 0, 9, 12, 21
 
     @njit(inline="always", **_OPTIONS)
-    def _quaternion_rotation(x, y, z, w, R):  # pragma: no cover - compiled
-        """``R`` (3x3) of a unit quaternion ``x y z w`` (Eigen's ``toRotationMatrix``)."""
+    def _quaternion_rotation(x, y, z, w, R, o):  # pragma: no cover - compiled
+        """``R[o:o+9]`` (row-major) of a unit quaternion ``x y z w`` (Eigen's ``toRotationMatrix``)."""
         tx, ty, tz = 2.0 * x, 2.0 * y, 2.0 * z
         twx, twy, twz = tx * w, ty * w, tz * w
         txx, txy, txz = tx * x, ty * x, tz * x
         tyy, tyz, tzz = ty * y, tz * y, tz * z
-        R[0, 0], R[0, 1], R[0, 2] = 1.0 - (tyy + tzz), txy - twz, txz + twy
-        R[1, 0], R[1, 1], R[1, 2] = txy + twz, 1.0 - (txx + tzz), tyz - twx
-        R[2, 0], R[2, 1], R[2, 2] = txz - twy, tyz + twx, 1.0 - (txx + tyy)
+        R[o], R[o + 1], R[o + 2] = 1.0 - (tyy + tzz), txy - twz, txz + twy
+        R[o + 3], R[o + 4], R[o + 5] = txy + twz, 1.0 - (txx + tzz), tyz - twx
+        R[o + 6], R[o + 7], R[o + 8] = txz - twy, tyz + twx, 1.0 - (txx + tyy)
 
     @njit(inline="always", **_OPTIONS)
-    def _axis_rotation(x, y, z, c, s, R):  # pragma: no cover - compiled
-        """``R = I + s hat(a) + (1 - c) hat(a)^2`` (Rodrigues) for a unit axis ``a = (x, y, z)``."""
+    def _axis_rotation(x, y, z, c, s, R, o):  # pragma: no cover - compiled
+        """``R[o:o+9] = I + s hat(a) + (1 - c) hat(a)^2`` (Rodrigues, row-major), unit axis ``a = (x, y, z)``."""
         t = 1.0 - c
-        R[0, 0], R[0, 1], R[0, 2] = 1.0 - t * (y * y + z * z), t * x * y - s * z, t * x * z + s * y
-        R[1, 0], R[1, 1], R[1, 2] = t * x * y + s * z, 1.0 - t * (x * x + z * z), t * y * z - s * x
-        R[2, 0], R[2, 1], R[2, 2] = t * x * z - s * y, t * y * z + s * x, 1.0 - t * (x * x + y * y)
+        R[o], R[o + 1], R[o + 2] = 1.0 - t * (y * y + z * z), t * x * y - s * z, t * x * z + s * y
+        R[o + 3], R[o + 4], R[o + 5] = t * x * y + s * z, 1.0 - t * (x * x + z * z), t * y * z - s * x
+        R[o + 6], R[o + 7], R[o + 8] = t * x * z - s * y, t * y * z + s * x, 1.0 - t * (x * x + y * y)
 
     @njit(inline="always", **_OPTIONS)
-    def joint_transform(code, q, i, ax, ay, az, R, p):  # pragma: no cover - compiled
-        """``X_J = (R, p)`` of one joint whose (normalized) configuration starts at ``q[i]``;
-        ``(ax, ay, az)`` its axis (revolute, prismatic)."""
-        for r in range(3):
-            p[r] = 0.0
-            for c in range(3):
-                R[r, c] = 1.0 if r == c else 0.0
+    def joint_transform(code, q, i, ax, ay, az, sc):  # pragma: no cover - compiled
+        """``X_J = (R, p)`` of one joint whose (normalized) configuration starts at ``q[i]``, into
+        ``sc[_RJ:_RJ+9]`` (row-major) and ``sc[_PJ:_PJ+3]``; ``(ax, ay, az)`` its axis."""
+        for e in range(12):
+            sc[_RJ + e] = 0.0
+        sc[_RJ] = sc[_RJ + 4] = sc[_RJ + 8] = 1.0
         if code == FREE_FLYER:
-            p[0], p[1], p[2] = q[i], q[i + 1], q[i + 2]
-            _quaternion_rotation(q[i + 3], q[i + 4], q[i + 5], q[i + 6], R)
+            sc[_PJ], sc[_PJ + 1], sc[_PJ + 2] = q[i], q[i + 1], q[i + 2]
+            _quaternion_rotation(q[i + 3], q[i + 4], q[i + 5], q[i + 6], sc, _RJ)
         elif code == REVOLUTE:
-            _axis_rotation(ax, ay, az, np.cos(q[i]), np.sin(q[i]), R)
+            _axis_rotation(ax, ay, az, np.cos(q[i]), np.sin(q[i]), sc, _RJ)
         elif code == REVOLUTE_UNBOUNDED:
-            _axis_rotation(ax, ay, az, q[i], q[i + 1], R)
+            _axis_rotation(ax, ay, az, q[i], q[i + 1], sc, _RJ)
         elif code == PRISMATIC:
-            p[0], p[1], p[2] = ax * q[i], ay * q[i], az * q[i]
+            sc[_PJ], sc[_PJ + 1], sc[_PJ + 2] = ax * q[i], ay * q[i], az * q[i]
         elif code == SPHERICAL:
-            _quaternion_rotation(q[i], q[i + 1], q[i + 2], q[i + 3], R)
+            _quaternion_rotation(q[i], q[i + 1], q[i + 2], q[i + 3], sc, _RJ)
         elif code == PLANAR:
             c, s = q[i + 2], q[i + 3]
-            R[0, 0], R[0, 1], R[1, 0], R[1, 1] = c, -s, s, c
-            p[0], p[1] = q[i], q[i + 1]
+            sc[_RJ], sc[_RJ + 1], sc[_RJ + 3], sc[_RJ + 4] = c, -s, s, c
+            sc[_PJ], sc[_PJ + 1] = q[i], q[i + 1]
         elif code == TRANSLATION:
-            p[0], p[1], p[2] = q[i], q[i + 1], q[i + 2]
+            sc[_PJ], sc[_PJ + 1], sc[_PJ + 2] = q[i], q[i + 1], q[i + 2]
 
-    @njit(**_OPTIONS)
-    def forward_kinematics(q, ints, buf):  # pragma: no cover - compiled
-        """World placements ``oM`` and Jacobian ``J`` at ``q`` into ``buf``'s state tables (layout.py).
+    @njit(inline="always", **_OPTIONS)
+    def forward_kinematics(q, ints, buf, li, lc, cc, ls, cs, sc):  # pragma: no cover - compiled
+        """World placements ``oM`` and Jacobian ``J`` at ``q`` into the state tables (layout.py).
 
-        Returns 0 when done, 1 when ``q`` has a non-finite entry, 2 when a unit group
-        (quaternion, (cos, sin) pair) is off by more than the tolerance (the caller's check
-        then says which); the normalized ``q`` is left at ``buf[QN]``."""
-        n, nv, nq = ints[L.N], ints[L.NV], ints[L.NQ]
+        Returns 0 when done, 1 when ``q`` has a non-finite entry or the wrong length, 2 when a
+        unit group (quaternion, (cos, sin) pair) is off by more than the tolerance (the caller's
+        check then says which); the normalized ``q`` is left at ``buf[QN]``."""
+        nq = ints[L.NQ]
+        if q.shape[0] != nq:
+            return 1
         qn = buf[ints[L.QN]:ints[L.QN] + nq]
         gp = ints[ints[L.GROUP_PTR]:ints[L.GROUP_PTR] + ints[L.NGROUPS] + 1]
         gi = ints[ints[L.GROUP_IDX]:ints[L.GROUP_IDX] + gp[-1]]
         status = normalize_units(q, qn, gp, gi, buf[L.TOLERANCE], buf[L.ROUND_OFF])
         if status != -1:
             return 1 if status == -2 else 2
-        li, owner, sup, lc, cc, ls, cs = L.tables(ints, buf)
-        RJ, pJ = np.empty((3, 3)), np.empty(3)
-        A, a = np.empty((3, 3)), np.empty(3)
         P, M, X, S, J = L.PLACEMENT, L.OM, L.AXIS, L.S_LOCAL, L.JAC
-        for k in range(n):
-            joint_transform(li[k, L.JTYPE], qn, li[k, L.IDX_Q], lc[k, X], lc[k, X + 1], lc[k, X + 2], RJ, pJ)
+        for k in range(ls.shape[0]):
+            joint_transform(li[k, L.JTYPE], qn, li[k, L.IDX_Q], lc[k, X], lc[k, X + 1], lc[k, X + 2], sc)
             for r in range(3):                        # (A, a) = jM_k * X_J, jM_k's rotation column-major
-                acc = lc[k, P + 9 + r]
+                j0, j1, j2 = lc[k, P + r], lc[k, P + 3 + r], lc[k, P + 6 + r]
+                sc[_AP + r] = lc[k, P + 9 + r] + j0 * sc[_PJ] + j1 * sc[_PJ + 1] + j2 * sc[_PJ + 2]
                 for c in range(3):
-                    acc += lc[k, P + 3 * c + r] * pJ[c]
-                    A[r, c] = lc[k, P + r] * RJ[0, c] + lc[k, P + 3 + r] * RJ[1, c] + lc[k, P + 6 + r] * RJ[2, c]
-                a[r] = acc
+                    sc[_A + 3 * r + c] = j0 * sc[_RJ + c] + j1 * sc[_RJ + 3 + c] + j2 * sc[_RJ + 6 + c]
             par = li[k, L.PARENT]
             for r in range(3):                        # oM_k = oM_parent * (A, a)
                 if par < 0:
-                    ls[k, M + 9 + r] = a[r]
+                    ls[k, M + 9 + r] = sc[_AP + r]
                     for c in range(3):
-                        ls[k, M + 3 * c + r] = A[r, c]
+                        ls[k, M + 3 * c + r] = sc[_A + 3 * r + c]
                 else:
                     R0, R1, R2 = ls[par, M + r], ls[par, M + 3 + r], ls[par, M + 6 + r]
-                    ls[k, M + 9 + r] = ls[par, M + 9 + r] + R0 * a[0] + R1 * a[1] + R2 * a[2]
+                    ls[k, M + 9 + r] = ls[par, M + 9 + r] + R0 * sc[_AP] + R1 * sc[_AP + 1] + R2 * sc[_AP + 2]
                     for c in range(3):
-                        ls[k, M + 3 * c + r] = R0 * A[0, c] + R1 * A[1, c] + R2 * A[2, c]
+                        ls[k, M + 3 * c + r] = R0 * sc[_A + c] + R1 * sc[_A + 3 + c] + R2 * sc[_A + 6 + c]
             px, py, pz = ls[k, M + 9], ls[k, M + 10], ls[k, M + 11]
             for b in range(li[k, L.IDX_V], li[k, L.IDX_V] + li[k, L.NV_J]):   # J_b = Ad(oM_k) S_b
                 for r in range(3):

@@ -26,31 +26,43 @@ BODY, NEWTON_EULER, MDOT_HALF = 0, 1, 2
 # --- ints header: sizes, flags, offsets (into ints, then into buf) ----------------------------
 N, NV, NQ, NGROUPS, DJ_GIVEN = range(5)
 LINK_INTS, OWNER, SUP_IDX, GROUP_PTR, GROUP_IDX = range(5, 10)        # offsets into ints
-LINK_CONST, COLUMN_CONST, KEY, QN, LINK_STATE, COLUMN_STATE = range(10, 16)  # offsets into buf
-HEADER = 16
+LINK_CONST, COLUMN_CONST, KEY, QN, LINK_STATE, COLUMN_STATE, SCRATCH, F_KEY, CHANGE = range(10, 19)  # into buf
+BRANCHED = 19           #: 1 when some link's parent is not the link before it (a tree: M, C have zero blocks)
+HEADER = 20
 
-# --- link int table (n rows) ------------------------------------------------------------------
-PARENT, JTYPE, IDX_Q, IDX_V, NV_J, SUP_START, SUP_END = range(7)
-LINK_INTS_WIDTH = 7
-# --- link constants (n rows): placement jM (rotation column-major, translation), axis, inertia
-PLACEMENT, AXIS, INERTIA = 0, 12, 15
-LINK_CONST_WIDTH = 51
+# --- link int table (n rows); RIGID: the inertia is the model's rigid body (mass, com, inertia) --
+PARENT, JTYPE, IDX_Q, IDX_V, NV_J, SUP_START, SUP_END, RIGID = range(8)
+LINK_INTS_WIDTH = 8
+# --- link constants (n rows): placement jM (rotation column-major, translation), axis, the 6x6
+#     inertia in the joint frame, and for a rigid body its mass, centre of mass, rotational
+#     inertia about it (row-major): the same inertia, 13 numbers instead of 36
+PLACEMENT, AXIS, INERTIA, MASS, COM, ICOM = 0, 12, 15, 51, 52, 55
+LINK_CONST_WIDTH = 64
 # --- column constants (nv rows): motion subspace column in the joint frame, armature ------------
 S_LOCAL, ARMATURE = 0, 6
 COLUMN_CONST_WIDTH = 7
-# --- link state (n rows): world placement, world inertia, world twist, composite [oI | -B] -----
-OM, OI, NU, COMPOSITE = 0, 12, 48, 54
+# --- link state (n rows): world placement, world inertia oI, its subtree sum, world twist, the
+#     subtree sum of -B ---------------------------------------------------------------------------
+OM, OI, IC, NU, BC = 0, 12, 48, 84, 90
 LINK_STATE_WIDTH = 126
-# --- column state (nv rows): J, dJ (world), J' = J T, [dJ'; J'] ---------------------------------
-JAC, DJAC, JL, JR = 0, 6, 12, 18
+# --- column state (nv rows): J, dJ (world), then for the six base columns of a velocity change
+#     J' = J T and dJ' = dJ T + J Tdot (the other columns are J, dJ), F = Ic_owner J'_b ----------
+JAC, DJAC, JL, JR, F = 0, 6, 12, 18, 24
 COLUMN_STATE_WIDTH = 30
 #: buf[0:2]: the unit-norm tolerance and round-off of ``vmpin.state``
 TOLERANCE, ROUND_OFF = 0, 1
+#: floats of the scratch region: a kernel's small temporaries (3x3 and 6x6 blocks), no allocation
+SCRATCH_SIZE = 128
+#: buf[F_KEY]: 0 stale, 1 the F column of the state holds ``Ic J' `` for the ``T_b`` stored after
+#: it (36 floats), 2 for no velocity change (``inertia_sum`` sets it, ``velocity_sum`` reuses F)
+F_KEY_SIZE = 37
+#: buf[CHANGE]: a velocity change ``T = [T_b, d/dt T_b]`` (72), Pinocchio's q of the formulation's
+#: q (nq), the body velocity (nv), as ``velocity_change.py``'s kernels leave them
 
 
 def pack(model, inertias: np.ndarray, armature: np.ndarray, joint_types: np.ndarray, axes: np.ndarray,
          motion_subspaces: np.ndarray, unit_groups: list[list[int]], tolerance: float, round_off: float,
-         dj_given: bool) -> tuple[np.ndarray, np.ndarray]:
+         dj_given: bool, rigid: bool) -> tuple[np.ndarray, np.ndarray]:
     """``(ints, buf)`` for ``model`` (a ``pin.Model``).
 
     ``inertias`` (n, 6, 6) link inertias in the joint frames; ``armature`` (nv,);
@@ -59,7 +71,9 @@ def pack(model, inertias: np.ndarray, armature: np.ndarray, joint_types: np.ndar
     ``b`` of its joint's constant motion subspace ``S`` in the joint frame; ``unit_groups``
     the indices of q of each unit-norm group (quaternions, (cos, sin) pairs); ``tolerance``,
     ``round_off`` as in ``vmpin.state``; ``dj_given``: Pinocchio's ``dJ`` is copied in
-    (joints whose motion subspace is not constant) instead of ``nu x J``.
+    (joints whose motion subspace is not constant) instead of ``nu x J``; ``rigid``: the
+    inertias are the model's rigid bodies (``model.inertias``), so their mass, centre of mass
+    and rotational inertia are stored too (``set_rigid``).
     """
     n, nv, nq = model.njoints - 1, model.nv, model.nq
     links = range(1, model.njoints)
@@ -75,6 +89,7 @@ def pack(model, inertias: np.ndarray, armature: np.ndarray, joint_types: np.ndar
                 for c in range(model.joints[j].idx_v, model.joints[j].idx_v + model.joints[j].nv)]
         link_ints[k, SUP_START], link_ints[k, SUP_END] = len(support), len(support) + len(cols)
         support += cols
+    link_ints[:, RIGID] = int(rigid)
     group_ptr = np.concatenate([[0], np.cumsum([len(g) for g in unit_groups])]).astype(np.int64)
     group_idx = np.array([i for g in unit_groups for i in g], dtype=np.int64)
     int_parts = (link_ints.ravel(), owner, np.array(support, dtype=np.int64), group_ptr, group_idx)
@@ -86,22 +101,41 @@ def pack(model, inertias: np.ndarray, armature: np.ndarray, joint_types: np.ndar
         link_const[k, PLACEMENT + 9:PLACEMENT + 12] = M.translation
     link_const[:, AXIS:AXIS + 3] = axes
     link_const[:, INERTIA:INERTIA + 36] = np.asarray(inertias, float).reshape(n, 36)
+    if rigid:
+        for k, i in enumerate(links):
+            Y = model.inertias[i]
+            link_const[k, MASS], link_const[k, COM:COM + 3] = Y.mass, Y.lever
+            link_const[k, ICOM:ICOM + 9] = np.asarray(Y.inertia).ravel()
     column_const = np.zeros((nv, COLUMN_CONST_WIDTH))
     column_const[:, S_LOCAL:S_LOCAL + 6] = motion_subspaces
     column_const[:, ARMATURE] = armature
     parts = [np.array([tolerance, round_off]), link_const.ravel(), column_const.ravel(), np.zeros(1 + nq),
-             np.zeros(nq), np.zeros(n * LINK_STATE_WIDTH), np.zeros(nv * COLUMN_STATE_WIDTH)]
+             np.zeros(nq), np.zeros(n * LINK_STATE_WIDTH), np.zeros(nv * COLUMN_STATE_WIDTH), np.zeros(SCRATCH_SIZE),
+             np.zeros(F_KEY_SIZE), np.zeros(72 + nq + nv)]
 
     ints = np.zeros(HEADER + sum(len(a) for a in int_parts), dtype=np.int64)
     ints[N], ints[NV], ints[NQ], ints[NGROUPS], ints[DJ_GIVEN] = n, nv, nq, len(unit_groups), int(dj_given)
+    ints[BRANCHED] = int(any(link_ints[k, PARENT] != k - 1 for k in range(n)))
     offset = HEADER
     for slot, part in zip(range(LINK_INTS, GROUP_IDX + 1), int_parts):
         ints[slot] = offset
         ints[offset:offset + len(part)] = part
         offset += len(part)
     starts = np.concatenate([[0], np.cumsum([len(p) for p in parts])[:-1]]).astype(np.int64)
-    ints[LINK_CONST:COLUMN_STATE + 1] = starts[1:]
+    ints[LINK_CONST:CHANGE + 1] = starts[1:]
     return ints, np.concatenate(parts)
+
+
+def link_ints(ints: np.ndarray) -> np.ndarray:
+    """A numpy view of the link int table (n rows of ``LINK_INTS_WIDTH``)."""
+    start, n = int(ints[LINK_INTS]), int(ints[N])
+    return ints[start:start + n * LINK_INTS_WIDTH].reshape(n, LINK_INTS_WIDTH)
+
+
+def change(ints: np.ndarray, buf: np.ndarray) -> np.ndarray:
+    """A numpy view of the ``T = [T_b, d/dt T_b]`` slot (2, 6, 6) of ``buf[CHANGE]``."""
+    start = int(ints[CHANGE])
+    return buf[start:start + 72].reshape(2, 6, 6)
 
 
 def table(ints: np.ndarray, buf: np.ndarray, slot: int) -> np.ndarray:
@@ -117,7 +151,8 @@ if ENABLED:
     @njit(cache=True, nogil=True, inline="always")
     def tables(ints, buf):  # pragma: no cover - compiled
         """The compiled twin of :func:`table`: one view per table (link ints, column owners,
-        supports, link and column constants, link and column state), made once per kernel call."""
+        supports, link and column constants, link and column state, scratch), made once per
+        kernel call (a view costs ~0.03 us)."""
         n, nv = ints[N], ints[NV]
         li = ints[ints[LINK_INTS]:ints[LINK_INTS] + n * LINK_INTS_WIDTH].reshape((n, LINK_INTS_WIDTH))
         owner = ints[ints[OWNER]:ints[OWNER] + nv]
@@ -126,4 +161,5 @@ if ENABLED:
         cc = buf[ints[COLUMN_CONST]:ints[COLUMN_CONST] + nv * COLUMN_CONST_WIDTH].reshape((nv, COLUMN_CONST_WIDTH))
         ls = buf[ints[LINK_STATE]:ints[LINK_STATE] + n * LINK_STATE_WIDTH].reshape((n, LINK_STATE_WIDTH))
         cs = buf[ints[COLUMN_STATE]:ints[COLUMN_STATE] + nv * COLUMN_STATE_WIDTH].reshape((nv, COLUMN_STATE_WIDTH))
-        return li, owner, sup, lc, cc, ls, cs
+        sc = buf[ints[SCRATCH]:ints[SCRATCH] + SCRATCH_SIZE]
+        return li, owner, sup, lc, cc, ls, cs, sc

@@ -15,9 +15,11 @@ an input: any symmetric 6x6) and ``B_i`` of ``kind``:
 is ``T^T M T`` and ``T^T (C T + M Tdot)``. Like CRBA, a sum over links is a sum over each
 column's subtree: only ``72`` floats per link and ``nv x nv`` appear.
 
-Entry points take the packed ``ints``/``buf`` of ``layout.py``; ``*_fk`` run the compiled
-forward kinematics first (``kinematics.py``), ``*_given`` take Pinocchio's placements and
-Jacobians (every joint type). They return 0, or the status of the forward kinematics.
+The functions here work on the tables of ``layout.py`` (made once per call by
+``layout.tables``) and are inlined into the entry points of ``links.py``. The composite
+(subtree) sum of ``oI`` depends on q only: it is formed once per configuration
+(:func:`composite_inertias`), and ``inertia_sum`` leaves ``F_b = Ic J'_b`` per column, which
+``velocity_sum`` reuses at the same state.
 """
 
 from __future__ import annotations
@@ -29,58 +31,115 @@ from . import layout as L
 from .layout import BODY, MDOT_HALF, NEWTON_EULER  # noqa: F401 - the kinds, re-exported
 
 if ENABLED:
-    from .kinematics import forward_kinematics
-
     _OPTIONS = dict(cache=True, nogil=True, error_model="numpy")
 
     @njit(inline="always", **_OPTIONS)
-    def world_inertias(lc, ls):  # pragma: no cover - compiled
+    def _general_world_inertia(k, lc, ls, sc):  # pragma: no cover - compiled
         """``oI_k = X^T I_k X``, ``X = Ad(oM_k^-1) = blockdiag(R, R)^T Tr`` with ``Tr = [[I, -p^], [0, I]]``:
-        ``Y = blockdiag(R, R) I blockdiag(R, R)^T``, then ``oI = Tr^T Y Tr``."""
-        R, Z, Y = np.empty((3, 3)), np.empty((6, 6)), np.empty((6, 6))
+        ``Y = blockdiag(R, R) I blockdiag(R, R)^T`` (``Z`` in the scratch, ``Y`` in place), then
+        ``oI = Tr^T Y Tr``. Any symmetric 6x6 ``I_k``."""
         M, I0, O = L.OM, L.INERTIA, L.OI
+        r00, r10, r20 = ls[k, M], ls[k, M + 1], ls[k, M + 2]          # R column-major
+        r01, r11, r21 = ls[k, M + 3], ls[k, M + 4], ls[k, M + 5]
+        r02, r12, r22 = ls[k, M + 6], ls[k, M + 7], ls[k, M + 8]
+        for r in range(6):                        # Z = I blockdiag(R, R)^T, row r
+            for bc in range(0, 6, 3):
+                i0, i1, i2 = lc[k, I0 + 6 * r + bc], lc[k, I0 + 6 * r + bc + 1], lc[k, I0 + 6 * r + bc + 2]
+                sc[6 * r + bc] = i0 * r00 + i1 * r01 + i2 * r02
+                sc[6 * r + bc + 1] = i0 * r10 + i1 * r11 + i2 * r12
+                sc[6 * r + bc + 2] = i0 * r20 + i1 * r21 + i2 * r22
+        for br in range(0, 6, 3):                 # Y = blockdiag(R, R) Z
+            for c in range(6):
+                z0, z1, z2 = sc[6 * br + c], sc[6 * br + 6 + c], sc[6 * br + 12 + c]
+                ls[k, O + 6 * br + c] = r00 * z0 + r01 * z1 + r02 * z2
+                ls[k, O + 6 * br + 6 + c] = r10 * z0 + r11 * z1 + r12 * z2
+                ls[k, O + 6 * br + 12 + c] = r20 * z0 + r21 * z1 + r22 * z2
+        px, py, pz = ls[k, M + 9], ls[k, M + 10], ls[k, M + 11]
+        for c in range(6):                        # Tr^T Y: bottom rows += p x (top rows)
+            y0, y1, y2 = ls[k, O + c], ls[k, O + 6 + c], ls[k, O + 12 + c]
+            ls[k, O + 18 + c] += py * y2 - pz * y1
+            ls[k, O + 24 + c] += pz * y0 - px * y2
+            ls[k, O + 30 + c] += px * y1 - py * y0
+        for r in range(6):                        # (Tr^T Y) Tr: right columns += (left columns) (-p^)
+            a0, a1, a2 = ls[k, O + 6 * r], ls[k, O + 6 * r + 1], ls[k, O + 6 * r + 2]
+            ls[k, O + 6 * r + 3] += a2 * py - a1 * pz
+            ls[k, O + 6 * r + 4] += a0 * pz - a2 * px
+            ls[k, O + 6 * r + 5] += a1 * px - a0 * py
+        for r in range(6):                        # exactly symmetric (the inputs are symmetric)
+            for c in range(r + 1, 6):
+                x = 0.5 * (ls[k, O + 6 * r + c] + ls[k, O + 6 * c + r])
+                ls[k, O + 6 * r + c] = x
+                ls[k, O + 6 * c + r] = x
+
+    @njit(inline="always", **_OPTIONS)
+    def _rigid_world_inertia(k, lc, ls):  # pragma: no cover - compiled
+        """The same ``oI_k`` for a rigid body (mass ``m``, centre of mass ``c``, rotational inertia
+        ``I_c`` about it): ``c' = R c + p``, ``I_c' = R I_c R^T``, ``oI = [[m I, -m c'^],
+        [m c'^, I_c' - m c'^ c'^]]`` (Pinocchio's ``Inertia.matrix()`` form), a third of the flops."""
+        M, O, G = L.OM, L.OI, L.ICOM
+        m = lc[k, L.MASS]
+        c0, c1, c2 = lc[k, L.COM], lc[k, L.COM + 1], lc[k, L.COM + 2]
+        w0 = ls[k, M + 9] + ls[k, M] * c0 + ls[k, M + 3] * c1 + ls[k, M + 6] * c2        # c' = R c + p
+        w1 = ls[k, M + 10] + ls[k, M + 1] * c0 + ls[k, M + 4] * c1 + ls[k, M + 7] * c2
+        w2 = ls[k, M + 11] + ls[k, M + 2] * c0 + ls[k, M + 5] * c1 + ls[k, M + 8] * c2
+        for r in range(3):                        # Z = R I_c (row r), then I_c' = Z R^T
+            R0, R1, R2 = ls[k, M + r], ls[k, M + 3 + r], ls[k, M + 6 + r]
+            z0 = R0 * lc[k, G] + R1 * lc[k, G + 3] + R2 * lc[k, G + 6]
+            z1 = R0 * lc[k, G + 1] + R1 * lc[k, G + 4] + R2 * lc[k, G + 7]
+            z2 = R0 * lc[k, G + 2] + R1 * lc[k, G + 5] + R2 * lc[k, G + 8]
+            for col in range(r, 3):
+                x = z0 * ls[k, M + col] + z1 * ls[k, M + 3 + col] + z2 * ls[k, M + 6 + col]
+                ls[k, O + 6 * (3 + r) + 3 + col] = x
+                ls[k, O + 6 * (3 + col) + 3 + r] = x
+        cx, cy, cz = m * w0, m * w1, m * w2             # m c'
+        for r in range(3):
+            for col in range(3):
+                ls[k, O + 6 * r + col] = m if r == col else 0.0
+        # -m c'^ (top right) and m c'^ (bottom left)
+        ls[k, O + 4], ls[k, O + 5], ls[k, O + 9] = cz, -cy, -cz
+        ls[k, O + 11], ls[k, O + 15], ls[k, O + 16] = cx, cy, -cx
+        ls[k, O + 3], ls[k, O + 10], ls[k, O + 17] = 0.0, 0.0, 0.0
+        ls[k, O + 18], ls[k, O + 19], ls[k, O + 20] = 0.0, -cz, cy
+        ls[k, O + 24], ls[k, O + 25], ls[k, O + 26] = cz, 0.0, -cx
+        ls[k, O + 30], ls[k, O + 31], ls[k, O + 32] = -cy, cx, 0.0
+        # - m c'^ c'^ = m (|c'|^2 I - c' c'^T)
+        d = w0 * cx + w1 * cy + w2 * cz
+        ls[k, O + 21] += d - w0 * cx
+        ls[k, O + 28] += d - w1 * cy
+        ls[k, O + 35] += d - w2 * cz
+        for r, col, x in ((0, 1, w0 * cy), (0, 2, w0 * cz), (1, 2, w1 * cz)):
+            ls[k, O + 6 * (3 + r) + 3 + col] -= x
+            ls[k, O + 6 * (3 + col) + 3 + r] -= x
+
+    @njit(inline="always", **_OPTIONS)
+    def world_inertias(li, lc, ls, sc):  # pragma: no cover - compiled
+        """``oI_k`` of every link from its placement: the rigid form when the link inertia is the
+        model's rigid body, else the general 6x6 one (both tested against each other)."""
         for k in range(ls.shape[0]):
-            for r in range(3):
-                for c in range(3):
-                    R[r, c] = ls[k, M + 3 * c + r]
-            for r in range(6):                        # Z = I blockdiag(R, R)^T
-                for bc in range(0, 6, 3):
-                    i0, i1, i2 = lc[k, I0 + 6 * r + bc], lc[k, I0 + 6 * r + bc + 1], lc[k, I0 + 6 * r + bc + 2]
-                    for c in range(3):
-                        Z[r, bc + c] = i0 * R[c, 0] + i1 * R[c, 1] + i2 * R[c, 2]
-            for br in range(0, 6, 3):                 # Y = blockdiag(R, R) Z
-                for r in range(3):
-                    for c in range(6):
-                        Y[br + r, c] = R[r, 0] * Z[br, c] + R[r, 1] * Z[br + 1, c] + R[r, 2] * Z[br + 2, c]
-            px, py, pz = ls[k, M + 9], ls[k, M + 10], ls[k, M + 11]
-            for c in range(6):                        # Tr^T Y: bottom rows += p x (top rows)
-                Y[3, c] += py * Y[2, c] - pz * Y[1, c]
-                Y[4, c] += pz * Y[0, c] - px * Y[2, c]
-                Y[5, c] += px * Y[1, c] - py * Y[0, c]
-            for r in range(6):                        # (Tr^T Y) Tr: right columns += (left columns) (-p^)
-                a0, a1, a2 = Y[r, 0], Y[r, 1], Y[r, 2]
-                Y[r, 3] += a2 * py - a1 * pz
-                Y[r, 4] += a0 * pz - a2 * px
-                Y[r, 5] += a1 * px - a0 * py
-            for r in range(6):                        # exactly symmetric (the inputs are symmetric)
-                ls[k, O + 7 * r] = Y[r, r]
-                for c in range(r + 1, 6):
-                    x = 0.5 * (Y[r, c] + Y[c, r])
-                    ls[k, O + 6 * r + c] = x
-                    ls[k, O + 6 * c + r] = x
+            if li[k, L.RIGID] == 1:
+                _rigid_world_inertia(k, lc, ls)
+            else:
+                _general_world_inertia(k, lc, ls, sc)
+
+    @njit(inline="always", **_OPTIONS)
+    def composite_inertias(li, ls):  # pragma: no cover - compiled
+        """``Ic_k = sum of oI over the subtree of link k`` (children after parents)."""
+        O, C = L.OI, L.IC
+        n = ls.shape[0]
+        for k in range(n):
+            for e in range(36):
+                ls[k, C + e] = ls[k, O + e]
+        for k in range(n - 1, 0, -1):
+            p = li[k, L.PARENT]
+            if p >= 0:
+                for e in range(36):
+                    ls[p, C + e] += ls[k, C + e]
 
     @njit(inline="always", **_OPTIONS)
     def _changed_columns(cs, T, with_rates):  # pragma: no cover - compiled
-        """``J' = J T`` and (``with_rates``) ``[dJ T + J Tdot; J T]`` (``T = blockdiag(T[0], I)``)."""
-        J, D, JLc, JRc = L.JAC, L.DJAC, L.JL, L.JR
-        for b in range(cs.shape[0]):
-            for r in range(6):
-                cs[b, JLc + r] = cs[b, J + r]
-                if with_rates:
-                    cs[b, JRc + r] = cs[b, D + r]
-                    cs[b, JRc + 6 + r] = cs[b, J + r]
-        if T.shape[0] == 0:
-            return
+        """``J' = J T`` and (``with_rates``) ``dJ' = dJ T + J Tdot`` of the six base columns
+        (``T = blockdiag(T[0], I)``: the other columns are unchanged and read in place)."""
+        J, D = L.JAC, L.DJAC
         for c in range(6):
             for r in range(6):
                 sj = 0.0
@@ -89,10 +148,14 @@ if ENABLED:
                     sj += cs[k, J + r] * T[0, k, c]
                     if with_rates:
                         sd += cs[k, D + r] * T[0, k, c] + cs[k, J + r] * T[1, k, c]
-                cs[c, JLc + r] = sj
+                cs[c, L.JL + r] = sj
                 if with_rates:
-                    cs[c, JRc + 6 + r] = sj
-                    cs[c, JRc + r] = sd
+                    cs[c, L.JR + r] = sd
+
+    @njit(inline="always", **_OPTIONS)
+    def _j(b, changed):  # pragma: no cover - compiled
+        """Offsets of ``J'_b`` and ``dJ'_b`` in a column-state row."""
+        return (L.JL, L.JR) if changed and b < 6 else (L.JAC, L.DJAC)
 
     @njit(inline="always", **_OPTIONS)
     def _add_armature(cc, T, rates, out):  # pragma: no cover - compiled
@@ -115,43 +178,61 @@ if ENABLED:
                 out[r, c] += acc
 
     @njit(inline="always", **_OPTIONS)
-    def inertia_sum(li, owner, sup, cc, ls, cs, T, out):  # pragma: no cover - compiled
-        """``M' = sum J'^T oI J' + T^T diag(armature) T`` from ``oM``, ``J``, ``oI`` in the state."""
-        n, nv = ls.shape[0], cs.shape[0]
-        O, C, JLc = L.OI, L.COMPOSITE, L.JL
-        _changed_columns(cs, T, False)
-        for k in range(n):
-            for e in range(36):
-                ls[k, C + e] = ls[k, O + e]
-        for k in range(n - 1, 0, -1):                # subtree sums, children after parents
-            p = li[k, L.PARENT]
-            if p >= 0:
-                for e in range(36):
-                    ls[p, C + e] += ls[k, C + e]
-        f = np.empty(6)
-        out[:, :] = 0.0                               # entries of two branches stay zero
-        for b in range(nv):
+    def _same_change(fkey, T):  # pragma: no cover - compiled
+        """Whether ``F`` in the state was formed with this ``T`` (``buf[F_KEY]``, layout.py)."""
+        if T.shape[0] == 0:
+            return fkey[0] == 2.0
+        if fkey[0] != 1.0:
+            return False
+        for r in range(6):
+            for c in range(6):
+                if fkey[1 + 6 * r + c] != T[0, r, c]:
+                    return False
+        return True
+
+    @njit(inline="always", **_OPTIONS)
+    def inertia_sum(li, owner, sup, cc, ls, cs, fkey, branched, T, out):  # pragma: no cover - compiled
+        """``M' = sum J'^T oI J' + T^T diag(armature) T`` from ``J`` and ``Ic`` in the state; leaves
+        ``F_b = Ic J'_b`` and marks it (``fkey``) for ``velocity_sum``."""
+        C, Fc = L.IC, L.F
+        changed = T.shape[0] != 0
+        if changed:
+            _changed_columns(cs, T, False)
+        if branched:
+            out[:, :] = 0.0                           # entries of two branches stay zero
+        for b in range(cs.shape[0]):
             lk = owner[b]
+            jb, _ = _j(b, changed)
             for r in range(6):
                 acc = 0.0
                 for c in range(6):
-                    acc += ls[lk, C + 6 * r + c] * cs[b, JLc + c]
-                f[r] = acc
+                    acc += ls[lk, C + 6 * r + c] * cs[b, jb + c]
+                cs[b, Fc + r] = acc
             for s in range(li[lk, L.SUP_START], li[lk, L.SUP_END]):
                 a = sup[s]
                 if a > b and owner[a] == lk:
                     continue                          # each pair of own columns once: exact symmetry
+                ja, _ = _j(a, changed)
                 acc = 0.0
                 for r in range(6):
-                    acc += cs[a, JLc + r] * f[r]
+                    acc += cs[a, ja + r] * cs[b, Fc + r]
                 out[a, b] = acc
                 out[b, a] = acc
         _add_armature(cc, T, False, out)
+        if T.shape[0] == 0:
+            fkey[0] = 2.0
+        else:
+            for r in range(6):
+                for c in range(6):
+                    fkey[1 + 6 * r + c] = T[0, r, c]
+            fkey[0] = 1.0
 
     @njit(inline="always", **_OPTIONS)
     def _twists(v, li, ls, cs, dj_given):  # pragma: no cover - compiled
         """World twists ``nu_k`` (parent before child) and, unless Pinocchio's is given,
-        ``dJ_b = nu_owner(b) x J_b``. False when ``v`` has a non-finite entry."""
+        ``dJ_b = nu_owner(b) x J_b``. False when ``v`` has a non-finite entry or the wrong length."""
+        if v.shape[0] != cs.shape[0]:
+            return False
         for b in range(v.shape[0]):
             if not np.isfinite(v[b]):
                 return False
@@ -178,165 +259,102 @@ if ENABLED:
         return True
 
     @njit(inline="always", **_OPTIONS)
-    def velocity_sum(v, li, owner, sup, cc, ls, cs, dj_given, kind, T, out):  # pragma: no cover - compiled
-        """The sums of ``kind`` (module docstring) at ``v`` (Pinocchio's velocity) from ``oM``,
-        ``J``, ``oI`` in the state; False when ``v`` has a non-finite entry."""
-        if not _twists(v, li, ls, cs, dj_given):
-            return False
-        n, nv = ls.shape[0], cs.shape[0]
-        O, U, C, JLc, JRc = L.OI, L.NU, L.COMPOSITE, L.JL, L.JR
-        _changed_columns(cs, T, True)
-        Tx, h = np.empty((6, 6)), np.empty(6)
+    def _three_rows(ls, i, o, vx, vy, vz, wx, wy, wz):  # pragma: no cover - compiled
+        """Three rows of ``oI_i`` (from ``ls[i, o]``, rows of 6) times ``nu_i``."""
+        return (_row(ls, i, o, vx, vy, vz, wx, wy, wz), _row(ls, i, o + 6, vx, vy, vz, wx, wy, wz),
+                _row(ls, i, o + 12, vx, vy, vz, wx, wy, wz))
+
+    @njit(inline="always", **_OPTIONS)
+    def _row(ls, i, e, vx, vy, vz, wx, wy, wz):  # pragma: no cover - compiled
+        return ls[i, e] * vx + ls[i, e + 1] * vy + ls[i, e + 2] * vz + ls[i, e + 3] * wx + ls[i, e + 4] * wy \
+            + ls[i, e + 5] * wz
+
+    @njit(inline="always", **_OPTIONS)
+    def _subtract_hat(ls, i, o, x, y, z):  # pragma: no cover - compiled
+        """``-= hat(x, y, z)`` on the 3x3 block of a 6x6 (rows of 6) that starts at ``ls[i, o]``."""
+        ls[i, o + 1] += z
+        ls[i, o + 2] -= y
+        ls[i, o + 6] -= z
+        ls[i, o + 8] += x
+        ls[i, o + 12] += y
+        ls[i, o + 13] -= x
+
+    @njit(inline="always", **_OPTIONS)
+    def _couplings(li, ls, kind):  # pragma: no cover - compiled
+        """``-B_k`` of ``kind`` into the ``BC`` slot of every link, then their subtree sums."""
+        O, U, C = L.OI, L.NU, L.BC
+        n = ls.shape[0]
         for i in range(n):
             vx, vy, vz, wx, wy, wz = ls[i, U], ls[i, U + 1], ls[i, U + 2], ls[i, U + 3], ls[i, U + 4], ls[i, U + 5]
-            for r in range(6):
+            for r in range(6):                        # -oI (nu x), (nu x) = [[w^, v^], [0, w^]]
                 a0, a1, a2 = ls[i, O + 6 * r], ls[i, O + 6 * r + 1], ls[i, O + 6 * r + 2]
                 a3, a4, a5 = ls[i, O + 6 * r + 3], ls[i, O + 6 * r + 4], ls[i, O + 6 * r + 5]
-                h[r] = a0 * vx + a1 * vy + a2 * vz + a3 * wx + a4 * wy + a5 * wz
-                # Tx = oI (nu x), (nu x) = [[w^, v^], [0, w^]]
-                Tx[r, 0] = a1 * wz - a2 * wy
-                Tx[r, 1] = a2 * wx - a0 * wz
-                Tx[r, 2] = a0 * wy - a1 * wx
-                Tx[r, 3] = a1 * vz - a2 * vy + a4 * wz - a5 * wy
-                Tx[r, 4] = a2 * vx - a0 * vz + a5 * wx - a3 * wz
-                Tx[r, 5] = a0 * vy - a1 * vx + a3 * wy - a4 * wx
-            for r in range(6):                        # E = [oI | -B], 6 rows of 12
-                for c in range(6):
-                    ls[i, C + 12 * r + c] = ls[i, O + 6 * r + c]
-                    if kind == NEWTON_EULER:
-                        ls[i, C + 12 * r + 6 + c] = -(Tx[r, c] + Tx[c, r])
-                    else:
-                        ls[i, C + 12 * r + 6 + c] = -Tx[r, c]
-            if kind == BODY:                          # - W(h), W(h) = [[0, p^], [p^, l^]]
-                px, py, pz, lx, ly, lz = h[0], h[1], h[2], h[3], h[4], h[5]
-                E = C + 6                             # column 0 of -B in row 0
-                ls[i, E + 4] += pz
-                ls[i, E + 5] -= py
-                ls[i, E + 12 + 3] -= pz
-                ls[i, E + 12 + 5] += px
-                ls[i, E + 24 + 3] += py
-                ls[i, E + 24 + 4] -= px
-                ls[i, E + 36 + 1] += pz
-                ls[i, E + 36 + 2] -= py
-                ls[i, E + 48] -= pz
-                ls[i, E + 48 + 2] += px
-                ls[i, E + 60] += py
-                ls[i, E + 60 + 1] -= px
-                ls[i, E + 36 + 4] += lz
-                ls[i, E + 36 + 5] -= ly
-                ls[i, E + 48 + 3] -= lz
-                ls[i, E + 48 + 5] += lx
-                ls[i, E + 60 + 3] += ly
-                ls[i, E + 60 + 4] -= lx
+                ls[i, C + 6 * r] = a2 * wy - a1 * wz
+                ls[i, C + 6 * r + 1] = a0 * wz - a2 * wx
+                ls[i, C + 6 * r + 2] = a1 * wx - a0 * wy
+                ls[i, C + 6 * r + 3] = a2 * vy - a1 * vz + a5 * wy - a4 * wz
+                ls[i, C + 6 * r + 4] = a0 * vz - a2 * vx + a3 * wz - a5 * wx
+                ls[i, C + 6 * r + 5] = a1 * vx - a0 * vy + a4 * wx - a3 * wy
+            if kind == NEWTON_EULER:                  # -(X + X^T)
+                for r in range(6):
+                    for c in range(r, 6):
+                        x = ls[i, C + 6 * r + c] + ls[i, C + 6 * c + r]
+                        ls[i, C + 6 * r + c] = x
+                        ls[i, C + 6 * c + r] = x
+            elif kind == BODY:                        # - W(h), h = oI nu, W(h) = [[0, p^], [p^, l^]]
+                px, py, pz = _three_rows(ls, i, O, vx, vy, vz, wx, wy, wz)
+                lx, ly, lz = _three_rows(ls, i, O + 18, vx, vy, vz, wx, wy, wz)
+                _subtract_hat(ls, i, C + 3, px, py, pz)
+                _subtract_hat(ls, i, C + 18, px, py, pz)
+                _subtract_hat(ls, i, C + 21, lx, ly, lz)
         for i in range(n - 1, 0, -1):                # subtree sums, children after parents
             p = li[i, L.PARENT]
             if p >= 0:
-                for e in range(72):
+                for e in range(36):
                     ls[p, C + e] += ls[i, C + e]
-        f, g = np.empty(6), np.empty(12)
-        out[:, :] = 0.0                               # entries of two branches stay zero
-        for b in range(nv):
+
+    @njit(inline="always", **_OPTIONS)
+    def velocity_sum(v, li, owner, sup, cc, ls, cs, sc, fkey, dj_given, branched, kind, T, out):  # pragma: no cover
+        """The sums of ``kind`` (module docstring) at ``v`` (Pinocchio's velocity) from ``J``, ``oI``
+        and ``Ic`` in the state; False when ``v`` has a non-finite entry or the wrong length."""
+        if not _twists(v, li, ls, cs, dj_given):
+            return False
+        IC, BC, Fc = L.IC, L.BC, L.F
+        reuse = _same_change(fkey, T)                 # F_b = Ic J'_b from inertia_sum at this state
+        changed = T.shape[0] != 0
+        if changed:
+            _changed_columns(cs, T, True)
+        _couplings(li, ls, kind)
+        f, g = sc[0:6], sc[6:18]
+        if branched:
+            out[:, :] = 0.0                           # entries of two branches stay zero
+        for b in range(cs.shape[0]):
             lk = owner[b]
-            for r in range(6):
+            jb, db = _j(b, changed)
+            for r in range(6):                        # f = Ic dJ'_b - Bc J'_b;  g = [Ic J'_b; -Bc^T J'_b]
                 acc = 0.0
-                for k in range(12):
-                    acc += ls[lk, C + 12 * r + k] * cs[b, JRc + k]
+                gi = 0.0
+                gb = 0.0
+                for c in range(6):
+                    acc += ls[lk, IC + 6 * r + c] * cs[b, db + c] + ls[lk, BC + 6 * r + c] * cs[b, jb + c]
+                    gb += ls[lk, BC + 6 * c + r] * cs[b, jb + c]
+                    if not reuse:
+                        gi += ls[lk, IC + 6 * r + c] * cs[b, jb + c]
                 f[r] = acc
-            for k in range(12):
-                acc = 0.0
-                for r in range(6):
-                    acc += ls[lk, C + 12 * r + k] * cs[b, JLc + r]
-                g[k] = acc
+                g[r] = cs[b, Fc + r] if reuse else gi
+                g[6 + r] = gb
             for s in range(li[lk, L.SUP_START], li[lk, L.SUP_END]):
                 a = sup[s]
+                ja, da = _j(a, changed)
                 acc = 0.0
                 for r in range(6):
-                    acc += cs[a, JLc + r] * f[r]
+                    acc += cs[a, ja + r] * f[r]
                 out[a, b] = acc                      # b's link is the deeper one
                 if owner[a] != lk:
                     acc = 0.0
-                    for k in range(12):
-                        acc += g[k] * cs[a, JRc + k]
+                    for r in range(6):
+                        acc += g[r] * cs[a, da + r] + g[6 + r] * cs[a, ja + r]
                     out[b, a] = acc                  # row b is the deeper one
         if T.shape[0] != 0:
             _add_armature(cc, T, True, out)
         return True
-
-    @njit(inline="always", **_OPTIONS)
-    def _ensure_kinematics(q, ints, buf, lc, ls):  # pragma: no cover - compiled
-        """Forward kinematics and world inertias at ``q``, unless ``buf`` holds them for this
-        very ``q`` (``buf[KEY]`` is 1 and the raw q after it is equal, entry by entry)."""
-        nq = ints[L.NQ]
-        key = buf[ints[L.KEY]:ints[L.KEY] + 1 + nq]
-        if key[0] == 1.0:
-            same = True
-            for i in range(nq):
-                if key[1 + i] != q[i]:
-                    same = False
-                    break
-            if same:
-                return 0
-        key[0] = 0.0
-        status = forward_kinematics(q, ints, buf)
-        if status == 0:
-            world_inertias(lc, ls)
-            for i in range(nq):
-                key[1 + i] = q[i]
-            key[0] = 1.0
-        return status
-
-    @njit(**_OPTIONS)
-    def kinematics_fk(q, ints, buf):  # pragma: no cover - compiled
-        """``oM``, ``J``, ``oI`` at ``q`` into ``buf``; the status of ``forward_kinematics``."""
-        li, owner, sup, lc, cc, ls, cs = L.tables(ints, buf)
-        return _ensure_kinematics(q, ints, buf, lc, ls)
-
-    @njit(**_OPTIONS)
-    def inertia_fk(q, ints, buf, T, out):  # pragma: no cover - compiled
-        """``M'`` at ``q`` (compiled kinematics); 0, or the status of ``forward_kinematics``."""
-        li, owner, sup, lc, cc, ls, cs = L.tables(ints, buf)
-        status = _ensure_kinematics(q, ints, buf, lc, ls)
-        if status == 0:
-            inertia_sum(li, owner, sup, cc, ls, cs, T, out)
-        return status
-
-    @njit(**_OPTIONS)
-    def sums_fk(q, v, ints, buf, kind, T, out):  # pragma: no cover - compiled
-        """The sums of ``kind`` at ``(q, v)`` (compiled kinematics); 0, the status of
-        ``forward_kinematics``, or 3 when ``v`` has a non-finite entry."""
-        li, owner, sup, lc, cc, ls, cs = L.tables(ints, buf)
-        status = _ensure_kinematics(q, ints, buf, lc, ls)
-        if status == 0 and not velocity_sum(v, li, owner, sup, cc, ls, cs, False, kind, T, out):
-            return 3
-        return status
-
-    @njit(inline="always", **_OPTIONS)
-    def _load_given(oM_pin, J_pin, dJ_pin, buf, key, lc, ls, cs):  # pragma: no cover - compiled
-        """Pinocchio's ``oM`` (njoints x 12 view of ``data.oMi``: link k is row k + 1), ``data.J``
-        and (when the model needs it, else an empty array) ``data.dJ`` into the state tables,
-        then the world inertias. Marks the compiled kinematics' key stale."""
-        buf[key] = 0.0
-        for k in range(ls.shape[0]):
-            for c in range(12):
-                ls[k, L.OM + c] = oM_pin[k + 1, c]
-        for b in range(cs.shape[0]):
-            for r in range(6):
-                cs[b, L.JAC + r] = J_pin[r, b]
-                if dJ_pin.shape[0] == 6:
-                    cs[b, L.DJAC + r] = dJ_pin[r, b]
-        world_inertias(lc, ls)
-
-    @njit(**_OPTIONS)
-    def inertia_given(oM_pin, J_pin, ints, buf, T, out):  # pragma: no cover - compiled
-        """``M'`` from Pinocchio's kinematics."""
-        li, owner, sup, lc, cc, ls, cs = L.tables(ints, buf)
-        _load_given(oM_pin, J_pin, J_pin[:0], buf, ints[L.KEY], lc, ls, cs)
-        inertia_sum(li, owner, sup, cc, ls, cs, T, out)
-        return 0
-
-    @njit(**_OPTIONS)
-    def sums_given(oM_pin, J_pin, dJ_pin, v, ints, buf, kind, T, out):  # pragma: no cover - compiled
-        """The sums of ``kind`` from Pinocchio's kinematics; 3 when ``v`` has a non-finite entry."""
-        li, owner, sup, lc, cc, ls, cs = L.tables(ints, buf)
-        _load_given(oM_pin, J_pin, dJ_pin, buf, ints[L.KEY], lc, ls, cs)
-        return 0 if velocity_sum(v, li, owner, sup, cc, ls, cs, ints[L.DJ_GIVEN] == 1, kind, T, out) else 3

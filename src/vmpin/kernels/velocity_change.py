@@ -1,7 +1,9 @@
-"""Compiled base transforms of ``mixed`` and ``inertial`` (numba); twins of
-``vmpin/formulations/mixed.py`` and ``inertial.py`` (``base_transform``,
-``base_transform_dot``), used by ``velocity_change.py`` when :data:`vmpin.kernels.ENABLED`
-(tests compare them to round-off).
+"""Compiled base transforms of the velocity changes (numba); twins of
+``vmpin/formulations/mixed.py``, ``inertial.py`` (``base_transform``, ``base_transform_dot``;
+euler-zyx's are in ``euler_zyx.py``), inlined into the link kernels of ``links.py``, which
+take a :data:`CHANGES` code: the link sums of ``mixed``, ``inertial`` and ``euler-zyx`` are
+then one compiled call from the formulation's own ``(q, v)`` (tests compare every kernel here
+with its numpy twin to round-off).
 
 Each ``*_state(q, v, q_pin, T, v_body, with_rates)`` writes ``T[0] = T_b(q)`` and, when
 ``with_rates``, ``T[1] = d/dt T_b`` along ``v`` and ``v_body = blockdiag(T_b, I) v``; it
@@ -16,11 +18,16 @@ import numpy as np
 
 from . import ENABLED, njit
 
+#: Velocity-change codes of the link kernels: none, ``T`` given in ``buf`` (layout ``CHANGE``),
+#: or computed from the formulation's own ``(q, v)``.
+NONE, GIVEN, MIXED, INERTIAL, EULER_ZYX = range(5)
+CHANGES = {"mixed": MIXED, "inertial": INERTIAL, "euler-zyx": EULER_ZYX}
+
 #: as ``vmpin.state.ROUND_OFF`` (norms within this of 1 are left as they are)
 _ROUND_OFF = 4.0 * np.finfo(float).eps
 
 if ENABLED:
-    @njit(cache=True, nogil=True)
+    @njit(cache=True, nogil=True, inline="always")
     def base_rotation(q, R):  # pragma: no cover - compiled
         """World-from-base rotation of a free-flyer ``q`` (quaternion ``x y z w`` at ``q[3:7]``);
         False when an entry of ``q[:7]`` is not finite."""
@@ -37,7 +44,7 @@ if ENABLED:
         R[2, 0], R[2, 1], R[2, 2] = tx * z - ty * w, ty * z + tx * w, 1.0 - (tx * x + ty * y)
         return True
 
-    @njit(cache=True, nogil=True)
+    @njit(cache=True, nogil=True, inline="always")
     def _start(q, T, R):  # pragma: no cover - compiled
         """``R`` of the base and ``T`` zeroed; False when ``q[:7]`` has a non-finite entry."""
         if not base_rotation(q, R):
@@ -48,7 +55,7 @@ if ENABLED:
                     T[m, r, c] = 0.0
         return True
 
-    @njit(cache=True, nogil=True)
+    @njit(cache=True, nogil=True, inline="always")
     def _body_velocity(v, Tb, v_body):  # pragma: no cover - compiled
         for i in range(v.shape[0]):
             if not np.isfinite(v[i]):
@@ -61,7 +68,7 @@ if ENABLED:
             v_body[r] = acc
         return True
 
-    @njit(cache=True, nogil=True)
+    @njit(cache=True, nogil=True, inline="always")
     def mixed_state(q, v, q_pin, T, v_body, with_rates):  # pragma: no cover - compiled
         """mixed.py: ``T_b = blockdiag(R^T, R^T)``, ``d/dt T_b = blockdiag(-hat(omega_b) R^T, same)``
         with ``omega_b = R^T omega``."""
@@ -86,7 +93,7 @@ if ENABLED:
             Td[3, 3 + c], Td[4, 3 + c], Td[5, 3 + c] = d0, d1, d2
         return True
 
-    @njit(cache=True, nogil=True)
+    @njit(cache=True, nogil=True, inline="always")
     def inertial_state(q, v, q_pin, T, v_body, with_rates):  # pragma: no cover - compiled
         """inertial.py: ``T_b = Ad(g^-1) = [[R^T, -R^T hat(p)], [0, R^T]]``,
         ``d/dt T_b = -(nu_b x) T_b`` with ``nu_b = T_b v[:6]``."""

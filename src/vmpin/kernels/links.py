@@ -1,0 +1,155 @@
+"""Compiled entry points of the link sums (numba); twin of ``vmpin/formulations/links.py``
+(``LinkKinematics.inertia``, ``sums``, ``compute``), which calls them when its route is
+``"compiled"`` (``*_fk``: the forward kinematics of ``kinematics.py`` first) or ``"pinocchio"``
+(``*_given``: Pinocchio's placements and Jacobians, every joint type). Each makes the tables
+of ``layout.py`` once and runs the inlined sums of ``link_sums.py``.
+
+``change`` (``velocity_change.CHANGES``): ``NONE``; ``GIVEN`` (``T`` already in
+``buf[CHANGE]``); or ``MIXED``, ``INERTIAL``, ``EULER_ZYX``: ``q``, ``v`` are that
+formulation's, and ``T``, the body velocity (and euler-zyx's Pinocchio q) are computed here
+first (``velocity_change.py``, ``euler_zyx.py``). One call per M or C of any formulation:
+numba's dispatch (~0.1 us an argument) and numpy's per-call costs are paid once.
+
+Status codes: 0 done; 1 a non-finite entry or a wrong length of ``q``; 2 a unit group of ``q``
+off by more than the tolerance; 3 a non-finite entry or a wrong length of ``v``. The caller
+then runs the state check that says what is wrong.
+"""
+
+from __future__ import annotations
+
+from . import ENABLED, njit
+from . import layout as L
+
+if ENABLED:
+    from .euler_zyx import euler_zyx_state
+    from .kinematics import forward_kinematics
+    from .link_sums import composite_inertias, inertia_sum, velocity_sum, world_inertias
+    from .velocity_change import EULER_ZYX, GIVEN, INERTIAL, MIXED, NONE, inertial_state, mixed_state
+
+    _OPTIONS = dict(cache=True, nogil=True, error_model="numpy")
+
+    @njit(inline="always", **_OPTIONS)
+    def _fkey(ints, buf):  # pragma: no cover - compiled
+        return buf[ints[L.F_KEY]:ints[L.F_KEY] + L.F_KEY_SIZE]
+
+    @njit(inline="always", **_OPTIONS)
+    def _changed_state(change, q, v, with_rates, ints, buf):  # pragma: no cover - compiled
+        """``(ok, q_pin, v_body, T)`` for the link sums from a formulation's ``(q, v)``; ``T`` is
+        empty (``NONE``) or ``buf[CHANGE]``'s, the others ``q``, ``v`` or ``buf[CHANGE]``'s."""
+        nq, nv = ints[L.NQ], ints[L.NV]
+        o = ints[L.CHANGE]
+        T = buf[o:o + 72].reshape((2, 6, 6))
+        q_pin = buf[o + 72:o + 72 + nq]
+        v_body = buf[o + 72 + nq:o + 72 + nq + nv]
+        if change == NONE:
+            return True, q, v, T[:0]
+        if change == GIVEN:
+            return True, q, v, T
+        if q.shape[0] != (nq - 1 if change == EULER_ZYX else nq) or (with_rates and v.shape[0] != nv):
+            return False, q, v, T
+        if change == MIXED:
+            return mixed_state(q, v, q, T, v_body, with_rates), q, v_body, T
+        if change == INERTIAL:
+            return inertial_state(q, v, q, T, v_body, with_rates), q, v_body, T
+        return euler_zyx_state(q, v, q_pin, T, v_body, with_rates), q_pin, v_body, T
+
+    @njit(inline="always", **_OPTIONS)
+    def _given_change(change, ints, buf):  # pragma: no cover - compiled
+        """``T`` of ``buf[CHANGE]`` (``GIVEN``) or an empty one (``NONE``)."""
+        o = ints[L.CHANGE]
+        T = buf[o:o + 72].reshape((2, 6, 6))
+        return T if change == GIVEN else T[:0]
+
+    @njit(inline="always", **_OPTIONS)
+    def _ensure_kinematics(q, ints, buf, li, lc, cc, ls, cs, sc):  # pragma: no cover - compiled
+        """Forward kinematics, world and composite inertias at ``q``, unless ``buf`` holds them for
+        this very ``q`` (``buf[KEY]`` is 1 and the raw q after it is equal, entry by entry)."""
+        nq = ints[L.NQ]
+        key = buf[ints[L.KEY]:ints[L.KEY] + 1 + nq]
+        if key[0] == 1.0 and q.shape[0] == nq:
+            same = True
+            for i in range(nq):
+                if key[1 + i] != q[i]:
+                    same = False
+                    break
+            if same:
+                return 0
+        key[0] = 0.0
+        buf[ints[L.F_KEY]] = 0.0
+        status = forward_kinematics(q, ints, buf, li, lc, cc, ls, cs, sc)
+        if status == 0:
+            world_inertias(li, lc, ls, sc)
+            composite_inertias(li, ls)
+            for i in range(nq):
+                key[1 + i] = q[i]
+            key[0] = 1.0
+        return status
+
+    @njit(**_OPTIONS)
+    def kinematics_fk(q, ints, buf):  # pragma: no cover - compiled
+        """``oM``, ``J``, ``oI``, ``Ic`` at ``q`` into ``buf``; the status."""
+        li, owner, sup, lc, cc, ls, cs, sc = L.tables(ints, buf)
+        return _ensure_kinematics(q, ints, buf, li, lc, cc, ls, cs, sc)
+
+    @njit(**_OPTIONS)
+    def inertia_fk(q, ints, buf, change, out):  # pragma: no cover - compiled
+        """``M'`` at ``q`` into ``out`` (compiled kinematics); the status."""
+        li, owner, sup, lc, cc, ls, cs, sc = L.tables(ints, buf)
+        ok, q_pin, _, T = _changed_state(change, q, q[:0], False, ints, buf)
+        if not ok:
+            return 1
+        status = _ensure_kinematics(q_pin, ints, buf, li, lc, cc, ls, cs, sc)
+        if status == 0:
+            inertia_sum(li, owner, sup, cc, ls, cs, _fkey(ints, buf), ints[L.BRANCHED] == 1, T, out)
+        return status
+
+    @njit(**_OPTIONS)
+    def sums_fk(q, v, ints, buf, kind, change, out):  # pragma: no cover - compiled
+        """The sums of ``kind`` at ``(q, v)`` into ``out`` (compiled kinematics); the status."""
+        li, owner, sup, lc, cc, ls, cs, sc = L.tables(ints, buf)
+        ok, q_pin, v_body, T = _changed_state(change, q, v, True, ints, buf)
+        if not ok:
+            return 1
+        status = _ensure_kinematics(q_pin, ints, buf, li, lc, cc, ls, cs, sc)
+        if status == 0 and not velocity_sum(v_body, li, owner, sup, cc, ls, cs, sc, _fkey(ints, buf), False,
+                                            ints[L.BRANCHED] == 1, kind, T, out):
+            return 3
+        return status
+
+    @njit(inline="always", **_OPTIONS)
+    def _load_given(oM_pin, J_pin, dJ_pin, ints, buf, li, lc, ls, cs, sc):  # pragma: no cover - compiled
+        """Pinocchio's ``oM`` (njoints x 12 view of ``data.oMi``: link k is row k + 1), ``data.J``
+        and (when the model needs it, else an empty array) ``data.dJ`` into the state tables,
+        then the world and composite inertias. Marks the compiled kinematics' key stale."""
+        buf[ints[L.KEY]] = 0.0
+        buf[ints[L.F_KEY]] = 0.0
+        for k in range(ls.shape[0]):
+            for c in range(12):
+                ls[k, L.OM + c] = oM_pin[k + 1, c]
+        for b in range(cs.shape[0]):
+            for r in range(6):
+                cs[b, L.JAC + r] = J_pin[r, b]
+                if dJ_pin.shape[0] == 6:
+                    cs[b, L.DJAC + r] = dJ_pin[r, b]
+        world_inertias(li, lc, ls, sc)
+        composite_inertias(li, ls)
+
+    @njit(**_OPTIONS)
+    def inertia_given(oM_pin, J_pin, ints, buf, change, out):  # pragma: no cover - compiled
+        """``M'`` from Pinocchio's kinematics (``change`` ``NONE`` or ``GIVEN``)."""
+        li, owner, sup, lc, cc, ls, cs, sc = L.tables(ints, buf)
+        T = _given_change(change, ints, buf)
+        _load_given(oM_pin, J_pin, J_pin[:0], ints, buf, li, lc, ls, cs, sc)
+        inertia_sum(li, owner, sup, cc, ls, cs, _fkey(ints, buf), ints[L.BRANCHED] == 1, T, out)
+        return 0
+
+    @njit(**_OPTIONS)
+    def sums_given(oM_pin, J_pin, dJ_pin, v, ints, buf, kind, change, out):  # pragma: no cover - compiled
+        """The sums of ``kind`` from Pinocchio's kinematics (``change`` ``NONE`` or ``GIVEN``); 3 when
+        ``v`` is refused."""
+        li, owner, sup, lc, cc, ls, cs, sc = L.tables(ints, buf)
+        T = _given_change(change, ints, buf)
+        _load_given(oM_pin, J_pin, dJ_pin, ints, buf, li, lc, ls, cs, sc)
+        ok = velocity_sum(v, li, owner, sup, cc, ls, cs, sc, _fkey(ints, buf), ints[L.DJ_GIVEN] == 1,
+                          ints[L.BRANCHED] == 1, kind, T, out)
+        return 0 if ok else 3
