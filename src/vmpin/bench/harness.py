@@ -5,7 +5,7 @@ same seeded physical states as the raw Pinocchio calls (``pin.crba``,
 ``pin.computeCoriolisMatrix``), and reported as per-call median, p10 and p90
 microseconds and as a ratio to the matching Pinocchio figure of the same run
 (machines differ; ratios travel better). ``bounded`` is the boundedness check's
-cost per sampled configuration (``inertia`` plus ``boundedness.sample_extremes``, batched) against
+cost per sampled configuration (M at a stack of configurations and its extremes, ``checks.spectrum.sample_extremes``) against
 ``pin.crba`` alone. Peers (adam-robotics, iDynTree, MuJoCo; extra ``bench``) run on
 the same URDF and states; one that is not installed is reported as missing.
 
@@ -24,7 +24,7 @@ from typing import Any
 import numpy as np
 import pinocchio as pin
 
-from ..checks.boundedness import sample_extremes
+from ..checks.spectrum import sample_extremes
 from ..loading import load
 from ..robot import Robot
 from .machine import machine

@@ -27,6 +27,7 @@ from typing import Any
 import numpy as np
 
 from ..formulations.base import pinocchio_unbounded_coordinates
+from . import spectrum
 from .tolerances import GROWTH_FACTOR, SINGULAR_TOL
 
 DISTANCES = (1.0, 10.0, 100.0, 1000.0)
@@ -71,11 +72,9 @@ def extremes(M: np.ndarray) -> tuple[float, float]:
 
 
 def sample_extremes(f, qs) -> np.ndarray:
-    """(len(qs), 2) sigma_min, sigma_max of M at each configuration: one batched
-    ``eigvalsh`` over the stack (LAPACK per matrix costs 3-8x a CRBA; batching
-    removes numpy's per-call overhead)."""
-    sigma = np.abs(np.linalg.eigvalsh(np.array([f.inertia(q) for q in qs])))
-    return np.stack([sigma.min(axis=1), sigma.max(axis=1)], axis=1)
+    """(len(qs), 2) sigma_min, sigma_max of M at each configuration, exact where they are the
+    extremes of the stack (spectrum.py: certified bounds elsewhere)."""
+    return spectrum.sample_extremes(f, qs)
 
 
 def _axis(nv: int, k: int) -> np.ndarray:

@@ -42,6 +42,11 @@ class FormulationProtocol(Protocol):
     def inertia(self, q: np.ndarray) -> np.ndarray: ...
     def coriolis(self, q: np.ndarray, v: np.ndarray) -> np.ndarray: ...
     def inertia_dot(self, q: np.ndarray, v: np.ndarray) -> np.ndarray: ...
+    def inertia_stack(self, qs) -> np.ndarray:
+        """``(k, nv, nv)``: :meth:`inertia` at each configuration of ``qs`` (the boundedness check
+        samples in stacks; the body-based formulations do it in one compiled call)."""
+        return np.array([self.inertia(q) for q in qs]).reshape(len(qs), self.nv, self.nv)
+
     def bias(self, q: np.ndarray, v: np.ndarray) -> np.ndarray: ...
     def random_state(self, rng: np.random.Generator) -> tuple[np.ndarray, np.ndarray]: ...
     def to_pinocchio(self, q: np.ndarray, v: np.ndarray) -> tuple[np.ndarray, np.ndarray]: ...
@@ -131,6 +136,11 @@ class Formulation:
 
     def inertia_dot(self, q: np.ndarray, v: np.ndarray) -> np.ndarray:
         raise NotImplementedError
+
+    def inertia_stack(self, qs) -> np.ndarray:
+        """``(k, nv, nv)``: :meth:`inertia` at each configuration of ``qs`` (the boundedness check
+        samples in stacks; the body-based formulations do it in one compiled call)."""
+        return np.array([self.inertia(q) for q in qs]).reshape(len(qs), self.nv, self.nv)
 
     def bias(self, q: np.ndarray, v: np.ndarray) -> np.ndarray:
         """``C(q, v) v``: the Coriolis and centrifugal forces (gravity is not in vmpin's C)."""

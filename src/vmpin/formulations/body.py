@@ -77,6 +77,10 @@ class BodyFormulation(Formulation):
         :meth:`inertia_from_links`). The state is checked in the same call."""
         return self.kinematics.inertia(q)
 
+    def inertia_stack(self, qs) -> np.ndarray:
+        """:meth:`inertia` at each configuration of ``qs``, (k, nv, nv), in one compiled call."""
+        return self.kinematics.inertia_stack(qs)
+
     def inertia_from_links(self, q: np.ndarray) -> np.ndarray:
         """eq. (6) summed explicitly over links."""
         P = self.P(q)

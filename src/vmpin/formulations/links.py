@@ -273,6 +273,20 @@ class LinkKinematics:
             return out
         return self._numpy_sums(q, v, kind, _NO_CHANGE if T is None else T)
 
+    def inertia_stack(self, qs, change: int = NONE) -> np.ndarray | None:
+        """``(k, nv, nv)`` M (or with ``change`` that formulation's ``T^T M T``) at each configuration of
+        ``qs``, one compiled call for the stack on the compiled route. With ``change`` None when
+        the route is not compiled or a state is refused (the formulation's checks say why); else
+        one :meth:`inertia` per configuration, which checks and says what is wrong."""
+        Q = _stack(qs)
+        if self._fk and Q is not None:
+            out = np.empty((len(Q),) + self._square)
+            if self._kernels.inertia_stack_fk(Q, self._ints, self._buf, change, out) == -1:
+                return out
+        if change != NONE:
+            return None
+        return np.array([self.inertia(q) for q in qs]).reshape((len(qs),) + self._square)
+
     # --- one compiled call from another formulation's own (q, v) ---------------------------------
     def changed_inertia(self, q: object, change: int) -> np.ndarray | None:
         """``T^T M T`` for the velocity change ``change`` (``vmpin.kernels.velocity_change.CHANGES``)
@@ -307,6 +321,15 @@ def _vector(x: object) -> bool:
     """A float64 C-contiguous 1-d array (what the kernels were compiled for; their length and
     entries are checked in the kernel)."""
     return type(x) is np.ndarray and x.dtype is _FLOAT and x.ndim == 1 and x.flags.c_contiguous
+
+
+def _stack(qs) -> np.ndarray | None:
+    """``qs`` as a float64 C-contiguous (k, n) array, or None when it is not a stack of vectors."""
+    try:
+        Q = np.ascontiguousarray(qs, dtype=float)
+    except (TypeError, ValueError):
+        return None
+    return Q if Q.ndim == 2 and len(Q) > 0 else None
 
 
 def _change_columns(A: np.ndarray, T: np.ndarray, J: np.ndarray | None = None) -> np.ndarray:

@@ -12,7 +12,7 @@ from __future__ import annotations
 import numpy as np
 import pinocchio as pin
 
-from .base import Expected
+from .base import Expected, Formulation
 from .body import BodyFormulation
 
 
@@ -29,6 +29,9 @@ class PinocchioFormulation(BodyFormulation):
 
     def coriolis(self, q: np.ndarray, v: np.ndarray) -> np.ndarray:
         return self.coriolis_unchecked(self.check_q(q), self.check_v(v))
+
+    def inertia_stack(self, qs) -> np.ndarray:
+        return Formulation.inertia_stack(self, qs)          # pin.crba at each one
 
     def inertia_unchecked(self, q: np.ndarray) -> np.ndarray:
         return pin.crba(self.model, self.data, q)

@@ -80,6 +80,14 @@ class VelocityChange(Formulation):
         q_pin, _, T = self._velocity_state(q, None)
         return self.body.inertia_in(q_pin, T)
 
+    def inertia_stack(self, qs) -> np.ndarray:
+        """:meth:`inertia` at each configuration of ``qs``, one compiled call when it can."""
+        if self.change_code is not None:
+            Ms = self.body.kinematics.inertia_stack(qs, self.change_code)
+            if Ms is not None:
+                return Ms
+        return super().inertia_stack(qs)
+
     def inertia_from_links(self, q: np.ndarray) -> np.ndarray:
         q = self.check_q(q)
         return congruence(self.body.inertia_from_links(self.pinocchio_configuration(q)), self.base_transform(q))
