@@ -101,3 +101,8 @@ class MissingMeshWarning(UserWarning):
 
 class NonPhysicalInertiaWarning(UserWarning):
     """An inertia breaks the triangle inequality (refused with ``strict=True``)."""
+
+
+class NameConflictWarning(UserWarning):
+    """:func:`vmpin.mount` renamed an arm's joints or frames that the vehicle also uses
+    (``Robot.renamed`` maps the new names back)."""

@@ -3,27 +3,57 @@
 ``load`` accepts a URDF or MJCF path, a bundled model name (``urdf/``) or an
 example-robot-data robot name; whatever the source's own root, joint 1 is a
 ``JointModelFreeFlyer``: the vehicle (the paper's ``i = b``). Files are validated
-before Pinocchio's C++ parser sees them (``validate/``); rotor inertias (armature)
-come from the SRDF where example-robot-data has them; massless joints warn, raise
-or are locked (:func:`lock_joints`).
+before Pinocchio's C++ parser sees them (``validate/``). One function per source
+format builds the Pinocchio model:
+
+* :func:`_urdf_model`: ``pin.buildModelFromUrdf`` (mimic joints stay independent joints;
+  their constraints are read here, ``mimic.py``); rotor inertias (armature) from the SRDF
+  where example-robot-data has them;
+* :func:`_mjcf_model`: ``pin.buildModelFromMJCF`` without a root; a model without a free
+  joint of its own goes under a free-flyer (its world body becomes the vehicle,
+  ``rebuild.with_free_flyer_root``); composite joints (a body with several joints) are
+  split into simple joints (``composite.py``), named after the MJCF joints;
+* :func:`_upstream_model`: example-robot-data loaders that change the model after parsing
+  (their ``__init__``: ``talos_legs`` keeps only the legs) give their own model.
+
+Massless joints then warn, raise or are locked (:func:`_check_inertia`). Pinocchio's
+exceptions become :class:`~vmpin.errors.InvalidModel` with the parser's own reason.
 """
 
 from __future__ import annotations
 
 import os
 import warnings
+import xml.etree.ElementTree as ET
+from dataclasses import dataclass, field
 
 import numpy as np
 import pinocchio as pin
 
 from . import validate
+from .composite import Split, split_composite_joints
 from .errors import InvalidModel, SingularInertia, SingularInertiaWarning, VmpinError
+from .mimic import MimicJoint, MimicMap, urdf_mimic_joints
+from .rebuild import lock_joints, with_free_flyer_root
 from .robot import Robot
 from .sources import ModelSource, resolve
 from .state import has_free_flyer_root
 
 ROOTS = ("free-flyer", "fixed")
 MASSLESS = ("warn", "error", "lock")
+#: What Pinocchio's parsers raise on a file they refuse.
+_PARSER_ERRORS = (RuntimeError, ValueError, IndexError, KeyError, TypeError)
+
+
+@dataclass
+class Built:
+    """A parsed model and what building it did."""
+
+    model: pin.Model
+    notes: list[str] = field(default_factory=list)
+    mimics: list[MimicJoint] = field(default_factory=list)
+    splits: list[Split] = field(default_factory=list)
+    geometry: object = None            #: (kind -> GeometryModel) when the source has its own
 
 
 def load(source: str | os.PathLike | Robot, *, root: str = "free-flyer", massless: str = "warn") -> Robot:
@@ -44,64 +74,165 @@ def load(source: str | os.PathLike | Robot, *, root: str = "free-flyer", massles
         raise VmpinError(f"massless must be one of {MASSLESS}, got {massless!r}")
     src = resolve(source)
     validate.validate_file(src.path, package_dirs=src.package_dirs)
-    model = _build_model(src, root)
+    free_flyer = root == "free-flyer"
+    if src.loader is not None:
+        built = _upstream_model(src, free_flyer)
+    elif src.format == "urdf":
+        built = _urdf_model(src, free_flyer)
+    else:
+        built = _mjcf_model(src, free_flyer)
+    model, mimics = _check_inertia(built.model, src.label, massless, built.mimics)
+    geometry = built.geometry if built.geometry is not None and model is built.model else \
+        (lambda kind: _build_geometry(model, src, kind))
+    return Robot(model, name=src.name, source=src.label, path=src.path, package_dirs=src.package_dirs,
+                 geometry=geometry, notes=list(src.notes) + built.notes, mimic_joints=mimics,
+                 split_joints=built.splits)
+
+
+# --- one function per source format ---------------------------------------------------------
+def _urdf_model(src: ModelSource, free_flyer: bool) -> Built:
+    path = str(src.path)
+    with _parser(src):
+        model = pin.buildModelFromUrdf(path, pin.JointModelFreeFlyer()) if free_flyer \
+            else pin.buildModelFromUrdf(path)
     if src.srdf is not None and src.rotor_parameters:
         _load_armature(model, src)
-    model = _check_inertia(model, src.label, massless)
-    return Robot(model, name=src.name, source=src.label, path=src.path, package_dirs=src.package_dirs,
-                 geometry=lambda kind: _build_geometry(model, src, kind))
+    mimics = [m for m in urdf_mimic_joints(_xml(src)) if model.existJointName(m.joint)]
+    notes = []
+    if mimics:
+        MimicMap(model, mimics, src.label)            # refuses what it cannot model, before any note
+        notes.append(f"{len(mimics)} mimic joint(s) coupled, "
+                     + "; ".join(MimicMap(model, mimics).describe())
+                     + f": M and C of the {model.nv - len(mimics)} independent coordinates, "
+                       "G^T M G and G^T C G (docs/models.md)")
+    return Built(model, notes, mimics)
 
 
-def _check_inertia(model: pin.Model, label: str, massless: str) -> pin.Model:
+def _mjcf_model(src: ModelSource, free_flyer: bool) -> Built:
+    with _parser(src):
+        model = pin.buildModelFromMJCF(str(src.path))
+    notes = []
+    root = _xml(src)
+    if free_flyer and not has_free_flyer_root(model):
+        with _parser(src):
+            model = with_free_flyer_root(model)
+        if model.inertias[1].mass == 0 and model.njoints > 2:
+            first = next(iter(root.iter("worldbody"))).find("body")
+            notes.append(f"the free-flyer vehicle carries the MJCF world body, which has no mass: the first "
+                         f"body '{first.get('name') if first is not None else model.names[2]}' moves on joints "
+                         "of its own, so M is singular; root='fixed' keeps the model's own root joints")
+    model, splits = split_composite_joints(model, lambda composite, body, count: _mjcf_joint_names(root, body))
+    if splits:
+        parts = "; ".join(f"body '{s.body}': {', '.join(s.components)}" for s in splits)
+        notes.append(f"{len(splits)} composite joint(s) (bodies with several joints) split into simple joints "
+                     f"({parts}); on Pinocchio's composite joints as parsed, computeCoriolisMatrix and dJ are "
+                     "wrong (upstream issue #2053), crba and rnea are right")
+    return Built(model, notes, splits=splits)
+
+
+def _upstream_model(src: ModelSource, free_flyer: bool) -> Built:
+    """The model of an example-robot-data loader whose ``__init__`` changes it after parsing."""
+    import example_robot_data
+
+    loader = getattr(example_robot_data.robots_loader, src.loader, None) or \
+        next(cls for cls in example_robot_data.ROBOTS.values() if cls.__name__ == src.loader)
+    with _parser(src), warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        robot = loader(verbose=False).robot
+    model, geometry = robot.model.copy(), {pin.GeometryType.VISUAL: robot.visual_model,
+                                           pin.GeometryType.COLLISION: robot.collision_model}
+    if free_flyer and not has_free_flyer_root(model):
+        model, geometry = with_free_flyer_root(model), None
+    elif not free_flyer and has_free_flyer_root(model):
+        model, geometry = lock_joints(model, [1]), None
+    return Built(model, geometry=None if geometry is None else geometry.get)
+
+
+# --- shared steps ----------------------------------------------------------------------------
+class _parser:
+    """Turns a Pinocchio parser exception into :class:`InvalidModel` with the parser's reason."""
+
+    def __init__(self, src: ModelSource) -> None:
+        self.src = src
+
+    def __enter__(self) -> None:
+        return None
+
+    def __exit__(self, kind, exc, tb) -> bool:
+        if exc is None or not isinstance(exc, _PARSER_ERRORS):
+            return False
+        raise InvalidModel(f"Pinocchio's {self.src.format.upper()} parser refused it: {parser_reason(exc)}",
+                           file=str(self.src.path)) from None
+
+
+def parser_reason(exc: BaseException) -> str:
+    """The reason line of a Pinocchio exception: the text after its ``message:`` line when it has
+    one (C++ exceptions start with ``From file: ...``), else its first non-empty line."""
+    lines = [line.strip() for line in str(exc).splitlines() if line.strip()]
+    if not lines:
+        return type(exc).__name__
+    for k, line in enumerate(lines[:-1]):
+        if line == "message:":
+            return " ".join(lines[k + 1:])
+    if lines[0].startswith("From file:"):
+        return lines[-1]
+    return lines[0]
+
+
+def _xml(src: ModelSource) -> ET.Element:
+    """The file's XML (already validated: no DOCTYPE, well formed)."""
+    return ET.parse(src.path).getroot()
+
+
+def _mjcf_joint_names(root: ET.Element, body: str) -> list[str] | None:
+    """Names of the joints of MJCF body ``body`` in order (Pinocchio's ``<body>Joint_<k>`` for
+    unnamed ones), or None when the body is not found."""
+    for elem in root.iter("body"):
+        if elem.get("name") == body:
+            joints = [j for j in elem if j.tag in ("joint", "freejoint")]
+            return [j.get("name") or f"{body}Joint_{k}" for k, j in enumerate(joints)]
+    return None
+
+
+def _check_inertia(model: pin.Model, label: str, massless: str,
+                   mimics: list[MimicJoint] = ()) -> tuple[pin.Model, list[MimicJoint]]:
+    """The massless-joint policy; with mimic joints M is judged on the independent coordinates."""
     try:
         validate.check_model(model, label)
     except SingularInertia as exc:
+        if mimics and _regular_when_coupled(model, mimics):
+            return model, list(mimics)
         if massless == "error":
             raise
         if massless == "warn":
             warnings.warn(str(exc), SingularInertiaWarning, stacklevel=3)
-            return model
-        model = lock_joints(model, validate.singular_joints(model))
+            return model, list(mimics)
+        locked = set(validate.singular_joints(model))
+        names = {model.names[j] for j in locked}
+        names |= {m.joint for m in mimics if m.mimicked in names}        # a mimic of a locked joint stays put
+        reference = pin.neutral(model)
+        for m in mimics:
+            if m.joint in names and m.mimicked in names:
+                reference[model.joints[model.getJointId(m.joint)].idx_q] = m.offset
+        model = lock_joints(model, [model.getJointId(n) for n in sorted(names)], reference)
+        mimics = [m for m in mimics if m.joint not in names and m.mimicked not in names]
         validate.check_model(model, label)
-    return model
+    return model, list(mimics)
 
 
-def lock_joints(model: pin.Model, joints: list[int]) -> pin.Model:
-    """``pin.buildReducedModel`` at the neutral configuration.
-
-    Pinocchio looks frames up by name while reducing and refuses a joint named
-    like a link ("Several frames match the filter"), which URDF allows
-    (anymal_c, so100 ship such names): non-joint frames get a temporary prefix.
-    """
-    prefix = "vmpin\x1f"
-    work = model.copy()
-    for i, frame in enumerate(work.frames):
-        if frame.type != pin.FrameType.JOINT:
-            frame.name = prefix + frame.name
-            work.frames[i] = frame
-    reduced = pin.buildReducedModel(work, joints, pin.neutral(work))
-    for i, frame in enumerate(reduced.frames):
-        if frame.name.startswith(prefix):
-            frame.name = frame.name[len(prefix):]
-            reduced.frames[i] = frame
-    return reduced
-
-
-def _build_model(src: ModelSource, root: str) -> pin.Model:
-    free_flyer = root == "free-flyer"
-    try:
-        if src.format == "urdf":
-            if free_flyer:
-                return pin.buildModelFromUrdf(str(src.path), pin.JointModelFreeFlyer())
-            return pin.buildModelFromUrdf(str(src.path))
-        model = pin.buildModelFromMJCF(str(src.path))
-        if free_flyer and not has_free_flyer_root(model):
-            model = pin.buildModelFromMJCF(str(src.path), pin.JointModelFreeFlyer())
-        return model
-    except (RuntimeError, ValueError, IndexError, KeyError) as exc:
-        first_line = str(exc).strip().splitlines()[0] if str(exc).strip() else type(exc).__name__
-        raise InvalidModel(f"Pinocchio's {src.format.upper()} parser refused it: {first_line}",
-                           file=str(src.path)) from None
+def _regular_when_coupled(model: pin.Model, mimics: list[MimicJoint], samples: int = 2) -> bool:
+    """Whether ``G^T M G`` is regular at random configurations (a massless joint that mimics
+    another leaves the coupled M regular)."""
+    red = MimicMap(model, mimics).reduction()
+    rng = np.random.default_rng(0)
+    data = model.createData()
+    for _ in range(samples):
+        q = pin.integrate(model, pin.neutral(model), rng.normal(size=model.nv))
+        q = red.expand_q(red.reduce_q(q))
+        sigma = np.linalg.eigvalsh(red.G.T @ pin.crba(model, data, q) @ red.G)
+        if not sigma.min() > validate.SINGULAR_REL_TOL * sigma.max():
+            return False
+    return True
 
 
 def _load_armature(model: pin.Model, src: ModelSource) -> None:

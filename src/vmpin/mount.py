@@ -1,9 +1,16 @@
 """Mounting an arm on a vehicle: :func:`mount` appends the arm's fixed-base model to a
-vehicle's free-flyer body (a model, a ``pin.Inertia`` or a mass/inertia mapping)."""
+vehicle's free-flyer body (a model, a ``pin.Inertia`` or a mass/inertia mapping).
+
+Vehicle and arm files from different vendors share names (both have a ``base_link``,
+the ROS norm): the arm's clashing joints and frames get a prefix (``ur5/base_link``), a
+:class:`~vmpin.errors.NameConflictWarning` lists them and ``Robot.renamed`` maps the new
+names back. Mimic joints of either part keep their constraints.
+"""
 
 from __future__ import annotations
 
 import os
+import warnings
 from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
@@ -11,33 +18,82 @@ from typing import Any
 import numpy as np
 import pinocchio as pin
 
-from .errors import InvalidModel, VmpinError
-from .loading import _check_inertia, load, lock_joints
+from .errors import InvalidModel, NameConflictWarning, VmpinError
+from .loading import _check_inertia, load
+from .rebuild import append, frame_names, joint_names, lock_joints, rename
 from .robot import Robot
 from .state import has_free_flyer_root
 
 
 def mount(arm: str | os.PathLike | Robot, vehicle: str | os.PathLike | Robot | Mapping[str, Any] | pin.Inertia,
-          placement: pin.SE3 | np.ndarray | None = None, *, name: str | None = None) -> Robot:
+          placement: pin.SE3 | np.ndarray | None = None, *, name: str | None = None, frame: str | None = None,
+          prefix: str | None = None) -> Robot:
     """An arm mounted on a vehicle at ``placement`` (vehicle frame -> arm base).
 
     ``vehicle`` is a model source or Robot (loaded with a free-flyer root), a
     ``pin.Inertia``, or a mapping ``{"mass", "inertia" (3x3 at the CoM), "com"
     (optional), "name" (optional)}``. ``arm`` is any source; a free-flyer root of
-    its own is locked at its neutral pose.
+    its own is locked at its neutral pose. ``frame`` names the vehicle frame the arm
+    hangs on (default: the vehicle body). The arm's joints and frames named like one of
+    the vehicle's are renamed ``prefix + name`` (default prefix ``"<arm name>/"``).
     """
     placement = _as_se3(placement)
     vehicle_robot = _vehicle_robot(vehicle)
-    arm_model = _fixed_base_model(arm)
+    arm_robot = arm if isinstance(arm, Robot) else load(arm, root="fixed")
+    arm_model = lock_joints(arm_robot.model, [1]) if arm_robot.has_free_flyer else arm_robot.model
     vmodel = vehicle_robot.model
-    base_frame = vmodel.getFrameId(vehicle_robot.links[0])
-    model = pin.appendModel(vmodel, arm_model, base_frame, placement)
-    if not has_free_flyer_root(model):
+    if not has_free_flyer_root(vmodel):
         raise InvalidModel("the vehicle must have a free-flyer root joint", file=vehicle_robot.source)
     arm_name = arm.name if isinstance(arm, Robot) else Path(os.fspath(arm)).stem
+    renames = _conflicts(vmodel, arm_model, prefix if prefix is not None else f"{arm_name}/")
+    notes = list(vehicle_robot.notes) + [f"arm {arm_name}: {note}" for note in arm_robot.notes]
+    if renames:
+        arm_model = rename(arm_model, renames)
+        listed = ", ".join(f"{old} -> {new}" for old, new in renames.items())
+        warnings.warn(f"mount({arm_name}, {vehicle_robot.name}): the vehicle also has these names, so the arm's "
+                      f"were renamed: {listed} (Robot.renamed maps them back)", NameConflictWarning, stacklevel=2)
+        notes.append(f"arm names renamed on conflict with the vehicle's: {listed}")
+    model = append(vmodel, arm_model, _mount_frame(vehicle_robot, frame), placement)
     label = name or f"{arm_name}_on_{vehicle_robot.name}"
-    model = _check_inertia(model, label, "warn")
-    return Robot(model, name=label, source=f"mount({arm_name}, {vehicle_robot.name})")
+    mimics = list(vehicle_robot.mimic.mimics if vehicle_robot.mimic else []) + \
+        [m.renamed(renames) for m in (arm_robot.mimic.mimics if arm_robot.mimic else [])]
+    mimics = [m for m in mimics if model.existJointName(m.joint) and model.existJointName(m.mimicked)]
+    model, mimics = _check_inertia(model, label, "warn", mimics)
+    renamed = dict(vehicle_robot.renamed) | {new: old for old, new in renames.items()}
+    return Robot(model, name=label, source=f"mount({arm_name}, {vehicle_robot.name})", notes=notes,
+                 mimic_joints=mimics, renamed=renamed)
+
+
+def _conflicts(vehicle: pin.Model, arm: pin.Model, prefix: str) -> dict[str, str]:
+    """The arm's joint and frame names that the vehicle also uses -> ``prefix + name``, with a
+    counter added to the prefix until no new name clashes either."""
+    taken = set(joint_names(vehicle)) | set(frame_names(vehicle))
+    own = set(joint_names(arm)) | set(frame_names(arm))
+    clashing = sorted(own & taken)
+    if not clashing:
+        return {}
+    base, k = prefix, 1
+    while True:
+        renames = {n: f"{prefix}{n}" for n in clashing}
+        if not (set(renames.values()) & (taken | own)):
+            return renames
+        k += 1
+        prefix = f"{base.rstrip('/')}_{k}/" if base.endswith("/") else f"{base}{k}"
+
+
+def _mount_frame(vehicle: Robot, frame: str | None) -> int:
+    """Id of the vehicle frame the arm hangs on: ``frame``, else the vehicle body's (joint 1)."""
+    model = vehicle.model
+    if frame is None:
+        for i, f in enumerate(model.frames):
+            if f.type == pin.FrameType.BODY and f.parentJoint == 1:
+                return i
+        return model.getFrameId(model.names[1], pin.FrameType.JOINT)
+    for kind in (pin.FrameType.BODY, pin.FrameType.FIXED_JOINT, pin.FrameType.OP_FRAME, pin.FrameType.JOINT):
+        if model.existFrame(frame, kind):
+            return model.getFrameId(frame, kind)
+    names = sorted({f.name for f in model.frames})
+    raise VmpinError(f"vehicle {vehicle.name} has no frame '{frame}'; its frames: {', '.join(names)}")
 
 
 def _as_se3(placement: pin.SE3 | np.ndarray | None) -> pin.SE3:
@@ -91,11 +147,3 @@ def _body_inertia(mass: float, com: np.ndarray, inertia: np.ndarray, name: str) 
         raise VmpinError(f"vehicle '{name}': inertia must be symmetric positive definite, "
                          f"got eigenvalues {np.linalg.eigvalsh((inertia + inertia.T) / 2).round(6).tolist()}")
     return pin.Inertia(mass, com, inertia)
-
-
-def _fixed_base_model(arm) -> pin.Model:
-    robot = arm if isinstance(arm, Robot) else load(arm, root="fixed")
-    model = robot.model
-    if robot.has_free_flyer:
-        model = lock_joints(model, [1])
-    return model

@@ -4,12 +4,19 @@ Joint 1 is a ``JointModelFreeFlyer``, the vehicle (the paper's ``i = b``), unles
 was loaded with ``root="fixed"``. :func:`vmpin.load` (``loading.py``) and :func:`vmpin.mount`
 (``mount.py``) make one; geometry (meshes) is loaded only when asked for. The viewer shows
 one with ``vmpin.viewer.view(robot)``.
+
+Besides the model a Robot keeps what loading did to it: ``notes`` (one line each: composite
+joints split, mimic joints coupled, an example-robot-data name resolved), ``split_joints``
+(``composite.py``), ``renamed`` (names that :func:`vmpin.mount` prefixed, new -> original) and
+``mimic`` (``mimic.py``): with mimic joints, ``nq``/``nv`` count the independent coordinates,
+``model.nq``/``model.nv`` Pinocchio's, and every formulation is reduced by ``G``
+(``formulations/mimic.py``).
 """
 
 from __future__ import annotations
 
 import warnings
-from collections.abc import Callable
+from collections.abc import Callable, Mapping, Sequence
 from functools import cached_property
 from pathlib import Path
 from typing import Any
@@ -17,8 +24,11 @@ from typing import Any
 import numpy as np
 import pinocchio as pin
 
+from .composite import Split
 from .errors import UnknownFormulation
 from .formulations import FORMULATIONS, Formulation
+from .formulations.mimic import MimicReduced
+from .mimic import MimicJoint, MimicMap
 from .state import StateSpace, has_free_flyer_root
 
 
@@ -27,7 +37,9 @@ class Robot:
 
     def __init__(self, model: pin.Model, *, name: str, source: str, path: Path | None = None,
                  package_dirs: tuple[str, ...] = (),
-                 geometry: Callable[[pin.GeometryType], pin.GeometryModel | None] | None = None) -> None:
+                 geometry: Callable[[pin.GeometryType], pin.GeometryModel | None] | None = None,
+                 notes: Sequence[str] = (), mimic_joints: Sequence[MimicJoint] = (),
+                 split_joints: Sequence[Split] = (), renamed: Mapping[str, str] | None = None) -> None:
         self.model = model
         self.name = name
         self.source = source
@@ -35,6 +47,14 @@ class Robot:
         self.package_dirs = list(package_dirs)
         self._geometry = geometry
         self._formulations: dict[str, Formulation] = {}
+        #: What loading did to the model, one line each (shown by ``vmpin check``).
+        self.notes: list[str] = list(notes)
+        #: Composite joints of the parsed model, each split into simple joints (``composite.py``).
+        self.split_joints: list[Split] = list(split_joints)
+        #: Names changed by :func:`vmpin.mount` on a conflict: new name -> original name.
+        self.renamed: dict[str, str] = dict(renamed or {})
+        #: The mimic constraints (``mimic.py``), or None.
+        self.mimic: MimicMap | None = MimicMap(model, mimic_joints, source) if mimic_joints else None
 
     def __repr__(self) -> str:
         return f"<Robot '{self.name}' nq={self.nq} nv={self.nv} links={len(self.links)} mass={self.mass:.4g} kg>"
@@ -42,11 +62,13 @@ class Robot:
     # --- model facts ------------------------------------------------------------------
     @property
     def nq(self) -> int:
-        return self.model.nq
+        """Configuration size: Pinocchio's, less the mimic joints' coordinates."""
+        return self.model.nq - (self.mimic.count if self.mimic else 0)
 
     @property
     def nv(self) -> int:
-        return self.model.nv
+        """Degrees of freedom: Pinocchio's, less the mimic joints'."""
+        return self.model.nv - (self.mimic.count if self.mimic else 0)
 
     @cached_property
     def data(self) -> pin.Data:
@@ -74,9 +96,14 @@ class Robot:
         return StateSpace(self.model)
 
     def random_state(self, rng: np.random.Generator | int | None = None) -> tuple[np.ndarray, np.ndarray]:
-        """A Pinocchio state ``(q, v)``: see :meth:`StateSpace.random_configuration`."""
+        """A Pinocchio state ``(q, v)``: see :meth:`StateSpace.random_configuration`; with mimic
+        joints, one that keeps their constraints."""
         rng = np.random.default_rng(rng)
-        return self.state_space.random_configuration(rng), self.state_space.random_velocity(rng)
+        q, v = self.state_space.random_configuration(rng), self.state_space.random_velocity(rng)
+        if self.mimic is None:
+            return q, v
+        red = self.mimic.reduction()
+        return red.expand_q(red.reduce_q(q)), red.expand_v(red.reduce_v(v))
 
     # --- geometry (lazy) --------------------------------------------------------------
     @cached_property
@@ -110,10 +137,15 @@ class Robot:
             raise UnknownFormulation(f"unknown formulation '{name}'; known: {', '.join(FORMULATIONS)}",
                                      name=name, known=list(FORMULATIONS))
         if not cls.applies_to(self):
-            raise UnknownFormulation(f"formulation '{name}' needs a free-flyer base; {self.name} is fixed-base",
+            raise UnknownFormulation(f"formulation '{name}' needs a free-flyer base; {self.name} is fixed-base "
+                                     f"(these apply: {', '.join(self.formulations())})",
                                      name=name, known=self.formulations())
         if options:
-            return cls(self, **options)
+            return self._constrained(cls(self, **options))
         if name not in self._formulations:
-            self._formulations[name] = cls(self)
+            self._formulations[name] = self._constrained(cls(self))
         return self._formulations[name]
+
+    def _constrained(self, f: Formulation) -> Formulation:
+        """``f`` on the independent coordinates when the robot has mimic joints."""
+        return MimicReduced(f) if self.mimic is not None else f

@@ -3,6 +3,12 @@
 :func:`resolve` turns the user's ``source`` string into a :class:`ModelSource`
 (file path, format, package directories for meshes, SRDF for rotor inertias)
 without parsing the model itself.
+
+An example-robot-data name means the robot its loader builds: a loader whose ``__init__``
+changes the model after parsing (``talos_legs`` keeps only the legs of the talos URDF)
+is named in ``loader`` for :mod:`vmpin.loading` to run, and a name that
+``example_robot_data.ROBOTS`` maps to another robot's loader (``ur3`` to the UR5's) is
+resolved to the loader of the robot named (:data:`ERD_NAME_FIXES`), with a note.
 """
 
 from __future__ import annotations
@@ -12,7 +18,7 @@ import os
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from .errors import ModelNotFound
+from .errors import InvalidModel, ModelNotFound
 
 #: Bundled models live in the package's ``urdf/`` folder (``VMPIN_MODELS`` overrides).
 BUNDLED_DIR = Path(os.environ.get("VMPIN_MODELS", Path(__file__).resolve().parent / "urdf"))
@@ -30,6 +36,8 @@ class ModelSource:
     package_dirs: tuple[str, ...] = field(default=())
     srdf: Path | None = None                      #: for rotor inertias (armature)
     rotor_parameters: bool = False
+    loader: str | None = None                     #: example-robot-data loader class to run (its __init__)
+    notes: tuple[str, ...] = ()                   #: what the name resolved to, when it needs saying
 
     @property
     def label(self) -> str:
@@ -65,6 +73,10 @@ def resolve(source: str | os.PathLike) -> ModelSource:
     erd = example_robot_data_models()
     if text in erd:
         return _from_example_robot_data(text, erd[text])
+    if path.is_dir():
+        inside = sorted(p.name for p in path.iterdir() if p.suffix.lower() in _MODEL_SUFFIXES)[:5]
+        hint = f" (it holds {', '.join(inside)})" if inside else ""
+        raise InvalidModel(f"is a directory, not a model file{hint}: give a URDF or MJCF file", file=text)
     if path.suffix in _MODEL_SUFFIXES or os.sep in text:
         raise ModelNotFound(f"{text}: no such file")
     names = sorted(bundled) + sorted(erd)
@@ -84,9 +96,33 @@ def _format_of(path: Path) -> str:
     return fmt
 
 
-def _from_example_robot_data(name: str, loader: type) -> ModelSource:
-    from example_robot_data import getModelPath
+#: example-robot-data names that ``ROBOTS`` maps to another robot's loader -> the loader of the
+#: robot the name says (example-robot-data 4.x maps "ur3" to UR5Loader, ur5_robot.urdf).
+ERD_NAME_FIXES = {"ur3": "UR3Loader"}
 
+
+def overrides_init(loader: type) -> bool:
+    """Whether an example-robot-data loader changes the model in its own ``__init__``."""
+    from example_robot_data.utils import RobotLoader
+
+    return any("__init__" in vars(cls) for cls in loader.__mro__ if issubclass(cls, RobotLoader)
+               and cls is not RobotLoader)
+
+
+def _from_example_robot_data(name: str, loader: type) -> ModelSource:
+    from example_robot_data import getModelPath, robots_loader
+
+    notes = []
+    wanted = ERD_NAME_FIXES.get(name)
+    if wanted and loader.__name__ != wanted and hasattr(robots_loader, wanted):
+        fixed = getattr(robots_loader, wanted)
+        notes.append(f"example-robot-data maps '{name}' to {loader.__name__} ({loader.urdf_filename}); "
+                     f"vmpin loads {wanted} ({fixed.urdf_filename}), the robot the name says")
+        loader = fixed
+    upstream = overrides_init(loader)
+    if upstream:
+        notes.append(f"built by example-robot-data's {loader.__name__}, whose __init__ changes the model "
+                     f"parsed from {loader.urdf_filename}")
     rel = os.path.join(loader.path, loader.urdf_subpath, loader.urdf_filename)
     root = Path(getModelPath(rel))
     srdf = None
@@ -95,4 +131,5 @@ def _from_example_robot_data(name: str, loader: type) -> ModelSource:
         srdf = candidate if candidate.is_file() else None
     return ModelSource(name, (root / rel).resolve(), "urdf", "example-robot-data",
                        package_dirs=(str((root / ".." / "..").resolve()), str(root)),
-                       srdf=srdf, rotor_parameters=bool(loader.has_rotor_parameters))
+                       srdf=srdf, rotor_parameters=bool(loader.has_rotor_parameters),
+                       loader=loader.__name__ if upstream else None, notes=tuple(notes))

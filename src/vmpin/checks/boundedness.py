@@ -153,7 +153,10 @@ def boundedness(f, robot, rng: np.random.Generator, samples: int, refine: bool =
 
 
 def _pose_dependence(f, robot, rng: np.random.Generator, pairs: int = 8) -> dict[str, Any]:
-    """Max relative change of M and of its extreme eigenvalues when only the vehicle pose changes."""
+    """Max relative change of M and of its extreme eigenvalues when only the vehicle pose changes
+    (a fixed-base robot has no vehicle pose: not tested)."""
+    if not robot.has_free_flyer:
+        return {"tested": False}
     dm = de = 0.0
     tested = 0
     for _ in range(pairs):

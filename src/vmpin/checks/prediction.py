@@ -13,7 +13,8 @@ def expected_for(f, robot: Robot) -> tuple[Expected, str]:
     if not isinstance(f, Formulation):
         return Expected(True, True, True), ""
     expected = f.expected
-    inner = [name for k, name in f.unbounded_coordinates().items() if k >= 6]
+    rigid = f.rigid_translation_coordinates()      # the vehicle's x, y, z; a fixed base's root slides
+    inner = [name for k, name in f.unbounded_coordinates().items() if k not in rigid]
     if inner and expected.bounded:
         return (Expected(expected.consistent, False, expected.skew),
                 f"M grows with the unbounded {', '.join(inner)}: no uniform bound")

@@ -22,6 +22,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--plot", metavar="FILE.png", help="sigma(M) against pitch and skew residuals")
     parser.add_argument("--progress", action="store_true", help="progress on stderr even when not a terminal")
     parser.add_argument("--no-refine", action="store_true", help="sampling only, no line searches for d1/d2")
+    parser.add_argument("--root", choices=("free-flyer", "fixed"), default="free-flyer",
+                        help="free-flyer (default): joint 1 is the vehicle; fixed: the model's own root")
     parser.add_argument("--massless", choices=("warn", "error", "lock"), default="warn",
                         help="joints with no inertia behind them (singular M): warn (default), error, "
                              "or lock them")
@@ -30,7 +32,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 def run(args: argparse.Namespace) -> int:
     if args.samples < 1:
         raise_bad(f"--samples must be positive, got {args.samples}")
-    robot = load(args.model, massless=args.massless)
+    robot = load(args.model, root=args.root, massless=args.massless)
     show = args.progress or sys.stderr.isatty()
     report = check(robot, args.formulation, samples=args.samples, seed=args.seed, refine=not args.no_refine,
                    progress=progress_printer("check " + robot.name) if show else None)

@@ -77,6 +77,12 @@ class Formulation:
         (the boundedness check moves along them; ``vmpin.check`` predicts from them)."""
         return pinocchio_unbounded_coordinates(self.model)
 
+    def rigid_translation_coordinates(self) -> set[int]:
+        """Velocity indices of the positions that translate the whole robot rigidly (the
+        vehicle's x, y, z; a fixed base's root slides): the robot's structure gives M no
+        dependence on them, only a formulation's own velocity choice can (``inertial``)."""
+        return pinocchio_rigid_translations(self.model)
+
     @property
     def nq(self) -> int:
         return self.model.nq
@@ -139,10 +145,12 @@ class Formulation:
 
 def pinocchio_unbounded_coordinates(model: pin.Model) -> dict[int, str]:
     """The unbounded positions among Pinocchio's coordinates of ``model``: the vehicle
-    translation, translations of free-flyer, translation and planar joints inside the
-    chain, and prismatic joints without limits (velocity index -> name)."""
-    found = {0: "vehicle x", 1: "vehicle y", 2: "vehicle z"}
-    for j in range(2, model.njoints):
+    translation (joint 1 a free-flyer), translations of free-flyer, translation and planar
+    joints inside the chain, and prismatic joints without limits (velocity index -> name).
+    A fixed-base model has no vehicle: its coordinates are named after their joints."""
+    vehicle = model.njoints > 1 and model.joints[1].shortname() == "JointModelFreeFlyer"
+    found = {0: "vehicle x", 1: "vehicle y", 2: "vehicle z"} if vehicle else {}
+    for j in range(2 if vehicle else 1, model.njoints):
         joint, name = model.joints[j], model.names[j]
         kind, iv, iq = joint.shortname(), joint.idx_v, joint.idx_q
         if kind in ("JointModelFreeFlyer", "JointModelTranslation"):
@@ -153,4 +161,30 @@ def pinocchio_unbounded_coordinates(model: pin.Model) -> dict[int, str]:
             lo, hi = model.lowerPositionLimit[iq], model.upperPositionLimit[iq]
             if not (np.isfinite(lo) and np.isfinite(hi) and hi - lo < 1e6):
                 found[iv] = f"joint '{name}' (prismatic, no limits)"
+    return found
+
+
+_TRANSLATIONS = ("JointModelPX", "JointModelPY", "JointModelPZ", "JointModelPrismaticUnaligned",
+                 "JointModelTranslation")
+#: Joints whose first coordinates translate their subtree before any rotation: count of them.
+_LEADING_TRANSLATIONS = {"JointModelFreeFlyer": 3, "JointModelPlanar": 2}
+
+
+def pinocchio_rigid_translations(model: pin.Model) -> set[int]:
+    """Velocity indices, among Pinocchio's coordinates, of positions that move everything after
+    them by a pure translation of the world frame: the translations of joints reached from the
+    universe through translation joints only (joint 1's free-flyer x, y, z; a fixed base's root
+    slides). M (body-frame velocities) does not depend on them."""
+    found: set[int] = set()
+    pure = {0}                                   # joints whose motion so far is a pure translation
+    for j in range(1, model.njoints):
+        if model.parents[j] not in pure:
+            continue
+        joint = model.joints[j]
+        kind = joint.shortname()
+        if kind in _TRANSLATIONS:
+            found.update(range(joint.idx_v, joint.idx_v + joint.nv))
+            pure.add(j)
+        elif kind in _LEADING_TRANSLATIONS:
+            found.update(range(joint.idx_v, joint.idx_v + _LEADING_TRANSLATIONS[kind]))
     return found
