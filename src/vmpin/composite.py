@@ -42,6 +42,14 @@ class Split:
     kinds: tuple[str, ...]         #: their Pinocchio joint types (``JointModelRX`` ...)
 
 
+def split_note(splits: list[Split]) -> str:
+    """The line a robot's notes keep about its split composite joints."""
+    parts = "; ".join(f"body '{s.body}': {', '.join(s.components)}" for s in splits)
+    return (f"{len(splits)} composite joint(s) (bodies with several joints) split into simple joints ({parts}); "
+            "on Pinocchio's composite joints as parsed, computeCoriolisMatrix and dJ are wrong (upstream issue "
+            "#2053), crba and rnea are right")
+
+
 def composite_joints(model: pin.Model) -> list[int]:
     """Ids of the composite joints of ``model``."""
     return [j for j in range(1, model.njoints) if model.joints[j].shortname() == "JointModelComposite"]

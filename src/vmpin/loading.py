@@ -31,7 +31,7 @@ import numpy as np
 import pinocchio as pin
 
 from . import validate
-from .composite import Split, split_composite_joints
+from .composite import Split, split_composite_joints, split_note
 from .errors import InvalidModel, SingularInertia, SingularInertiaWarning, VmpinError
 from .mimic import MimicJoint, MimicMap, urdf_mimic_joints
 from .rebuild import lock_joints, with_free_flyer_root
@@ -97,15 +97,7 @@ def _urdf_model(src: ModelSource, free_flyer: bool) -> Built:
             else pin.buildModelFromUrdf(path)
     if src.srdf is not None and src.rotor_parameters:
         _load_armature(model, src)
-    mimics = [m for m in urdf_mimic_joints(_xml(src)) if model.existJointName(m.joint)]
-    notes = []
-    if mimics:
-        MimicMap(model, mimics, src.label)            # refuses what it cannot model, before any note
-        notes.append(f"{len(mimics)} mimic joint(s) coupled, "
-                     + "; ".join(MimicMap(model, mimics).describe())
-                     + f": M and C of the {model.nv - len(mimics)} independent coordinates, "
-                       "G^T M G and G^T C G (docs/models.md)")
-    return Built(model, notes, mimics)
+    return Built(model, *_urdf_mimics(src, model))
 
 
 def _mjcf_model(src: ModelSource, free_flyer: bool) -> Built:
@@ -123,10 +115,7 @@ def _mjcf_model(src: ModelSource, free_flyer: bool) -> Built:
                          "of its own, so M is singular; root='fixed' keeps the model's own root joints")
     model, splits = split_composite_joints(model, lambda composite, body, count: _mjcf_joint_names(root, body))
     if splits:
-        parts = "; ".join(f"body '{s.body}': {', '.join(s.components)}" for s in splits)
-        notes.append(f"{len(splits)} composite joint(s) (bodies with several joints) split into simple joints "
-                     f"({parts}); on Pinocchio's composite joints as parsed, computeCoriolisMatrix and dJ are "
-                     "wrong (upstream issue #2053), crba and rnea are right")
+        notes.append(split_note(splits))
     return Built(model, notes, splits=splits)
 
 
@@ -141,11 +130,16 @@ def _upstream_model(src: ModelSource, free_flyer: bool) -> Built:
         robot = loader(verbose=False).robot
     model, geometry = robot.model.copy(), {pin.GeometryType.VISUAL: robot.visual_model,
                                            pin.GeometryType.COLLISION: robot.collision_model}
+    # Loaders that add joints without limits leave lowerVelocityLimit at +1.8e308 (talos_legs), which
+    # pin.buildReducedModel refuses; velocity limits do not enter M or C.
+    lower, upper = np.array(model.lowerVelocityLimit), np.array(model.upperVelocityLimit)
+    model.lowerVelocityLimit = np.where(lower > upper, -upper, lower)
     if free_flyer and not has_free_flyer_root(model):
         model, geometry = with_free_flyer_root(model), None
     elif not free_flyer and has_free_flyer_root(model):
         model, geometry = lock_joints(model, [1]), None
-    return Built(model, geometry=None if geometry is None else geometry.get)
+    notes, mimics = _urdf_mimics(src, model)
+    return Built(model, notes, mimics, geometry=None if geometry is None else geometry.get)
 
 
 # --- shared steps ----------------------------------------------------------------------------
@@ -177,6 +171,16 @@ def parser_reason(exc: BaseException) -> str:
     if lines[0].startswith("From file:"):
         return lines[-1]
     return lines[0]
+
+
+def _urdf_mimics(src: ModelSource, model: pin.Model) -> tuple[list[str], list[MimicJoint]]:
+    """The URDF's mimic joints that ``model`` has, and the note saying how they are modelled."""
+    mimics = [m for m in urdf_mimic_joints(_xml(src)) if model.existJointName(m.joint)]
+    if not mimics:
+        return [], []
+    coupled = MimicMap(model, mimics, src.label)            # refuses what it cannot model
+    return [f"{len(mimics)} mimic joint(s) coupled, {'; '.join(coupled.describe())}: M and C of the "
+            f"{model.nv - len(mimics)} independent coordinates, G^T M G and G^T C G (docs/models.md)"], mimics
 
 
 def _xml(src: ModelSource) -> ET.Element:

@@ -24,7 +24,7 @@ from typing import Any
 import numpy as np
 import pinocchio as pin
 
-from .composite import Split
+from .composite import Split, composite_joints, split_composite_joints, split_note
 from .errors import UnknownFormulation
 from .formulations import FORMULATIONS, Formulation
 from .formulations.mimic import MimicReduced
@@ -40,6 +40,11 @@ class Robot:
                  geometry: Callable[[pin.GeometryType], pin.GeometryModel | None] | None = None,
                  notes: Sequence[str] = (), mimic_joints: Sequence[MimicJoint] = (),
                  split_joints: Sequence[Split] = (), renamed: Mapping[str, str] | None = None) -> None:
+        notes, split_joints = list(notes), list(split_joints)
+        if composite_joints(model):                 # a model built by hand: the formulations need simple joints
+            model, more = split_composite_joints(model)
+            notes.append(split_note(more))
+            split_joints += more
         self.model = model
         self.name = name
         self.source = source
@@ -48,9 +53,9 @@ class Robot:
         self._geometry = geometry
         self._formulations: dict[str, Formulation] = {}
         #: What loading did to the model, one line each (shown by ``vmpin check``).
-        self.notes: list[str] = list(notes)
+        self.notes: list[str] = notes
         #: Composite joints of the parsed model, each split into simple joints (``composite.py``).
-        self.split_joints: list[Split] = list(split_joints)
+        self.split_joints: list[Split] = split_joints
         #: Names changed by :func:`vmpin.mount` on a conflict: new name -> original name.
         self.renamed: dict[str, str] = dict(renamed or {})
         #: The mimic constraints (``mimic.py``), or None.
@@ -95,15 +100,35 @@ class Robot:
     def state_space(self) -> StateSpace:
         return StateSpace(self.model)
 
+    def neutral(self) -> np.ndarray:
+        """Pinocchio's neutral configuration; with mimic joints, their coordinates set from the
+        joints they mimic (their offsets)."""
+        return self._constrained_q(pin.neutral(self.model))
+
+    def random_configuration(self, rng: np.random.Generator) -> np.ndarray:
+        """A Pinocchio ``q`` (:meth:`StateSpace.random_configuration`) that keeps the mimic constraints."""
+        return self._constrained_q(self.state_space.random_configuration(rng))
+
     def random_state(self, rng: np.random.Generator | int | None = None) -> tuple[np.ndarray, np.ndarray]:
         """A Pinocchio state ``(q, v)``: see :meth:`StateSpace.random_configuration`; with mimic
         joints, one that keeps their constraints."""
         rng = np.random.default_rng(rng)
-        q, v = self.state_space.random_configuration(rng), self.state_space.random_velocity(rng)
+        q, v = self.random_configuration(rng), self.state_space.random_velocity(rng)
         if self.mimic is None:
             return q, v
         red = self.mimic.reduction()
-        return red.expand_q(red.reduce_q(q)), red.expand_v(red.reduce_v(v))
+        return q, red.expand_v(red.reduce_v(v))
+
+    def pinocchio_velocity(self, v: np.ndarray) -> np.ndarray:
+        """Pinocchio's velocity (``model.nv``) of ``nv`` independent velocities: ``G v`` with mimic
+        joints, else ``v`` itself."""
+        return v if self.mimic is None else self.mimic.reduction().expand_v(v)
+
+    def _constrained_q(self, q: np.ndarray) -> np.ndarray:
+        if self.mimic is None:
+            return q
+        red = self.mimic.reduction()
+        return red.expand_q(red.reduce_q(q))
 
     # --- geometry (lazy) --------------------------------------------------------------
     @cached_property

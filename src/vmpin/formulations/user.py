@@ -28,7 +28,9 @@ class UserFormulation:
         robot: the Pinocchio robot of the same physical system (the reference).
         inertia, coriolis: ``M(q)`` and ``C(q, v)`` in your coordinates.
         to_pinocchio: ``(q, v) -> (q_pin, v_pin)``, linear in ``v``; default: identity
-            (your coordinates are Pinocchio's).
+            (your coordinates are Pinocchio's), or for a robot with mimic joints and
+            ``nq``, ``nv`` its independent ones, the mimic map (Pinocchio's coordinates less
+            the mimic joints', ``robot.mimic``).
         integrate: ``(q, v, dt) -> q`` moving along ``v`` (first order suffices);
             default ``pin.integrate`` for Pinocchio coordinates, else ``q + dt v``.
         random_state: ``rng -> (q, v)``; default: the robot's random state mapped with
@@ -64,18 +66,23 @@ class UserFormulation:
         self.nq = int(nq if nq is not None else robot.nq)
         self.nv = int(nv if nv is not None else robot.nv)
         self._inertia, self._coriolis = inertia, coriolis
+        mimic = getattr(robot, "mimic", None)
+        if mimic is not None and to_pinocchio is None and (self.nq, self.nv) == (robot.nq, robot.nv):
+            to_pinocchio, from_pinocchio, integrate = _mimic_maps(robot, from_pinocchio, integrate)
+            if unbounded is None and robot.has_free_flyer:
+                unbounded = (0, 1, 2)
         self._to_pinocchio, self._from_pinocchio = to_pinocchio, from_pinocchio
         self._integrate, self._random_state = integrate, random_state
         self._inertia_dot = inertia_dot
         if singular_configurations is not None:
             self.singular_configurations = lambda q: [(label, self._q(qs)) for label, qs
                                                       in singular_configurations(self._q(q))]
-        same = to_pinocchio is None and self.nq == robot.nq and self.nv == robot.nv
+        same = to_pinocchio is None and self.nq == robot.model.nq and self.nv == robot.model.nv
         self.pinocchio_coordinates = same
         self.unbounded = tuple(unbounded) if unbounded is not None else ((0, 1, 2) if same else ())
         if not same and to_pinocchio is None:
-            raise InvalidFormulation(f"UserFormulation '{name}': nq={self.nq}, nv={self.nv} differ from the "
-                                     f"robot's ({robot.nq}, {robot.nv}); give to_pinocchio")
+            raise InvalidFormulation(f"UserFormulation '{name}': nq={self.nq}, nv={self.nv} differ from "
+                                     f"Pinocchio's ({robot.model.nq}, {robot.model.nv}); give to_pinocchio")
 
     def __repr__(self) -> str:
         return f"<UserFormulation '{self.name}': nq={self.nq}, nv={self.nv}>"
@@ -159,3 +166,20 @@ class UserFormulation:
         if not np.all(np.isfinite(arr)):
             raise InvalidFormulation(f"{self.name}: {what} returned NaN or inf")
         return arr
+
+
+def _mimic_maps(robot, from_pinocchio, integrate):
+    """``to_pinocchio``, ``from_pinocchio``, ``integrate`` of Pinocchio's coordinates less the mimic
+    joints' (those given by the user are kept)."""
+    red = robot.mimic.reduction()
+
+    def to_pin(q: Array, v: Array) -> tuple[Array, Array]:
+        return red.expand_q(q), red.expand_v(v)
+
+    def from_pin(q: Array, v: Array | None) -> tuple[Array, Array | None]:
+        return red.reduce_q(q), None if v is None else red.reduce_v(v)
+
+    def move(q: Array, v: Array, dt: float) -> Array:
+        return red.reduce_q(pin.integrate(robot.model, red.expand_q(q), dt * red.expand_v(v)))
+
+    return to_pin, from_pinocchio or from_pin, integrate or move

@@ -14,7 +14,8 @@ same file, ``tests/test_mjcf_features.py``); the parser gives no word for any of
   comes from its geoms;
 * ``<compiler settotalmass>``, ``inertiagrouprange``, tendon ``armature``: ignored;
 * ``eulerseq`` with upper-case (intrinsic) axes and ``axisangle`` with a non-unit axis:
-  read as a different rotation.
+  read as a different rotation; several orientations on one element (MuJoCo refuses them,
+  Pinocchio takes one).
 
 Height fields, ``shellinertia`` and ``pos`` with ``fromto`` are refused by the parser
 itself; its message is passed on (``loading.py``).
@@ -40,6 +41,7 @@ _NOT_READ = {
 _EQUALITY = ("an equality constraint (closed loop or coupled joints) is not part of the kinematic tree: "
              "Pinocchio's MJCF parser leaves it out, so the check would see another system")
 _GEOM_DEFAULTS = {"type": "sphere", "contype": "1", "conaffinity": "1", "density": "1000"}
+_ORIENTATIONS = ("quat", "axisangle", "euler", "xyaxes", "zaxis")
 #: Largest | |axis| - 1 | of an ``axisangle`` read the same by Pinocchio and MuJoCo.
 AXIS_TOLERANCE = 1e-9
 
@@ -61,6 +63,11 @@ def _check_mjcf_features(root: ET.Element, top: _Where) -> None:
                 raise top.at(f"tendon {_name(t.get('name'))}").fail(
                     _tag(t, "armature"), "tendon armature adds inertia that Pinocchio's MJCF parser leaves out")
     for elem in root.iter():
+        given = [a for a in _ORIENTATIONS if elem.get(a) is not None]
+        if len(given) > 1:
+            owner = f"{elem.tag} {_name(elem.get('name'))}" if elem.get("name") is not None else ""
+            raise top.at(owner).fail(_tag(elem), f"several orientations ({', '.join(given)}) on one element: "
+                                                 "MuJoCo refuses that, Pinocchio's MJCF parser takes one of them")
         if elem.get("axisangle") is not None:
             _check_axisangle(elem, top)
     for world in root.iter("worldbody"):

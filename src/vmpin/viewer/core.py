@@ -60,7 +60,7 @@ class Viewer:
         self.seed = seed
         self.arrows: _momenta.Arrows | None = None
         self.trajectory: Trajectory | None = None
-        self.q = pin.neutral(self.robot.model) if q is None else self.robot.state_space.check_q(q)
+        self.q = self.robot.neutral() if q is None else self.robot.state_space.check_q(q)
         self.server = MeshcatServer(port)
         try:
             self.vis = self.server.connect()

@@ -58,7 +58,8 @@ class Arrows:
 def world_momenta(robot: Robot, q: np.ndarray, v: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Centres of mass ``oMi[i] * c_i``, ``R_i p_i`` and ``R_i l_i`` of links 1..n, each (nlinks, 3)."""
     model = robot.model
-    h = robot.formulation("body").momenta(q, v)
+    body = robot.formulation("body")
+    h = getattr(body, "inner", body).momenta(q, v)        # Pinocchio's (q, v), mimic joints included
     data = model.createData()
     pin.forwardKinematics(model, data, q)
     placements = [data.oMi[i] for i in range(1, model.njoints)]
@@ -74,14 +75,14 @@ def velocities(robot: Robot, trajectory: Trajectory | None, v: np.ndarray | None
     if v is not None:
         v = robot.state_space.check_v(v)
     if trajectory is None:
-        return [v if v is not None else np.random.default_rng(seed).normal(size=robot.nv)]
+        return [v if v is not None else robot.pinocchio_velocity(np.random.default_rng(seed).normal(size=robot.nv))]
     if v is None and trajectory.name == "pitch-sweep" and robot.has_free_flyer:
         pitches = [base_rpy(q)[1] for q in trajectory.qs]
         seconds = max(sum(trajectory.durations[:-1]) / fps, 1e-9)
-        v = np.zeros(robot.nv)
+        v = np.zeros(robot.model.nv)
         v[4] = (pitches[-1] - pitches[0]) / seconds    # free flyer v = [v_lin, omega] in the base frame
     if v is None:
-        v = np.random.default_rng(seed).normal(size=robot.nv)
+        v = robot.pinocchio_velocity(np.random.default_rng(seed).normal(size=robot.nv))
     return [v] * len(trajectory.qs)
 
 

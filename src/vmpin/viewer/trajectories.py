@@ -43,7 +43,7 @@ def pitch_sweep(robot: Robot, q: np.ndarray | None = None, frames: int = 61,
     singular frames are held longer, so the collapse of the Euler-angle M is seen.
     """
     _need_free_flyer(robot, "pitch-sweep")
-    q0 = pin.neutral(robot.model) if q is None else robot.state_space.check_q(q)
+    q0 = robot.neutral() if q is None else robot.state_space.check_q(q)
     half = np.pi / 2
     near = np.array([0.1, 0.03, 0.01, 0.003, 0.0])
     pitches = np.unique(np.round(np.concatenate([
@@ -62,7 +62,7 @@ def random_states(robot: Robot, frames: int = 20, seed: int = 0) -> Trajectory:
     rng = np.random.default_rng(seed)
     qs = []
     for _ in range(max(frames, 1)):
-        q = robot.state_space.random_configuration(rng)
+        q = robot.random_configuration(rng)
         if robot.has_free_flyer:
             q[:3] = 0.0
         qs.append(q)
