@@ -136,3 +136,24 @@ def test_a_robot_built_from_a_composite_model_is_split_too(parsed):
     assert r.model.names[3] == "left_thighJoint_0" and any("#2053" in note for note in r.notes)
     report = vmpin.check(r, ["body", "pinocchio"], samples=5, seed=0, refine=False)
     assert report.ok, str(report)
+
+
+def test_body_formulation_on_the_parsed_composites_is_wrong(parsed):
+    """What the split repairs: the body formulation built on Pinocchio's dJ of the composite joints
+    misses RNEA (docs/models.md gives the figure)."""
+    from types import SimpleNamespace
+
+    from vmpin.formulations.body import BodyFormulation
+    from vmpin.state import StateSpace
+
+    f = BodyFormulation(SimpleNamespace(model=parsed, state_space=StateSpace(parsed), name="parsed"))
+    model = parsed.copy()
+    model.gravity.setZero()
+    data = model.createData()
+    rng = np.random.default_rng(0)
+    worst = 0.0
+    for _ in range(5):
+        q, v = f.random_state(rng)
+        a = rng.normal(size=f.nv)
+        worst = max(worst, rel(f.inertia(q) @ a + f.coriolis(q, v) @ v, pin.rnea(model, data, q, v, a)))
+    assert worst > 1e-2

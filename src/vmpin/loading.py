@@ -127,7 +127,11 @@ def _upstream_model(src: ModelSource, free_flyer: bool) -> Built:
         next(cls for cls in example_robot_data.ROBOTS.values() if cls.__name__ == src.loader)
     with _parser(src), warnings.catch_warnings():
         warnings.simplefilter("ignore")
-        robot = loader(verbose=False).robot
+        try:
+            robot = loader(verbose=False).robot
+        except (OSError, ImportError, AttributeError, AssertionError) as exc:
+            raise InvalidModel(f"example-robot-data's {src.loader} failed: {parser_reason(exc)}",
+                               file=str(src.path)) from None
     model, geometry = robot.model.copy(), {pin.GeometryType.VISUAL: robot.visual_model,
                                            pin.GeometryType.COLLISION: robot.collision_model}
     # Loaders that add joints without limits leave lowerVelocityLimit at +1.8e308 (talos_legs), which
