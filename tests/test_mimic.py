@@ -183,3 +183,19 @@ def test_a_user_formulation_in_the_independent_coordinates(elbow):
     assert (user.nq, user.nv) == (elbow.nq, elbow.nv)
     report = vmpin.check(elbow, [user], samples=6, seed=0, refine=False)
     assert report.ok, str(report)
+
+
+def test_massless_fingers_that_mimic_each_other_are_locked_together(tmp_path):
+    """Both fingers without inertia: M is singular even coupled; massless="lock" removes both
+    joints and the constraint between them."""
+    path = write(tmp_path, "massless_fingers", joint("arm", 0, 1) + joint("f1", 1, 2)
+                 + joint("f2", 1, 3, mimic='<mimic joint="f1" multiplier="-1"/>'))
+    text = path.read_text()
+    for k in (2, 3):
+        text = text.replace(f'<link name="l{k}"><inertial><mass value="1"/><inertia ixx="0.01" ixy="0" ixz="0" '
+                            'iyy="0.01" iyz="0" izz="0.01"/></inertial></link>', f'<link name="l{k}"/>')
+    path.write_text(text)
+    with pytest.warns(vmpin.SingularInertiaWarning, match="f1"):
+        assert vmpin.load(path).nv == 6 + 2
+    locked = vmpin.load(path, massless="lock")
+    assert locked.nv == locked.model.nv == 6 + 1 and locked.mimic is None
