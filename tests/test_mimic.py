@@ -199,3 +199,23 @@ def test_massless_fingers_that_mimic_each_other_are_locked_together(tmp_path):
         assert vmpin.load(path).nv == 6 + 2
     locked = vmpin.load(path, massless="lock")
     assert locked.nv == locked.model.nv == 6 + 1 and locked.mimic is None
+
+
+def test_pinocchio_mimic_rnea_agrees_but_its_crba_and_coriolis_do_not(elbow):
+    """A second, independent reference: Pinocchio's own mimic model (``mimic=True``, same q layout
+    as the independent coordinates here). Its RNEA equals vmpin's reduced M a + C v; its crba and
+    computeCoriolisMatrix do not (pin 4.1, measured: 0.3 % and 6 %), which is why vmpin does not use them."""
+    model = pin.buildModelFromUrdf(str(ELBOW), pin.JointModelFreeFlyer(), mimic=True)
+    model.gravity.setZero()
+    data = model.createData()
+    f = elbow.formulation("body")
+    rng = np.random.default_rng(0)
+    worst_rnea = worst_crba = 0.0
+    for _ in range(5):
+        q, v = f.random_state(rng)
+        a = rng.normal(size=f.nv)
+        worst_rnea = max(worst_rnea, rel(f.inertia(q) @ a + f.coriolis(q, v) @ v, pin.rnea(model, data, q, v, a)))
+        Ma = pin.rnea(model, data, q, v, a) - pin.rnea(model, data, q, v, np.zeros(f.nv))
+        worst_crba = max(worst_crba, rel(pin.crba(model, data, q) @ a, Ma))
+    assert worst_rnea <= RNEA_TOL
+    assert worst_crba > 1e-4

@@ -2,8 +2,9 @@
 
 A URDF ``<mimic joint="a" multiplier="k" offset="c"/>`` on joint ``m`` says
 ``q_m = k q_a + c``, so ``qdot_m = k qdot_a``. Pinocchio's URDF parser (``mimic=False``,
-its default) makes ``m`` an independent joint, and its ``mimic=True`` dynamics were
-measured wrong in pin 4.1 (``C v`` off ``rnea`` by 0.4 on two links). vmpin keeps the
+its default) makes ``m`` an independent joint; with ``mimic=True`` (pin 4.1) its ``rnea``
+agrees with the reduction below but its ``crba`` and ``computeCoriolisMatrix`` do not
+(``tests/test_mimic.py``). vmpin keeps the
 unconstrained Pinocchio model and the constraint as a constant map ``G`` from the
 independent velocities to the model's (``v_full = G v``; rows of kept coordinates are
 unit rows, the mimic joint's row is ``k`` at the mimicked joint's column):
