@@ -158,9 +158,11 @@ def test_refused_features_say_why(tmp_path, kind):
 
 
 @pytest.mark.parametrize("kind", sorted(set(REFUSED) - {"include", "replicate", "two_orientations"}))
-def test_refused_features_do_differ_in_pinocchio(tmp_path, kind):
+def test_refused_features_do_differ_in_pinocchio(tmp_path, kind, monkeypatch):
     """The reason for each refusal, measured: Pinocchio's model is not MuJoCo's (masses, M or nv)."""
     import mujoco
+
+    monkeypatch.chdir(tmp_path)                  # MuJoCo writes its warnings to MUJOCO_LOG.TXT here
 
     path = tmp_path / f"{kind}.xml"
     path.write_text(REFUSED[kind][0])
