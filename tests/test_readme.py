@@ -1,4 +1,9 @@
-"""The README's Python example runs as written and prints M and C."""
+"""The README's Python example runs as written, and its check table is what a fresh check prints.
+
+The table holds estimates, not exact values: they are compared within the accuracy each one
+has (see :func:`accuracy`), never by their printed digits, so the test passes on any machine
+(OpenBLAS picks its kernels by CPU, and the last bits of every eigenvalue move with them).
+"""
 
 from __future__ import annotations
 
@@ -7,7 +12,24 @@ import subprocess
 import sys
 from pathlib import Path
 
+import numpy as np
+import pytest
+
 README = Path(__file__).resolve().parent.parent / "README.md"
+EPS = np.finfo(float).eps
+#: A printed figure of the table (the columns are printed with an exponent: 7.50e-04, 2.2e-11).
+NUMBER = re.compile(r"[-+]?\d+(?:\.(\d+))?e([-+]\d+)\Z")
+#: The numeric columns of the table, in order, and what each one is.
+COLUMNS = ("|Ma+Cv-tau|", "|N+N^T|", "d1", "d2")
+#: Relative accuracy of d1 and d2 as estimates of an infimum and a supremum (samples plus line
+#: searches). body, pinocchio, newton-euler and mixed have the same singular values (the same M,
+#: or an orthogonal congruence of it), so a check gives four estimates of the same d1 and d2 from
+#: different samples: on falcon_bravo7_no_ee they agree within 0.6 % (d1) and 0.01 % (d2), and
+#: the test below keeps that claim true. With the same seed another machine draws the same
+#: samples, and a line search can only take another path where two values are equal up to
+#: round-off; 2 % covers both.
+ESTIMATE_RTOL = 0.02
+SAME_SPECTRUM = ("body", "pinocchio", "newton-euler", "mixed")
 
 
 def test_readme_python_example_runs():
@@ -18,22 +40,74 @@ def test_readme_python_example_runs():
     assert out.stdout.strip().endswith("True")                    # report.ok
 
 
-def test_readme_check_table_matches_a_fresh_check():
-    """Verdicts and d1, d2 of the README table; the round-off columns differ between
-    the numba and numpy routes in the last digits and are left out, as is d1 where M
-    is singular (its value is round-off there)."""
+def table(text: str) -> tuple[str, dict[str, list[str]]]:
+    """The header and the rows (name -> tokens) of the check table in ``text``."""
+    lines = text.splitlines()
+    start = next(i for i, line in enumerate(lines) if line.startswith("formulation ") and "verdict" in line)
+    rows = {}
+    for line in lines[start + 2:]:
+        if not line.strip() or line.startswith("```"):
+            break
+        rows[line.split()[0]] = line.split()
+    return lines[start], rows
+
+
+def half_unit(token: str) -> float:
+    """Half a unit in the last printed digit of ``token`` (printing rounds to nearest)."""
+    m = NUMBER.match(token)
+    return 0.5 * 10.0 ** (int(m.group(2)) - len(m.group(1) or ""))
+
+
+def accuracy(column: str, fr, nv: int) -> float:
+    """How far a fresh value of ``column`` may honestly lie from the README's (besides printing).
+
+    - ``|Ma+Cv-tau|`` and ``|N+N^T|``: residuals. Below the check's tolerance a residual is
+      round-off (the reason of each tolerance, checks/tolerances.py), so only its side of the
+      tolerance is a fact; above it (newton-euler's skew residual 1.4) it is a function of the
+      seeded states whose error (finite differences, ~1e-10) is far below the printed digits.
+    - ``d1``, ``d2``: estimates, :data:`ESTIMATE_RTOL`; plus the round-off of a computed
+      eigenvalue, n eps sigma_max (a backward-stable symmetric eigensolver), which is all there
+      is of d1 where M is singular (euler-zyx at pitch +-pi/2) or nearly so (inertial at 1000 m).
+    """
+    if column == "|Ma+Cv-tau|":
+        return fr.consistency.tolerance
+    if column == "|N+N^T|":
+        return fr.skew.tolerance
+    value = fr.bounded.d1 if column == "d1" else fr.bounded.d2
+    return ESTIMATE_RTOL * abs(value) + nv * EPS * fr.bounded.d2
+
+
+@pytest.fixture(scope="module")
+def report():
+    """A fresh `vmpin check falcon_bravo7_no_ee` with the defaults `make demo` uses."""
     import vmpin
 
-    report = vmpin.check("falcon_bravo7_no_ee")          # the defaults `make demo` uses
-    rows = {line.split()[0]: line for line in README.read_text().splitlines()
-            if line.split() and line.split()[0] in report.formulations and "(exp" in line}
-    assert set(rows) == set(report.formulations)
+    return vmpin.check("falcon_bravo7_no_ee")
+
+
+def test_readme_check_table_matches_a_fresh_check(report):
+    """The same header, rows and verdicts as a fresh check; each figure within the accuracy it has."""
+    fresh_header, fresh = table(str(report))
+    readme_header, readme = table(README.read_text())
+    assert readme_header == fresh_header
+    assert [c for c in COLUMNS if c in fresh_header.split()] == list(COLUMNS)
+    assert list(readme) == list(fresh) == list(report.formulations)
+    nv = report.robot.nv
     for name, fr in report.formulations.items():
-        cells = rows[name].split()
-        assert f"{fr.bounded.d2:.2e}" in cells, name
-        if fr.bounded.singular_set is None:    # at pitch +-pi/2 d1 is round-off (1e-16 .. 1e-18)
-            assert f"{fr.bounded.d1:.2e}" in cells, name
-        assert cells[-2:] == ["as", "predicted"] and fr.ok
-        marks = [c for c in cells if c in ("yes", "NO")]
-        measured = [fr.measured.consistent, fr.measured.bounded, fr.measured.skew]
-        assert marks == ["yes" if m else "NO" for m in measured], name   # "(exp yes)" cells end in ")"
+        words = [t for t in readme[name] if not NUMBER.match(t)]
+        assert words == [t for t in fresh[name] if not NUMBER.match(t)], name     # verdicts, marks
+        printed = [t for t in readme[name] if NUMBER.match(t)]
+        values = [fr.consistency.max_rel_error, fr.skew.max_rel_residual, fr.bounded.d1, fr.bounded.d2]
+        assert len(printed) == len(COLUMNS), readme[name]
+        for column, token, value in zip(COLUMNS, printed, values):
+            allowed = half_unit(token) + accuracy(column, fr, nv)
+            assert abs(float(token) - value) <= allowed, (name, column, token, value, allowed)
+        assert fr.ok
+
+
+def test_d1_d2_estimates_agree_within_the_stated_accuracy(report):
+    """The claim behind :data:`ESTIMATE_RTOL`: four formulations with the same singular values give
+    d1 and d2 from different samples, and the estimates agree within it."""
+    for what in ("d1", "d2"):
+        estimates = np.array([getattr(report.formulations[n].bounded, what) for n in SAME_SPECTRUM])
+        assert estimates.max() / estimates.min() - 1 <= ESTIMATE_RTOL, (what, estimates)
