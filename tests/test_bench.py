@@ -270,7 +270,10 @@ def test_compiled_state_and_base_kernels_equal_the_python_ones(fast_robot):
         expected = congruence(M.copy(), Tb)
         np.testing.assert_allclose(velocity_kernels.congruence_symmetric(M, Tb), 0.5 * (expected + expected.T),
                                    rtol=1e-14, atol=1e-14 * np.abs(M).max())
-        np.testing.assert_allclose(velocity_kernels.body_velocity(Tb, v), np.r_[Tb @ v[:6], v[6:]], rtol=1e-15, atol=1e-15)
+        # Six products summed in another order (numpy may call BLAS, whose kernel depends on the CPU):
+        # a few ulps of the largest term, |Tb| |v|.
+        np.testing.assert_allclose(velocity_kernels.body_velocity(Tb, v), np.r_[Tb @ v[:6], v[6:]], rtol=0,
+                                   atol=1e-14 * (1 + np.abs(v).max()))
 
     bad, v = f.random_state(rng)
     bad[0] = np.nan

@@ -50,7 +50,8 @@ def test_massless_fingers_warn_error_or_lock():
     """bluevolta_bravo7_gripper's finger links have no inertia: M is singular."""
     with pytest.warns(vmpin.SingularInertiaWarning, match="bravo_finger1_joint"):
         r = vmpin.load("bluevolta_bravo7_gripper")
-    assert np.linalg.eigvalsh(r.formulation("body").inertia(pin.neutral(r.model))).min() <= 1e-12
+    eig = np.linalg.eigvalsh(r.formulation("body").inertia(pin.neutral(r.model)))
+    assert eig.min() <= 1e-12 * eig.max()          # relative: round-off of an eigenvalue is ~n eps sigma_max
     with pytest.raises(vmpin.SingularInertia, match="bravo_finger1_joint"):
         vmpin.load("bluevolta_bravo7_gripper", massless="error")
     locked = vmpin.load("bluevolta_bravo7_gripper", massless="lock")

@@ -180,7 +180,9 @@ def test_pitch_sweep_numbers_show_the_euler_singularity():
     assert singular.sum() == 2 and np.max(sweep.durations) > 1.0
     body = numbers["body"][:, 0]
     np.testing.assert_allclose(body, body[0], rtol=1e-9)       # body M does not depend on the pose
-    assert np.all(numbers["euler-zyx"][singular, 0] < 1e-9 * body[0])
+    # Singular there: sigma_min is round-off (a computed eigenvalue is good to ~n eps sigma_max,
+    # 3e-15 sigma_max), so it is compared with bounds well above that, never with its digits.
+    assert np.all(numbers["euler-zyx"][singular, 0] < 1e-6 * body[0])    # body: sigma_min = 1.7e-6 sigma_max
     assert np.all(numbers["euler-zyx"][singular, 1] > 1e12)
 
 
