@@ -3,7 +3,7 @@
 Debian's ``/usr/bin/chromium`` is a shell wrapper; the real binary is started in
 its own session so that its whole process group (GPU and renderer processes
 included) is ended afterwards, whatever happens. WebGL runs on SwiftShader
-(math.md has the command line). A missing browser is an error with the reason,
+(the flags are in ``FLAGS`` below). A missing browser is an error with the reason,
 never a skip: the viewer is only tested if a browser really draws it.
 """
 
@@ -24,7 +24,7 @@ import numpy as np
 #: Where Debian's ``chromium`` package puts the real binary (the wrapper is /usr/bin/chromium).
 CANDIDATES = ("/usr/lib/chromium/chromium", "/usr/lib/chromium-browser/chromium-browser")
 WINDOW = (640, 480)
-# math.md's command line, plus --disable-gpu-compositing: measured a third faster here, with
+# Headless Chromium with WebGL on SwiftShader, plus --disable-gpu-compositing: measured a third faster here, with
 # the same pixels (WebGL still runs on SwiftShader; only the page compositing is in software).
 FLAGS = ("--headless", "--no-sandbox", "--use-angle=swiftshader", "--enable-unsafe-swiftshader",
          "--disable-background-networking", "--disable-component-update", "--disable-sync",

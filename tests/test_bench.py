@@ -146,7 +146,7 @@ def test_body_and_newton_euler_C_and_Mdot_equal_the_per_link_sums(fast_robot):
 
 
 def test_velocity_changes_equal_the_congruence_of_the_reference(fast_robot):
-    """C' from J' = J T equals T^T (C T + M Tdot) built from the reference body C (math.md)."""
+    """C' from J' = J T equals T^T (C T + M Tdot) built from the reference body C (docs/conventions.md)."""
     for name in ("euler-zyx", "mixed", "inertial"):
         f = fast_robot.formulation(name)
         for q, v in _states(f):

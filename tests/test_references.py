@@ -130,7 +130,7 @@ def composite_euler_model(path) -> pin.Model:
 @pytest.mark.parametrize("name", ["falcon_bravo7_no_ee", "borinot", "uvms_rov_arm6", "anymal_kinova"])
 def test_euler_inertia_equals_crba_of_composite_root(name):
     """Composite(Translation, SphericalZYX): q = [p, yaw, pitch, roll, joints], v = [pdot, rates
-    in (yaw, pitch, roll) order, qdot]; its CRBA (not its Coriolis, math.md) is an independent M."""
+    in (yaw, pitch, roll) order, qdot]; its CRBA (not its Coriolis, docs/conventions.md) is an independent M."""
     r = robot(name)
     comp = composite_euler_model(r.path)
     data = comp.createData()

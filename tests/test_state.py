@@ -45,7 +45,7 @@ def test_quaternion_within_tolerance_is_renormalized_beyond_it_refused():
     q_close[3:7] *= 1 + 0.5 * UNIT_TOLERANCE
     np.testing.assert_allclose(body.coriolis(q_close, v), C, rtol=0, atol=1e-12 * np.abs(C).max())
     q_far = q.copy()
-    q_far[3:7] *= 1.0046                      # math.md: this moved Pinocchio's C by 0.33
+    q_far[3:7] *= 1.0046                      # moves Pinocchio's C by 1.7 % (docs/conventions.md)
     with pytest.raises(vmpin.InvalidState, match=r"quaternion of joint 'root_joint' and has norm 1\.0046"):
         body.coriolis(q_far, v)
 

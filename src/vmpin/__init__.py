@@ -2,7 +2,8 @@
 
 From, Schjolberg, Gravdahl, Pettersen, Fossen, "On the boundedness property of
 the inertia matrix and skew-symmetric property of the Coriolis matrix for
-vehicle-manipulator systems", ASME JDSMC 134(4), 2012.
+vehicle-manipulator systems", ASME J. Dyn. Sys., Meas., Control 134(4), 044501,
+2012, doi:10.1115/1.4006077. Conventions and units: ``docs/conventions.md``.
 """
 
 from __future__ import annotations

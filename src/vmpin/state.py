@@ -1,7 +1,7 @@
 """Valid states of a Pinocchio model: checking and sampling.
 
 Pinocchio does not check its inputs in release builds: an unnormalized
-quaternion changes C while M stays the same (math.md), a wrong shape can read
+quaternion changes C while M stays the same (``docs/conventions.md``), a wrong shape can read
 out of bounds. Every state entering vmpin passes through :class:`StateSpace`.
 
 Unit-norm groups (free-flyer and spherical quaternions, the (cos, sin) pairs of

@@ -24,7 +24,7 @@ import pinocchio as pin
 
 @dataclass(frozen=True)
 class Expected:
-    """What the theory predicts for a formulation (the paper's table, math.md)."""
+    """What the theory predicts for a formulation (the paper's table; ``docs/conventions.md``)."""
 
     consistent: bool
     bounded: bool

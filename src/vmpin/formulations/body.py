@@ -10,7 +10,7 @@ Coordinates are Pinocchio's: ``q = [x y z, quaternion x y z w, joints]`` and
 so ``Mdot - 2C = 2 sum_i P_i^T W(h_i) P_i + sum_i (Pdot_i^T I_i P_i - P_i^T I_i Pdot_i)``,
 skew-symmetric (eq. 20 with the term it drops). The paper prints
 ``Pdot_i^T I_i P_i`` in eq. (7); only ``P_i^T I_i Pdot_i`` (as in eq. 20) is the
-dynamics (math.md; ``docs/errata.md``). M does not depend on the base pose, so
+dynamics (``docs/errata.md``). M does not depend on the base pose, so
 Property 1 holds.
 """
 

@@ -15,7 +15,7 @@ Property 1 fails. Property 2 holds for ``C' = T^T (C T + M Tdot)``. Only
 :class:`~vmpin.errors.SingularConfiguration`, naming the pitch.
 
 C is not taken from Pinocchio's Composite(Translation, SphericalZYX) joint, whose
-Coriolis matrix is wrong (Pinocchio issue #2053, math.md); its ``crba`` is a fine
+Coriolis matrix is wrong (Pinocchio issue #2053, ``docs/conventions.md``); its ``crba`` is a fine
 independent check of M (tests).
 """
 

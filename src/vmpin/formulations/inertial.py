@@ -4,7 +4,7 @@ Coordinates: Pinocchio's ``q``; ``v = [v_O; omega; qdot]`` with ``omega`` the ba
 angular velocity in the world frame and ``v_O = pdot - omega x p`` the velocity of
 the body point at the world origin. ``nu_b^b = Ad(g^-1) v[:6]``: ``T`` grows with the
 base position ``|p|``, so ``sigma_max(M')`` grows like ``|p|^2`` and ``sigma_min``
-shrinks: Property 1 fails. Property 2 holds (congruence, math.md).
+shrinks: Property 1 fails. Property 2 holds (congruence, ``docs/conventions.md``).
 """
 
 from __future__ import annotations

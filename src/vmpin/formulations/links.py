@@ -8,7 +8,7 @@ Two routes compute them. :meth:`LinkKinematics.compute_reference` asks Pinocchio
 for each link's ``LOCAL`` Jacobian and its time variation one at a time: the
 straightforward route, kept for the tests. :meth:`LinkKinematics.compute` is the
 fast one, with no Python loop over Pinocchio's per-joint data (1-2 us an
-element, math.md). It runs ``computeJointJacobiansTimeVariation`` once on a
+element on pin 4.1.0). It runs ``computeJointJacobiansTimeVariation`` once on a
 *probe model*: the robot plus a massless spherical joint, at rest, at every
 link's centre of mass along its principal axes. The probes are leaves, so the
 robot's own columns of ``data.J``/``data.dJ`` are unchanged, and the probe
@@ -106,7 +106,7 @@ class LinkKinematics:
         self.links = list(range(1, model.njoints))
         n, nv = len(self.links), model.nv
         self.n, self.nv = n, nv
-        #: (n, 6, 6) spatial inertias I_i in the joint frames (not diagonal: math.md)
+        #: (n, 6, 6) spatial inertias I_i in the joint frames (not diagonal: docs/conventions.md)
         self.inertias = np.array([model.inertias[i].matrix() for i in self.links]).reshape(n, 6, 6)
         mask = np.zeros((n, nv))
         for k, i in enumerate(self.links):

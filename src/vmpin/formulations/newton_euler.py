@@ -3,7 +3,7 @@
 Same coordinates and the same ``C v`` as the paper's formulation, but
 ``C = sum_i P_i^T (I_i Pdot_i + (P_i v) x* I_i P_i)`` (Echeandia and Wensing's
 option 1, body frame). Since ``-W(I nu) nu = nu x* I nu`` both give the same bias;
-only the W-form makes ``Mdot - 2C`` skew (Property 2 fails here, math.md).
+only the W-form makes ``Mdot - 2C`` skew (Property 2 fails here; ``docs/conventions.md``).
 """
 
 from __future__ import annotations

@@ -1,10 +1,11 @@
 """Pinocchio's own M and C: ``pin.crba`` and ``pin.computeCoriolisMatrix``.
 
 Same coordinates as the paper's formulation. Pinocchio's C is the average of
-the Newton-Euler and the W-form factorizations (math.md), and ``Mdot - 2C`` is
-skew for joints with a constant motion subspace (every joint vmpin loads from
-URDF or MJCF). For Composite / SphericalZYX joints it is wrong (Pinocchio
-issue #2053): ``vmpin.check`` catches that on a user formulation.
+the W-form and the Newton-Euler factorization in world coordinates
+(``docs/conventions.md``), and ``Mdot - 2C`` is skew for joints with a constant
+motion subspace (every URDF joint). For Composite / SphericalZYX joints it is
+wrong (Pinocchio issue #2053; an MJCF body with several joints loads as a
+Composite): ``vmpin.check`` catches that as an inconsistent C.
 """
 
 from __future__ import annotations

@@ -6,7 +6,7 @@ velocities change):
     M' = T^T M T,    C' = T^T (C T + M Tdot),    Mdot' = Tdot^T M T + T^T Mdot T + T^T M Tdot
 
 ``Mdot' - 2C' = T^T (Mdot - 2C) T + (Tdot^T M T - T^T M Tdot)`` stays skew, but
-``M'`` is bounded only if ``T`` is (math.md's table). ``M``, ``C``, ``Mdot`` are the
+``M'`` is bounded only if ``T`` is (``docs/conventions.md``). ``M``, ``C``, ``Mdot`` are the
 paper's W-form ones (:class:`~vmpin.formulations.body.BodyFormulation`); the block
 structure keeps the congruence to a few 6 x 6 products. Subclasses give ``T_b``
 and ``d/dt T_b``.

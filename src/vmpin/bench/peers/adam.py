@@ -1,5 +1,5 @@
 """adam-robotics (numpy back end): ``mass_matrix``, ``coriolis_term`` (``C v`` only: adam has
-no Coriolis matrix, math.md). adam also gets the default ``<origin/>`` where a joint omits it."""
+no Coriolis matrix, docs/conventions.md). adam also gets the default ``<origin/>`` where a joint omits it."""
 
 from __future__ import annotations
 

@@ -1,5 +1,5 @@
 """iDynTree: ``getFreeFloatingMassMatrix``, ``getCoriolisAndMassMatrices`` (C, M and Mdot in
-one call; its C and Mdot are wrong in the base rows, math.md: timed, not trusted)."""
+one call; its C and Mdot are wrong in the base rows, docs/conventions.md: timed, not trusted)."""
 
 from __future__ import annotations
 
