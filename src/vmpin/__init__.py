@@ -11,6 +11,7 @@ from __future__ import annotations
 from .errors import (
     InvalidFormulation,
     InvalidModel,
+    InvalidOption,
     InvalidState,
     MissingMeshWarning,
     ModelNotFound,
@@ -37,6 +38,7 @@ __all__ = sorted([
     "FormulationProtocol",
     "InvalidFormulation",
     "InvalidModel",
+    "InvalidOption",
     "InvalidState",
     "MissingMeshWarning",
     "ModelNotFound",

@@ -90,6 +90,19 @@ class ViewerError(VmpinError):
     """The meshcat viewer could not start or render."""
 
 
+class InvalidOption(VmpinError, ValueError):
+    """An option of a call or a command is out of range or of the wrong type (``samples``,
+    ``seed``, a formulation's options, ``--plot``): a usage error, not a fault of the model.
+
+    Attributes: ``option`` (its name as the caller wrote it), ``value`` (what was given).
+    """
+
+    def __init__(self, message: str, *, option: str | None = None, value: object = None) -> None:
+        self.option = option
+        self.value = value
+        super().__init__(message)
+
+
 # --- warnings ---------------------------------------------------------------------------
 class SingularInertiaWarning(UserWarning):
     """A loaded model's M is singular (massless bodies behind a joint); see ``load(massless=...)``."""

@@ -19,6 +19,7 @@ import pinocchio as pin
 
 from .errors import UnknownFormulation
 from .formulations import FORMULATIONS, Formulation
+from .options import generator, keyword_options
 from .state import StateSpace, has_free_flyer_root
 
 
@@ -75,7 +76,7 @@ class Robot:
 
     def random_state(self, rng: np.random.Generator | int | None = None) -> tuple[np.ndarray, np.ndarray]:
         """A Pinocchio state ``(q, v)``: see :meth:`StateSpace.random_configuration`."""
-        rng = np.random.default_rng(rng)
+        rng = generator(rng)
         return self.state_space.random_configuration(rng), self.state_space.random_velocity(rng)
 
     # --- geometry (lazy) --------------------------------------------------------------
@@ -104,7 +105,10 @@ class Robot:
         return [name for name, cls in FORMULATIONS.items() if cls.applies_to(self)]
 
     def formulation(self, name: str, **options: Any) -> Formulation:
-        """The formulation ``name`` of this robot (one instance per name without options)."""
+        """The formulation ``name`` of this robot (one instance per name without options).
+
+        ``options`` go to the formulation's constructor; one it does not take is an
+        :class:`~vmpin.errors.InvalidOption` that lists those it does."""
         cls = FORMULATIONS.get(name)
         if cls is None:
             raise UnknownFormulation(f"unknown formulation '{name}'; known: {', '.join(FORMULATIONS)}",
@@ -113,6 +117,7 @@ class Robot:
             raise UnknownFormulation(f"formulation '{name}' needs a free-flyer base; {self.name} is fixed-base",
                                      name=name, known=self.formulations())
         if options:
+            keyword_options(cls, options, f"formulation '{name}'")
             return cls(self, **options)
         if name not in self._formulations:
             self._formulations[name] = cls(self)

@@ -26,6 +26,7 @@ import pinocchio as pin
 
 from ..checks.boundedness import sample_extremes
 from ..loading import load
+from ..options import positive_int, seed as valid_seed
 from ..robot import Robot
 from .machine import machine
 from .peers import bench_peers
@@ -118,6 +119,7 @@ def noisy(models: Sequence[ModelBench], spread: float = NOISY_SPREAD) -> list[st
 def run(sources: Sequence[str | Robot], *, repeat: int = 50, states: int = 8, seed: int = 0,
         peers: bool = True, progress: Callable[[str], None] | None = None) -> dict[str, Any]:
     """Benchmark ``sources``; the JSON document of ``vmpin bench --json`` (and benchmarks/)."""
+    repeat, states, seed = positive_int(repeat, "repeat"), positive_int(states, "states"), valid_seed(seed)
     robots = [load(s) for s in sources]          # bad names fail before any timing
     start = machine()
     models = []

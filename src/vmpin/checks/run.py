@@ -18,6 +18,7 @@ import numpy as np
 from ..errors import InvalidFormulation, UnknownFormulation
 from ..formulations.base import Formulation
 from ..loading import load
+from ..options import positive_int, seed as valid_seed
 from ..robot import Robot
 from .boundedness import boundedness
 from .consistency import consistency
@@ -59,9 +60,8 @@ CHECKS: dict[str, Callable[[Any, Run], Any]] = {
 def check(robot: Robot | str, formulations: Iterable[str | Any] | None = None, *, samples: int = DEFAULT_SAMPLES,
           seed: int = 0, refine: bool = True, progress: Callable[[str, int, int], None] | None = None) -> Report:
     """Check ``formulations`` (names, formulation objects, or :class:`UserFormulation`) of ``robot``."""
+    samples, seed = positive_int(samples, "samples"), valid_seed(seed)
     robot = load(robot)
-    if isinstance(samples, bool) or not isinstance(samples, (int, np.integer)) or samples < 1:
-        raise InvalidFormulation(f"samples must be a positive integer, got {samples!r}")
     chosen = _resolve(robot, formulations)
     results: dict[str, FormulationReport] = {}
     for index, f in enumerate(chosen):

@@ -24,3 +24,4 @@ class ExitCode(enum.IntEnum):
     FAILED = 1        #: ran, and a checked property or target does not hold
     BAD_INPUT = 2     #: bad input or usage (argparse uses 2 as well)
     INTERNAL = 3      #: internal error
+    # (a closed stdout, ``vmpin check X | head``, ends quietly with 141: ``cli.STDOUT_CLOSED``)

@@ -16,6 +16,7 @@ import sys
 from .. import bench
 from ..errors import VmpinError
 from . import ExitCode
+from .arguments import plot_file, seed
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -34,6 +35,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 def run(args: argparse.Namespace) -> int:
     if args.repeat < 1 or args.states < 1:
         raise VmpinError(f"--repeat and --states must be positive, got {args.repeat} and {args.states}")
+    seed(args.seed)
+    plot_file(args.plot)                     # before the run, not after it
     show = args.progress or sys.stderr.isatty()
     doc = bench.run(args.models, repeat=args.repeat, states=args.states, seed=args.seed,
                     peers=not args.no_peers, progress=(lambda m: print(m, file=sys.stderr)) if show else None)

@@ -9,6 +9,7 @@ import sys
 from ..checks import DEFAULT_SAMPLES, check
 from ..loading import load
 from . import ExitCode
+from .arguments import plot_file, seed
 from .progress import progress_printer
 
 
@@ -30,6 +31,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 def run(args: argparse.Namespace) -> int:
     if args.samples < 1:
         raise_bad(f"--samples must be positive, got {args.samples}")
+    seed(args.seed)
+    plot_file(args.plot)                     # before the run, not after it
     robot = load(args.model, massless=args.massless)
     show = args.progress or sys.stderr.isatty()
     report = check(robot, args.formulation, samples=args.samples, seed=args.seed, refine=not args.no_refine,
@@ -47,6 +50,6 @@ def run(args: argparse.Namespace) -> int:
 
 
 def raise_bad(message: str) -> None:
-    from ..errors import VmpinError
+    from ..errors import InvalidOption
 
-    raise VmpinError(message)
+    raise InvalidOption(message)

@@ -13,6 +13,7 @@ from types import FrameType
 
 from ..errors import VmpinError
 from . import ExitCode
+from .arguments import output_file, seed
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -47,6 +48,8 @@ def run(args: argparse.Namespace) -> int:
 
     if args.frames is not None and args.frames < 1:
         raise VmpinError(f"--frames must be positive, got {args.frames}")
+    seed(args.seed)
+    output_file(args.static, "--static")
     serve = not args.no_wait and not (args.static and args.port is None)
     viewer = view(args.model, formulation=args.formulation, animate=args.animate, static=args.static,
                   port=args.port, geometry=args.geometry, frames=args.frames, seed=args.seed,
@@ -64,11 +67,21 @@ def run(args: argparse.Namespace) -> int:
                 print(f"wrote {args.static}", flush=True)
             if serve:
                 print(f"meshcat: {viewer.url}  (Ctrl-C to stop)", flush=True)
+            elif not args.static:
+                print(_set_up_only(viewer), flush=True)
         if serve:
             while not stopped.wait(0.5):
                 pass
             print("stopped", file=sys.stderr)
     return ExitCode.OK
+
+
+def _set_up_only(viewer) -> str:
+    """What ``--no-wait`` without ``--static`` did: the scene was built, nothing is left to see."""
+    animation = (f", {viewer.trajectory.name} of {len(viewer.trajectory.qs)} frames" if viewer.trajectory else "")
+    return (f"set up {viewer.robot.name}: {viewer.geometry_kind} ({viewer.geometry_model.ngeoms} geometries), "
+            f"panel {', '.join(viewer.formulations)}{animation}; --no-wait: no server kept and nothing written "
+            "(--static OUT.html writes a page that opens without a server)")
 
 
 @contextlib.contextmanager

@@ -1,0 +1,44 @@
+"""Checks of command-line arguments that argparse's types cannot make, done before any work.
+
+A command that would run for seconds and then fail to write its plot, or pass ``--seed -1``
+to numpy, refuses at once with one line instead (:class:`~vmpin.errors.InvalidOption`,
+exit code 2).
+"""
+
+from __future__ import annotations
+
+import importlib.util
+import os
+from pathlib import Path
+
+from ..errors import InvalidOption
+from ..options import seed as _seed
+
+
+def seed(value: object) -> int:
+    """``--seed``: an int >= 0 (argparse has already refused what is not an int)."""
+    return _seed(value, "--seed")
+
+
+def output_file(path: str | None, flag: str) -> None:
+    """A file the command writes at its end: its folder must exist and be writable, and the path
+    must not be a folder."""
+    if path is None:
+        return
+    target = Path(path).expanduser()
+    folder = target.parent
+    if target.is_dir():
+        raise InvalidOption(f"{flag} {path}: is a folder, not a file", option=flag, value=path)
+    if not folder.is_dir():
+        raise InvalidOption(f"{flag} {path}: folder '{folder}' does not exist", option=flag, value=path)
+    if not os.access(folder, os.W_OK):
+        raise InvalidOption(f"{flag} {path}: folder '{folder}' is not writable", option=flag, value=path)
+
+
+def plot_file(path: str | None, flag: str = "--plot") -> None:
+    """``--plot FILE.png``: writable as :func:`output_file`, and matplotlib (extra ``plot``) installed."""
+    if path is None:
+        return
+    if importlib.util.find_spec("matplotlib") is None:
+        raise InvalidOption(f"{flag} needs matplotlib: pip install 'vmpin[plot]'", option=flag, value=path)
+    output_file(path, flag)
