@@ -146,7 +146,7 @@ def test_body_and_newton_euler_C_and_Mdot_equal_the_per_link_sums(fast_robot):
 
 
 def test_velocity_changes_equal_the_congruence_of_the_reference(fast_robot):
-    """C' from J' = J T equals T^T (C T + M Tdot) built from the reference body C (math.md)."""
+    """C' from J' = J T equals T^T (C T + M Tdot) built from the reference body C (docs/conventions.md)."""
     for name in ("euler-zyx", "mixed", "inertial"):
         f = fast_robot.formulation(name)
         for q, v in _states(f):
@@ -270,7 +270,10 @@ def test_compiled_state_and_base_kernels_equal_the_python_ones(fast_robot):
         expected = congruence(M.copy(), Tb)
         np.testing.assert_allclose(velocity_kernels.congruence_symmetric(M, Tb), 0.5 * (expected + expected.T),
                                    rtol=1e-14, atol=1e-14 * np.abs(M).max())
-        np.testing.assert_allclose(velocity_kernels.body_velocity(Tb, v), np.r_[Tb @ v[:6], v[6:]], rtol=1e-15, atol=1e-15)
+        # Six products summed in another order (numpy may call BLAS, whose kernel depends on the CPU):
+        # a few ulps of the largest term, |Tb| |v|.
+        np.testing.assert_allclose(velocity_kernels.body_velocity(Tb, v), np.r_[Tb @ v[:6], v[6:]], rtol=0,
+                                   atol=1e-14 * (1 + np.abs(v).max()))
 
     bad, v = f.random_state(rng)
     bad[0] = np.nan

@@ -29,6 +29,7 @@ from .errors import UnknownFormulation
 from .formulations import FORMULATIONS, Formulation
 from .formulations.mimic import MimicReduced
 from .mimic import MimicJoint, MimicMap
+from .options import generator, keyword_options
 from .state import StateSpace, has_free_flyer_root
 
 
@@ -112,7 +113,7 @@ class Robot:
     def random_state(self, rng: np.random.Generator | int | None = None) -> tuple[np.ndarray, np.ndarray]:
         """A Pinocchio state ``(q, v)``: see :meth:`StateSpace.random_configuration`; with mimic
         joints, one that keeps their constraints."""
-        rng = np.random.default_rng(rng)
+        rng = generator(rng)
         q, v = self.random_configuration(rng), self.state_space.random_velocity(rng)
         if self.mimic is None:
             return q, v
@@ -156,7 +157,10 @@ class Robot:
         return [name for name, cls in FORMULATIONS.items() if cls.applies_to(self)]
 
     def formulation(self, name: str, **options: Any) -> Formulation:
-        """The formulation ``name`` of this robot (one instance per name without options)."""
+        """The formulation ``name`` of this robot (one instance per name without options).
+
+        ``options`` go to the formulation's constructor; one it does not take is an
+        :class:`~vmpin.errors.InvalidOption` that lists those it does."""
         cls = FORMULATIONS.get(name)
         if cls is None:
             raise UnknownFormulation(f"unknown formulation '{name}'; known: {', '.join(FORMULATIONS)}",
@@ -166,6 +170,7 @@ class Robot:
                                      f"(these apply: {', '.join(self.formulations())})",
                                      name=name, known=self.formulations())
         if options:
+            keyword_options(cls, options, f"formulation '{name}'")
             return self._constrained(cls(self, **options))
         if name not in self._formulations:
             self._formulations[name] = self._constrained(cls(self))
