@@ -53,7 +53,7 @@ def test_the_paper_table_on_falcon():
 def test_report_json_schema_and_text():
     report = check(robot("borinot"), ["body", "euler-zyx"], samples=5, seed=3)
     d = json.loads(json.dumps(report.to_dict()))
-    assert set(d["model"]) == {"name", "source", "nq", "nv", "links", "mass"}
+    assert set(d["model"]) == {"name", "source", "nq", "nv", "links", "mass", "hydrodynamics"}
     assert d["seed"] == 3 and d["samples"] == 5
     body = d["formulations"]["body"]
     assert set(body["expected"]) >= {"consistent", "bounded", "skew"}

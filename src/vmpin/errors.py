@@ -35,6 +35,22 @@ class InvalidModel(VmpinError):
         super().__init__(f"{where}: {message}" if where else message)
 
 
+class InvalidHydrodynamics(InvalidModel):
+    """Hydrodynamic parameters that vmpin refuses: a non-positive-semidefinite added mass, damping
+    that creates energy near rest or at every high speed, a negative volume, a link the model
+    does not have, an unknown model type, a malformed number.
+
+    Attributes (beside ``file``, ``element``, ``value``): ``link`` (the link named, or None) and
+    ``state`` (the twist at which damping creates energy, or None).
+    """
+
+    def __init__(self, message: str, *, file: str | None = None, element: str | None = None,
+                 value: object = None, link: str | None = None, state: object = None) -> None:
+        self.link = link
+        self.state = state
+        super().__init__(message, file=file, element=element, value=value)
+
+
 class InvalidState(VmpinError):
     """A configuration or velocity has the wrong shape, a NaN/inf, or a bad quaternion.
 
@@ -101,3 +117,9 @@ class MissingMeshWarning(UserWarning):
 
 class NonPhysicalInertiaWarning(UserWarning):
     """An inertia breaks the triangle inequality (refused with ``strict=True``)."""
+
+
+class HydrodynamicsWarning(UserWarning):
+    """Hydrodynamic parameters were read, but something about them deserves a look: an added
+    mass that was not symmetric (symmetrized), damping that creates energy at some speeds (the
+    state is in the message), a formula of the source that looks wrong, values the source ignores."""

@@ -17,6 +17,7 @@ import numpy as np
 import pinocchio as pin
 
 from . import validate
+from .dynamics.options import hydrodynamics_for
 from .errors import InvalidModel, SingularInertia, SingularInertiaWarning, VmpinError
 from .robot import Robot
 from .sources import ModelSource, resolve
@@ -26,7 +27,8 @@ ROOTS = ("free-flyer", "fixed")
 MASSLESS = ("warn", "error", "lock")
 
 
-def load(source: str | os.PathLike | Robot, *, root: str = "free-flyer", massless: str = "warn") -> Robot:
+def load(source: str | os.PathLike | Robot, *, root: str = "free-flyer", massless: str = "warn",
+         hydrodynamics: object = True) -> Robot:
     """Load ``source`` (URDF/MJCF path, bundled name, example-robot-data name).
 
     ``root="free-flyer"`` makes joint 1 a ``JointModelFreeFlyer`` (the vehicle);
@@ -35,6 +37,11 @@ def load(source: str | os.PathLike | Robot, *, root: str = "free-flyer", massles
     loads it with a :class:`~vmpin.errors.SingularInertiaWarning` naming the joints (Property 1
     then fails, with d1 = 0), ``"error"`` raises :class:`~vmpin.errors.SingularInertia`,
     ``"lock"`` removes those joints (locked at their neutral position).
+
+    ``hydrodynamics=True`` (default) reads the fluid's parameters when the file carries them
+    (uuv_simulator or gz-sim ``<gazebo>`` blocks of a URDF; ``robot.hydrodynamics.sources`` says
+    which were read), ``False`` loads a rigid body in vacuum, a dict gives them
+    (``vmpin.dynamics.dicts``). A robot passed in is returned as it is.
     """
     if isinstance(source, Robot):
         return source
@@ -49,7 +56,8 @@ def load(source: str | os.PathLike | Robot, *, root: str = "free-flyer", massles
         _load_armature(model, src)
     model = _check_inertia(model, src.label, massless)
     return Robot(model, name=src.name, source=src.label, path=src.path, package_dirs=src.package_dirs,
-                 geometry=lambda kind: _build_geometry(model, src, kind))
+                 geometry=lambda kind: _build_geometry(model, src, kind),
+                 hydrodynamics=hydrodynamics_for(hydrodynamics, src.path, src.format, model))
 
 
 def _check_inertia(model: pin.Model, label: str, massless: str) -> pin.Model:

@@ -3,7 +3,8 @@
 Joint 1 is a ``JointModelFreeFlyer``, the vehicle (the paper's ``i = b``), unless the robot
 was loaded with ``root="fixed"``. :func:`vmpin.load` (``loading.py``) and :func:`vmpin.mount`
 (``mount.py``) make one; geometry (meshes) is loaded only when asked for. The viewer shows
-one with ``vmpin.viewer.view(robot)``.
+one with ``vmpin.viewer.view(robot)``. ``robot.hydrodynamics`` holds the fluid's parameters
+(or None); ``robot.environment`` binds them, with gravity, to the model for the formulations.
 """
 
 from __future__ import annotations
@@ -17,7 +18,10 @@ from typing import Any
 import numpy as np
 import pinocchio as pin
 
-from .errors import UnknownFormulation
+from .dynamics import Environment, Hydrodynamics
+from .dynamics.dicts import from_dict
+from .dynamics.gazebo import link_masses
+from .errors import InvalidHydrodynamics, UnknownFormulation
 from .formulations import FORMULATIONS, Formulation
 from .state import StateSpace, has_free_flyer_root
 
@@ -27,7 +31,8 @@ class Robot:
 
     def __init__(self, model: pin.Model, *, name: str, source: str, path: Path | None = None,
                  package_dirs: tuple[str, ...] = (),
-                 geometry: Callable[[pin.GeometryType], pin.GeometryModel | None] | None = None) -> None:
+                 geometry: Callable[[pin.GeometryType], pin.GeometryModel | None] | None = None,
+                 hydrodynamics: Hydrodynamics | dict | None = None) -> None:
         self.model = model
         self.name = name
         self.source = source
@@ -35,6 +40,8 @@ class Robot:
         self.package_dirs = list(package_dirs)
         self._geometry = geometry
         self._formulations: dict[str, Formulation] = {}
+        self._environment: Environment | None = None
+        self.hydrodynamics = hydrodynamics
 
     def __repr__(self) -> str:
         return f"<Robot '{self.name}' nq={self.nq} nv={self.nv} links={len(self.links)} mass={self.mass:.4g} kg>"
@@ -77,6 +84,31 @@ class Robot:
         """A Pinocchio state ``(q, v)``: see :meth:`StateSpace.random_configuration`."""
         rng = np.random.default_rng(rng)
         return self.state_space.random_configuration(rng), self.state_space.random_velocity(rng)
+
+    # --- the environment: gravity and the fluid ---------------------------------------------
+    @property
+    def hydrodynamics(self) -> Hydrodynamics | None:
+        """The fluid's per-link parameters, density and current (None: a rigid body in vacuum).
+        Edit it in place (``set_link``, ``update``, ``current``, ``fluid_density``) or assign a
+        :class:`~vmpin.dynamics.Hydrodynamics`, a dict (``dynamics/dicts.py``) or None."""
+        return self._hydrodynamics
+
+    @hydrodynamics.setter
+    def hydrodynamics(self, value: Hydrodynamics | dict | None) -> None:
+        if isinstance(value, dict):
+            value = from_dict(value, link_masses(self.model))
+        if value is not None and not isinstance(value, Hydrodynamics):
+            raise InvalidHydrodynamics(f"hydrodynamics must be a Hydrodynamics, a dict or None, got "
+                                       f"{type(value).__name__}")
+        self._hydrodynamics = value
+        self._environment = Environment(self.model, value)      # checks the link names now
+
+    @property
+    def environment(self) -> Environment:
+        """Gravity and hydrodynamics bound to the model (rebuilt after every edit)."""
+        if not self._environment.is_current(self.model, self._hydrodynamics):
+            self._environment = Environment(self.model, self._hydrodynamics)
+        return self._environment
 
     # --- geometry (lazy) --------------------------------------------------------------
     @cached_property

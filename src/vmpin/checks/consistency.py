@@ -1,5 +1,6 @@
-"""Consistency: ``M a + C v`` against Pinocchio's RNEA, mapped into the formulation's
-coordinates (the check that catches a wrong C whose skew test passes)."""
+"""Consistency: ``M a + C v`` against Pinocchio's RNEA (with the fluid's added-mass wrenches when
+the robot has them, ``dynamics/reference.py``), mapped into the formulation's coordinates (the
+check that catches a wrong C whose skew test passes)."""
 
 from __future__ import annotations
 
@@ -7,8 +8,8 @@ from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
-import pinocchio as pin
 
+from ..dynamics import Reference
 from ..formulations.base import Formulation
 from .report import state_record
 from .tolerances import CONSISTENCY_TOL, CONSISTENCY_TOL_FD, FD_STEP
@@ -29,10 +30,8 @@ class Consistency:
 
 def consistency(f, robot, states, rng: np.random.Generator) -> Consistency:
     """max |M a + C v - tau_ref| / |tau_ref| with ``tau_ref = T^T rnea(q_pin, T v, T a + Tdot v)``,
-    Pinocchio's RNEA with gravity off."""
-    model = robot.model.copy()
-    model.gravity.setZero()
-    data = model.createData()
+    Pinocchio's RNEA with gravity off (plus Kirchhoff's added-mass wrench of each link in a fluid)."""
+    reference = Reference(robot.environment)
     analytic = isinstance(f, Formulation)
     worst, worst_state = 0.0, {}
     for q, v in states:
@@ -44,7 +43,7 @@ def consistency(f, robot, states, rng: np.random.Generator) -> Consistency:
         else:
             h = FD_STEP / max(1.0, np.abs(v).max())
             Tdot_v = (f.velocity_transform(f.integrate(q, v, h)) - f.velocity_transform(f.integrate(q, v, -h))) @ v / (2 * h)
-        tau_ref = T.T @ pin.rnea(model, data, q_pin, v_pin, T @ a + Tdot_v)
+        tau_ref = T.T @ reference.torque(q_pin, v_pin, T @ a + Tdot_v)
         M, C = f.inertia(q), f.coriolis(q, v)
         lhs = M @ a + C @ v
         scale = np.linalg.norm(tau_ref) + 1e-12 * (np.linalg.norm(M) * np.linalg.norm(a) + 1e-300)

@@ -90,7 +90,8 @@ class Report:
     def _dict(self) -> dict[str, Any]:
         r = self.robot
         return {"model": {"name": r.name, "source": r.source, "nq": r.nq, "nv": r.nv, "links": r.links,
-                          "mass": r.mass},
+                          "mass": r.mass,
+                          "hydrodynamics": r.hydrodynamics.describe() if r.hydrodynamics is not None else None},
                 "seed": self.seed, "samples": self.samples, "ok": self.ok,
                 "formulations": {name: fr.to_dict() for name, fr in self.formulations.items()}}
 

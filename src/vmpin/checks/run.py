@@ -21,8 +21,10 @@ from ..loading import load
 from ..robot import Robot
 from .boundedness import boundedness
 from .consistency import consistency
+from .dissipativity import dissipativity
 from .prediction import expected_for
 from .report import FormulationReport, Report
+from .restoring import restoring
 from .skew import skew
 
 DEFAULT_SAMPLES = 100
@@ -53,6 +55,8 @@ CHECKS: dict[str, Callable[[Any, Run], Any]] = {
     "consistency": lambda f, run: consistency(f, run.robot, run.states, run.rng),
     "skew": lambda f, run: skew(f, run.states),
     "bounded": lambda f, run: boundedness(f, run.robot, run.generator(1), run.samples, refine=run.refine),
+    "dissipative": lambda f, run: dissipativity(f, run.robot, run.states),
+    "restoring": lambda f, run: restoring(f, run.robot, run.generator(2)),
 }
 
 

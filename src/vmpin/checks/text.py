@@ -18,7 +18,8 @@ def _mark(holds: bool) -> str:
 def format_report(report: Any) -> str:
     r = report.robot
     lines = [f"{r.name}: nq={r.nq} nv={r.nv}, {len(r.links)} links, {r.mass:.4g} kg  "
-             f"(source {r.source}; {report.samples} samples, seed {report.seed})", ""]
+             f"(source {r.source}; {report.samples} samples, seed {report.seed})",
+             r.hydrodynamics.summary() if r.hydrodynamics is not None else "no hydrodynamics (rigid body in vacuum)", ""]
     head = f"{'formulation':<14} {'paper':<16} {'consistent':<14} {'bounded (P1)':<14} {'skew (P2)':<14} " \
            f"{'|Ma+Cv-tau|':>11} {'|N+N^T|':>9} {'d1':>9} {'d2':>9}  verdict"
     lines += [head, "-" * len(head)]

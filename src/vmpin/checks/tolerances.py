@@ -21,3 +21,11 @@ SINGULAR_TOL = 1e-10
 GROWTH_FACTOR = 100.0
 #: Step of the central differences along the motion (divided by ``max(1, |v|_inf)``).
 FD_STEP = 1e-5
+#: Dissipativity: ``v_r^T D v_r`` below ``-DISSIPATION_TOL`` times the gross power
+#: ``sum_k |v_r,k (D v_r)_k|`` is energy created (the rest is round-off of a few 6 x 6 products).
+DISSIPATION_TOL = 1e-10
+#: Restoring: ``|g_k - dU/dq_k|`` over the gross ``sum_i |w_i dz_i/dq_k|`` (central differences of
+#: step ``FD_STEP``: truncation ~1e-10, round-off of heights ~1e-10).
+RESTORING_TOL = 1e-6
+#: States of the restoring check (each costs 2 nv potential evaluations).
+RESTORING_STATES = 8

@@ -1,4 +1,4 @@
-"""The formulation protocol: one parameterization of ``M(q) v' + C(q, v) v = tau``.
+"""The formulation protocol: one parameterization of ``M(q) v' + C(q, v) v + D v_r + g(q) = tau``.
 
 A formulation fixes the coordinates ``q`` and the velocity ``v`` (the paper's
 point: Property 1 and Property 2 depend on that choice, Sec. 2) and returns
@@ -11,6 +11,15 @@ whether it applies to a robot (:meth:`Formulation.applies_to`, driven by
 ``requires_free_flyer``), which coordinates are unbounded positions
 (:meth:`Formulation.unbounded_coordinates`), and, where it has one, its known
 singular set (``singular_configurations(q)``, euler-zyx).
+
+The environment (``robot.environment``: gravity, and the fluid's added mass, damping,
+buoyancy and current, ``vmpin.dynamics``) enters every formulation the same way: ``M`` and
+``C`` include the added mass (``body.py`` adds it; the others inherit or map it), and
+:meth:`Formulation.restoring`, :meth:`Formulation.damping` and
+:meth:`Formulation.current_velocity` map the environment's Pinocchio-coordinate terms
+through ``T``: ``g' = T^T g``, ``D' = T^T D T``, ``T v_c' = v_c``. With a current the
+equations hold in the relative velocity ``v_r = v - v_c`` (``dynamics/environment.py``):
+``M v_r_dot + C(q, v_r) v_r + D(q, v) v_r + g(q) = tau``.
 """
 
 from __future__ import annotations
@@ -43,6 +52,8 @@ class FormulationProtocol(Protocol):
     def coriolis(self, q: np.ndarray, v: np.ndarray) -> np.ndarray: ...
     def inertia_dot(self, q: np.ndarray, v: np.ndarray) -> np.ndarray: ...
     def bias(self, q: np.ndarray, v: np.ndarray) -> np.ndarray: ...
+    def restoring(self, q: np.ndarray) -> np.ndarray: ...
+    def damping(self, q: np.ndarray, v: np.ndarray) -> np.ndarray: ...
     def random_state(self, rng: np.random.Generator) -> tuple[np.ndarray, np.ndarray]: ...
     def to_pinocchio(self, q: np.ndarray, v: np.ndarray) -> tuple[np.ndarray, np.ndarray]: ...
     def from_pinocchio(self, q: np.ndarray, v: np.ndarray | None) -> tuple[np.ndarray, np.ndarray | None]: ...
@@ -135,6 +146,29 @@ class Formulation:
     def bias(self, q: np.ndarray, v: np.ndarray) -> np.ndarray:
         """``C(q, v) v``: the Coriolis and centrifugal forces (gravity is not in vmpin's C)."""
         return self.coriolis(q, v) @ self.check_v(v)
+
+    # --- the environment (robot.environment), mapped through T --------------------------
+    def restoring(self, q: np.ndarray) -> np.ndarray:
+        """``g(q) = T^T g_pin``: gravity (the model's, 9.81 m/s^2 down by default) and buoyancy,
+        generalized, on the left-hand side (``g = dU/dq``)."""
+        q_pin, _ = self.to_pinocchio(q, np.zeros(self.nv))
+        return self.velocity_transform(q).T @ self.robot.environment.restoring(q_pin)
+
+    def damping(self, q: np.ndarray, v: np.ndarray) -> np.ndarray:
+        """``D(q, v_r) = T^T D_pin T`` at the velocity ``v`` (the relative one ``v_r = v - v_c`` is
+        formed inside): ``D v_r`` is the damping force on the left-hand side."""
+        q_pin, v_pin = self.to_pinocchio(q, v)
+        T = self.velocity_transform(q)
+        return T.T @ self.robot.environment.damping(q_pin, v_pin) @ T
+
+    def current_velocity(self, q: np.ndarray) -> np.ndarray:
+        """``v_c``: the current as a velocity in these coordinates (``T v_c = [R_b^T v_current; 0]``)."""
+        q_pin, _ = self.to_pinocchio(q, np.zeros(self.nv))
+        return self.robot.environment.current_velocity(q_pin)
+
+    def relative_velocity(self, q: np.ndarray, v: np.ndarray) -> np.ndarray:
+        """``v_r = v - v_c``: the motion relative to the water (``v`` without a current)."""
+        return self.check_v(v) - self.current_velocity(q)
 
 
 def pinocchio_unbounded_coordinates(model: pin.Model) -> dict[int, str]:

@@ -10,8 +10,13 @@ Coordinates are Pinocchio's: ``q = [x y z, quaternion x y z w, joints]`` and
 so ``Mdot - 2C = 2 sum_i P_i^T W(h_i) P_i + sum_i (Pdot_i^T I_i P_i - P_i^T I_i Pdot_i)``,
 skew-symmetric (eq. 20 with the term it drops). The paper prints
 ``Pdot_i^T I_i P_i`` in eq. (7); only ``P_i^T I_i Pdot_i`` (as in eq. 20) is the
-dynamics (math.md; ``docs/errata.md``). M does not depend on the base pose, so
+dynamics (``docs/errata.md``). M does not depend on the base pose, so
 Property 1 holds.
+
+With a fluid (``robot.environment``, ``vmpin.dynamics``) each link's inertia becomes
+``I_i + A_i``: the same sums with ``A_i`` add ``M_A``, ``C_A`` (in :attr:`added_mass_factorization`)
+and ``Mdot_A`` (``dynamics/added_mass.py``), here for every formulation built on this one
+(``velocity_change.py`` passes ``T`` in, ``pinocchio_native.py`` adds ``C_A`` to Pinocchio's C).
 """
 
 from __future__ import annotations
@@ -19,6 +24,7 @@ from __future__ import annotations
 import numpy as np
 import pinocchio as pin
 
+from ..dynamics import added_mass
 from ..kernels import link_sums as kernels
 from ..spatial import momentum_skew
 from .base import Expected, Formulation
@@ -32,6 +38,8 @@ class BodyFormulation(Formulation):
     section = "3.2-3.3"
     summary = "paper's quasi-velocities, C = sum P^T (I Pdot - W(h) P)"
     expected = Expected(consistent=True, bounded=True, skew=True)
+    #: How ``C_A`` is factorized (``vmpin.dynamics.added_mass``): the paper's skew W-form.
+    added_mass_factorization = added_mass.SKEW
 
     def __init__(self, robot) -> None:
         super().__init__(robot)
@@ -74,8 +82,11 @@ class BodyFormulation(Formulation):
 
     def inertia_from_links(self, q: np.ndarray) -> np.ndarray:
         """eq. (6) summed explicitly over links."""
-        P = self.P(q)
-        return np.einsum("nai,nab,nbj->ij", P, self.link_inertias, P) + np.diag(self.armature)
+        links = self.kinematics.compute(self.check_q(q))
+        P = links.P
+        M = np.einsum("nai,nab,nbj->ij", P, self.link_inertias, P) + np.diag(self.armature)
+        env = self._fluid()
+        return M if env is None else M + env.added_inertia(links)
 
     def coriolis(self, q: np.ndarray, v: np.ndarray) -> np.ndarray:
         return self.coriolis_unchecked(self.check_q(q), self.check_v(v))
@@ -85,7 +96,11 @@ class BodyFormulation(Formulation):
 
     # Unchecked variants take Pinocchio states that were already validated.
     def inertia_unchecked(self, q: np.ndarray) -> np.ndarray:
-        return pin.crba(self.model, self.data, q)
+        M = pin.crba(self.model, self.data, q)
+        env = self._fluid()
+        if env is not None:
+            M += env.added_inertia(self.kinematics.compute(q))
+        return M
 
     def coriolis_unchecked(self, q: np.ndarray, v: np.ndarray) -> np.ndarray:
         return self.coriolis_in(q, v)
@@ -106,6 +121,11 @@ class BodyFormulation(Formulation):
         C = self.kinematics.sums(q, v, self.link_kind, Tb, Tb_dot)
         if Tb is not None and self._base_armature is not None:
             C[:6, :6] += Tb.T @ (self._base_armature[:, None] * Tb_dot)
+        env = self._fluid()
+        if env is not None:
+            links = self.kinematics.compute(q, v)
+            C_A = env.added_coriolis(links, self.added_mass_factorization)
+            C += C_A if Tb is None else base_congruence(C_A, env.added_inertia(links), Tb, Tb_dot)
         return C
 
     def inertia_dot_in(self, q: np.ndarray, v: np.ndarray, Tb: np.ndarray | None = None,
@@ -115,11 +135,39 @@ class BodyFormulation(Formulation):
         A = self.kinematics.sums(q, v, kernels.MDOT_HALF, Tb, Tb_dot)
         if Tb is not None and self._base_armature is not None:
             A[:6, :6] += Tb.T @ (self._base_armature[:, None] * Tb_dot)
-        return A + A.T
+        Mdot = A + A.T
+        env = self._fluid()
+        if env is not None:
+            links = self.kinematics.compute(q, v)
+            Mdot_A = env.added_inertia_dot(links)
+            if Tb is not None:        # d/dt (T^T M_A T) = T^T Mdot_A T + X + X^T, X = T^T M_A Tdot
+                X = base_congruence(np.zeros_like(Mdot_A), env.added_inertia(links), Tb, Tb_dot)
+                Mdot_A = base_congruence(Mdot_A, np.zeros_like(Mdot_A), Tb, Tb_dot) + X + X.T
+            Mdot += Mdot_A
+        return Mdot
 
     def _coriolis(self, links: LinkState) -> np.ndarray:
         """eq. (7) from the per-link objects (the straightforward route)."""
         I = self.link_inertias
         G = I @ links.Pdot - momentum_skew(self._momenta(links)) @ links.P
-        return np.einsum("nai,naj->ij", links.P, G)
+        return np.einsum("nai,naj->ij", links.P, G) + self._added_coriolis(links)
+
+    # --- the fluid's added mass (robot.environment) ------------------------------------------
+    def _fluid(self):
+        """The robot's environment when it has added mass, else None."""
+        env = self.robot.environment
+        return env if env.has_added_mass else None
+
+    def _added_coriolis(self, links: LinkState) -> np.ndarray | float:
+        env = self._fluid()
+        return 0.0 if env is None else env.added_coriolis(links, self.added_mass_factorization)
+
+
+def base_congruence(C: np.ndarray, M: np.ndarray, Tb: np.ndarray, Tb_dot: np.ndarray) -> np.ndarray:
+    """``T^T (C T + M Tdot)`` for ``T = blockdiag(Tb, I)`` (a velocity change of the vehicle's six
+    velocities, ``velocity_change.py``), as a new array."""
+    out = np.array(C, dtype=float)
+    out[:, :6] = C[:, :6] @ Tb + M[:, :6] @ Tb_dot
+    out[:6, :] = Tb.T @ out[:6, :]
+    return out
 

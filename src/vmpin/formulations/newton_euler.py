@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..dynamics import added_mass
 from ..kernels import link_sums as kernels
 from ..spatial import force_cross
 from .base import Expected
@@ -28,8 +29,10 @@ class NewtonEulerFormulation(BodyFormulation):
     #: World-frame ``B_i`` (links.py): ``P^T (I Pdot + (nu x*) I P) = J^T oI dJ - J^T (oI (nu x) - (nu x*) oI) J``
     #: and ``(nu x*) oI = -(oI (nu x))^T``, so ``B_i = oI (nu x) + (oI (nu x))^T``.
     link_kind = kernels.NEWTON_EULER
+    #: The fluid's ``C_A`` in the same non-skew factorization: a counter-example stays one.
+    added_mass_factorization = added_mass.NEWTON_EULER
 
     def _coriolis(self, links: LinkState) -> np.ndarray:
         I = self.link_inertias
         G = I @ links.Pdot + force_cross(links.twist) @ I @ links.P
-        return np.einsum("nai,naj->ij", links.P, G)
+        return np.einsum("nai,naj->ij", links.P, G) + self._added_coriolis(links)

@@ -4,7 +4,9 @@ Same coordinates as the paper's formulation. Pinocchio's C is the average of
 the Newton-Euler and the W-form factorizations (math.md), and ``Mdot - 2C`` is
 skew for joints with a constant motion subspace (every joint vmpin loads from
 URDF or MJCF). For Composite / SphericalZYX joints it is wrong (Pinocchio
-issue #2053): ``vmpin.check`` catches that on a user formulation.
+issue #2053): ``vmpin.check`` catches that on a user formulation. With a fluid, the
+added mass's skew ``C_A`` (``dynamics/added_mass.py``) is added to Pinocchio's C, and
+``crba``'s M gets ``M_A`` (``body.py``): both properties hold for the sums.
 """
 
 from __future__ import annotations
@@ -25,4 +27,6 @@ class PinocchioFormulation(BodyFormulation):
     expected = Expected(consistent=True, bounded=True, skew=True)
 
     def coriolis_unchecked(self, q: np.ndarray, v: np.ndarray) -> np.ndarray:
-        return pin.computeCoriolisMatrix(self.model, self.data, q, v).copy()
+        C = pin.computeCoriolisMatrix(self.model, self.data, q, v).copy()
+        env = self._fluid()
+        return C if env is None else C + env.added_coriolis(self.kinematics.compute(q, v))

@@ -56,6 +56,14 @@ class VelocityChange(Formulation):
         Td[:6, :6] = self.base_transform_dot(self.check_q(q), self.check_v(v))
         return Td
 
+    def current_velocity(self, q: np.ndarray) -> np.ndarray:
+        """``[v_current; 0; ...]``: for mixed, inertial and euler-zyx ``T_b [v; 0] = [R^T v; 0]``
+        (their linear rows start with ``R^T``, and ``Ad(g^-1) [v; 0] = [R^T v; 0]``)."""
+        self.check_q(q)
+        out = np.zeros(self.nv)
+        out[:3] = self.robot.environment.current
+        return out
+
     def to_pinocchio(self, q: np.ndarray, v: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         q = self.check_q(q)
         v_pin = self.check_v(v).copy()

@@ -1,0 +1,19 @@
+"""Terms beside M and C: gravity, buoyancy and the fluid's added mass, damping and current.
+
+- ``parameters.py``: the per-link records in vmpin's one convention (``Hydrodynamics``);
+- readers, each converting its format once: ``uuv.py`` (+ ``uuv_shapes.py``), ``gz.py``,
+  ``dicts.py``; ``gazebo.py`` finds the blocks in a URDF; ``options.py`` is ``load``'s hook;
+- ``validation.py``: added mass symmetric PSD, damping dissipative (refuse or warn, with the state);
+- the terms: ``added_mass.py``, ``damping.py``, ``restoring.py``, gathered per model by
+  ``environment.py`` (what the formulations take); ``reference.py``: RNEA with the fluid's wrenches.
+
+The convention and each format's conversion: ``docs/hydrodynamics.md``.
+"""
+
+from __future__ import annotations
+
+from .environment import Environment
+from .parameters import FOSSEN_FLIP, Hydrodynamics, LinkHydrodynamics
+from .reference import Reference
+
+__all__ = ["FOSSEN_FLIP", "Environment", "Hydrodynamics", "LinkHydrodynamics", "Reference"]

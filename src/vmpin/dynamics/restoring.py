@@ -1,0 +1,93 @@
+"""Gravity and buoyancy: the restoring vector ``g(q)`` and its potential ``U(q)``.
+
+On the left of ``M v_dot + C v + D v_r + g(q) = tau``:
+
+    g(q) = sum_j J_cj^T (-m_j g)  +  sum_b J_bb^T (rho V_b g)   = dU/dq
+    U(q) = -sum_j m_j g . p_cj(q) + sum_b rho V_b g . p_bb(q)
+
+with ``g`` the model's gravity vector (Pinocchio's ``model.gravity``, ``(0, 0, -9.81)`` by
+default), ``p_cj`` the centre of mass of the body of joint j and ``p_bb`` the centre of buoyancy
+of link b. Gravity is Pinocchio's ``computeGeneralizedGravity``. Buoyancy is a force ``-rho V g``
+at the centre of buoyancy, the same as the weight of a body of mass ``rho V`` there turned
+upside down: it is ``computeGeneralizedGravity`` of a copy of the model whose joints carry those
+masses (the buoyancy model), subtracted. The potential takes the other route, the placements
+of ``forwardKinematics`` summed in Python, so ``g = dU/dq`` (``checks/restoring.py``) compares
+two computations.
+
+For one neutrally buoyant body with its centre of buoyancy ``r_b`` above its centre of
+gravity ``r_g`` this is Fossen's ``g(eta)`` (his eq. 4.6, ``gvect``): the moment
+``-(r_g - r_b) x (R^T W e_z)`` for every roll and pitch (tests).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import pinocchio as pin
+
+
+@dataclass(frozen=True)
+class BuoyantBody:
+    """A link's displaced volume at its centre of buoyancy, in the frame of its Pinocchio joint."""
+
+    link: str
+    joint: int
+    volume: float
+    center: np.ndarray        #: centre of buoyancy in the joint frame
+
+
+class Restoring:
+    """``g(q)`` and ``U(q)`` of one model and its buoyant bodies (fluid density ``rho``)."""
+
+    def __init__(self, model: pin.Model, bodies: list[BuoyantBody], rho: float) -> None:
+        self.model = model
+        self.data = model.createData()
+        self.bodies = [b for b in bodies if b.volume > 0]
+        self.rho = rho
+        self.buoyancy_model = pin.Model(model)
+        for j in range(model.njoints):
+            self.buoyancy_model.inertias[j] = pin.Inertia.Zero()
+        for j in {b.joint for b in self.bodies}:
+            on = [b for b in self.bodies if b.joint == j]
+            volume = sum(b.volume for b in on)
+            centre = sum(b.volume * b.center for b in on) / volume
+            self.buoyancy_model.inertias[j] = pin.Inertia(rho * volume, centre, np.zeros((3, 3)))
+        self.buoyancy_data = self.buoyancy_model.createData()
+
+    def vector(self, q: np.ndarray) -> np.ndarray:
+        """``g(q)`` (nv): gravity minus buoyancy, generalized, on the left-hand side."""
+        g = pin.computeGeneralizedGravity(self.model, self.data, q).copy()
+        if self.bodies:
+            self.buoyancy_model.gravity = self.model.gravity
+            g -= pin.computeGeneralizedGravity(self.buoyancy_model, self.buoyancy_data, q)
+        return g
+
+    def gravity_vector(self, q: np.ndarray) -> np.ndarray:
+        """The gravity part alone."""
+        return pin.computeGeneralizedGravity(self.model, self.data, q).copy()
+
+    def heights(self, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Weights ``w`` (N, signed: gravity positive, buoyancy negative) and the positions
+        along ``-g`` of the points they act at, so that ``U = w . heights``."""
+        model, data = self.model, self.data
+        pin.forwardKinematics(model, data, q)
+        g = np.asarray(model.gravity.linear, dtype=float)
+        up = -g / max(np.linalg.norm(g), 1e-300)
+        weights, points = [], []
+        for j in range(1, model.njoints):
+            inertia = model.inertias[j]
+            if inertia.mass != 0:
+                weights.append(inertia.mass * np.linalg.norm(g))
+                points.append(data.oMi[j].act(inertia.lever))
+        for b in self.bodies:
+            weights.append(-self.rho * b.volume * np.linalg.norm(g))
+            points.append(data.oMi[b.joint].act(b.center))
+        if not points:
+            return np.zeros(0), np.zeros(0)
+        return np.array(weights), np.array(points) @ up
+
+    def potential(self, q: np.ndarray) -> float:
+        """``U(q)`` (J): the placements' route (module docstring)."""
+        w, z = self.heights(q)
+        return float(w @ z)
