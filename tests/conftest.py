@@ -19,7 +19,9 @@ SEEDS = [0, 1, 2]
 
 @functools.lru_cache(maxsize=None)
 def robot(name: str) -> vmpin.Robot:
-    return vmpin.load(name)
+    """The rigid body in vacuum: the references here (RNEA, CRBA, MuJoCo) know no fluid. The
+    underwater models' hydrodynamics are tested against their own references in test_hydro_*.py."""
+    return vmpin.load(name, hydrodynamics=False)
 
 
 @functools.lru_cache(maxsize=None)

@@ -25,9 +25,12 @@ FF = "JointModelFreeFlyer"
 # JointModelPlanar (nq 4 = x, y, cos, sin; nv 3), URDF `floating` as JointModelFreeFlyer
 # (nq 7, nv 6). Fixed joints add nothing: Pinocchio merges their child link into the parent.
 URDF_MODELS = {
-    # free-flyer + 6 revolute: nq 7 + 6 = 13, nv 6 + 6 = 12; mass 2000 + 12 + 63
-    "uvms_rov_arm6.urdf": (13, 12, 2075.0, [FF, "JointModelRZ", "JointModelRY", "JointModelRY",
-                                            "JointModelRX", "JointModelRY", "JointModelRX"]),
+    # free-flyer + 6 revolute: nq 7 + 6 = 13, nv 6 + 6 = 12; mass 1862.87 (RexROV) + 12 + 63
+    "uvms_rov_arm6.urdf": (13, 12, 1937.87, [FF, "JointModelRZ", "JointModelRY", "JointModelRY",
+                                             "JointModelRX", "JointModelRY", "JointModelRX"]),
+    # free-flyer + 4 revolute: nq 7 + 4 = 11, nv 6 + 4 = 10; mass 13.5 + 0.1 + 0.25 + 0.3 + 0.25 + 0.25
+    "bluerov2_heavy_arm4.urdf": (11, 10, 14.65, [FF, "JointModelRZ", "JointModelRY", "JointModelRY",
+                                                 "JointModelRX"]),
     # free-flyer + 7 revolute: nq 7 + 7 = 14, nv 6 + 7 = 13; mass 800 + 2 * 20 + 10 + 80
     "space_robot_arm7.urdf": (14, 13, 930.0, [FF, "JointModelRZ", "JointModelRY", "JointModelRZ",
                                               "JointModelRY", "JointModelRZ", "JointModelRY",
@@ -173,7 +176,7 @@ def test_urdf_visuals_are_coloured_primitives(urdf_model):
     name, path, _ = urdf_model
     root = ET.parse(path).getroot()
     colours = {m.get("name") for m in root.findall("material") if m.find("color") is not None}
-    for link in root.iter("link"):
+    for link in root.findall("link"):             # the robot's links, not a <gazebo> plugin's
         visuals = link.findall("visual")
         assert visuals, f"{name}:{link.get('name')} has no <visual>"
         for vis in visuals:

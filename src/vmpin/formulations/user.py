@@ -39,6 +39,9 @@ class UserFormulation:
         singular_configurations: ``q -> [(label, q_singular), ...]``, a known singular
             set near ``q`` (e.g. pitch = +-pi/2 of Euler angles) evaluated exactly by the
             boundedness check.
+        restoring: your ``g(q)`` (gravity and buoyancy, left-hand side); default: the robot's
+            (``robot.environment``) mapped by ``T^T``.
+        damping: your ``D(q, v)`` (``D v_r`` the force on the left); default: the robot's, ``T^T D T``.
     """
 
     section = "user"
@@ -54,7 +57,9 @@ class UserFormulation:
                  random_state: Callable[[np.random.Generator], tuple[Array, Array]] | None = None,
                  inertia_dot: Callable[[Array, Array], Array] | None = None,
                  unbounded: Sequence[int] | None = None,
-                 singular_configurations: Callable[[Array], list[tuple[str, Array]]] | None = None) -> None:
+                 singular_configurations: Callable[[Array], list[tuple[str, Array]]] | None = None,
+                 restoring: Callable[[Array], Array] | None = None,
+                 damping: Callable[[Array, Array], Array] | None = None) -> None:
         for label, fn in (("inertia", inertia), ("coriolis", coriolis)):
             if not callable(fn):
                 raise InvalidFormulation(f"UserFormulation '{name}': {label} must be callable, "
@@ -67,6 +72,7 @@ class UserFormulation:
         self._to_pinocchio, self._from_pinocchio = to_pinocchio, from_pinocchio
         self._integrate, self._random_state = integrate, random_state
         self._inertia_dot = inertia_dot
+        self._restoring, self._damping = restoring, damping
         if singular_configurations is not None:
             self.singular_configurations = lambda q: [(label, self._q(qs)) for label, qs
                                                       in singular_configurations(self._q(q))]
@@ -98,6 +104,29 @@ class UserFormulation:
 
     def bias(self, q: Array, v: Array) -> Array:
         return self.coriolis(q, v) @ self._v(v)
+
+    def restoring(self, q: Array) -> Array:
+        """Yours, or the robot's ``T^T g(q_pin)``."""
+        if self._restoring is not None:
+            return as_vector(self._restoring(self._q(q)), self.nv, f"{self.name}: restoring(q)")
+        q_pin, _ = self.to_pinocchio(q, np.zeros(self.nv))
+        return self.velocity_transform(q).T @ self.robot.environment.restoring(q_pin)
+
+    def damping(self, q: Array, v: Array) -> Array:
+        """Yours, or the robot's ``T^T D(q_pin, T v) T``."""
+        if self._damping is not None:
+            return self._matrix(self._damping(self._q(q), self._v(v)), "damping")
+        q_pin, v_pin = self.to_pinocchio(q, v)
+        T = self.velocity_transform(q)
+        return T.T @ self.robot.environment.damping(q_pin, v_pin) @ T
+
+    def relative_velocity(self, q: Array, v: Array) -> Array:
+        """``v - v_c`` with ``T v_c`` the robot's current (least squares when ``T`` is not square)."""
+        q_pin, _ = self.to_pinocchio(q, np.zeros(self.nv))
+        v_c = self.robot.environment.current_velocity(q_pin)
+        if not np.any(v_c):
+            return self._v(v)
+        return self._v(v) - np.linalg.lstsq(self.velocity_transform(q), v_c, rcond=None)[0]
 
     def to_pinocchio(self, q: Array, v: Array) -> tuple[Array, Array]:
         if self._to_pinocchio is None:
