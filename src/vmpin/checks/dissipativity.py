@@ -116,6 +116,7 @@ def dissipativity(f, robot, states) -> Dissipativity:
         reason = (f"{tested} sampled directions of v_r, every speed along each (power s^2 a + s^3 b), and the worst "
                   "twist of each link whose damping is not dissipative term by term: no energy created")
     else:
-        reason = (f"energy created: v_r^T D v_r = {worst_state['power']:.3g} at the worst state "
-                  f"({tested} directions searched)")
+        v_r = ", ".join(f"{x:.4g}" for x in worst_state["v_r"])
+        reason = (f"energy created: v_r^T D v_r = {worst_state['power']:.3g} at v_r = [{v_r}] (q: worst_state; "
+                  f"{tested} directions searched, every speed along each)")
     return Dissipativity(holds, float(worst), DISSIPATION_TOL, reason, tested, worst_state)

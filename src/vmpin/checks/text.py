@@ -10,6 +10,9 @@ from typing import Any
 
 from .tolerances import SINGULAR_TOL
 
+#: The checks the table's columns show (``report.PAPER_CHECKS``; not imported: report.py imports us).
+_PAPER = ("consistency", "bounded", "skew")
+
 
 def _mark(holds: bool) -> str:
     return "yes" if holds else "NO"
@@ -34,6 +37,10 @@ def format_report(report: Any) -> str:
         lines.append(f"{name:<14} {fr.section[:16]:<16} {cells[0]:<14} {cells[1]:<14} {cells[2]:<14} "
                      f"{fr.consistency.max_rel_error:>11.1e} {fr.skew.max_rel_residual:>9.1e} "
                      f"{fr.bounded.d1:>9.2e} {fr.bounded.d2:>9.2e}  {verdict}")
+    failed = [f"  {name}: {check} FAILS: {getattr(result, 'reason', '')}" for name, fr in report.formulations.items()
+              for check, result in fr.checks.items() if check not in _PAPER and not result.holds]
+    others = sorted({check for fr in report.formulations.values() for check in fr.checks if check not in _PAPER})
+    lines += ["", f"{', '.join(others)}: " + ("hold for every formulation" if not failed else "")] + failed
     lines += ["", "Property 1 (bounded M), why:"]
     for name, fr in report.formulations.items():
         why = f" [prediction: {fr.expected_reason}]" if fr.expected_reason else ""

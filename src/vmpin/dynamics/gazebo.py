@@ -91,7 +91,8 @@ def read_urdf(path: Path, model: pin.Model) -> Hydrodynamics | None:
         _add(records, record, where)
     rho = _one(densities, "fluid densities", where) if densities else SEA_WATER
     current = _one([("default_current", c) for c in currents], "currents", where) if currents else np.zeros(3)
-    merged = [name for name in records if name not in principal_links(model)]
+    principal = principal_links(model)
+    merged = [name for name in records if name not in principal and model.existFrame(name, pin.FrameType.BODY)]
     if merged and uuv:
         warnings.warn(f"{where}: links {', '.join(merged)} are merged into their parent through fixed joints; Gazebo "
                       "lumps them too and would not find them by name (unless told to keep fixed joints); vmpin "

@@ -160,7 +160,7 @@ def check_damping(L: np.ndarray, Q: np.ndarray, S: np.ndarray, link: str, where:
         s = 1.0 if a <= 0 else 2.0 * a / abs(b)
         nu = s * e
         message = (f"damping of link '{link}' creates energy at speed: nu^T D nu = {power(L, Q, S, nu):.3g} W at twist "
-                   f"{_twist(nu)} (and beyond {s / 2:.3g} times that direction's unit twist), from its {label} terms")
+                   f"{_twist(nu)} (at every speed beyond {s / 2:.3g} in that direction), from its {label} terms")
         if label == "quadratic":
             raise InvalidHydrodynamics(message, file=where or None, link=link, value=b, state=nu.tolist())
         warnings.warn(f"{where}: {message}", HydrodynamicsWarning, stacklevel=4)

@@ -9,17 +9,21 @@ import numpy as np
 from ..errors import InvalidHydrodynamics
 
 
+def _element(tag: str, link: str | None) -> str:
+    return f"link '{link}' <{tag}>" if link else f"<{tag}>"
+
+
 def numbers(element: ET.Element, where: str, link: str | None = None) -> np.ndarray:
     """The whitespace-separated numbers of ``element``'s text; a finite float array."""
     text = (element.text or "").split()
     try:
         values = np.array([float(t) for t in text])
     except ValueError as exc:
-        raise InvalidHydrodynamics(f"<{element.tag}> is not a list of numbers: {exc}", file=where,
-                                   element=f"<{element.tag}>", link=link, value=element.text) from None
+        raise InvalidHydrodynamics(f"not a list of numbers: {exc}", file=where, element=_element(element.tag, link),
+                                   link=link, value=element.text) from None
     if not values.size or not np.all(np.isfinite(values)):
-        raise InvalidHydrodynamics(f"<{element.tag}> needs finite numbers, got {element.text!r}", file=where,
-                                   element=f"<{element.tag}>", link=link, value=element.text)
+        raise InvalidHydrodynamics(f"needs finite numbers, got {element.text!r}", file=where,
+                                   element=_element(element.tag, link), link=link, value=element.text)
     return values
 
 
@@ -30,7 +34,7 @@ def number(parent: ET.Element, tag: str, where: str, default: float, link: str |
         return default
     values = numbers(child, where, link)
     if values.size != 1:
-        raise InvalidHydrodynamics(f"<{tag}> needs one number, got {values.size}", file=where, element=f"<{tag}>",
+        raise InvalidHydrodynamics(f"needs one number, got {values.size}", file=where, element=_element(tag, link),
                                    link=link, value=child.text)
     return float(values[0])
 
@@ -45,5 +49,5 @@ def flag(parent: ET.Element, tag: str, where: str, link: str | None = None) -> b
         return True
     if text in ("0", "false"):
         return False
-    raise InvalidHydrodynamics(f"<{tag}> must be 0, 1, true or false, got {child.text!r}", file=where,
-                               element=f"<{tag}>", link=link, value=child.text)
+    raise InvalidHydrodynamics(f"must be 0, 1, true or false, got {child.text!r}", file=where,
+                               element=_element(tag, link), link=link, value=child.text)
