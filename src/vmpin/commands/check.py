@@ -25,12 +25,14 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--massless", choices=("warn", "error", "lock"), default="warn",
                         help="joints with no inertia behind them (singular M): warn (default), error, "
                              "or lock them")
+    parser.add_argument("--no-hydrodynamics", action="store_true",
+                        help="ignore the file's hydrodynamic parameters (a rigid body in vacuum)")
 
 
 def run(args: argparse.Namespace) -> int:
     if args.samples < 1:
         raise_bad(f"--samples must be positive, got {args.samples}")
-    robot = load(args.model, massless=args.massless)
+    robot = load(args.model, massless=args.massless, hydrodynamics=not args.no_hydrodynamics)
     show = args.progress or sys.stderr.isatty()
     report = check(robot, args.formulation, samples=args.samples, seed=args.seed, refine=not args.no_refine,
                    progress=progress_printer("check " + robot.name) if show else None)

@@ -19,7 +19,9 @@ buoyancy and current, ``vmpin.dynamics``) enters every formulation the same way:
 :meth:`Formulation.current_velocity` map the environment's Pinocchio-coordinate terms
 through ``T``: ``g' = T^T g``, ``D' = T^T D T``, ``T v_c' = v_c``. With a current the
 equations hold in the relative velocity ``v_r = v - v_c`` (``dynamics/environment.py``):
-``M v_r_dot + C(q, v_r) v_r + D(q, v) v_r + g(q) = tau``.
+``M v_r_dot + C(q, v_r) v_r + D(q, v) v_r + g(q) = tau``, exactly where ``M`` and ``C`` do not
+depend on the vehicle's position and ``Tdot`` not on its linear velocity
+(:attr:`Formulation.exact_with_current`; every built-in formulation but ``inertial``).
 """
 
 from __future__ import annotations
@@ -68,6 +70,8 @@ class Formulation:
     expected: ClassVar[Expected]
     #: Whether the formulation changes the vehicle's velocity, so needs joint 1 to be a free-flyer.
     requires_free_flyer: ClassVar[bool] = False
+    #: Whether the relative-velocity form ``M v_r_dot + C(q, v_r) v_r + ...`` is exact with a current.
+    exact_with_current: ClassVar[bool] = True
 
     def __init__(self, robot: "Robot") -> None:   # noqa: F821 - vmpin.robot.Robot, not imported (it imports us)
         self.robot = robot

@@ -4,7 +4,9 @@ Coordinates: Pinocchio's ``q``; ``v = [v_O; omega; qdot]`` with ``omega`` the ba
 angular velocity in the world frame and ``v_O = pdot - omega x p`` the velocity of
 the body point at the world origin. ``nu_b^b = Ad(g^-1) v[:6]``: ``T`` grows with the
 base position ``|p|``, so ``sigma_max(M')`` grows like ``|p|^2`` and ``sigma_min``
-shrinks: Property 1 fails. Property 2 holds (congruence, math.md).
+shrinks: Property 1 fails. Property 2 holds (congruence). With a current the relative-velocity
+form is not exact here: M depends on the vehicle's position (which the water's frame does not
+share) and ``Tdot`` on its linear velocity (``exact_with_current``; tests measure the gap).
 """
 
 from __future__ import annotations
@@ -22,6 +24,7 @@ class InertialFormulation(VelocityChange):
     section = "3.2 text"
     summary = "base spatial twist at the world origin"
     expected = Expected(consistent=True, bounded=False, skew=True)
+    exact_with_current = False
 
     def base_transform(self, q: np.ndarray) -> np.ndarray:
         return base_placement(q).inverse().action          # Ad(g^-1)
