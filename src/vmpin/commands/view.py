@@ -34,6 +34,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                              "at the sweep's mean rate, joints still)")
     parser.add_argument("--momenta-angular", action="store_true",
                         help="also the angular momenta l_i (cyan; implies --momenta)")
+    parser.add_argument("--no-hydrodynamics", action="store_true",
+                        help="ignore the file's hydrodynamic parameters (no centres of buoyancy drawn)")
     parser.add_argument("--static", metavar="OUT.html",
                         help="write a self-contained page of the scene and animation; without "
                              "--port, exit after writing it")
@@ -43,12 +45,14 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
+    from ..loading import load
     from ..viewer import view
 
     if args.frames is not None and args.frames < 1:
         raise VmpinError(f"--frames must be positive, got {args.frames}")
     serve = not args.no_wait and not (args.static and args.port is None)
-    viewer = view(args.model, formulation=args.formulation, animate=args.animate, static=args.static,
+    robot = load(args.model, hydrodynamics=not args.no_hydrodynamics)
+    viewer = view(robot, formulation=args.formulation, animate=args.animate, static=args.static,
                   port=args.port, geometry=args.geometry, frames=args.frames, seed=args.seed,
                   momenta="both" if args.momenta_angular else args.momenta)
     with viewer, (_until_interrupted() if serve else contextlib.nullcontext(threading.Event())) as stopped:

@@ -18,7 +18,8 @@ forever without a browser; every request to the server has a timeout.
 One file per concept: ``server`` (the process and requests to it), ``scene`` (the
 robot's drawing and the camera), ``panel`` (the sigma_min / cond overlay),
 ``trajectories`` (the states played), ``momenta`` (the optional per-link momentum
-arrows ``h_i``, ``momenta=True``), ``objects`` (meshcat primitives), ``core``
+arrows ``h_i``, ``momenta=True``), ``buoyancy`` (each link's centre of buoyancy, when the
+robot is in water), ``objects`` (meshcat primitives), ``core``
 (:class:`Viewer` and :func:`view`).
 """
 

@@ -15,7 +15,7 @@ import numpy as np
 import pinocchio as pin
 
 from ..errors import ViewerError
-from . import momenta as _momenta, scene
+from . import buoyancy as _buoyancy, momenta as _momenta, scene
 from .panel import draw_panel, inertia_numbers
 from .server import MeshcatServer
 from .trajectories import Trajectory, trajectory as _trajectory
@@ -38,13 +38,14 @@ class Viewer:
     also ``l_i``, cyan), the longest arrow 0.4 of the robot's size. ``v``: the Pinocchio
     velocity of the arrows (default: ``normal(0, 1)`` from ``default_rng(seed)``; a pitch
     sweep without ``v`` pitches the base at the sweep's mean rate, joints still). See
-    :mod:`vmpin.viewer.momenta`.
+    :mod:`vmpin.viewer.momenta`. ``buoyancy``: draw each link's centre of buoyancy (default
+    ``None``: when the robot's hydrodynamics give some link a volume; :mod:`vmpin.viewer.buoyancy`).
     """
 
     def __init__(self, robot: Robot | str, q: np.ndarray | None = None, *,
                  formulations: Sequence[str] | str | None = None, port: int | None = None,
                  geometry: str = "auto", momenta: bool | str = False, v: np.ndarray | None = None,
-                 seed: int = 0) -> None:
+                 seed: int = 0, buoyancy: bool | None = None) -> None:
         from ..loading import load
 
         self.robot = load(robot)
@@ -56,6 +57,7 @@ class Viewer:
             self.robot.formulation(name)            # UnknownFormulation before any server starts
         self.geometry_model, self.geometry_kind = scene.geometry(self.robot, geometry)
         self.momenta = _momenta.kinds(momenta)
+        self.buoyancy = _buoyancy.enabled(self.robot, buoyancy)
         self.v = None if v is None else self.robot.state_space.check_v(v)
         self.seed = seed
         self.arrows: _momenta.Arrows | None = None
@@ -141,6 +143,7 @@ class Viewer:
                 self.trajectory = None
             self.viz.display(self.q)
             self._draw_momenta(None, [self.q])
+            self._draw_buoyancy([self.q])
             numbers = inertia_numbers(self.robot, self.formulations, [self.q])
             draw_panel(self.vis, self.robot.name, self.formulations,
                        Trajectory("state", [self.q], ["displayed state"]), numbers)
@@ -164,6 +167,7 @@ class Viewer:
             scene.frame(self.vis, self.viz, self.robot.model, trajectory.qs)
             self.viz.display(trajectory.qs[0])
             self._draw_momenta(trajectory, trajectory.qs, anim, times, fps)
+            self._draw_buoyancy(trajectory.qs, anim, times)
             draw_panel(self.vis, self.robot.name, self.formulations, trajectory, numbers, anim, times)
             self.vis.set_animation(anim, play=True, repetitions=1_000_000)   # loops "forever"
         return trajectory
@@ -177,6 +181,11 @@ class Viewer:
         self.arrows = _momenta.compute(self.robot, qs, vs)
         _momenta.draw(self.vis, self.vis[f"{scene.ROOT}/{_momenta.NODE}"], self.robot, self.arrows,
                       self.momenta, anim, times)
+
+    def _draw_buoyancy(self, qs: Sequence[np.ndarray], anim: object = None, times: np.ndarray | None = None) -> None:
+        """The centres of buoyancy of ``qs`` (nothing, and no scene node, when the option is off)."""
+        if self.buoyancy:
+            _buoyancy.draw(self.vis, self.vis[f"{scene.ROOT}/{_buoyancy.NODE}"], self.robot, qs, anim, times)
 
     # --- export -------------------------------------------------------------------------
     def static_html(self) -> str:
@@ -208,18 +217,19 @@ class Viewer:
 def view(robot: Robot | str, q: np.ndarray | None = None, *, formulation: Sequence[str] | str | None = None,
          animate: str | os.PathLike | Trajectory | None = None, static: str | os.PathLike | None = None,
          port: int | None = None, geometry: str = "auto", frames: int | None = None, seed: int = 0,
-         momenta: bool | str = False, v: np.ndarray | None = None) -> Viewer:
+         momenta: bool | str = False, v: np.ndarray | None = None, buoyancy: bool | None = None) -> Viewer:
     """Open a :class:`Viewer` on ``robot`` showing ``q`` (neutral by default).
 
     ``animate``: ``"pitch-sweep"``, ``"random"``, a JSON file of q vectors or a
     :class:`Trajectory`. ``static``: also write the self-contained page there.
     ``momenta``: per-link momentum arrows ``h_i`` (``True``/``"linear"``: ``p_i``; ``"both"``:
     also ``l_i``) at velocity ``v`` (default: seeded random from ``seed``; a pitch sweep
-    pitches the base at its own mean rate, joints still); see :class:`Viewer`. The
-    server keeps running until ``close()`` (or the ``with`` block ends).
+    pitches the base at its own mean rate, joints still); see :class:`Viewer`. ``buoyancy``:
+    each link's centre of buoyancy (default: when there are any). The server keeps running
+    until ``close()`` (or the ``with`` block ends).
     """
     viewer = Viewer(robot, q, formulations=formulation, port=port, geometry=geometry, momenta=momenta,
-                    v=v, seed=seed)
+                    v=v, seed=seed, buoyancy=buoyancy)
     try:
         if animate is not None:
             viewer.animate(animate, frames=frames, seed=seed)
