@@ -54,6 +54,8 @@ class Environment:
         self.revision = None if hydrodynamics is None else hydrodynamics.revision
         self.free_flyer = has_free_flyer_root(model)
         self.data = model.createData()
+        self._key: tuple[bytes, bytes | None] | None = None
+        self._state: tuple[np.ndarray, np.ndarray | None] = (np.zeros(0), None)
         n = model.njoints - 1
         A = np.zeros((n, 6, 6))
         damped: list[DampedBody] = []
@@ -91,24 +93,53 @@ class Environment:
         return (model is self.model and hydrodynamics is self.hydrodynamics
                 and (hydrodynamics is None or hydrodynamics.revision == self.revision))
 
-    # --- added mass (take the LinkState of links 1..n: P, Pdot, twist) ---------------------
+    # --- added mass ---------------------------------------------------------------------------
+    # ``*_at`` take a Pinocchio state and compute the LOCAL Jacobians of the links with added mass
+    # only (measured cheaper than every link's state when few links have it; cached per state);
+    # the others take a per-link state of links 1..n (``P``, ``Pdot``, ``twist``: LinkState).
     @property
     def has_added_mass(self) -> bool:
         return self.added_links.size > 0
 
+    def _jacobians(self, q: np.ndarray, v: np.ndarray | None) -> tuple[np.ndarray, np.ndarray | None]:
+        """``P`` (and ``Pdot`` along ``v``) of the links with added mass; the last state's are reused
+        while ``q`` (and ``v``, when asked for) are the same bytes."""
+        key = (q.tobytes(), None if v is None else v.tobytes())
+        last = self._key
+        if last is None or last[0] != key[0] or (v is not None and last[1] != key[1]):
+            model, data, joints = self.model, self.data, self.added_links + 1
+            if v is None:
+                pin.computeJointJacobians(model, data, q)
+                Pdot = None
+            else:
+                pin.computeJointJacobiansTimeVariation(model, data, q, v)
+                Pdot = np.array([pin.getJointJacobianTimeVariation(model, data, int(j), pin.LOCAL) for j in joints])
+            self._state = (np.array([pin.getJointJacobian(model, data, int(j), pin.LOCAL) for j in joints]), Pdot)
+            self._key = key
+        return self._state
+
+    def added_inertia_at(self, q: np.ndarray) -> np.ndarray:
+        """``M_A`` (nv x nv) at Pinocchio's ``q``."""
+        return added_mass.inertia(self.added_mass, self._jacobians(q, None)[0])
+
+    def added_coriolis_at(self, q: np.ndarray, v: np.ndarray, kind: str = added_mass.SKEW) -> np.ndarray:
+        """``C_A`` at Pinocchio's ``(q, v)`` (nv x nv), factorization ``kind``."""
+        P, Pdot = self._jacobians(q, v)
+        return added_mass.coriolis(self.added_mass, P, Pdot, P @ v, kind)
+
+    def added_inertia_dot_at(self, q: np.ndarray, v: np.ndarray) -> np.ndarray:
+        """``d/dt M_A`` along ``v``."""
+        P, Pdot = self._jacobians(q, v)
+        return added_mass.inertia_dot(self.added_mass, P, Pdot)
+
     def added_inertia(self, links) -> np.ndarray:
-        """``M_A`` (nv x nv)."""
+        """``M_A`` from a per-link state."""
         return added_mass.inertia(self.added_mass, links.P[self.added_links])
 
     def added_coriolis(self, links, kind: str = added_mass.SKEW) -> np.ndarray:
-        """``C_A`` at the velocity of ``links`` (nv x nv), factorization ``kind``."""
+        """``C_A`` from a per-link state (at its velocity)."""
         k = self.added_links
         return added_mass.coriolis(self.added_mass, links.P[k], links.Pdot[k], links.twist[k], kind)
-
-    def added_inertia_dot(self, links) -> np.ndarray:
-        """``d/dt M_A`` along the velocity of ``links``."""
-        k = self.added_links
-        return added_mass.inertia_dot(self.added_mass, links.P[k], links.Pdot[k])
 
     # --- restoring ----------------------------------------------------------------------------
     def restoring(self, q: np.ndarray) -> np.ndarray:

@@ -99,7 +99,7 @@ class BodyFormulation(Formulation):
         M = pin.crba(self.model, self.data, q)
         env = self._fluid()
         if env is not None:
-            M += env.added_inertia(self.kinematics.compute(q))
+            M += env.added_inertia_at(q)
         return M
 
     def coriolis_unchecked(self, q: np.ndarray, v: np.ndarray) -> np.ndarray:
@@ -123,9 +123,8 @@ class BodyFormulation(Formulation):
             C[:6, :6] += Tb.T @ (self._base_armature[:, None] * Tb_dot)
         env = self._fluid()
         if env is not None:
-            links = self.kinematics.compute(q, v)
-            C_A = env.added_coriolis(links, self.added_mass_factorization)
-            C += C_A if Tb is None else base_congruence(C_A, env.added_inertia(links), Tb, Tb_dot)
+            C_A = env.added_coriolis_at(q, v, self.added_mass_factorization)
+            C += C_A if Tb is None else base_congruence(C_A, env.added_inertia_at(q), Tb, Tb_dot)
         return C
 
     def inertia_dot_in(self, q: np.ndarray, v: np.ndarray, Tb: np.ndarray | None = None,
@@ -138,10 +137,9 @@ class BodyFormulation(Formulation):
         Mdot = A + A.T
         env = self._fluid()
         if env is not None:
-            links = self.kinematics.compute(q, v)
-            Mdot_A = env.added_inertia_dot(links)
+            Mdot_A = env.added_inertia_dot_at(q, v)
             if Tb is not None:        # d/dt (T^T M_A T) = T^T Mdot_A T + X + X^T, X = T^T M_A Tdot
-                X = base_congruence(np.zeros_like(Mdot_A), env.added_inertia(links), Tb, Tb_dot)
+                X = base_congruence(np.zeros_like(Mdot_A), env.added_inertia_at(q), Tb, Tb_dot)
                 Mdot_A = base_congruence(Mdot_A, np.zeros_like(Mdot_A), Tb, Tb_dot) + X + X.T
             Mdot += Mdot_A
         return Mdot

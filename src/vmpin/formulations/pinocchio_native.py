@@ -29,4 +29,4 @@ class PinocchioFormulation(BodyFormulation):
     def coriolis_unchecked(self, q: np.ndarray, v: np.ndarray) -> np.ndarray:
         C = pin.computeCoriolisMatrix(self.model, self.data, q, v).copy()
         env = self._fluid()
-        return C if env is None else C + env.added_coriolis(self.kinematics.compute(q, v))
+        return C if env is None else C + env.added_coriolis_at(q, v)
