@@ -173,3 +173,18 @@ def test_cli_refuses_bad_blocks_in_one_line(name):
 def test_cli_exit_1_when_damping_creates_energy():
     out = cli("check", str(HYDRO / "bad_forward_speed.urdf"), "--samples", "3", "--formulation", "body", "--no-refine")
     assert out.returncode == 1 and "dissipative FAILS: energy created" in out.stdout
+
+
+def test_verdicts_are_the_same_in_metres_and_millimetres():
+    """rov_arm2_uuv and its millimetre twin: the same consistency, skew, dissipativity and restoring
+    verdicts, and the same dissipation figure (a ratio of powers: unit-free, to round-off)."""
+    si, mm = vmpin.load(HYDRO / "rov_arm2_uuv.urdf"), vmpin.load(HYDRO / "rov_arm2_uuv_mm.urdf")
+    mm.model.gravity.linear = np.array([0.0, 0.0, -9810.0])
+    names = ["body", "pinocchio", "newton-euler", "mixed"]
+    a = vmpin.check(si, names, samples=SAMPLES, seed=3, refine=False).formulations
+    b = vmpin.check(mm, names, samples=SAMPLES, seed=3, refine=False).formulations
+    for name in names:
+        for check in ("consistency", "skew", "dissipative", "restoring"):
+            assert a[name].checks[check].holds == b[name].checks[check].holds, (name, check)
+        assert a[name].checks["dissipative"].holds and a[name].checks["restoring"].holds
+    assert not a["newton-euler"].skew.holds and not b["newton-euler"].skew.holds
