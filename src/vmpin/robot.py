@@ -100,8 +100,8 @@ class Robot:
         if value is not None and not isinstance(value, Hydrodynamics):
             raise InvalidHydrodynamics(f"hydrodynamics must be a Hydrodynamics, a dict or None, got "
                                        f"{type(value).__name__}")
-        self._hydrodynamics = value
-        self._environment = Environment(self.model, value)      # checks the link names now
+        environment = Environment(self.model, value)            # checks the link names now
+        self._hydrodynamics, self._environment = value, environment
 
     @property
     def environment(self) -> Environment:

@@ -22,6 +22,7 @@ from typing import Any
 import numpy as np
 
 from ..dynamics.validation import dissipation_search
+from ..errors import VmpinError
 from .report import state_record
 from .tolerances import DISSIPATION_TOL
 
@@ -49,6 +50,8 @@ def _power(f, q: np.ndarray, v_c: np.ndarray, v_r: np.ndarray) -> tuple[float, f
 def _candidates(f, robot, q: np.ndarray) -> list[np.ndarray]:
     """Relative velocities moving the robot rigidly with each non-structural link's worst twist."""
     env, out = robot.environment, []
+    if not robot.has_free_flyer:                      # no base to carry a link's twist
+        return out
     try:
         q_pin, _ = f.to_pinocchio(q, np.zeros(f.nv))
         jacobians = env.damped_jacobians(q_pin)
@@ -63,7 +66,7 @@ def _candidates(f, robot, q: np.ndarray) -> list[np.ndarray]:
         v_pin[:6] = np.linalg.solve(Pb[:, :6], e)      # joints at rest: the link's twist through the base
         try:
             _, v = f.from_pinocchio(q_pin, v_pin)
-        except Exception:                              # a formulation without the inverse map (user's)
+        except (NotImplementedError, VmpinError):      # no inverse map (a user's), or singular there
             continue
         out.append(np.asarray(v, dtype=float))
     return out

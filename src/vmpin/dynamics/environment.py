@@ -106,16 +106,19 @@ class Environment:
         while ``q`` (and ``v``, when asked for) are the same bytes."""
         key = (q.tobytes(), None if v is None else v.tobytes())
         last = self._key
-        if last is None or last[0] != key[0] or (v is not None and last[1] != key[1]):
-            model, data, joints = self.model, self.data, self.added_links + 1
-            if v is None:
-                pin.computeJointJacobians(model, data, q)
-                Pdot = None
-            else:
-                pin.computeJointJacobiansTimeVariation(model, data, q, v)
-                Pdot = np.array([pin.getJointJacobianTimeVariation(model, data, int(j), pin.LOCAL) for j in joints])
-            self._state = (np.array([pin.getJointJacobian(model, data, int(j), pin.LOCAL) for j in joints]), Pdot)
-            self._key = key
+        same_q = last is not None and last[0] == key[0]
+        if same_q and (v is None or last[1] == key[1]):
+            return self._state
+        model, data, joints = self.model, self.data, self.added_links + 1
+        if v is None:
+            pin.computeJointJacobians(model, data, q)
+        else:
+            pin.computeJointJacobiansTimeVariation(model, data, q, v)
+        P = self._state[0] if same_q else np.array([pin.getJointJacobian(model, data, int(j), pin.LOCAL)
+                                                     for j in joints])
+        Pdot = None if v is None else np.array([pin.getJointJacobianTimeVariation(model, data, int(j), pin.LOCAL)
+                                                for j in joints])
+        self._state, self._key = (P, Pdot), key
         return self._state
 
     def added_inertia_at(self, q: np.ndarray) -> np.ndarray:
