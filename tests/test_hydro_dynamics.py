@@ -213,3 +213,24 @@ def test_metres_and_millimetres_give_the_same_equations():
                 expected = F @ X_si @ np.linalg.inv(S)
                 assert np.abs(X_mm - expected).max() <= 1e-12 * np.abs(expected).max(), name
             assert np.abs(fm.restoring(q_mm) - F @ fs.restoring(q)).max() <= 1e-12 * np.abs(F @ fs.restoring(q)).max()
+
+
+@pytest.mark.parametrize("name, root", [("falcon_bravo7_no_ee", "free-flyer"), ("ur5", "fixed")])
+def test_without_a_fluid_restoring_is_pinocchio_gravity_and_damping_is_zero(name, root):
+    """The protocol's new methods on a robot in vacuum: Pinocchio's computeGeneralizedGravity (mapped
+    by T^T: compared through the Pinocchio-coordinate formulations; the others equal it mapped)."""
+    robot = vmpin.load(name, root=root)
+    assert robot.hydrodynamics is None
+    data = robot.model.createData()
+    rng = np.random.default_rng(6)
+    for fname in robot.formulations():
+        f = robot.formulation(fname)
+        assert isinstance(f, vmpin.FormulationProtocol)
+        q, v = f.random_state(rng)
+        q_pin, _ = f.to_pinocchio(q, v)
+        g = f.velocity_transform(q).T @ pin.computeGeneralizedGravity(robot.model, data, q_pin)
+        assert np.allclose(f.restoring(q), g, rtol=0, atol=1e-12 * max(1.0, np.abs(g).max()))
+        assert not np.any(f.damping(q, v)) and not np.any(f.current_velocity(q))
+    user = vmpin.UserFormulation(robot, inertia=robot.formulation("body").inertia,
+                                 coriolis=robot.formulation("body").coriolis)
+    assert isinstance(user, vmpin.FormulationProtocol)
