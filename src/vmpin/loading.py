@@ -32,6 +32,7 @@ import pinocchio as pin
 
 from . import validate
 from .composite import Split, split_composite_joints, split_note
+from .dynamics.options import hydrodynamics_for
 from .errors import InvalidModel, SingularInertia, SingularInertiaWarning, VmpinError
 from .mimic import MimicJoint, MimicMap, urdf_mimic_joints
 from .rebuild import lock_joints, with_free_flyer_root
@@ -56,7 +57,8 @@ class Built:
     geometry: object = None            #: (kind -> GeometryModel) when the source has its own
 
 
-def load(source: str | os.PathLike | Robot, *, root: str = "free-flyer", massless: str = "warn") -> Robot:
+def load(source: str | os.PathLike | Robot, *, root: str = "free-flyer", massless: str = "warn",
+         hydrodynamics: object = True) -> Robot:
     """Load ``source`` (URDF/MJCF path, bundled name, example-robot-data name).
 
     ``root="free-flyer"`` makes joint 1 a ``JointModelFreeFlyer`` (the vehicle);
@@ -65,6 +67,11 @@ def load(source: str | os.PathLike | Robot, *, root: str = "free-flyer", massles
     loads it with a :class:`~vmpin.errors.SingularInertiaWarning` naming the joints (Property 1
     then fails, with d1 = 0), ``"error"`` raises :class:`~vmpin.errors.SingularInertia`,
     ``"lock"`` removes those joints (locked at their neutral position).
+
+    ``hydrodynamics=True`` (default) reads the fluid's parameters when the file carries them
+    (uuv_simulator or gz-sim ``<gazebo>`` blocks of a URDF; ``robot.hydrodynamics.sources`` says
+    which were read), ``False`` loads a rigid body in vacuum, a dict gives them
+    (``vmpin.dynamics.dicts``). A robot passed in is returned as it is.
     """
     if isinstance(source, Robot):
         return source
@@ -86,7 +93,8 @@ def load(source: str | os.PathLike | Robot, *, root: str = "free-flyer", massles
         (lambda kind: _build_geometry(model, src, kind))
     return Robot(model, name=src.name, source=src.label, path=src.path, package_dirs=src.package_dirs,
                  geometry=geometry, notes=list(src.notes) + built.notes, mimic_joints=mimics,
-                 split_joints=built.splits)
+                 split_joints=built.splits,
+                 hydrodynamics=hydrodynamics_for(hydrodynamics, src.path, src.format, model))
 
 
 # --- one function per source format ---------------------------------------------------------

@@ -10,7 +10,8 @@ joints split, mimic joints coupled, an example-robot-data name resolved), ``spli
 (``composite.py``), ``renamed`` (names that :func:`vmpin.mount` prefixed, new -> original) and
 ``mimic`` (``mimic.py``): with mimic joints, ``nq``/``nv`` count the independent coordinates,
 ``model.nq``/``model.nv`` Pinocchio's, and every formulation is reduced by ``G``
-(``formulations/mimic.py``).
+(``formulations/mimic.py``). ``robot.hydrodynamics`` holds the fluid's parameters
+(or None); ``robot.environment`` binds them, with gravity, to the model for the formulations.
 """
 
 from __future__ import annotations
@@ -25,7 +26,10 @@ import numpy as np
 import pinocchio as pin
 
 from .composite import Split, composite_joints, split_composite_joints, split_note
-from .errors import UnknownFormulation
+from .dynamics import Environment, Hydrodynamics
+from .dynamics.dicts import from_dict
+from .dynamics.gazebo import link_masses
+from .errors import InvalidHydrodynamics, UnknownFormulation
 from .formulations import FORMULATIONS, Formulation
 from .formulations.mimic import MimicReduced
 from .mimic import MimicJoint, MimicMap
@@ -40,7 +44,8 @@ class Robot:
                  package_dirs: tuple[str, ...] = (),
                  geometry: Callable[[pin.GeometryType], pin.GeometryModel | None] | None = None,
                  notes: Sequence[str] = (), mimic_joints: Sequence[MimicJoint] = (),
-                 split_joints: Sequence[Split] = (), renamed: Mapping[str, str] | None = None) -> None:
+                 split_joints: Sequence[Split] = (), renamed: Mapping[str, str] | None = None,
+                 hydrodynamics: Hydrodynamics | dict | None = None) -> None:
         notes, split_joints = list(notes), list(split_joints)
         if composite_joints(model):                 # a model built by hand: the formulations need simple joints
             model, more = split_composite_joints(model)
@@ -61,6 +66,8 @@ class Robot:
         self.renamed: dict[str, str] = dict(renamed or {})
         #: The mimic constraints (``mimic.py``), or None.
         self.mimic: MimicMap | None = MimicMap(model, mimic_joints, source) if mimic_joints else None
+        self._environment: Environment | None = None
+        self.hydrodynamics = hydrodynamics
 
     def __repr__(self) -> str:
         return f"<Robot '{self.name}' nq={self.nq} nv={self.nv} links={len(self.links)} mass={self.mass:.4g} kg>"
@@ -130,6 +137,31 @@ class Robot:
             return q
         red = self.mimic.reduction()
         return red.expand_q(red.reduce_q(q))
+
+    # --- the environment: gravity and the fluid ---------------------------------------------
+    @property
+    def hydrodynamics(self) -> Hydrodynamics | None:
+        """The fluid's per-link parameters, density and current (None: a rigid body in vacuum).
+        Edit it in place (``set_link``, ``update``, ``current``, ``fluid_density``) or assign a
+        :class:`~vmpin.dynamics.Hydrodynamics`, a dict (``dynamics/dicts.py``) or None."""
+        return self._hydrodynamics
+
+    @hydrodynamics.setter
+    def hydrodynamics(self, value: Hydrodynamics | dict | None) -> None:
+        if isinstance(value, dict):
+            value = from_dict(value, link_masses(self.model))
+        if value is not None and not isinstance(value, Hydrodynamics):
+            raise InvalidHydrodynamics(f"hydrodynamics must be a Hydrodynamics, a dict or None, got "
+                                       f"{type(value).__name__}")
+        environment = Environment(self.model, value)            # checks the link names now
+        self._hydrodynamics, self._environment = value, environment
+
+    @property
+    def environment(self) -> Environment:
+        """Gravity and hydrodynamics bound to the model (rebuilt after every edit)."""
+        if not self._environment.is_current(self.model, self._hydrodynamics):
+            self._environment = Environment(self.model, self._hydrodynamics)
+        return self._environment
 
     # --- geometry (lazy) --------------------------------------------------------------
     @cached_property

@@ -28,6 +28,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--massless", choices=("warn", "error", "lock"), default="warn",
                         help="joints with no inertia behind them (singular M): warn (default), error, "
                              "or lock them")
+    parser.add_argument("--no-hydrodynamics", action="store_true",
+                        help="ignore the file's hydrodynamic parameters (a rigid body in vacuum)")
 
 
 def run(args: argparse.Namespace) -> int:
@@ -35,7 +37,8 @@ def run(args: argparse.Namespace) -> int:
         raise_bad(f"--samples must be positive, got {args.samples}")
     seed(args.seed)
     plot_file(args.plot)                     # before the run, not after it
-    robot = load(args.model, root=args.root, massless=args.massless)
+    robot = load(args.model, root=args.root, massless=args.massless,
+                 hydrodynamics=not args.no_hydrodynamics)
     show = args.progress or sys.stderr.isatty()
     report = check(robot, args.formulation, samples=args.samples, seed=args.seed, refine=not args.no_refine,
                    progress=progress_printer("check " + robot.name) if show else None)

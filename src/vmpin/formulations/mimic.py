@@ -104,3 +104,9 @@ class MimicReduced(Formulation):
 
     def inertia_dot(self, q: np.ndarray, v: np.ndarray) -> np.ndarray:
         return self.G.T @ self.inner.inertia_dot(self.full_q(q), self.full_v(v)) @ self.G
+
+    # restoring(q) and damping(q, v) come from Formulation through ``T G``: ``G^T T^T g``, ``G^T T^T D T G``.
+    def current_velocity(self, q: np.ndarray) -> np.ndarray:
+        """The wrapped formulation's ``v_c`` without the mimic entries (a current moves only the
+        vehicle's coordinates, never a mimic joint's)."""
+        return self.reduction.reduce_v(self.inner.current_velocity(self.full_q(q)))

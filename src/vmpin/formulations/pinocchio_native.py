@@ -6,6 +6,9 @@ the W-form and the Newton-Euler factorization in world coordinates
 motion subspace (every URDF joint). For Composite / SphericalZYX joints it is
 wrong (Pinocchio issue #2053; an MJCF body with several joints loads as a
 Composite): ``vmpin.check`` catches that as an inconsistent C.
+With a fluid, the
+added mass's skew ``C_A`` (``dynamics/added_mass.py``) is added to Pinocchio's C, and
+``crba``'s M gets ``M_A`` (``body.py``): both properties hold for the sums.
 """
 
 from __future__ import annotations
@@ -26,4 +29,6 @@ class PinocchioFormulation(BodyFormulation):
     expected = Expected(consistent=True, bounded=True, skew=True)
 
     def coriolis_unchecked(self, q: np.ndarray, v: np.ndarray) -> np.ndarray:
-        return pin.computeCoriolisMatrix(self.model, self.data, q, v).copy()
+        C = pin.computeCoriolisMatrix(self.model, self.data, q, v).copy()
+        env = self._fluid()
+        return C if env is None else C + env.added_coriolis_at(q, v)
