@@ -143,10 +143,12 @@ def test_body_formulation_on_the_parsed_composites_is_wrong(parsed):
     misses RNEA (docs/models.md gives the figure)."""
     from types import SimpleNamespace
 
+    from vmpin.dynamics import Environment
     from vmpin.formulations.body import BodyFormulation
     from vmpin.state import StateSpace
 
-    f = BodyFormulation(SimpleNamespace(model=parsed, state_space=StateSpace(parsed), name="parsed"))
+    f = BodyFormulation(SimpleNamespace(model=parsed, state_space=StateSpace(parsed), name="parsed",
+                                        environment=Environment(parsed, None)))
     model = parsed.copy()
     model.gravity.setZero()
     data = model.createData()
