@@ -53,7 +53,45 @@ class InvalidState(VmpinError):
 
 
 class SingularConfiguration(VmpinError):
-    """A quantity is undefined at this configuration (e.g. T_Theta at pitch = +-pi/2)."""
+    """A quantity is undefined at this configuration (e.g. T_Theta at pitch = +-pi/2), or a
+    simulation reached a state where M is singular to working precision.
+
+    Attributes (set by ``vmpin.simulate``, else None): ``time`` (seconds), ``q`` and ``v``
+    (the state, formulation coordinates; ``state`` is the pair), ``sigma_min`` (of M),
+    ``condition`` (of the Jacobi-scaled M), ``trajectory`` (the steps before it).
+    """
+
+    def __init__(self, message: str, *, time: float | None = None, q: object = None, v: object = None,
+                 sigma_min: float | None = None, condition: float | None = None,
+                 trajectory: object = None) -> None:
+        self.time, self.q, self.v = time, q, v
+        self.sigma_min, self.condition = sigma_min, condition
+        self.trajectory = trajectory
+        super().__init__(message)
+
+    @property
+    def state(self) -> tuple[object, object]:
+        return self.q, self.v
+
+
+class StepTooLarge(VmpinError):
+    """A fixed-step simulation took a step its own error estimate says it cannot resolve
+    (e.g. Euler-angle rates spiking near pitch = +-pi/2, or a stiff closed loop).
+
+    Attributes: ``time``, ``q``, ``v`` (the state at the start of the step), ``error`` (the
+    estimate), ``tolerance``, ``trajectory`` (the steps before it).
+    """
+
+    def __init__(self, message: str, *, time: float, q: object, v: object, error: float, tolerance: float,
+                 trajectory: object = None) -> None:
+        self.time, self.q, self.v = time, q, v
+        self.error, self.tolerance = error, tolerance
+        self.trajectory = trajectory
+        super().__init__(message)
+
+    @property
+    def state(self) -> tuple[object, object]:
+        return self.q, self.v
 
 
 class SingularInertia(VmpinError):

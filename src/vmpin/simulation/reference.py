@@ -1,0 +1,72 @@
+"""A reference run that shares nothing with vmpin's formulations or integrators:
+Pinocchio's ``aba`` for the accelerations and the Runge-Kutta-Munthe-Kaas method of order 4
+on the configuration manifold (Munthe-Kaas, BIT 38, 1998) for the steps.
+
+RKMK works in the exponential coordinates ``xi`` around the step's start ``q0``,
+``q = pin.integrate(q0, xi)``, where the ODE is ``xi_dot = dexp_xi^-1 v`` with
+``dexp_xi = pin.dIntegrate(q0, xi, ARG1)`` (the Jacobian of the exponential): classical RK4
+on ``(xi, v)``, then one ``pin.integrate``. vmpin's ``rk4`` (commutator-free, no
+``dexp``) and this method are different fourth-order schemes; their difference on one
+run is the integrators' error, of order ``dt^4``.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+import pinocchio as pin
+
+from ..state import as_vector
+
+
+@dataclass
+class ReferenceRun:
+    """States of an ``aba`` run in Pinocchio's coordinates, one row per step."""
+
+    t: np.ndarray
+    q: np.ndarray
+    v: np.ndarray
+
+
+def reference_run(robot: Any, q0: Any, v0: Any, duration: float, dt: float,
+                  tau: Callable[[float, np.ndarray, np.ndarray], Any] | Any = None, *,
+                  gravity: bool = False) -> ReferenceRun:
+    """Integrate ``aba`` from the Pinocchio state ``(q0, v0)`` (``tau``: None, a vector or
+    ``callable(t, q, v)`` in Pinocchio's coordinates). ``gravity=False`` (vmpin's formulations
+    have none) runs a copy of the model with gravity off."""
+    model = robot.model.copy()
+    if not gravity:
+        model.gravity.setZero()
+    data = model.createData()
+    nv = model.nv
+    if tau is None:
+        force: Callable = lambda t, q, v: np.zeros(nv)                     # noqa: E731
+    elif callable(tau):
+        force = lambda t, q, v: as_vector(tau(t, q, v), nv, "tau")         # noqa: E731
+    else:
+        constant = as_vector(tau, nv, "tau")
+        force = lambda t, q, v: constant                                    # noqa: E731
+    steps = int(round(duration / dt))
+    q = robot.state_space.check_q(q0)
+    v = robot.state_space.check_v(v0).copy()
+    ts, qs, vs = [0.0], [q], [v]
+    arg = pin.ArgumentPosition.ARG1
+
+    def derivative(t: float, q_start: np.ndarray, xi: np.ndarray, v: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        q = pin.integrate(model, q_start, xi)
+        a = pin.aba(model, data, q, v, force(t, q, v)).copy()
+        return np.linalg.solve(pin.dIntegrate(model, q_start, xi, arg), v), a
+
+    for k in range(steps):
+        t = k * dt
+        x1, a1 = derivative(t, q, np.zeros(nv), v)
+        x2, a2 = derivative(t + dt / 2, q, dt / 2 * x1, v + dt / 2 * a1)
+        x3, a3 = derivative(t + dt / 2, q, dt / 2 * x2, v + dt / 2 * a2)
+        x4, a4 = derivative(t + dt, q, dt * x3, v + dt * a3)
+        q = pin.normalize(model, pin.integrate(model, q, dt / 6 * (x1 + 2 * x2 + 2 * x3 + x4)))
+        v = v + dt / 6 * (a1 + 2 * a2 + 2 * a3 + a4)
+        ts.append((k + 1) * dt), qs.append(q), vs.append(v)
+    return ReferenceRun(np.array(ts), np.array(qs), np.array(vs))
