@@ -1,0 +1,140 @@
+"""The damped and restoring paths of the forward dynamics, on a formulation object written
+here that has what the hydrodynamics issue adds to the protocol: ``restoring(q)`` (here
+Pinocchio's generalized gravity, on the left-hand side) and ``damping(q, v)`` (a constant
+positive-definite D, so ``D v`` is the force on the left).
+
+References: the energy balance ``dE/dt = v^T tau - v^T D v`` with ``E = 1/2 v^T M v + U``
+(``U`` Pinocchio's ``computePotentialEnergy``), and Pinocchio's ``aba`` with gravity on and
+``tau - D v`` as its torque.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pinocchio as pin
+import pytest
+
+from conftest import robot
+from vmpin.simulation import reference_run, simulate
+from vmpin.simulation.compare import deviation
+from vmpin.state import with_base_rpy
+
+
+class GravityAndDamping:
+    """The body formulation plus ``restoring`` (gravity) and ``damping`` (constant D)."""
+
+    def __init__(self, r, D: np.ndarray | None, gravity: bool = True) -> None:
+        self.body = r.formulation("body")
+        self.name = "body+restoring+damping"
+        self.model = r.model                               # gravity 9.81 m/s^2 along -z
+        self.data = r.model.createData()
+        self.D = D
+        if not gravity:
+            self.restoring = None
+        if D is None:
+            self.damping = None
+
+    def __getattr__(self, name):
+        return getattr(self.body, name)
+
+    def restoring(self, q):
+        return pin.computeGeneralizedGravity(self.model, self.data, q).copy()
+
+    def damping(self, q, v):
+        return self.D
+
+    def energy(self, q, v):
+        return 0.5 * v @ self.body.inertia(q) @ v + pin.computePotentialEnergy(self.model, self.data, q)
+
+
+def damping_matrix(r, q0) -> np.ndarray:
+    """``D = 1.5 diag(M(q0))`` (each velocity alone would decay at 1.5 1/s: a 3 N m s joint
+    damper on a 1e-3 kg m^2 wrist would be a stiff 3000 1/s), with a surge-pitch coupling, SPD."""
+    d = 1.5 * np.diag(r.formulation("body").inertia(q0))
+    D = np.diag(d)
+    D[0, 4] = D[4, 0] = 0.3 * np.sqrt(d[0] * d[4])
+    assert np.linalg.eigvalsh(D)[0] > 0
+    return D
+
+
+def joint_torque(r, q0):
+    """A joint torque doing work: ``2 M_jj(q0) sin(3 t)`` on joint j (about 2 rad/s^2 each, light
+    wrists included)."""
+    scale = 2.0 * np.diag(r.formulation("body").inertia(q0))[6:]
+
+    def tau(t, q, v):
+        out = np.zeros(r.nv)
+        out[6:] = scale * np.sin(3.0 * t)
+        return out
+    return tau
+
+
+def simpson(y: np.ndarray, h: float) -> float:
+    """Composite Simpson over an even number of intervals (error of order h^4)."""
+    assert (len(y) - 1) % 2 == 0
+    return float(h / 3 * (y[0] + y[-1] + 4 * y[1:-1:2].sum() + 2 * y[2:-1:2].sum()))
+
+
+def start(r):
+    rng = np.random.default_rng(7)
+    q = with_base_rpy(r.state_space.random_configuration(rng), 0.2, 0.1, -0.3)
+    return q, rng.normal(size=r.nv)
+
+
+@pytest.mark.parametrize("name", ["falcon_bravo7_no_ee", "uvms_rov_arm6"])
+def test_energy_balance_of_a_damped_forced_run(name):
+    r = robot(name)
+    q0, v0 = start(r)
+    f = GravityAndDamping(r, damping_matrix(r, q0))
+    tau = joint_torque(r, q0)
+    h, duration = 0.005, 2.0
+    tr = simulate(r, f, q0, v0, duration, h, tau)
+    E = np.array([f.energy(q, v) for q, v in zip(tr.q, tr.v)])
+    power = np.einsum("ki,ki->k", tr.v, tr.tau) - np.einsum("ki,ij,kj->k", tr.v, f.D, tr.v)
+    dissipated = simpson(np.einsum("ki,ij,kj->k", tr.v, f.D, tr.v), h)
+    residual = (E[-1] - E[0]) - simpson(power, h)
+    kinetic0 = tr.kinetic_energy[0]
+    # The balance is about macroscopic numbers: the damping removes a large part of the
+    # kinetic energy and the torque does work, so round-off (1e-13 of them) cannot decide it.
+    assert dissipated > 0.3 * kinetic0
+    assert abs(simpson(np.einsum("ki,ki->k", tr.v, tr.tau), h)) > 1e-3 * kinetic0
+    # Measured |residual| / dissipated: 1.9e-9 (falcon), 2.1e-9 (uvms) at h = 5 ms, 16 times less
+    # at 2.5 ms: the integrator's and Simpson's error (order h^4), far below any modelling error.
+    # (Gravity turns potential into kinetic energy: the dissipated energy is 20-25 E_kin(0).)
+    assert abs(residual) < 1e-6 * dissipated, (residual, dissipated)
+
+
+@pytest.mark.parametrize("damped", [True, False])
+def test_restoring_and_damping_follow_aba_with_gravity(damped):
+    r = robot("falcon_bravo7_no_ee")
+    q0, v0 = start(r)
+    D = damping_matrix(r, q0) if damped else None
+    f = GravityAndDamping(r, D)
+    tau = joint_torque(r, q0)
+    force = (lambda t, q, v: tau(t, q, v) - D @ v) if damped else tau
+    h, duration = 0.005, 1.0
+    tr = simulate(r, f, q0, v0, duration, h, tau)
+    half = simulate(r, f, q0, v0, duration, h / 2, tau)
+    ref = reference_run(r, q0, v0, duration, h, force, gravity=True)
+    ref_half = reference_run(r, q0, v0, duration, h / 2, force, gravity=True)
+    estimate = (deviation(r.model, tr.q_pinocchio, tr.v_pinocchio, half.q_pinocchio[::2], half.v_pinocchio[::2])
+                + deviation(r.model, ref.q, ref.v, ref_half.q[::2], ref_half.v[::2])) * 16 / 15
+    found = deviation(r.model, tr.q_pinocchio, tr.v_pinocchio, ref.q, ref.v)
+    assert estimate < 1e-4                                        # far below the motion
+    assert found <= 2 * estimate + 1e-12, (found, estimate)       # 2: see test_simulate.py
+    # and gravity did act: without the restoring term the run is elsewhere
+    free = simulate(r, GravityAndDamping(r, D, gravity=False), q0, v0, duration, h, tau)
+    assert deviation(r.model, free.q_pinocchio, free.v_pinocchio, ref.q, ref.v) > 1e3 * estimate
+
+
+def test_energy_with_gravity_alone_is_kept_to_the_integrators_order():
+    # Measured drift ratio for h = 0.02 -> 0.01 s: 15.1.
+    r = robot("falcon_bravo7_no_ee")
+    f = GravityAndDamping(r, None)
+    q0, v0 = start(r)
+    drifts = []
+    for h in (0.02, 0.01):
+        tr = simulate(r, f, q0, v0, 1.0, h)
+        E = np.array([f.energy(q, v) for q, v in zip(tr.q, tr.v)])
+        drifts.append(np.max(np.abs(E - E[0])) / tr.kinetic_energy[0])
+    assert drifts[1] > 1e-12 and 10 < drifts[0] / drifts[1] < 22, drifts
