@@ -1,7 +1,7 @@
 """The damped and restoring paths of the forward dynamics, on a formulation object written
-here that has what the hydrodynamics issue adds to the protocol: ``restoring(q)`` (here
-Pinocchio's generalized gravity, on the left-hand side) and ``damping(q, v)`` (a constant
-positive-definite D, so ``D v`` is the force on the left).
+for the tests (``formulation_doubles.py``) that has what the hydrodynamics issue adds to the
+protocol: ``restoring(q)`` (Pinocchio's generalized gravity, on the left-hand side) and
+``damping(q, v)`` (a constant positive-definite D, so ``D v`` is the force on the left).
 
 References: the energy balance ``dE/dt = v^T tau - v^T D v`` with ``E = 1/2 v^T M v + U``
 (``U`` Pinocchio's ``computePotentialEnergy``), and Pinocchio's ``aba`` with gravity on and
@@ -15,46 +15,10 @@ import pinocchio as pin
 import pytest
 
 from conftest import robot
+from formulation_doubles import GravityAndDamping, damping_matrix
 from vmpin.simulation import reference_run, simulate
 from vmpin.simulation.compare import deviation
 from vmpin.state import with_base_rpy
-
-
-class GravityAndDamping:
-    """The body formulation plus ``restoring`` (gravity) and ``damping`` (constant D)."""
-
-    def __init__(self, r, D: np.ndarray | None, gravity: bool = True) -> None:
-        self.body = r.formulation("body")
-        self.name = "body+restoring+damping"
-        self.model = r.model                               # gravity 9.81 m/s^2 along -z
-        self.data = r.model.createData()
-        self.D = D
-        if not gravity:
-            self.restoring = None
-        if D is None:
-            self.damping = None
-
-    def __getattr__(self, name):
-        return getattr(self.body, name)
-
-    def restoring(self, q):
-        return pin.computeGeneralizedGravity(self.model, self.data, q).copy()
-
-    def damping(self, q, v):
-        return self.D
-
-    def energy(self, q, v):
-        return 0.5 * v @ self.body.inertia(q) @ v + pin.computePotentialEnergy(self.model, self.data, q)
-
-
-def damping_matrix(r, q0) -> np.ndarray:
-    """``D = 1.5 diag(M(q0))`` (each velocity alone would decay at 1.5 1/s: a 3 N m s joint
-    damper on a 1e-3 kg m^2 wrist would be a stiff 3000 1/s), with a surge-pitch coupling, SPD."""
-    d = 1.5 * np.diag(r.formulation("body").inertia(q0))
-    D = np.diag(d)
-    D[0, 4] = D[4, 0] = 0.3 * np.sqrt(d[0] * d[4])
-    assert np.linalg.eigvalsh(D)[0] > 0
-    return D
 
 
 def joint_torque(r, q0):

@@ -69,9 +69,10 @@ def simulate(robot: Any, formulation: Any, q0: Any, v0: Any, duration: float, dt
     if not step_tolerance > 0:
         raise VmpinError(f"step_tolerance must be positive, got {step_tolerance}")
     space = Coordinates(f, robot.model)
-    q = space.normalized(as_vector(q0, f.nq, "q0"))
+    q = as_vector(q0, f.nq, "q0")
     v = as_vector(v0, f.nv, "v0").copy()
     f.to_pinocchio(q, v)                                   # InvalidState for a bad quaternion, etc.
+    q = space.normalized(q)                                # round-off only, once checked
     torque, controller = _torque(tau, f)
     run = _Run(f, space, ForwardDynamics(f, max_condition=max_condition), torque, controller,
                Recorder(robot.name, f.name, integrator, dt, None if controller is None else controller.name))

@@ -1,0 +1,19 @@
+"""Controllers whose stability proofs use Property 1 and Property 2, for ``vmpin.simulate``.
+
+``base`` (the :class:`Controller` protocol, gains, the model terms, ``Mdot`` by central
+differences), ``desired`` (desired motions in Pinocchio's coordinates, mapped into a
+formulation's), ``slotine_li`` (:class:`SlotineLi`), ``pd_gravity`` (:class:`PDGravity`).
+"""
+
+from __future__ import annotations
+
+from .base import Controller, ModelTerms, gain
+from .desired import ScrewMotion, SetPoint, in_formulation, screw_motion
+from .pd_gravity import PDGravity
+from .slotine_li import SlotineLi
+
+#: Controllers by the name the CLI uses.
+CONTROLLERS = {"slotine-li": SlotineLi, "pd": PDGravity}
+
+__all__ = ["CONTROLLERS", "Controller", "ModelTerms", "PDGravity", "ScrewMotion", "SetPoint", "SlotineLi",
+           "gain", "in_formulation", "screw_motion"]

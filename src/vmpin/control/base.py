@@ -1,0 +1,96 @@
+"""What the controllers share: the protocol ``vmpin.simulate`` drives, gains, the model terms
+a controller cancels, and ``Mdot`` by central differences on the manifold.
+
+A controller is built on one formulation and works in its coordinates: ``torque(t, q, v)`` is
+the generalized force of the control law (called at every stage of the integrator), and
+``record(t, q, v)`` the numbers its stability proof is about (called once per step): the
+Lyapunov function ``V``, its derivative ``V_dot`` from the proof's formula, the term
+``skew_term`` that Property 2 makes vanish, and ``tracking_error``.
+"""
+
+from __future__ import annotations
+
+from typing import Any, Protocol, runtime_checkable
+
+import numpy as np
+
+from ..errors import VmpinError
+from ..simulation.coordinates import Coordinates
+
+
+@runtime_checkable
+class Controller(Protocol):
+    """The protocol of a controller for :func:`vmpin.simulate` (its ``tau=`` argument)."""
+
+    name: str
+    formulation: Any
+
+    def torque(self, t: float, q: np.ndarray, v: np.ndarray) -> np.ndarray: ...
+    def record(self, t: float, q: np.ndarray, v: np.ndarray) -> dict[str, float]: ...
+
+
+def gain(value: Any, n: int, what: str) -> np.ndarray:
+    """A symmetric positive-definite ``n x n`` gain from a number (``value I``), a vector
+    (diagonal) or a matrix; :class:`VmpinError` naming ``what`` otherwise."""
+    arr = np.asarray(value, dtype=float)
+    if arr.ndim == 0:
+        arr = float(arr) * np.eye(n)
+    elif arr.ndim == 1 and arr.shape == (n,):
+        arr = np.diag(arr)
+    if arr.shape != (n, n) or not np.all(np.isfinite(arr)):
+        raise VmpinError(f"gain {what} must be a number, {n} numbers or an {n} x {n} matrix of finite "
+                         f"numbers, got shape {np.shape(value)}")
+    if not np.allclose(arr, arr.T, rtol=1e-12, atol=0) or np.linalg.eigvalsh(0.5 * (arr + arr.T))[0] <= 0:
+        raise VmpinError(f"gain {what} must be symmetric positive definite")
+    return 0.5 * (arr + arr.T)
+
+
+class ModelTerms:
+    """``M``, ``C``, ``D``, ``g`` of one formulation as the control laws use them (``D`` and ``g``
+    are zero unless the formulation has ``damping`` / ``restoring``)."""
+
+    def __init__(self, formulation: Any, model: Any) -> None:
+        self.f = formulation
+        self.space = Coordinates(formulation, model)
+        self.damping = getattr(formulation, "damping", None)
+        self.restoring = getattr(formulation, "restoring", None)
+        self.relative_velocity = getattr(formulation, "relative_velocity", None)
+
+    def inertia(self, q: np.ndarray) -> np.ndarray:
+        return np.asarray(self.f.inertia(q), dtype=float)
+
+    def coriolis(self, q: np.ndarray, v: np.ndarray) -> np.ndarray:
+        return np.asarray(self.f.coriolis(q, v), dtype=float)
+
+    def damping_matrix(self, q: np.ndarray, v: np.ndarray) -> np.ndarray | None:
+        return None if self.damping is None else np.asarray(self.damping(q, v), dtype=float)
+
+    def current(self, q: np.ndarray, v: np.ndarray) -> np.ndarray | float:
+        """The fluid's velocity in these coordinates, ``v - v_r`` (0 without a current)."""
+        return 0.0 if self.relative_velocity is None else v - np.asarray(self.relative_velocity(q, v), dtype=float)
+
+    def gravity(self, q: np.ndarray) -> np.ndarray | float:
+        return 0.0 if self.restoring is None else np.asarray(self.restoring(q), dtype=float)
+
+    def inertia_rate(self, q: np.ndarray, v: np.ndarray) -> np.ndarray:
+        """``Mdot`` along ``v`` by central differences of ``M`` on the manifold:
+        ``(M(exp(h xi) q) - M(exp(-h xi) q)) / 2h``, ``xi`` the configuration tangent of ``v``;
+        ``h`` moves the fastest coordinate by 1e-5 (truncation ~ 1e-10, round-off ~ 1e-11 of |M|)."""
+        xi = self.space.tangent(q, v)
+        speed = float(np.max(np.abs(xi)))
+        if speed == 0.0:
+            return np.zeros((len(v), len(v)))
+        h = 1e-5 / speed
+        forward = self.inertia(self.space.step(q, xi, h))
+        backward = self.inertia(self.space.step(q, xi, -h))
+        return (forward - backward) / (2 * h)
+
+    def physical_error(self, q: np.ndarray, q_d: np.ndarray) -> float:
+        """``|pin.difference(q_pin, q_d_pin)|``: the distance on the manifold, the same measure in
+        every formulation (metres and radians together)."""
+        import pinocchio as pin
+
+        zero = np.zeros(self.f.nv)
+        q_pin, _ = self.f.to_pinocchio(q, zero)
+        qd_pin, _ = self.f.to_pinocchio(q_d, zero)
+        return float(np.linalg.norm(pin.difference(self.space.model, q_pin, qd_pin)))

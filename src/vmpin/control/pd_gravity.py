@@ -1,0 +1,68 @@
+"""The PD-plus-gravity set-point regulator (Takegaki and Arimoto, 1981), with buoyancy when
+the formulation's ``restoring`` has it:
+
+    tau = Kp e - Kd v + g(q),      e: the error towards q_d (tangent at q, formulation velocity)
+
+With ``V = 1/2 v^T M v + 1/2 e^T Kp e`` and the plant ``M v_dot + C v + D v_r + g = tau``,
+
+    V_dot = -v^T (Kd + D) v + 1/2 v^T (Mdot - 2C) v + e^T Kp (e_dot + v),
+
+where the last term is zero in a vector space (``e_dot = -v``) and of order ``|e|^2 |v|`` on
+SE(3). LaSalle's argument for ``q -> q_d`` needs the middle term to vanish. Textbooks cite
+Property 2 for it, but it is taken at the velocity itself, and ``v^T C(q, v) v = v^T (C v)`` is
+the same for every factorization with the right ``C v``: the term is zero by energy
+conservation even for newton-euler's non-skew C (tests). Slotine-Li, whose term is taken at
+``s != v``, is where Property 2 itself is needed. ``record`` gives ``V``, ``V_dot`` (this formula, ``Mdot`` by central
+differences), ``skew_term`` (the middle term), ``tracking_error`` (``|pin.difference|`` to
+the set-point), ``v_norm`` and ``tau_norm``. Without ``restoring`` the formulation is
+gravity-free and ``g = 0``.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+
+from .base import ModelTerms, gain
+
+
+class PDGravity:
+    """Regulation to the Pinocchio configuration ``q_d`` (``in_pinocchio=False``: the formulation's).
+
+    Without gains, ``Kp = rate^2 diag(M(q_d))`` and ``Kd = 2 rate diag(M(q_d))``: each coordinate
+    alone would be critically damped at ``rate`` 1/s.
+    """
+
+    name = "pd-gravity"
+
+    def __init__(self, robot: Any, formulation: Any, q_d: Any, *, Kp: Any = None, Kd: Any = None,
+                 rate: float = 2.0, in_pinocchio: bool = True) -> None:
+        self.formulation = robot.formulation(formulation) if isinstance(formulation, str) else formulation
+        f = self.formulation
+        self.terms = ModelTerms(f, robot.model)
+        if in_pinocchio:
+            q_d, _ = f.from_pinocchio(robot.state_space.check_q(q_d), None)
+        self.q_d = np.array(q_d, dtype=float)
+        scale = np.diag(self.terms.inertia(self.q_d))   # critically damped at ``rate`` per coordinate
+        self.Kp = gain(rate * rate * scale if Kp is None else Kp, f.nv, "Kp")
+        self.Kd = gain(2 * rate * scale if Kd is None else Kd, f.nv, "Kd")
+        self._zero = np.zeros(f.nv)
+
+    def torque(self, t: float, q: np.ndarray, v: np.ndarray) -> np.ndarray:
+        e, _ = self.terms.space.error(q, v, self.q_d, self._zero)
+        return self.Kp @ e - self.Kd @ v + self.terms.gravity(q)
+
+    def record(self, t: float, q: np.ndarray, v: np.ndarray) -> dict[str, float]:
+        terms = self.terms
+        e, e_dot = terms.space.error(q, v, self.q_d, self._zero)
+        M, C = terms.inertia(q), terms.coriolis(q, v)
+        skew = 0.5 * v @ (terms.inertia_rate(q, v) - 2 * C) @ v
+        dissipation = v @ self.Kd @ v
+        D = terms.damping_matrix(q, v)
+        if D is not None:
+            dissipation += v @ D @ (v - terms.current(q, v))
+        return {"V": 0.5 * v @ M @ v + 0.5 * e @ self.Kp @ e,
+                "V_dot": -dissipation + skew + e @ self.Kp @ (e_dot + v), "skew_term": skew,
+                "tracking_error": terms.physical_error(q, self.q_d), "v_norm": float(np.linalg.norm(v)),
+                "tau_norm": float(np.linalg.norm(self.torque(t, q, v)))}

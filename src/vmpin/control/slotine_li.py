@@ -1,0 +1,88 @@
+"""The Slotine-Li passivity-based tracking controller (Slotine and Li, IJRR 6(3), 1987),
+from any formulation's M and C.
+
+    v_r = v_d + Lambda e,   a_r = a_d + Lambda e_dot,   s = v - v_r,
+    tau = M a_r + C(q, v) v_r + D (v_r - v_c) + g(q) - K s
+
+``e`` is the error towards ``q_d`` on the manifold (``pin.difference`` for Pinocchio
+coordinates, the coordinate difference for euler-zyx; ``coordinates.py``) with its exact
+derivative, so ``a_r`` is exactly ``d/dt v_r``. The plant ``M v_dot + C v + D v_r + g = tau``
+then gives ``M s_dot = -(C + D + K) s`` and, with ``V = 1/2 s^T M s``,
+
+    V_dot = -s^T (K + D) s + 1/2 s^T (Mdot - 2C) s.
+
+The proof of ``s -> 0`` needs the last term to vanish (Property 2: ``Mdot - 2C`` skew) and
+``d1 |s|^2 <= 2V <= d2 |s|^2`` (Property 1). ``record`` gives ``V``, ``V_dot`` from this
+formula with ``Mdot`` by central differences of M (``base.py``), ``skew_term`` (the last
+term), ``tracking_error`` (``|pin.difference|`` of the Pinocchio configurations), ``s_norm``
+and ``tau_norm``.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+
+from .base import ModelTerms, gain
+from .desired import Desired, in_formulation
+
+
+class SlotineLi:
+    """Slotine-Li tracking of ``desired`` (Pinocchio coordinates unless ``in_pinocchio=False``).
+
+    ``Lambda`` (1/s) and ``K`` are gains (a number, a diagonal or a matrix); without ``K``,
+    ``K = rate diag(M(q_d(0)))``: ``s`` decays at about ``rate`` 1/s in every coordinate
+    whatever its units and inertia (a scalar K on a 400 kg vehicle with a 1 g wrist inertia
+    is either too weak for the vehicle or too stiff for the step).
+    """
+
+    name = "slotine-li"
+
+    def __init__(self, robot: Any, formulation: Any, desired: Desired, *, Lambda: Any = 1.0, K: Any = None,
+                 rate: float = 5.0, in_pinocchio: bool = True) -> None:
+        self.formulation = robot.formulation(formulation) if isinstance(formulation, str) else formulation
+        f = self.formulation
+        self.terms = ModelTerms(f, robot.model)
+        self.desired = in_formulation(f, desired) if in_pinocchio else desired
+        self.Lambda = gain(Lambda, f.nv, "Lambda")
+        if K is None:                       # rate (1/s) in every coordinate: K = rate diag(M(q_d(0)))
+            K = rate * np.diag(self.terms.inertia(self.desired(0.0)[0]))
+        self.K = gain(K, f.nv, "K")
+
+    def reference(self, t: float, q: np.ndarray, v: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """``(v_r, a_r, q_d)`` at a state."""
+        q_d, v_d, a_d = self.desired(t)
+        e, e_dot = self.terms.space.error(q, v, q_d, v_d)
+        return v_d + self.Lambda @ e, a_d + self.Lambda @ e_dot, q_d
+
+    def feedforward(self, t: float, q: np.ndarray, v: np.ndarray) -> np.ndarray:
+        """``M a_r + C(q, v) v_r (+ D (v_r - v_c) + g)``: what Pinocchio's passivity RNEA computes."""
+        v_r, a_r, _ = self.reference(t, q, v)
+        return self._feedforward(q, v, v_r, a_r)
+
+    def torque(self, t: float, q: np.ndarray, v: np.ndarray) -> np.ndarray:
+        v_r, a_r, _ = self.reference(t, q, v)
+        return self._feedforward(q, v, v_r, a_r) - self.K @ (v - v_r)
+
+    def _feedforward(self, q: np.ndarray, v: np.ndarray, v_r: np.ndarray, a_r: np.ndarray) -> np.ndarray:
+        terms = self.terms
+        out = terms.inertia(q) @ a_r + terms.coriolis(q, v) @ v_r + terms.gravity(q)
+        D = terms.damping_matrix(q, v)
+        if D is not None:
+            out = out + D @ (v_r - terms.current(q, v))
+        return out
+
+    def record(self, t: float, q: np.ndarray, v: np.ndarray) -> dict[str, float]:
+        v_r, _, q_d = self.reference(t, q, v)
+        terms = self.terms
+        s = v - v_r
+        M, C = terms.inertia(q), terms.coriolis(q, v)
+        skew = 0.5 * s @ (terms.inertia_rate(q, v) - 2 * C) @ s
+        dissipation = s @ self.K @ s
+        D = terms.damping_matrix(q, v)
+        if D is not None:
+            dissipation += s @ D @ s
+        return {"V": 0.5 * s @ M @ s, "V_dot": -dissipation + skew, "skew_term": skew,
+                "tracking_error": terms.physical_error(q, q_d), "s_norm": float(np.linalg.norm(s)),
+                "tau_norm": float(np.linalg.norm(self.torque(t, q, v)))}
