@@ -17,6 +17,7 @@ from .errors import (
     SingularConfiguration,
     SingularInertia,
     SingularInertiaWarning,
+    StepTooLarge,
     UnknownFormulation,
     VmpinError,
     ViewerError,
@@ -26,6 +27,7 @@ from .robot import Robot
 from .loading import load
 from .mount import mount
 from .checks import Report, check
+from .simulation import Trajectory, simulate
 
 __version__ = "0.1.0"
 
@@ -45,6 +47,8 @@ __all__ = sorted([
     "SingularConfiguration",
     "SingularInertia",
     "SingularInertiaWarning",
+    "StepTooLarge",
+    "Trajectory",
     "UnknownFormulation",
     "UserFormulation",
     "ViewerError",
@@ -53,4 +57,5 @@ __all__ = sorted([
     "check",
     "load",
     "mount",
+    "simulate",
 ])

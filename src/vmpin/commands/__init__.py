@@ -14,6 +14,7 @@ COMMANDS = {
     "check": "check Property 1 (bounded M) and Property 2 (skew Mdot - 2C) per formulation",
     "bench": "time every formulation beside the raw Pinocchio calls",
     "view": "show a robot and its singular configurations in a browser (meshcat)",
+    "simulate": "simulate in a formulation's coordinates, with a passivity-based controller if asked",
 }
 
 

@@ -12,10 +12,11 @@ SE(3). LaSalle's argument for ``q -> q_d`` needs the middle term to vanish. Text
 Property 2 for it, but it is taken at the velocity itself, and ``v^T C(q, v) v = v^T (C v)`` is
 the same for every factorization with the right ``C v``: the term is zero by energy
 conservation even for newton-euler's non-skew C (tests). Slotine-Li, whose term is taken at
-``s != v``, is where Property 2 itself is needed. ``record`` gives ``V``, ``V_dot`` (this formula, ``Mdot`` by central
-differences), ``skew_term`` (the middle term), ``tracking_error`` (``|pin.difference|`` to
-the set-point), ``v_norm`` and ``tau_norm``. Without ``restoring`` the formulation is
-gravity-free and ``g = 0``.
+``s != v``, is where Property 2 itself is needed.
+
+``record`` gives ``V``, ``V_dot`` (this formula, ``Mdot`` by central differences),
+``skew_term`` (the middle term), ``tracking_error`` (``|pin.difference|`` to the set-point),
+``v_norm`` and ``tau_norm``. Without ``restoring`` the formulation is gravity-free and ``g = 0``.
 """
 
 from __future__ import annotations
