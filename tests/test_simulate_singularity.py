@@ -54,10 +54,11 @@ def accuracy(r, q0, v0, duration, h, formulation=None):
 def crossing_time(r: vmpin.Robot, q0, v0) -> float:
     """When the loop's rotation angle about y reaches pi/2, from a fine aba reference run
     (planar motion: R = Ry(theta), theta = atan2(R02, R00), interpolated with theta_dot = v[4])."""
-    ref = reference_run(r, q0, v0, 1.0, 1e-3)
+    ref = reference_run(r, q0, v0, 3.0, 1e-3)
     theta = np.unwrap([np.arctan2(pin.Quaternion(q[3:7]).matrix()[0, 2], pin.Quaternion(q[3:7]).matrix()[0, 0])
                        for q in ref.q])
     k = int(np.argmax(theta > np.pi / 2))
+    assert k > 0, "the loop does not reach pi/2 within 3 s"
     return float(ref.t[k - 1] + (np.pi / 2 - theta[k - 1]) / ref.v[k - 1, 4])
 
 

@@ -50,11 +50,12 @@ class ScrewMotion:
         return pin.integrate(self.model, self.q_c, xi), v, a
 
 
-def screw_motion(robot: Any, q_c: Any = None, *, base_twist: Any = (0.0, 0.0, 0.0, 0.0, 0.3, 0.0),
+def screw_motion(robot: Any, q_c: Any = None, *, base_twist: Any = (0.2, 0.0, 0.1, 0.1, 0.3, 0.2),
                  omega: float = 1.0, joint_amplitude: float | Any = 0.3, joint_omega: float | Any = 1.5,
                  seed: int = 0) -> ScrewMotion:
-    """A :class:`ScrewMotion` of ``robot`` about ``q_c`` (default: neutral): the vehicle pitching
-    by ``+-0.3`` rad (``base_twist``, body frame), joint ``j`` by ``joint_amplitude`` at
+    """A :class:`ScrewMotion` of ``robot`` about ``q_c`` (default: neutral): the vehicle along
+    ``sin(omega t) base_twist`` (body frame, [linear; angular]; default surging 0.2 m, heaving
+    0.1 m, rolling 0.1, pitching 0.3, yawing 0.2 rad), joint ``j`` by ``joint_amplitude`` at
     ``joint_omega`` rad/s with a phase drawn from ``seed``."""
     model = robot.model
     q_c = pin.neutral(model) if q_c is None else robot.state_space.check_q(q_c)
