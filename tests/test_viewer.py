@@ -328,7 +328,7 @@ def test_states_file(tmp_path):
     assert len(load_states(robot, _write(tmp_path, q.tolist())).qs) == 1       # one vector: one state
     bad_quaternion = q.copy()
     bad_quaternion[3:7] = [0, 0, 0, 2]
-    for content, message in [("[1, 2", "not JSON"), ([], "non-empty list"), ({"q": 1}, "got dict"),
+    for content, message in [("[1, 2", "not JSON"), ([], "non-empty list"), ({"q": 1}, "a trajectory object needs the key"),
                              ([q.tolist()[:-1]], r"state 0 must have shape \(13,\)"),
                              ([[1, "x"]], "state 0 must be a list of 13 numbers"),
                              ([bad_quaternion.tolist()], "norm 2")]:
@@ -496,3 +496,78 @@ def test_cli_momenta_static_page(tmp_path):
     assert main(["view", BUNDLED, "--momenta", "--momenta-angular", "--static", str(out)]) == ExitCode.OK
     paths = _momentum_paths(out.read_text())
     assert any("/momenta/linear/" in p for p in paths) and any("/momenta/angular/" in p for p in paths)
+
+
+# --- a simulated run (vmpin simulate --trajectory) ------------------------------------------
+@pytest.fixture(scope="module")
+def tumbling_run(tmp_path_factory) -> Path:
+    """uvms_rov_arm6 pitching at 1 rad/s for 3 s (body, 301 states), written as vmpin simulate does."""
+    robot = vmpin.load(BUNDLED)
+    v0 = np.zeros(robot.nv)
+    v0[4], v0[6:] = 1.0, 0.3
+    path = tmp_path_factory.mktemp("run") / "tumble.json"
+    vmpin.simulate(robot, "body", pin.neutral(robot.model), v0, 3.0, 0.01).save(path)
+    return path
+
+
+def test_simulated_run_file_becomes_frames_in_real_time(tumbling_run):
+    robot = vmpin.load(BUNDLED)
+    frames = load_states(robot, tumbling_run)
+    raw = json.loads(tumbling_run.read_text())
+    assert len(raw["t"]) == 301 and len(frames.qs) == 120
+    np.testing.assert_array_equal(frames.qs[0], raw["q"][0])
+    np.testing.assert_array_equal(frames.qs[-1], raw["q"][-1])            # the last state is kept
+    assert frames.labels[0].startswith("body t = 0.000 s") and "t = 3.000 s" in frames.labels[-1]
+    # real time at the viewer's 8 frames per second, the last state held 2 s
+    assert sum(frames.durations[:-1]) == pytest.approx(3.0 * 8.0) and frames.durations[-1] == 16.0
+    assert frames.vs is not None and len(frames.vs) == 120                 # momenta use the run's v
+
+
+def test_simulated_run_with_a_controller_labels_v_and_the_error(tmp_path):
+    from vmpin.control import PDGravity
+
+    robot = vmpin.load(BUNDLED)
+    q0 = pin.neutral(robot.model)
+    q0[7:] = 0.3
+    path = tmp_path / "pd.json"
+    vmpin.simulate(robot, "body", q0, np.zeros(robot.nv), 0.2, 0.004,
+                   PDGravity(robot, "body", pin.neutral(robot.model))).save(path)
+    labels = load_states(robot, path).labels
+    assert "V " in labels[0] and "error " in labels[0]
+    raw = json.loads(path.read_text())
+    raw["t"] = raw["t"][:-1]
+    path.write_text(json.dumps(raw))
+    with pytest.raises(InvalidState, match="'q' must be"):
+        load_states(robot, path)
+
+
+def test_static_page_of_a_simulated_run_animates_every_frame(tumbling_run, tmp_path):
+    out = tmp_path / "page.html"
+    assert main(["view", BUNDLED, "--animate", str(tumbling_run), "--static", str(out)]) == ExitCode.OK
+    page = out.read_text()
+    commands = _commands(page)
+    animations = [c for c in commands if c["type"] == "set_animation"]
+    clips = {a["path"]: a["clip"] for a in animations[0]["animations"]}
+    robot = [p for p in clips if "/vmpin/robot/visuals/" in p]
+    track = {t["name"]: t for t in clips[robot[0]]["tracks"]}
+    assert len(track[".quaternion"]["keys"]) == 120
+    drawn = {c["object"]["textures"][0]["text"] for c in commands
+             if c["type"] == "set_object" and c["object"].get("textures")}
+    assert "sigma_min(M)" in drawn and any(t.startswith("body t = 1.") for t in drawn)
+    assert "tumble.json (body)" in " ".join(drawn)
+
+
+@pytest.mark.browser
+def test_browser_plays_the_simulated_run(shots, tumbling_run, tmp_path):
+    with view(BUNDLED, animate=tumbling_run) as viewer:
+        page = tmp_path / "run.html"
+        viewer.save_static(page)
+    early = browser.screenshot(page.as_uri(), tmp_path / "early.png", budget_ms=500)
+    late = browser.screenshot(page.as_uri(), tmp_path / "late.png", budget_ms=2500)
+    hidden = shots["images"][f"{BUNDLED}-hidden"]
+    colours = shots["colours"][(BUNDLED, "auto")]
+    for image in (early, late):
+        assert browser.robot_pixels(image, hidden, colours) >= 1000
+    # the vehicle pitches 1 rad/s: between 0.5 s and 2.5 s the drawing moves
+    moved = np.count_nonzero(np.abs(early - late).sum(axis=2) > 0.2)
+    assert moved > 500, f"only {moved} pixels changed between 0.5 s and 2.5 s of the run"

@@ -21,8 +21,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         help="show sigma_min(M) and cond(M) of this formulation (repeatable; "
                              "default: euler-zyx and body)")
     parser.add_argument("--animate", metavar="pitch-sweep|random|FILE.json",
-                        help="pitch the vehicle through +-pi/2, random states, or a JSON list of "
-                             "Pinocchio q vectors")
+                        help="pitch the vehicle through +-pi/2, random states, or a JSON file: a list of "
+                             "Pinocchio q vectors, or a run written by vmpin simulate --trajectory")
     parser.add_argument("--frames", type=int, metavar="N", help="frames of pitch-sweep or random")
     parser.add_argument("--seed", type=int, default=0,
                         help="seed of --animate random and of the --momenta velocity")

@@ -10,7 +10,8 @@ its shaft's and head's nodes the length, so an animation moves all three.
 
 Velocities: the pitch sweep turns the base about its pitch axis (the body y axis, roll =
 yaw = 0) at the sweep's own mean pitch rate (its pitch span over its duration) with the
-joints still; every other state or trajectory uses one seeded random velocity
+joints still; a simulated run (``vmpin simulate --trajectory``) uses its own velocities; every
+other state or trajectory uses one seeded random velocity
 (``normal(0, 1)`` per component, ``numpy.random.default_rng(seed)``) unless one is given.
 """
 
@@ -75,6 +76,8 @@ def velocities(robot: Robot, trajectory: Trajectory | None, v: np.ndarray | None
         v = robot.state_space.check_v(v)
     if trajectory is None:
         return [v if v is not None else np.random.default_rng(seed).normal(size=robot.nv)]
+    if v is None and trajectory.vs is not None:         # a simulated run: its own velocities
+        return list(trajectory.vs)
     if v is None and trajectory.name == "pitch-sweep" and robot.has_free_flyer:
         pitches = [base_rpy(q)[1] for q in trajectory.qs]
         seconds = max(sum(trajectory.durations[:-1]) / fps, 1e-9)

@@ -1,10 +1,12 @@
 """The states a viewer plays: a pitch sweep through the Euler-angle singularity, random
-states, q vectors from a JSON file, or a :class:`Trajectory` given as is."""
+states, a JSON file (a list of q vectors, or the object ``vmpin simulate --trajectory`` writes),
+or a :class:`Trajectory` given as is."""
 
 from __future__ import annotations
 
 import json
 import os
+import warnings
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import TYPE_CHECKING
@@ -19,16 +21,24 @@ if TYPE_CHECKING:
     from ..robot import Robot
 
 ANIMATIONS = ("pitch-sweep", "random")
+#: Frames shown of a simulated run (evenly in time, the last one kept): the panel draws a text
+#: per distinct number, so frames cost page size.
+MAX_FRAMES = 120
+#: ``Viewer.animate``'s default frame rate: durations of a simulated run are its seconds times it,
+#: so it plays in real time.
+REAL_TIME_FPS = 8.0
 
 
 @dataclass
 class Trajectory:
-    """Pinocchio configurations to show, with a label per frame and seconds per frame."""
+    """Pinocchio configurations to show, with a label per frame and seconds per frame (and the
+    Pinocchio velocities, for the momentum arrows, when the states come from a simulation)."""
 
     name: str
     qs: list[np.ndarray]
     labels: list[str]
     durations: list[float] = field(default_factory=list)
+    vs: list[np.ndarray] | None = None
 
     def __post_init__(self) -> None:
         if not self.durations:
@@ -71,7 +81,8 @@ def random_states(robot: Robot, frames: int = 20, seed: int = 0) -> Trajectory:
 
 
 def load_states(robot: Robot, path: str | os.PathLike) -> Trajectory:
-    """Configurations from a JSON file: a list of Pinocchio ``q`` vectors (or one vector)."""
+    """Configurations from a JSON file: a list of Pinocchio ``q`` vectors (or one vector), or a
+    simulated run's object (:func:`simulated_run`)."""
     where = os.fspath(path)
     try:
         with open(where, encoding="utf-8") as f:
@@ -80,6 +91,8 @@ def load_states(robot: Robot, path: str | os.PathLike) -> Trajectory:
         raise InvalidState(f"{where}: cannot read states: {exc.strerror or exc}") from None
     except (json.JSONDecodeError, UnicodeDecodeError) as exc:
         raise InvalidState(f"{where}: not JSON: {exc}") from None
+    if isinstance(raw, dict):
+        return simulated_run(robot, raw, where)
     if isinstance(raw, list) and raw and all(isinstance(x, (int, float)) and not isinstance(x, bool)
                                              for x in raw):
         raw = [raw]
@@ -102,6 +115,38 @@ def load_states(robot: Robot, path: str | os.PathLike) -> Trajectory:
                       [2.0] * len(qs))
 
 
+def simulated_run(robot: Robot, raw: dict, where: str) -> Trajectory:
+    """The frames of a ``vmpin simulate`` trajectory object: at most :data:`MAX_FRAMES` states,
+    evenly in time, played in real time, each labelled with its time (and ``V`` and the tracking
+    error when a controller ran); the panel adds sigma_min and cond of each formulation."""
+    from ..simulation.trajectory import Trajectory as Run
+
+    run = Run.from_dict(raw, where)
+    if run.model != robot.name:
+        warnings.warn(f"{where}: a run of '{run.model}' shown on '{robot.name}'", stacklevel=3)
+    n = len(run)
+    keep = np.unique(np.round(np.linspace(0, n - 1, min(n, MAX_FRAMES))).astype(int))
+    qs, vs, labels = [], [], []
+    for k in keep:
+        try:
+            qs.append(robot.state_space.check_q(run.q_pinocchio[k], what=f"state {k}"))
+            vs.append(robot.state_space.check_v(run.v_pinocchio[k], what=f"state {k}: v"))
+        except InvalidState as exc:
+            raise InvalidState(f"{where}: {exc}", what=exc.what, index=exc.index, value=exc.value,
+                               joint=exc.joint) from None
+        label = f"{run.formulation} t = {run.t[k]:.3f} s"
+        if run.V is not None:
+            label += f"  V {run.V[k]:.3g}"
+        if run.tracking_error is not None:
+            label += f"  error {run.tracking_error[k]:.3g}"
+        labels.append(label)
+    if run.stopped:
+        labels[-1] += f"  stopped: {run.stopped.split(':')[0]}"
+    gaps = np.diff(run.t[keep]) * REAL_TIME_FPS
+    durations = [max(float(g), 1e-3) for g in gaps] + [2.0 * REAL_TIME_FPS]   # hold the last state 2 s
+    return Trajectory(f"{Path(where).name} ({run.formulation})", qs, labels, durations, vs)
+
+
 def trajectory(robot: Robot, what: str | os.PathLike | Trajectory, q: np.ndarray, frames: int | None,
                seed: int) -> Trajectory:
     """What :meth:`Viewer.animate <vmpin.viewer.Viewer.animate>` plays: ``"pitch-sweep"`` (from
@@ -114,7 +159,7 @@ def trajectory(robot: Robot, what: str | os.PathLike | Trajectory, q: np.ndarray
                               f"as states, got {n} states, {len(what.labels)} labels, "
                               f"{len(what.durations)} durations")
         qs = [robot.state_space.check_q(q_k, f"state {k}") for k, q_k in enumerate(what.qs)]
-        return Trajectory(what.name, qs, list(what.labels), list(what.durations))
+        return Trajectory(what.name, qs, list(what.labels), list(what.durations), what.vs)
     if what == "pitch-sweep":
         return pitch_sweep(robot, q, frames or 61)
     if what == "random":
