@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+from pathlib import Path
 
 import numpy as np
 import pinocchio as pin
@@ -131,3 +132,41 @@ def test_top_level_exports():
     assert issubclass(vmpin.StepTooLarge, vmpin.VmpinError)
     import vmpin.simulation.run as run_module                  # the package is not shadowed
     assert run_module.simulate is simulate
+
+
+class NaNAfter:
+    """A plain formulation object (the protocol, no vmpin base class) whose M turns NaN once
+    the vehicle has moved 5 cm: a user's M that breaks mid-run."""
+
+    def __init__(self, r):
+        self.body = r.formulation("body")
+        self.name = "breaks"
+
+    def __getattr__(self, name):
+        return getattr(self.body, name)
+
+    def inertia(self, q):
+        M = self.body.inertia(q)
+        return M * np.nan if q[0] > 0.05 else M
+
+
+def test_a_nan_in_m_mid_run_stops_the_run_with_the_state():
+    r = robot("falcon_bravo7_no_ee")
+    v = np.zeros(12)
+    v[0] = 1.0                                                   # surge at 1 m/s
+    with pytest.raises(vmpin.SingularConfiguration, match="breaks: M is not finite at t = 0.0.*non-finite") as caught:
+        simulate(r, NaNAfter(r), pin.neutral(r.model), v, 0.2, 0.01)
+    exc = caught.value                                           # at the stage that met it
+    assert 0.05 < exc.time < 0.07 and exc.q[0] > 0.05
+    assert len(exc.trajectory) == 6 and np.all(np.isfinite(exc.trajectory.sigma_min))
+
+
+def test_a_singular_m_at_the_start_is_refused():
+    import warnings
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")                          # the loader warns about it too
+        r = vmpin.load(str(Path(__file__).parent / "data" / "bad" / "massless_arm.urdf"))
+    with pytest.raises(vmpin.SingularConfiguration, match="at t = 0 s") as caught:
+        simulate(r, "body", pin.neutral(r.model), np.zeros(r.nv), 0.02, 0.01)
+    assert caught.value.time == 0.0 and caught.value.trajectory is None

@@ -18,6 +18,7 @@ their singular sets).
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from typing import Any
 
@@ -74,38 +75,45 @@ class ForwardDynamics:
 
     def solve(self, M: np.ndarray, rhs: np.ndarray, q: np.ndarray, v: np.ndarray) -> np.ndarray:
         """``M^-1 rhs`` through the Jacobi-scaled Cholesky factor, refusing a singular M."""
-        diag = np.diag(M)
-        if not (np.all(np.isfinite(M)) and np.all(np.isfinite(rhs))):
-            what = "M" if not np.all(np.isfinite(M)) else "tau - C v - D v_r - g"
-            raise self._singular(f"{what} is not finite", M, q, v)
-        if np.any(diag <= 0):
+        diag = M.diagonal()
+        if not math.isfinite(float(M.sum()) + float(rhs.sum())):      # a finite sum: all finite
+            if not (np.all(np.isfinite(M)) and np.all(np.isfinite(rhs))):
+                what = "M" if not np.all(np.isfinite(M)) else "tau - C v - D v_r - g"
+                raise self._singular(f"{what} is not finite", M, q, v)
+        if diag.min() <= 0:
             raise self._singular(f"M has a non-positive diagonal entry {float(diag.min()):.3g}", M, q, v)
         w = 1.0 / np.sqrt(diag)
-        S = M * w[:, None] * w[None, :]
+        S = M * np.outer(w, w)
         try:
             L = np.linalg.cholesky(S)
         except np.linalg.LinAlgError:
             raise self._singular("M is not positive definite (Cholesky failed)", M, q, v) from None
-        pivots = np.diag(L)
+        pivots = L.diagonal()
         # The Cholesky pivots L_ii^2 lie between the extreme eigenvalues of S (interlacing):
-        # their ratio is a lower bound of cond(S), exact enough to refuse where it is large.
+        # their ratio is a lower bound of cond(S), exact enough to refuse where it is large
+        # (the exact condition is checked at every step, ``run.py``).
         if (pivots.max() / pivots.min()) ** 2 > self.max_condition:
             raise self._singular("M is singular to working precision", M, q, v)
         return w * np.linalg.solve(S, w * rhs)
 
     def numbers(self, M: np.ndarray) -> Numbers:
         """``sigma_min(M)``, ``cond(M)`` and the condition of the Jacobi-scaled M (one state)."""
+        if not np.all(np.isfinite(M)):
+            return Numbers(float("nan"), float("inf"), float("inf"))
         eig = np.linalg.eigvalsh(M)
-        w = 1.0 / np.sqrt(np.abs(np.diag(M)))
-        scaled = np.linalg.eigvalsh(M * w[:, None] * w[None, :])
-        return Numbers(float(eig[0]), _ratio(eig), _ratio(scaled))
+        diag = M.diagonal()
+        if diag.min() <= 0:
+            return Numbers(float(eig[0]), _ratio(eig), float("inf"))
+        w = 1.0 / np.sqrt(diag)
+        return Numbers(float(eig[0]), _ratio(eig), _ratio(np.linalg.eigvalsh(M * np.outer(w, w))))
 
     def _singular(self, reason: str, M: np.ndarray, q: np.ndarray, v: np.ndarray) -> SingularConfiguration:
-        numbers = self.numbers(M) if np.all(np.isfinite(M)) else Numbers(np.nan, np.inf, np.inf)
+        numbers = self.numbers(M)
+        hint = ("the formulation returned a non-finite value" if "not finite" in reason else
+                "the coordinates are singular here or the model has no inertia behind a joint")
         return SingularConfiguration(
             f"{self.f.name}: {reason} at t = {self.time:.6g} s (sigma_min(M) = {numbers.sigma_min:.3g}, "
-            f"condition of the Jacobi-scaled M {numbers.scaled_cond:.3g}, limit {self.max_condition:.3g}): "
-            "the coordinates are singular here or the model has no inertia behind a joint",
+            f"condition of the Jacobi-scaled M {numbers.scaled_cond:.3g}, limit {self.max_condition:.3g}): {hint}",
             time=self.time, q=np.array(q, dtype=float), v=np.array(v, dtype=float),
             sigma_min=numbers.sigma_min, condition=numbers.scaled_cond)
 

@@ -1,0 +1,191 @@
+"""Simulation steps per second for each formulation, beside MuJoCo's ``mj_step`` and a loop of
+Pinocchio's ``aba`` + ``integrate`` on the same model, and a controller's per-step cost beside
+``pin.rnea``; ratios from one interleaved run (every candidate once per round, medians over rounds).
+
+    python benchmarks/sim_bench.py [MODEL ...]     # writes benchmarks/results/sim_bench.{json,md}
+
+Candidates, all torque-free with gravity off from the same seeded state (dt = 2 ms):
+
+- ``vmpin.simulate`` (rk4 and semi-implicit Euler) in each formulation, end to end as a user
+  runs it: the guarded solve, the step-error estimate, and the per-step record (sigma_min and
+  cond of M, the Pinocchio state);
+- ``aba + integrate``: a Python loop of ``pin.aba`` and ``pin.integrate`` (semi-implicit Euler);
+- ``aba RKMK4``: vmpin's reference run (four ``aba``, ``dIntegrate`` solves, per step);
+- MuJoCo ``mj_step`` with its RK4 and its Euler integrator, on the same URDF read by MuJoCo's
+  own parser (``MjSpec.from_string``, visuals and collisions stripped, a free joint added to the
+  root body, gravity 0; the state mapped as in ``vmpin/bench/peers/mujoco.py``).
+
+Reported, never asserted (tests never assert times).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import statistics
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+import pinocchio as pin
+
+import vmpin
+from vmpin.bench.machine import machine
+from vmpin.control import PDGravity, SlotineLi, screw_motion
+from vmpin.simulation import reference_run, simulate
+from vmpin.state import base_rotation
+
+RESULTS = Path(__file__).resolve().parent / "results"
+DT = 0.002
+
+
+def mujoco_stepper(robot: vmpin.Robot, q: np.ndarray, v: np.ndarray, integrator: str):
+    import mujoco
+
+    from vmpin.bench.peers.common import joint_coordinates, urdf_text
+
+    spec = mujoco.MjSpec.from_string(urdf_text(robot))
+    spec.worldbody.first_body().add_freejoint()
+    m = spec.compile()
+    m.opt.gravity[:] = 0.0
+    m.opt.timestep = DT
+    m.opt.integrator = getattr(mujoco.mjtIntegrator, integrator)
+    d = mujoco.MjData(m)
+    names, angles = joint_coordinates(robot)
+    qadr = [m.jnt_qposadr[mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_JOINT, n)] for n in names]
+    dadr = [m.jnt_dofadr[mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_JOINT, n)] for n in names]
+    qpos, qvel = np.zeros(m.nq), np.zeros(m.nv)
+    qpos[:3], qpos[3:7] = q[:3], [q[6], q[3], q[4], q[5]]
+    qpos[qadr] = angles(q)
+    qvel[:3], qvel[3:6] = base_rotation(q) @ v[:3], v[3:6]
+    qvel[dadr] = v[6:]
+
+    def run(n: int) -> None:
+        d.qpos[:], d.qvel[:] = qpos, qvel
+        for _ in range(n):
+            mujoco.mj_step(m, d)
+
+    return run
+
+
+def aba_loop(robot: vmpin.Robot, q0: np.ndarray, v0: np.ndarray):
+    model = robot.model.copy()
+    model.gravity.setZero()
+    data = model.createData()
+    zero = np.zeros(model.nv)
+
+    def run(n: int) -> None:
+        q, v = q0.copy(), v0.copy()
+        for _ in range(n):
+            v = v + DT * pin.aba(model, data, q, v, zero)
+            q = pin.integrate(model, q, DT * v)
+
+    return run
+
+
+def candidates(robot: vmpin.Robot, q0: np.ndarray, v0: np.ndarray) -> dict:
+    out = {}
+    for name in robot.formulations():
+        f = robot.formulation(name)
+        qf, vf = f.from_pinocchio(q0, v0)
+        out[f"vmpin {name} rk4"] = (lambda n, f=f, qf=qf, vf=vf: simulate(robot, f, qf, vf, n * DT, DT))
+    body = robot.formulation("body")
+    out["vmpin body semi-implicit-euler"] = lambda n: simulate(robot, body, q0, v0, n * DT, DT,
+                                                               integrator="semi-implicit-euler")
+    out["aba + integrate (Euler)"] = aba_loop(robot, q0, v0)
+    out["aba RKMK4 (vmpin reference)"] = lambda n: reference_run(robot, q0, v0, n * DT, DT)
+    try:
+        out["MuJoCo mj_step RK4"] = mujoco_stepper(robot, q0, v0, "mjINT_RK4")
+        out["MuJoCo mj_step Euler"] = mujoco_stepper(robot, q0, v0, "mjINT_EULER")
+    except (ImportError, ValueError) as exc:
+        print(f"{robot.name}: no MuJoCo ({exc})", file=sys.stderr)
+    return out
+
+
+def per_call(fn, calls: int) -> float:
+    start = time.perf_counter()
+    for _ in range(calls):
+        fn()
+    return (time.perf_counter() - start) / calls
+
+
+def controller_costs(robot: vmpin.Robot, q: np.ndarray, v: np.ndarray, rounds: int) -> dict:
+    model = robot.model.copy()
+    model.gravity.setZero()
+    data = model.createData()
+    zero = np.zeros(robot.nv)
+    slotine = SlotineLi(robot, "body", screw_motion(robot), rate=5.0)
+    pd = PDGravity(robot, "body", pin.neutral(robot.model))
+    calls = {"pin.rnea": lambda: pin.rnea(model, data, q, v, zero),
+             "slotine-li torque": lambda: slotine.torque(0.1, q, v),
+             "slotine-li record": lambda: slotine.record(0.1, q, v),
+             "pd-gravity torque": lambda: pd.torque(0.1, q, v)}
+    times = {k: [] for k in calls}
+    for _ in range(rounds):
+        for k, fn in calls.items():
+            times[k].append(per_call(fn, 200))
+    base = statistics.median(times["pin.rnea"])
+    return {k: {"median_us": 1e6 * statistics.median(t), "ratio_to_rnea": statistics.median(t) / base}
+            for k, t in times.items()}
+
+
+def bench_model(name: str, steps: int, rounds: int) -> dict:
+    robot = vmpin.load(name)
+    rng = np.random.default_rng(0)
+    q0 = robot.state_space.random_configuration(rng)
+    q0[:3] = 0.0
+    q0 = vmpin.state.with_base_rpy(q0, 0.3, -0.2, 0.5)
+    v0 = 0.5 * rng.normal(size=robot.nv)
+    runs = candidates(robot, q0, v0)
+    for fn in runs.values():
+        fn(5)                                               # warm up (numba, caches)
+    times = {k: [] for k in runs}
+    for _ in range(rounds):                                 # interleaved: every candidate per round
+        for k, fn in runs.items():
+            start = time.perf_counter()
+            fn(steps)
+            times[k].append((time.perf_counter() - start) / steps)
+    base = statistics.median(times["aba + integrate (Euler)"])
+    mj = statistics.median(times["MuJoCo mj_step RK4"]) if "MuJoCo mj_step RK4" in times else None
+    rows = {k: {"us_per_step": 1e6 * statistics.median(t), "steps_per_second": 1 / statistics.median(t),
+                "ratio_to_aba_loop": statistics.median(t) / base,
+                "ratio_to_mujoco_rk4": None if mj is None else statistics.median(t) / mj}
+            for k, t in times.items()}
+    return {"model": name, "nv": robot.nv, "steps": steps, "rounds": rounds, "dt": DT, "simulation": rows,
+            "controller": controller_costs(robot, q0, v0, rounds)}
+
+
+def table(doc: dict) -> str:
+    lines = [f"Simulation, dt = {DT * 1e3:g} ms, torque-free, gravity off; medians of {doc['rounds']} interleaved "
+             f"rounds of {doc['steps']} steps ({doc['machine']['cpu']}, load {doc['machine']['load_average']}).", ""]
+    for m in doc["models"]:
+        lines += [f"### {m['model']} (nv {m['nv']})", "", "| candidate | us / step | steps / s | x aba loop | x mj_step RK4 |",
+                  "| --- | ---: | ---: | ---: | ---: |"]
+        for k, r in m["simulation"].items():
+            mj = "" if r["ratio_to_mujoco_rk4"] is None else f"{r['ratio_to_mujoco_rk4']:.1f}"
+            lines.append(f"| {k} | {r['us_per_step']:.1f} | {r['steps_per_second']:,.0f} | {r['ratio_to_aba_loop']:.1f} | {mj} |")
+        lines += ["", "| controller call | us | x pin.rnea |", "| --- | ---: | ---: |"]
+        for k, r in m["controller"].items():
+            lines.append(f"| {k} | {r['median_us']:.1f} | {r['ratio_to_rnea']:.1f} |")
+        lines.append("")
+    return "\n".join(lines)
+
+
+def main(argv: list[str] | None = None) -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("models", nargs="*", default=["falcon_bravo7_no_ee", "uvms_rov_arm6", "talos"])
+    parser.add_argument("--steps", type=int, default=200)
+    parser.add_argument("--rounds", type=int, default=5)
+    parser.add_argument("--out", type=Path, default=RESULTS)
+    args = parser.parse_args(argv)
+    doc = {"machine": machine(), "steps": args.steps, "rounds": args.rounds,
+           "models": [bench_model(name, args.steps, args.rounds) for name in args.models]}
+    args.out.mkdir(parents=True, exist_ok=True)
+    (args.out / "sim_bench.json").write_text(json.dumps(doc, indent=1) + "\n")
+    (args.out / "sim_bench.md").write_text(table(doc) + "\n")
+    print(table(doc))
+
+
+if __name__ == "__main__":
+    main()
