@@ -72,7 +72,7 @@ def test_rk4_is_fourth_order_on_the_manifold():
 
 
 def test_semi_implicit_euler_is_first_order():
-    # Measured ratios 2.00 to 2.03 for h = 4, 2, 1 ms.
+    # Measured ratios 2.004, 2.002 for h = 4, 2, 1 ms.
     r = robot("falcon_bravo7_no_ee")
     q0, v0 = start(r, 0)
     truth = reference_run(r, q0, v0, 0.5, 1 / 1600)
@@ -87,7 +87,7 @@ def test_semi_implicit_euler_is_first_order():
 def test_classical_rk4_with_one_integrate_is_only_second_order():
     """Why ``rk4`` composes two exponentials: averaging the four stages' twists into one
     ``pin.integrate`` (written here) drops their commutators; the error then falls by about
-    4 when h halves (measured 4.0 to 4.3), not 16."""
+    4 when h halves (measured 4.26, 4.06), not 16."""
     r = robot("falcon_bravo7_no_ee")
     model = r.model.copy()
     model.gravity.setZero()
@@ -118,8 +118,8 @@ def test_classical_rk4_with_one_integrate_is_only_second_order():
 @pytest.mark.parametrize("name", ["falcon_bravo7_no_ee", "space_robot_arm7"])
 @pytest.mark.parametrize("formulation", ["body", "euler-zyx", "mixed", "newton-euler"])
 def test_energy_of_a_free_system_is_kept_to_the_integrators_order(name, formulation):
-    # Largest |E(t) - E(0)| / E(0) over 1 s. Measured ratios for h = 0.02 -> 0.01 s: 16.0 (falcon),
-    # 17.3 (space robot) with rk4; 2.00 and 2.07 with semi-implicit Euler (h = 2 -> 1 ms).
+    # Largest |E(t) - E(0)| / E(0) over 1 s. Measured ratios for h = 0.02 -> 0.01 s: 15.6 to 17.8 with
+    # rk4; 1.98 to 2.01 with semi-implicit Euler (h = 2 -> 1 ms), both robots, the four formulations.
     r = robot(name)
     q0, v0 = start(r, 0)
     for integrator, steps, band in (("rk4", (0.02, 0.01), (10, 22)), ("semi-implicit-euler", (0.002, 0.001), (1.6, 2.6))):
@@ -149,8 +149,8 @@ def test_every_formulation_follows_the_aba_reference(name):
         found = deviation(r.model, tr.q_pinocchio, tr.v_pinocchio, ref.q, ref.v)
         # both errors are far below the motion (|v| ~ 1): the check can fail
         assert own_error + ref_error < 1e-4, (formulation, own_error, ref_error)
-        # the halving estimate is exact for a ratio of 16; measured ratios 12..20 put an error below
-        # 15/11 of its estimate, so twice the estimates bound the difference of two runs
+        # for an error ratio r the error is 15 r / (16 (r - 1)) times its halving estimate: within
+        # 3 % for the ratios 12..20 measured here; twice the estimates leave room for directions
         assert found <= 2 * (own_error + ref_error) + 1e-12, (formulation, found, own_error, ref_error)
 
 

@@ -22,8 +22,9 @@ from vmpin.simulation import reference_run, simulate
 from vmpin.simulation.compare import deviation
 from vmpin.state import with_base_rpy
 
-#: The step-halving estimate is exact for an error ratio of 16; the ratios measured in this suite
-#: are 12 to 20, so an error is below 15/11 of its estimate: the tolerance is twice the estimates.
+#: For an error ratio r an error is 15 r / (16 (r - 1)) times its step-halving estimate: within 3 %
+#: for the ratios 12 to 20 measured in this suite; twice the estimates leave room for the errors'
+#: directions and for runs not yet asymptotic.
 TOLERANCE_FACTOR = 2.0
 LOOP_ROV = str(Path(__file__).parent / "data" / "simulation" / "loop_rov.urdf")
 

@@ -2,10 +2,12 @@
 tolerance that the two runs' own accuracy sets.
 
 Both integrators are of order 4, so halving the step estimates each one's error,
-``|x(h) - x(h/2)| * 16/15`` (exact for an error ratio of 16; ratios measured on vmpin's test
-models are 12 to 20, so an error stays below 15/11 of its estimate). The deviation between the
-formulation's run and the reference, mapped to Pinocchio's coordinates (``pin.difference`` for
-q, plain for v), must be within twice the sum of the two estimates, plus a round-off floor of
+``|x(h) - x(h/2)| * 16/15``: for an error ratio r the error is ``15 r / (16 (r - 1))`` times the
+estimate, within 3 % of it for the ratios 12 to 20 measured on vmpin's test models (and 1.25
+times it even for r = 4). The deviation between the formulation's run and the reference,
+mapped to Pinocchio's coordinates (``pin.difference`` for q, plain for v), must be within twice
+the sum of the two estimates (room for the errors' directions and for runs not yet in the
+asymptotic regime), plus a round-off floor of
 ``1e-10 (1 + max|v| T)``. A formulation whose M or C v is wrong by 1 % deviates by more than
 a thousand times that (tests).
 """
