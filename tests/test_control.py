@@ -108,8 +108,9 @@ def test_euler_zyx_near_the_singularity_stiffens_the_loop_until_no_step_is_small
     """The same law and gain rule in Euler-angle coordinates: ``M' = T^T M T`` loses rank as pitch
     -> pi/2, the closed loop ``M' s_dot = -(C' + K) s`` gets a mode of rate ~ K / sigma_min(M'),
     and the scaled condition of M' grows like 1/cos^2(pitch). Measured: dt = 1 ms stops at
-    t = 0.32 s, pitch 1.41 rad, scaled condition 460 -> 1890; dt = 2 ms stops at the first step;
-    body tracks the same motion through pitch 1.53 rad at dt = 2 ms."""
+    t = 0.32 s, pitch 1.41 rad, scaled condition 460 -> 1890; dt = 2 ms stops at the first step,
+    and without the guard diverges (non-finite force at t = 0.224 s); body tracks the same motion
+    through pitch 1.53 rad at dt = 2 ms."""
     desired = near_singular_desired()
     stops = {}
     for dt in (0.002, 0.001):
@@ -118,6 +119,8 @@ def test_euler_zyx_near_the_singularity_stiffens_the_loop_until_no_step_is_small
         stops[dt] = caught.value
     fine = stops[0.001].trajectory
     assert stops[0.002].time < stops[0.001].time < 1.0
+    with pytest.raises(vmpin.StepTooLarge, match="diverged"):        # no guard: the loop blows up
+        tracking_run("euler-zyx", desired=desired, dt=0.002, step_tolerance=np.inf)
     assert base_rpy(fine.q_pinocchio[-1])[1] > 1.35
     assert fine.scaled_cond[-1] > 3 * fine.scaled_cond[0]
     body = tracking_run("body", desired=desired, dt=0.002, duration=4.0)

@@ -4,6 +4,9 @@ does not, 2 bad input with one line on stderr), the JSON document, the trajector
 from __future__ import annotations
 
 import json
+import re
+import subprocess
+import sys
 from pathlib import Path
 
 import numpy as np
@@ -102,3 +105,16 @@ def test_bad_state_file_is_exit_2(capsys, tmp_path):
     path.write_text(json.dumps({"q": [0.0] * 16}))                 # a zero quaternion
     assert main(["simulate", FALCON, "--initial", str(path)]) == ExitCode.BAD_INPUT
     assert "quaternion" in capsys.readouterr().err
+
+
+def test_readme_simulation_example_runs(tmp_path):
+    readme = (Path(__file__).resolve().parent.parent / "README.md").read_text()
+    section = readme[readme.index("## Simulation and control"):]
+    code = re.search(r"```python\n(.*?)```", section, flags=re.S).group(1)
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=600, cwd=tmp_path)
+    assert out.returncode == 0, out.stderr
+    lines = dict(line.split(": ", 1) for line in out.stdout.strip().splitlines())
+    body_skew = float(lines["body"].split()[3].rstrip(","))
+    ne_skew = float(lines["newton-euler"].split()[3].rstrip(","))
+    assert body_skew < 1e-6 < 1e-2 < ne_skew
+    assert Trajectory.load(tmp_path / "run.json").formulation == "newton-euler"
