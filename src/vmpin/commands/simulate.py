@@ -128,13 +128,9 @@ def initial_state(robot: Any, initial: str, seed: int, pitch_rate: float | None)
 
 
 def _state_file(robot: Any, path: str) -> tuple[np.ndarray, np.ndarray]:
-    try:
-        with open(path, encoding="utf-8") as fh:
-            raw = json.load(fh)
-    except OSError as exc:
-        raise InvalidState(f"--initial {path}: cannot read: {exc.strerror or exc} (or use random, rest)") from None
-    except (json.JSONDecodeError, UnicodeDecodeError) as exc:
-        raise InvalidState(f"--initial {path}: not JSON: {exc}") from None
+    from ..simulation.trajectory import read_json
+
+    raw = read_json(path, "the initial state (--initial: random, rest or FILE.json)")
     if not isinstance(raw, dict) or "q" not in raw:
         raise InvalidState(f'--initial {path}: expected an object {{"q": [...], "v": [...]}} (Pinocchio coordinates)')
     q = robot.state_space.check_q(raw["q"], f"{path}: q")

@@ -124,15 +124,19 @@ class Trajectory:
 
     @classmethod
     def load(cls, path: str | os.PathLike) -> Trajectory:
-        where = os.fspath(path)
-        try:
-            with open(where, encoding="utf-8") as f:
-                raw = json.load(f)
-        except OSError as exc:
-            raise InvalidState(f"{where}: cannot read the trajectory: {exc.strerror or exc}") from None
-        except (json.JSONDecodeError, UnicodeDecodeError) as exc:
-            raise InvalidState(f"{where}: not JSON: {exc}") from None
-        return cls.from_dict(raw, where)
+        return cls.from_dict(read_json(path, "the trajectory"), os.fspath(path))
+
+
+def read_json(path: str | os.PathLike, what: str) -> Any:
+    """The JSON document at ``path``; :class:`InvalidState` in one line naming the file otherwise."""
+    where = os.fspath(path)
+    try:
+        with open(where, encoding="utf-8") as f:
+            return json.load(f)
+    except OSError as exc:
+        raise InvalidState(f"{where}: cannot read {what}: {exc.strerror or exc}") from None
+    except (json.JSONDecodeError, UnicodeDecodeError) as exc:
+        raise InvalidState(f"{where}: not JSON: {exc}") from None
 
 
 class Recorder:

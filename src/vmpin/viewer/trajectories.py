@@ -4,7 +4,6 @@ or a :class:`Trajectory` given as is."""
 
 from __future__ import annotations
 
-import json
 import os
 import warnings
 from dataclasses import dataclass, field
@@ -15,6 +14,7 @@ import numpy as np
 import pinocchio as pin
 
 from ..errors import InvalidState, ViewerError
+from ..simulation.trajectory import Trajectory as Run, read_json
 from ..state import with_base_rpy
 
 if TYPE_CHECKING:
@@ -84,13 +84,7 @@ def load_states(robot: Robot, path: str | os.PathLike) -> Trajectory:
     """Configurations from a JSON file: a list of Pinocchio ``q`` vectors (or one vector), or a
     simulated run's object (:func:`simulated_run`)."""
     where = os.fspath(path)
-    try:
-        with open(where, encoding="utf-8") as f:
-            raw = json.load(f)
-    except OSError as exc:
-        raise InvalidState(f"{where}: cannot read states: {exc.strerror or exc}") from None
-    except (json.JSONDecodeError, UnicodeDecodeError) as exc:
-        raise InvalidState(f"{where}: not JSON: {exc}") from None
+    raw = read_json(where, "states")
     if isinstance(raw, dict):
         return simulated_run(robot, raw, where)
     if isinstance(raw, list) and raw and all(isinstance(x, (int, float)) and not isinstance(x, bool)
@@ -119,8 +113,6 @@ def simulated_run(robot: Robot, raw: dict, where: str) -> Trajectory:
     """The frames of a ``vmpin simulate`` trajectory object: at most :data:`MAX_FRAMES` states,
     evenly in time, played in real time, each labelled with its time (and ``V`` and the tracking
     error when a controller ran); the panel adds sigma_min and cond of each formulation."""
-    from ..simulation.trajectory import Trajectory as Run
-
     run = Run.from_dict(raw, where)
     if run.model != robot.name:
         warnings.warn(f"{where}: a run of '{run.model}' shown on '{robot.name}'", stacklevel=3)
