@@ -160,11 +160,12 @@ def table(doc: dict) -> str:
     lines = [f"Simulation, dt = {DT * 1e3:g} ms, torque-free, gravity off; medians of {doc['rounds']} interleaved "
              f"rounds of {doc['steps']} steps ({doc['machine']['cpu']}, load {doc['machine']['load_average']}).", ""]
     for m in doc["models"]:
-        lines += [f"### {m['model']} (nv {m['nv']})", "", "| candidate | us / step | steps / s | x aba loop | x mj_step RK4 |",
-                  "| --- | ---: | ---: | ---: | ---: |"]
+        lines += [f"### {m['model']} (nv {m['nv']})", "",
+                  "| candidate | us / step | steps / s | x aba loop | x mj_step RK4 |", "| --- | ---: | ---: | ---: | ---: |"]
         for k, r in m["simulation"].items():
             mj = "" if r["ratio_to_mujoco_rk4"] is None else f"{r['ratio_to_mujoco_rk4']:.1f}"
-            lines.append(f"| {k} | {r['us_per_step']:.1f} | {r['steps_per_second']:,.0f} | {r['ratio_to_aba_loop']:.1f} | {mj} |")
+            lines.append(f"| {k} | {r['us_per_step']:.1f} | {r['steps_per_second']:,.0f} | "
+                         f"{r['ratio_to_aba_loop']:.1f} | {mj} |")
         lines += ["", "| controller call | us | x pin.rnea |", "| --- | ---: | ---: |"]
         for k, r in m["controller"].items():
             lines.append(f"| {k} | {r['median_us']:.1f} | {r['ratio_to_rnea']:.1f} |")

@@ -9,7 +9,6 @@ order's 2^p that the measurements here support (given with each test).
 
 from __future__ import annotations
 
-import json
 import math
 from pathlib import Path
 
@@ -18,7 +17,7 @@ import pinocchio as pin
 import pytest
 
 import vmpin
-from conftest import FORMULATIONS, robot
+from conftest import robot
 from vmpin.simulation import Trajectory, reference_run, simulate
 from vmpin.simulation.compare import deviation
 from vmpin.state import base_rpy, with_base_rpy
@@ -122,7 +121,8 @@ def test_energy_of_a_free_system_is_kept_to_the_integrators_order(name, formulat
     # rk4; 1.98 to 2.01 with semi-implicit Euler (h = 2 -> 1 ms), both robots, the four formulations.
     r = robot(name)
     q0, v0 = start(r, 0)
-    for integrator, steps, band in (("rk4", (0.02, 0.01), (10, 22)), ("semi-implicit-euler", (0.002, 0.001), (1.6, 2.6))):
+    for integrator, steps, band in (("rk4", (0.02, 0.01), (10, 22)),
+                                    ("semi-implicit-euler", (0.002, 0.001), (1.6, 2.6))):
         drifts = []
         for h in steps:
             tr = run_in(r, formulation, q0, v0, 1.0, h, integrator=integrator, step_tolerance=1.0)

@@ -11,7 +11,6 @@ References: the energy balance ``dE/dt = v^T tau - v^T D v`` with ``E = 1/2 v^T 
 from __future__ import annotations
 
 import numpy as np
-import pinocchio as pin
 import pytest
 
 from conftest import robot

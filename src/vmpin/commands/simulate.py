@@ -34,7 +34,8 @@ CONTROLLER_NAMES = ("none", "slotine-li", "pd")
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("model", help="URDF/MJCF path, bundled model or example-robot-data name")
-    parser.add_argument("--formulation", default="body", metavar="NAME", help="coordinates to simulate in (default body)")
+    parser.add_argument("--formulation", default="body", metavar="NAME",
+                        help="coordinates to simulate in (default body)")
     parser.add_argument("--controller", choices=CONTROLLER_NAMES, default="none",
                         help="slotine-li: track a screw motion about the initial configuration; pd: PD plus "
                              "gravity holding the initial configuration (default none: torque-free)")
@@ -158,7 +159,8 @@ def build_controller(robot: Any, f: Any, args: argparse.Namespace, q_pin: np.nda
 def document(robot: Any, f: Any, args: argparse.Namespace, trajectory: Any, stopped: str | None,
              wall: float) -> dict[str, Any]:
     doc: dict[str, Any] = {"model": robot.name, "formulation": f.name, "integrator": args.integrator, "dt": args.dt,
-                           "duration": args.duration, "controller": None if args.controller == "none" else args.controller,
+                           "duration": args.duration,
+                           "controller": None if args.controller == "none" else args.controller,
                            "initial": args.initial, "seed": args.seed, "wall_seconds": wall,
                            "trajectory_file": args.trajectory, "stopped": stopped,
                            "checks": {"completed": {"holds": stopped is None, "reason": stopped}}}
@@ -199,7 +201,8 @@ def text(doc: dict[str, Any]) -> str:
         elif name == "reference":
             detail = f": deviation {check['deviation']:.3g}, tolerance {check['tolerance']:.3g}"
         elif name == "lyapunov":
-            detail = (f": max V_dot {check['max_V_dot']:.3g} at t = {check['time']:.4g} s (scale {check['scale']:.3g}), "
+            detail = (f": max V_dot {check['max_V_dot']:.3g} at t = {check['time']:.4g} s "
+                      f"(scale {check['scale']:.3g}), "
                       f"max |skew term| {check['max_skew_term']:.3g}, {check['increasing_steps']} increasing steps")
         lines.append(f"  {name}: {verdict}{detail}")
     if doc["trajectory_file"]:

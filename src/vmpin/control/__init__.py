@@ -12,8 +12,5 @@ from .desired import ScrewMotion, SetPoint, in_formulation, screw_motion
 from .pd_gravity import PDGravity
 from .slotine_li import SlotineLi
 
-#: Controllers by the name the CLI uses.
-CONTROLLERS = {"slotine-li": SlotineLi, "pd": PDGravity}
-
-__all__ = ["CONTROLLERS", "Controller", "ModelTerms", "PDGravity", "ScrewMotion", "SetPoint", "SlotineLi",
+__all__ = ["Controller", "ModelTerms", "PDGravity", "ScrewMotion", "SetPoint", "SlotineLi",
            "gain", "in_formulation", "screw_motion"]

@@ -98,7 +98,8 @@ def in_formulation(formulation: Any, desired: Desired) -> Desired:
                 Tdot = np.asarray(formulation.velocity_transform_dot(q, v), dtype=float)
             else:
                 h = 1e-5
-                Tdot = (_transform_at(formulation, desired, t + h) - _transform_at(formulation, desired, t - h)) / (2 * h)
+                Tdot = (_transform_at(formulation, desired, t + h)
+                        - _transform_at(formulation, desired, t - h)) / (2 * h)
             rhs = a_pin - Tdot @ v
             a = np.linalg.solve(T, rhs) if T.shape[0] == T.shape[1] else np.linalg.lstsq(T, rhs, rcond=None)[0]
             out = np.asarray(q, dtype=float), np.asarray(v, dtype=float), a

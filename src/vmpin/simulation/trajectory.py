@@ -5,7 +5,7 @@ The JSON document is one object (strict JSON: a non-finite number is ``null``)::
 
     {"format": "vmpin-trajectory/1", "model": ..., "formulation": ..., "integrator": ..., "dt": ...,
      "t": [...],                      # seconds, one per recorded step
-     "q": [[...]], "v": [[...]],      # Pinocchio's: q as Pinocchio orders it, v = [base twist (base frame); joint rates]
+     "q": [[...]], "v": [[...]],      # Pinocchio's: q in its order, v = [base twist (base frame); joint rates]
      "q_formulation": [[...]], "v_formulation": [[...]], "tau": [[...]],   # the formulation's own coordinates
      "kinetic_energy": [...], "sigma_min": [...], "cond": [...], "scaled_cond": [...], "step_error": [...],
      "controller": null | "slotine-li" | "pd-gravity", "V": [...], "V_dot": [...], "skew_term": [...],
@@ -179,7 +179,7 @@ def _array(raw: dict, key: str, where: str, ndim: int, n: int | None = None) -> 
     except (TypeError, ValueError):
         raise InvalidState(f"{where}: '{key}' must be {'a list' if ndim == 1 else 'a list of lists'} of numbers")
     if arr.ndim != ndim or (n is not None and len(arr) != n) or (ndim == 1 and n is None and len(arr) == 0):
+        count = "" if n is None else f" with {n} entries (one per t)"
         raise InvalidState(f"{where}: '{key}' must be {'a list' if ndim == 1 else 'a list of lists'} of "
-                           f"{'numbers' if ndim == 1 else 'vectors'}{'' if n is None else f' with {n} entries (one per t)'}"
-                           f", got shape {arr.shape}")
+                           f"{'numbers' if ndim == 1 else 'vectors'}{count}, got shape {arr.shape}")
     return arr
