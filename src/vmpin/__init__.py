@@ -20,6 +20,7 @@ from .errors import (
     SingularConfiguration,
     SingularInertia,
     SingularInertiaWarning,
+    StepTooLarge,
     UnknownFormulation,
     VmpinError,
     ViewerError,
@@ -29,6 +30,7 @@ from .robot import Robot
 from .loading import load
 from .mount import mount
 from .checks import Report, check
+from .simulation import Trajectory, simulate
 
 __version__ = "0.1.0"
 
@@ -50,6 +52,8 @@ __all__ = sorted([
     "SingularConfiguration",
     "SingularInertia",
     "SingularInertiaWarning",
+    "StepTooLarge",
+    "Trajectory",
     "UnknownFormulation",
     "UserFormulation",
     "ViewerError",
@@ -58,4 +62,5 @@ __all__ = sorted([
     "check",
     "load",
     "mount",
+    "simulate",
 ])
