@@ -35,6 +35,22 @@ class InvalidModel(VmpinError):
         super().__init__(f"{where}: {message}" if where else message)
 
 
+class InvalidHydrodynamics(InvalidModel):
+    """Hydrodynamic parameters that vmpin refuses: a non-positive-semidefinite added mass, damping
+    that creates energy near rest or at every high speed, a negative volume, a link the model
+    does not have, an unknown model type, a malformed number.
+
+    Attributes (beside ``file``, ``element``, ``value``): ``link`` (the link named, or None) and
+    ``state`` (the twist at which damping creates energy, or None).
+    """
+
+    def __init__(self, message: str, *, file: str | None = None, element: str | None = None,
+                 value: object = None, link: str | None = None, state: object = None) -> None:
+        self.link = link
+        self.state = state
+        super().__init__(message, file=file, element=element, value=value)
+
+
 class InvalidState(VmpinError):
     """A configuration or velocity has the wrong shape, a NaN/inf, or a bad quaternion.
 
@@ -53,7 +69,45 @@ class InvalidState(VmpinError):
 
 
 class SingularConfiguration(VmpinError):
-    """A quantity is undefined at this configuration (e.g. T_Theta at pitch = +-pi/2)."""
+    """A quantity is undefined at this configuration (e.g. T_Theta at pitch = +-pi/2), or a
+    simulation reached a state where M is singular to working precision.
+
+    Attributes (set by ``vmpin.simulate``, else None): ``time`` (seconds), ``q`` and ``v``
+    (the state, formulation coordinates; ``state`` is the pair), ``sigma_min`` (of M),
+    ``condition`` (of the Jacobi-scaled M), ``trajectory`` (the steps before it).
+    """
+
+    def __init__(self, message: str, *, time: float | None = None, q: object = None, v: object = None,
+                 sigma_min: float | None = None, condition: float | None = None,
+                 trajectory: object = None) -> None:
+        self.time, self.q, self.v = time, q, v
+        self.sigma_min, self.condition = sigma_min, condition
+        self.trajectory = trajectory
+        super().__init__(message)
+
+    @property
+    def state(self) -> tuple[object, object]:
+        return self.q, self.v
+
+
+class StepTooLarge(VmpinError):
+    """A fixed-step simulation took a step its own error estimate says it cannot resolve
+    (e.g. Euler-angle rates spiking near pitch = +-pi/2, or a stiff closed loop).
+
+    Attributes: ``time``, ``q``, ``v`` (the state at the start of the step), ``error`` (the
+    estimate), ``tolerance``, ``trajectory`` (the steps before it).
+    """
+
+    def __init__(self, message: str, *, time: float, q: object, v: object, error: float, tolerance: float,
+                 trajectory: object = None) -> None:
+        self.time, self.q, self.v = time, q, v
+        self.error, self.tolerance = error, tolerance
+        self.trajectory = trajectory
+        super().__init__(message)
+
+    @property
+    def state(self) -> tuple[object, object]:
+        return self.q, self.v
 
 
 class SingularInertia(VmpinError):
@@ -90,6 +144,19 @@ class ViewerError(VmpinError):
     """The meshcat viewer could not start or render."""
 
 
+class InvalidOption(VmpinError, ValueError):
+    """An option of a call or a command is out of range or of the wrong type (``samples``,
+    ``seed``, a formulation's options, ``--plot``): a usage error, not a fault of the model.
+
+    Attributes: ``option`` (its name as the caller wrote it), ``value`` (what was given).
+    """
+
+    def __init__(self, message: str, *, option: str | None = None, value: object = None) -> None:
+        self.option = option
+        self.value = value
+        super().__init__(message)
+
+
 # --- warnings ---------------------------------------------------------------------------
 class SingularInertiaWarning(UserWarning):
     """A loaded model's M is singular (massless bodies behind a joint); see ``load(massless=...)``."""
@@ -101,3 +168,14 @@ class MissingMeshWarning(UserWarning):
 
 class NonPhysicalInertiaWarning(UserWarning):
     """An inertia breaks the triangle inequality (refused with ``strict=True``)."""
+
+
+class NameConflictWarning(UserWarning):
+    """:func:`vmpin.mount` renamed an arm's joints or frames that the vehicle also uses
+    (``Robot.renamed`` maps the new names back)."""
+
+
+class HydrodynamicsWarning(UserWarning):
+    """Hydrodynamic parameters were read, but something about them deserves a look: an added
+    mass that was not symmetric (symmetrized), damping that creates energy at some speeds (the
+    state is in the message), a formula of the source that looks wrong, values the source ignores."""

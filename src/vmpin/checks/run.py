@@ -18,11 +18,14 @@ import numpy as np
 from ..errors import InvalidFormulation, UnknownFormulation
 from ..formulations.base import Formulation
 from ..loading import load
+from ..options import positive_int, seed as valid_seed
 from ..robot import Robot
 from .boundedness import boundedness
 from .consistency import consistency
+from .dissipativity import dissipativity
 from .prediction import expected_for
 from .report import FormulationReport, Report
+from .restoring import restoring
 from .skew import skew
 
 DEFAULT_SAMPLES = 100
@@ -53,15 +56,16 @@ CHECKS: dict[str, Callable[[Any, Run], Any]] = {
     "consistency": lambda f, run: consistency(f, run.robot, run.states, run.rng),
     "skew": lambda f, run: skew(f, run.states),
     "bounded": lambda f, run: boundedness(f, run.robot, run.generator(1), run.samples, refine=run.refine),
+    "dissipative": lambda f, run: dissipativity(f, run.robot, run.states),
+    "restoring": lambda f, run: restoring(f, run.robot, run.generator(2)),
 }
 
 
 def check(robot: Robot | str, formulations: Iterable[str | Any] | None = None, *, samples: int = DEFAULT_SAMPLES,
           seed: int = 0, refine: bool = True, progress: Callable[[str, int, int], None] | None = None) -> Report:
     """Check ``formulations`` (names, formulation objects, or :class:`UserFormulation`) of ``robot``."""
+    samples, seed = positive_int(samples, "samples"), valid_seed(seed)
     robot = load(robot)
-    if isinstance(samples, bool) or not isinstance(samples, (int, np.integer)) or samples < 1:
-        raise InvalidFormulation(f"samples must be a positive integer, got {samples!r}")
     chosen = _resolve(robot, formulations)
     results: dict[str, FormulationReport] = {}
     for index, f in enumerate(chosen):

@@ -14,6 +14,7 @@ COMMANDS = {
     "check": "check Property 1 (bounded M) and Property 2 (skew Mdot - 2C) per formulation",
     "bench": "time every formulation beside the raw Pinocchio calls",
     "view": "show a robot and its singular configurations in a browser (meshcat)",
+    "simulate": "simulate in a formulation's coordinates, with a passivity-based controller if asked",
 }
 
 
@@ -24,3 +25,4 @@ class ExitCode(enum.IntEnum):
     FAILED = 1        #: ran, and a checked property or target does not hold
     BAD_INPUT = 2     #: bad input or usage (argparse uses 2 as well)
     INTERNAL = 3      #: internal error
+    # (a closed stdout, ``vmpin check X | head``, ends quietly with 141: ``cli.STDOUT_CLOSED``)

@@ -1,4 +1,4 @@
-"""The formulation protocol: one parameterization of ``M(q) v' + C(q, v) v = tau``.
+"""The formulation protocol: one parameterization of ``M(q) v' + C(q, v) v + D v_r + g(q) = tau``.
 
 A formulation fixes the coordinates ``q`` and the velocity ``v`` (the paper's
 point: Property 1 and Property 2 depend on that choice, Sec. 2) and returns
@@ -11,6 +11,17 @@ whether it applies to a robot (:meth:`Formulation.applies_to`, driven by
 ``requires_free_flyer``), which coordinates are unbounded positions
 (:meth:`Formulation.unbounded_coordinates`), and, where it has one, its known
 singular set (``singular_configurations(q)``, euler-zyx).
+
+The environment (``robot.environment``: gravity, and the fluid's added mass, damping,
+buoyancy and current, ``vmpin.dynamics``) enters every formulation the same way: ``M`` and
+``C`` include the added mass (``body.py`` adds it; the others inherit or map it), and
+:meth:`Formulation.restoring`, :meth:`Formulation.damping` and
+:meth:`Formulation.current_velocity` map the environment's Pinocchio-coordinate terms
+through ``T``: ``g' = T^T g``, ``D' = T^T D T``, ``T v_c' = v_c``. With a current the
+equations hold in the relative velocity ``v_r = v - v_c`` (``dynamics/environment.py``):
+``M v_r_dot + C(q, v_r) v_r + D(q, v) v_r + g(q) = tau``, exactly where ``M`` and ``C`` do not
+depend on the vehicle's position and ``Tdot`` not on its linear velocity
+(:attr:`Formulation.exact_with_current`; every built-in formulation but ``inertial``).
 """
 
 from __future__ import annotations
@@ -24,7 +35,7 @@ import pinocchio as pin
 
 @dataclass(frozen=True)
 class Expected:
-    """What the theory predicts for a formulation (the paper's table, math.md)."""
+    """What the theory predicts for a formulation (the paper's table; ``docs/conventions.md``)."""
 
     consistent: bool
     bounded: bool
@@ -48,6 +59,8 @@ class FormulationProtocol(Protocol):
         return np.array([self.inertia(q) for q in qs]).reshape(len(qs), self.nv, self.nv)
 
     def bias(self, q: np.ndarray, v: np.ndarray) -> np.ndarray: ...
+    def restoring(self, q: np.ndarray) -> np.ndarray: ...
+    def damping(self, q: np.ndarray, v: np.ndarray) -> np.ndarray: ...
     def random_state(self, rng: np.random.Generator) -> tuple[np.ndarray, np.ndarray]: ...
     def to_pinocchio(self, q: np.ndarray, v: np.ndarray) -> tuple[np.ndarray, np.ndarray]: ...
     def from_pinocchio(self, q: np.ndarray, v: np.ndarray | None) -> tuple[np.ndarray, np.ndarray | None]: ...
@@ -62,6 +75,8 @@ class Formulation:
     expected: ClassVar[Expected]
     #: Whether the formulation changes the vehicle's velocity, so needs joint 1 to be a free-flyer.
     requires_free_flyer: ClassVar[bool] = False
+    #: Whether the relative-velocity form ``M v_r_dot + C(q, v_r) v_r + ...`` is exact with a current.
+    exact_with_current: ClassVar[bool] = True
 
     def __init__(self, robot: "Robot") -> None:   # noqa: F821 - vmpin.robot.Robot, not imported (it imports us)
         self.robot = robot
@@ -81,6 +96,12 @@ class Formulation:
         """Velocity index -> name of each coordinate that is a position without bounds
         (the boundedness check moves along them; ``vmpin.check`` predicts from them)."""
         return pinocchio_unbounded_coordinates(self.model)
+
+    def rigid_translation_coordinates(self) -> set[int]:
+        """Velocity indices of the positions that translate the whole robot rigidly (the
+        vehicle's x, y, z; a fixed base's root slides): the robot's structure gives M no
+        dependence on them, only a formulation's own velocity choice can (``inertial``)."""
+        return pinocchio_rigid_translations(self.model)
 
     @property
     def nq(self) -> int:
@@ -146,13 +167,38 @@ class Formulation:
         """``C(q, v) v``: the Coriolis and centrifugal forces (gravity is not in vmpin's C)."""
         return self.coriolis(q, v) @ self.check_v(v)
 
+    # --- the environment (robot.environment), mapped through T --------------------------
+    def restoring(self, q: np.ndarray) -> np.ndarray:
+        """``g(q) = T^T g_pin``: gravity (the model's, 9.81 m/s^2 down by default) and buoyancy,
+        generalized, on the left-hand side (``g = dU/dq``)."""
+        q_pin, _ = self.to_pinocchio(q, np.zeros(self.nv))
+        return self.velocity_transform(q).T @ self.robot.environment.restoring(q_pin)
+
+    def damping(self, q: np.ndarray, v: np.ndarray) -> np.ndarray:
+        """``D(q, v_r) = T^T D_pin T`` at the velocity ``v`` (the relative one ``v_r = v - v_c`` is
+        formed inside): ``D v_r`` is the damping force on the left-hand side."""
+        q_pin, v_pin = self.to_pinocchio(q, v)
+        T = self.velocity_transform(q)
+        return T.T @ self.robot.environment.damping(q_pin, v_pin) @ T
+
+    def current_velocity(self, q: np.ndarray) -> np.ndarray:
+        """``v_c``: the current as a velocity in these coordinates (``T v_c = [R_b^T v_current; 0]``)."""
+        q_pin, _ = self.to_pinocchio(q, np.zeros(self.nv))
+        return self.robot.environment.current_velocity(q_pin)
+
+    def relative_velocity(self, q: np.ndarray, v: np.ndarray) -> np.ndarray:
+        """``v_r = v - v_c``: the motion relative to the water (``v`` without a current)."""
+        return self.check_v(v) - self.current_velocity(q)
+
 
 def pinocchio_unbounded_coordinates(model: pin.Model) -> dict[int, str]:
     """The unbounded positions among Pinocchio's coordinates of ``model``: the vehicle
-    translation, translations of free-flyer, translation and planar joints inside the
-    chain, and prismatic joints without limits (velocity index -> name)."""
-    found = {0: "vehicle x", 1: "vehicle y", 2: "vehicle z"}
-    for j in range(2, model.njoints):
+    translation (joint 1 a free-flyer), translations of free-flyer, translation and planar
+    joints inside the chain, and prismatic joints without limits (velocity index -> name).
+    A fixed-base model has no vehicle: its coordinates are named after their joints."""
+    vehicle = model.njoints > 1 and model.joints[1].shortname() == "JointModelFreeFlyer"
+    found = {0: "vehicle x", 1: "vehicle y", 2: "vehicle z"} if vehicle else {}
+    for j in range(2 if vehicle else 1, model.njoints):
         joint, name = model.joints[j], model.names[j]
         kind, iv, iq = joint.shortname(), joint.idx_v, joint.idx_q
         if kind in ("JointModelFreeFlyer", "JointModelTranslation"):
@@ -163,4 +209,30 @@ def pinocchio_unbounded_coordinates(model: pin.Model) -> dict[int, str]:
             lo, hi = model.lowerPositionLimit[iq], model.upperPositionLimit[iq]
             if not (np.isfinite(lo) and np.isfinite(hi) and hi - lo < 1e6):
                 found[iv] = f"joint '{name}' (prismatic, no limits)"
+    return found
+
+
+_TRANSLATIONS = ("JointModelPX", "JointModelPY", "JointModelPZ", "JointModelPrismaticUnaligned",
+                 "JointModelTranslation")
+#: Joints whose first coordinates translate their subtree before any rotation: count of them.
+_LEADING_TRANSLATIONS = {"JointModelFreeFlyer": 3, "JointModelPlanar": 2}
+
+
+def pinocchio_rigid_translations(model: pin.Model) -> set[int]:
+    """Velocity indices, among Pinocchio's coordinates, of positions that move everything after
+    them by a pure translation of the world frame: the translations of joints reached from the
+    universe through translation joints only (joint 1's free-flyer x, y, z; a fixed base's root
+    slides). M (body-frame velocities) does not depend on them."""
+    found: set[int] = set()
+    pure = {0}                                   # joints whose motion so far is a pure translation
+    for j in range(1, model.njoints):
+        if model.parents[j] not in pure:
+            continue
+        joint = model.joints[j]
+        kind = joint.shortname()
+        if kind in _TRANSLATIONS:
+            found.update(range(joint.idx_v, joint.idx_v + joint.nv))
+            pure.add(j)
+        elif kind in _LEADING_TRANSLATIONS:
+            found.update(range(joint.idx_v, joint.idx_v + _LEADING_TRANSLATIONS[kind]))
     return found

@@ -10,15 +10,20 @@ Coordinates are Pinocchio's: ``q = [x y z, quaternion x y z w, joints]`` and
 so ``Mdot - 2C = 2 sum_i P_i^T W(h_i) P_i + sum_i (Pdot_i^T I_i P_i - P_i^T I_i Pdot_i)``,
 skew-symmetric (eq. 20 with the term it drops). The paper prints
 ``Pdot_i^T I_i P_i`` in eq. (7); only ``P_i^T I_i Pdot_i`` (as in eq. 20) is the
-dynamics (math.md; ``docs/errata.md``). M does not depend on the base pose, so
+dynamics (``docs/errata.md``). M does not depend on the base pose, so
 Property 1 holds.
+
+With a fluid (``robot.environment``, ``vmpin.dynamics``) each link's inertia becomes
+``I_i + A_i``: the same sums with ``A_i`` add ``M_A``, ``C_A`` (in :attr:`added_mass_factorization`)
+and ``Mdot_A`` (``dynamics/added_mass.py``), here for every formulation built on this one
+(``velocity_change.py`` passes ``T`` in, ``pinocchio_native.py`` adds ``C_A`` to Pinocchio's C).
 """
 
 from __future__ import annotations
 
 import numpy as np
-import pinocchio as pin
 
+from ..dynamics import added_mass
 from ..kernels import layout
 from ..spatial import momentum_skew
 from .base import Expected, Formulation
@@ -37,6 +42,8 @@ class BodyFormulation(Formulation):
     section = "3.2-3.3"
     summary = "paper's quasi-velocities, C = sum P^T (I Pdot - W(h) P)"
     expected = Expected(consistent=True, bounded=True, skew=True)
+    #: How ``C_A`` is factorized (``vmpin.dynamics.added_mass``): the paper's skew W-form.
+    added_mass_factorization = added_mass.SKEW
 
     def __init__(self, robot, *, route: str = "auto", inertias: np.ndarray | None = None) -> None:
         super().__init__(robot)
@@ -74,28 +81,39 @@ class BodyFormulation(Formulation):
     def inertia(self, q: np.ndarray) -> np.ndarray:
         """eq. (6), ``sum P_i^T I_i P_i + armature``, as composite sums over links (what
         Pinocchio's CRBA computes for rigid links: tests compare both, and
-        :meth:`inertia_from_links`). The state is checked in the same call."""
-        return self.kinematics.inertia(q)
+        :meth:`inertia_from_links`), plus a fluid's ``M_A``. The state is checked in the same call."""
+        M = self.kinematics.inertia(q)
+        env = self._fluid()
+        if env is not None:
+            M += env.added_inertia_at(self.check_q(q))
+        return M
 
     def inertia_stack(self, qs) -> np.ndarray:
         """:meth:`inertia` at each configuration of ``qs``, (k, nv, nv), in one compiled call."""
-        return self.kinematics.inertia_stack(qs)
+        Ms = self.kinematics.inertia_stack(qs)
+        env = self._fluid()
+        if env is not None:
+            for M, q in zip(Ms, qs):
+                M += env.added_inertia_at(self.check_q(q))
+        return Ms
 
     def inertia_from_links(self, q: np.ndarray) -> np.ndarray:
         """eq. (6) summed explicitly over links."""
-        P = self.P(q)
-        return np.einsum("nai,nab,nbj->ij", P, self.link_inertias, P) + np.diag(self.armature)
+        links = self.kinematics.compute(self.check_q(q))
+        P = links.P
+        M = np.einsum("nai,nab,nbj->ij", P, self.link_inertias, P) + np.diag(self.armature)
+        env = self._fluid()
+        return M if env is None else M + env.added_inertia(links)
 
     def coriolis(self, q: np.ndarray, v: np.ndarray) -> np.ndarray:
-        return self.kinematics.sums(q, v, self.link_kind)
+        return self.coriolis_in(q, v)
 
     def inertia_dot(self, q: np.ndarray, v: np.ndarray) -> np.ndarray:
-        A = self.kinematics.sums(q, v, layout.MDOT_HALF)
-        return A + A.T
+        return self.inertia_dot_in(q, v)
 
     # Unchecked variants take Pinocchio states that were already validated.
     def inertia_unchecked(self, q: np.ndarray) -> np.ndarray:
-        return self.kinematics.inertia(q)
+        return self.inertia_in(q)
 
     def coriolis_unchecked(self, q: np.ndarray, v: np.ndarray) -> np.ndarray:
         return self.coriolis_in(q, v)
@@ -109,23 +127,66 @@ class BodyFormulation(Formulation):
     #: so eq. (7) is ``B_i = oI_i (nu_i x) + W(oI_i nu_i)`` (``layout.BODY``).
     link_kind = layout.BODY
 
-    def coriolis_in(self, q: np.ndarray, v: np.ndarray | None, T: np.ndarray | None = None) -> np.ndarray:
+    def coriolis_in(self, q: np.ndarray, v: np.ndarray, T: np.ndarray | None = None) -> np.ndarray:
         """C at a Pinocchio state; with ``T`` (``[T_b, d/dt T_b]``) the C of ``v_body = T v'``:
-        ``T^T (C T + M Tdot)`` (``velocity_change.py``), from the same sums with ``J' = J T``."""
-        return self.kinematics.sums(q, v, self.link_kind, T=T)
+        ``T^T (C T + M Tdot)`` (``velocity_change.py``), from the same sums with ``J' = J T``;
+        plus a fluid's ``C_A`` (mapped the same way)."""
+        C = self.kinematics.sums(q, v, self.link_kind, T=T)
+        env = self._fluid()
+        if env is not None:
+            q, v = self.check_q(q), self.check_v(v)
+            C_A = env.added_coriolis_at(q, v, self.added_mass_factorization)
+            C += C_A if T is None else base_congruence(C_A, env.added_inertia_at(q), T[0], T[1])
+        return C
 
     def inertia_in(self, q: np.ndarray, T: np.ndarray | None = None) -> np.ndarray:
         """M at a Pinocchio configuration; with ``T`` the ``T^T M T`` of a velocity change."""
-        return self.kinematics.inertia(q, T)
+        M = self.kinematics.inertia(q, T)
+        env = self._fluid()
+        if env is not None:
+            M_A = env.added_inertia_at(self.check_q(q))
+            M += M_A if T is None else base_congruence(M_A, np.zeros_like(M_A), T[0], np.zeros((6, 6)))
+        return M
 
     def inertia_dot_in(self, q: np.ndarray, v: np.ndarray, T: np.ndarray | None = None) -> np.ndarray:
         """Mdot ``= A + A^T`` with ``A = sum P_i^T I_i Pdot_i = sum J_i^T oI_i (dJ_i - (nu_i x) J_i)``
-        (with ``T``: the Mdot of ``T^T M T``)."""
+        (with ``T``: the Mdot of ``T^T M T``), plus a fluid's ``Mdot_A``."""
         A = self.kinematics.sums(q, v, layout.MDOT_HALF, T=T)
-        return A + A.T
+        Mdot = A + A.T
+        env = self._fluid()
+        if env is not None:
+            q, v = self.check_q(q), self.check_v(v)
+            Mdot_A = env.added_inertia_dot_at(q, v)
+            if T is not None:        # d/dt (T^T M_A T) = T^T Mdot_A T + X + X^T, X = T^T M_A Tdot
+                X = base_congruence(np.zeros_like(Mdot_A), env.added_inertia_at(q), T[0], T[1])
+                Mdot_A = base_congruence(Mdot_A, np.zeros_like(Mdot_A), T[0], T[1]) + X + X.T
+            Mdot += Mdot_A
+        return Mdot
 
     def _coriolis(self, links: LinkState) -> np.ndarray:
         """eq. (7) from the per-link objects (the straightforward route)."""
         I = self.link_inertias
         G = I @ links.Pdot - momentum_skew(self._momenta(links)) @ links.P
-        return np.einsum("nai,naj->ij", links.P, G)
+        return np.einsum("nai,naj->ij", links.P, G) + self._added_coriolis(links)
+
+    # --- the fluid's added mass (robot.environment) ------------------------------------------
+    def _fluid(self):
+        """The robot's environment when it has added mass, else None (a robot without
+        hydrodynamics is answered without building its environment)."""
+        if self.robot.hydrodynamics is None:
+            return None
+        env = self.robot.environment
+        return env if env.has_added_mass else None
+
+    def _added_coriolis(self, links: LinkState) -> np.ndarray | float:
+        env = self._fluid()
+        return 0.0 if env is None else env.added_coriolis(links, self.added_mass_factorization)
+
+
+def base_congruence(C: np.ndarray, M: np.ndarray, Tb: np.ndarray, Tb_dot: np.ndarray) -> np.ndarray:
+    """``T^T (C T + M Tdot)`` for ``T = blockdiag(Tb, I)`` (a velocity change of the vehicle's six
+    velocities, ``velocity_change.py``), as a new array."""
+    out = np.array(C, dtype=float)
+    out[:, :6] = C[:, :6] @ Tb + M[:, :6] @ Tb_dot
+    out[:6, :] = Tb.T @ out[:6, :]
+    return out

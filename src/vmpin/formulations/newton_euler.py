@@ -3,13 +3,14 @@
 Same coordinates and the same ``C v`` as the paper's formulation, but
 ``C = sum_i P_i^T (I_i Pdot_i + (P_i v) x* I_i P_i)`` (Echeandia and Wensing's
 option 1, body frame). Since ``-W(I nu) nu = nu x* I nu`` both give the same bias;
-only the W-form makes ``Mdot - 2C`` skew (Property 2 fails here, math.md).
+only the W-form makes ``Mdot - 2C`` skew (Property 2 fails here; ``docs/conventions.md``).
 """
 
 from __future__ import annotations
 
 import numpy as np
 
+from ..dynamics import added_mass
 from ..kernels import layout
 from ..spatial import force_cross
 from .base import Expected
@@ -28,8 +29,10 @@ class NewtonEulerFormulation(BodyFormulation):
     #: World-frame ``B_i`` (links.py): ``P^T (I Pdot + (nu x*) I P) = J^T oI dJ - J^T (oI (nu x) - (nu x*) oI) J``
     #: and ``(nu x*) oI = -(oI (nu x))^T``, so ``B_i = oI (nu x) + (oI (nu x))^T``.
     link_kind = layout.NEWTON_EULER
+    #: The fluid's ``C_A`` in the same non-skew factorization: a counter-example stays one.
+    added_mass_factorization = added_mass.NEWTON_EULER
 
     def _coriolis(self, links: LinkState) -> np.ndarray:
         I = self.link_inertias
         G = I @ links.Pdot + force_cross(links.twist) @ I @ links.P
-        return np.einsum("nai,naj->ij", links.P, G)
+        return np.einsum("nai,naj->ij", links.P, G) + self._added_coriolis(links)

@@ -1,10 +1,14 @@
 """Pinocchio's own M and C: ``pin.crba`` and ``pin.computeCoriolisMatrix``.
 
 Same coordinates as the paper's formulation. Pinocchio's C is the average of
-the Newton-Euler and the W-form factorizations (math.md), and ``Mdot - 2C`` is
-skew for joints with a constant motion subspace (every joint vmpin loads from
-URDF or MJCF). For Composite / SphericalZYX joints it is wrong (Pinocchio
-issue #2053): ``vmpin.check`` catches that on a user formulation.
+the W-form and the Newton-Euler factorization in world coordinates
+(``docs/conventions.md``), and ``Mdot - 2C`` is skew for joints with a constant
+motion subspace (every URDF joint). For Composite / SphericalZYX joints it is
+wrong (Pinocchio issue #2053; an MJCF body with several joints loads as a
+Composite): ``vmpin.check`` catches that as an inconsistent C.
+With a fluid, the
+added mass's skew ``C_A`` (``dynamics/added_mass.py``) is added to Pinocchio's C, and
+``crba``'s M gets ``M_A`` (``body.py``): both properties hold for the sums.
 """
 
 from __future__ import annotations
@@ -34,7 +38,13 @@ class PinocchioFormulation(BodyFormulation):
         return Formulation.inertia_stack(self, qs)          # pin.crba at each one
 
     def inertia_unchecked(self, q: np.ndarray) -> np.ndarray:
-        return pin.crba(self.model, self.data, q)
+        M = pin.crba(self.model, self.data, q)
+        env = self._fluid()
+        if env is not None:
+            M += env.added_inertia_at(q)
+        return M
 
     def coriolis_unchecked(self, q: np.ndarray, v: np.ndarray) -> np.ndarray:
-        return pin.computeCoriolisMatrix(self.model, self.data, q, v).copy()
+        C = pin.computeCoriolisMatrix(self.model, self.data, q, v).copy()
+        env = self._fluid()
+        return C if env is None else C + env.added_coriolis_at(q, v)

@@ -6,13 +6,13 @@ velocities change):
     M' = T^T M T,    C' = T^T (C T + M Tdot),    Mdot' = Tdot^T M T + T^T Mdot T + T^T M Tdot
 
 ``Mdot' - 2C' = T^T (Mdot - 2C) T + (Tdot^T M T - T^T M Tdot)`` stays skew, but
-``M'`` is bounded only if ``T`` is (the table in docs/performance.md's neighbour, the README).
-``M``, ``C``, ``Mdot`` are the paper's W-form ones
-(:class:`~vmpin.formulations.body.BodyFormulation`), and each primed matrix is the same link
-sum with ``J' = J T`` (``links.py``): no congruence of nv x nv matrices is formed.
-Subclasses give ``T_b`` and ``d/dt T_b`` (numpy, the readable route); with numba, their
-compiled twins (``vmpin/kernels/velocity_change.py``, ``kernels/euler_zyx.py``) run inside the
-link kernel, so M or C of these formulations is one compiled call too.
+``M'`` is bounded only if ``T`` is (``docs/conventions.md``). ``M``, ``C``, ``Mdot`` are the
+paper's W-form ones (:class:`~vmpin.formulations.body.BodyFormulation`), and each primed
+matrix is the same link sum with ``J' = J T`` (``links.py``): no congruence of nv x nv matrices
+is formed. Subclasses give ``T_b`` and ``d/dt T_b`` (numpy, the readable route); with numba,
+their compiled twins (``vmpin/kernels/velocity_change.py``, ``kernels/euler_zyx.py``) run inside
+the link kernel, so M or C of these formulations is one compiled call too (without a fluid's
+added mass: then ``body.py`` adds its terms on the numpy route).
 """
 
 from __future__ import annotations
@@ -61,6 +61,14 @@ class VelocityChange(Formulation):
         Td[:6, :6] = self.base_transform_dot(self.check_q(q), self.check_v(v))
         return Td
 
+    def current_velocity(self, q: np.ndarray) -> np.ndarray:
+        """``[v_current; 0; ...]``: for mixed, inertial and euler-zyx ``T_b [v; 0] = [R^T v; 0]``
+        (their linear rows start with ``R^T``, and ``Ad(g^-1) [v; 0] = [R^T v; 0]``)."""
+        self.check_q(q)
+        out = np.zeros(self.nv)
+        out[:3] = self.robot.environment.current
+        return out
+
     def to_pinocchio(self, q: np.ndarray, v: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         q = self.check_q(q)
         v_pin = self.check_v(v).copy()
@@ -69,11 +77,15 @@ class VelocityChange(Formulation):
 
     # --- dynamics ---------------------------------------------------------------------
     # Each is one compiled call from this formulation's own (q, v) when the link kernels have a
-    # twin of T_b (``change_code``); else, or when that call refuses the state, the numpy route
-    # (whose checks say what is wrong, in this formulation's terms) with the same link sums.
+    # twin of T_b (``change_code``) and no fluid adds its terms; else, or when that call refuses
+    # the state, the numpy route (whose checks say what is wrong, in this formulation's terms)
+    # with the same link sums.
+    def _compiled(self) -> int | None:
+        return self.change_code if self.change_code is not None and self.body._fluid() is None else None
+
     def inertia(self, q: np.ndarray) -> np.ndarray:
         """``T^T M T``, as the body formulation's link sum with ``J' = J T``."""
-        if self.change_code is not None:
+        if self._compiled() is not None:
             M = self.body.kinematics.changed_inertia(q, self.change_code)
             if M is not None:
                 return M
@@ -82,7 +94,7 @@ class VelocityChange(Formulation):
 
     def inertia_stack(self, qs) -> np.ndarray:
         """:meth:`inertia` at each configuration of ``qs``, one compiled call when it can."""
-        if self.change_code is not None:
+        if self._compiled() is not None:
             Ms = self.body.kinematics.inertia_stack(qs, self.change_code)
             if Ms is not None:
                 return Ms
@@ -94,7 +106,7 @@ class VelocityChange(Formulation):
 
     def coriolis(self, q: np.ndarray, v: np.ndarray) -> np.ndarray:
         """``T^T (C T + M Tdot)``, as the body formulation's link sums with ``J' = J T`` (body.py)."""
-        if self.change_code is not None:
+        if self._compiled() is not None:
             C = self.body.kinematics.changed_sums(q, v, self.body.link_kind, self.change_code)
             if C is not None:
                 return C
@@ -102,7 +114,7 @@ class VelocityChange(Formulation):
 
     def inertia_dot(self, q: np.ndarray, v: np.ndarray) -> np.ndarray:
         """``d/dt (T^T M T)``, from the body formulation's link sums with ``J' = J T``."""
-        if self.change_code is not None:
+        if self._compiled() is not None:
             A = self.body.kinematics.changed_sums(q, v, MDOT_HALF, self.change_code)
             if A is not None:
                 return A + A.T
