@@ -74,13 +74,43 @@ def test_summaries_and_exponent_fit():
 
 
 def test_targets_and_noise_flags():
-    m = bench.ModelBench("talos", 38, [bench.Result("body", "both", 10.0, 9.0, 30.0, 5.0),
-                                       bench.Result("euler-zyx", "both", 10.0, 9.0, 11.0, 4.0),
-                                       bench.Result("body", "bounded", 10.0, 9.0, 11.0, 2.0)])
-    verdicts = {t["target"]: t["met"] for t in bench.evaluate_targets([m])}
-    assert verdicts == {"body both <= 4x pinocchio": False, "euler-zyx both <= 5x pinocchio": True,
-                        "body bounded <= 3x pinocchio": True}
-    assert bench.noisy([m]) == ["talos body both (p90/p10 = 3.3)"]
+    """Issue 14's targets: the models they name by nv, each with value, limit and verdict."""
+    def model(name, nv, body_both, euler_both, bounded, body_us=10.0):
+        return bench.ModelBench(name, nv, [bench.Result("body", "both", body_us, 9.0, 30.0, body_both),
+                                           bench.Result("euler-zyx", "both", 1.2 * body_us, 9.0, 11.0, euler_both),
+                                           bench.Result("body", "bounded", 10.0, 9.0, 11.0, bounded)])
+    rows = bench.evaluate_targets([model("falcon", 12, 1.2, 1.5, 4.5), model("talos", 38, 1.1, 1.3, 7.0),
+                                   model("small", 8, 9.0, 9.0, 9.0)])
+    verdicts = {(t["model"], t["target"]): t["met"] for t in rows}
+    assert verdicts == {("falcon", "body both <= 1.25x pinocchio at nv 12"): True,
+                        ("falcon", "body bounded <= 4x pinocchio at nv 12"): False,
+                        ("falcon", "euler-zyx both <= 1.3x body both"): True,
+                        ("talos", "body both <= 1x pinocchio at nv >= 24"): False,
+                        ("talos", "body bounded <= 8x pinocchio at nv 38"): True,
+                        ("talos", "euler-zyx both <= 1.3x body both"): True,
+                        ("small", "euler-zyx both <= 1.3x body both"): True}
+    assert bench.noisy([model("talos", 38, 1.0, 1.0, 1.0)]) == ["talos body both (p90/p10 = 3.3)"]
+
+
+def test_power_fit_recovers_the_fixed_cost_and_the_exponent():
+    nv = np.array([12, 24, 48, 96, 192])
+    fit = bench.fit_power(nv, 4.0 + 0.05 * nv ** 1.6)
+    assert fit["p"] == pytest.approx(1.6, abs=0.006) and fit["a_us"] == pytest.approx(4.0, rel=0.02)
+    assert fit["c_us"] == pytest.approx(0.05, rel=0.03) and fit["rms_relative_residual"] < 1e-3
+    with pytest.raises(ValueError, match="3 sizes"):
+        bench.fit_power([12, 24], [1.0, 2.0])
+
+
+def test_bench_exits_0_for_a_measurement_and_1_on_a_missed_target_only_when_asked(monkeypatch, capsys):
+    from vmpin.commands import bench as command
+
+    missed = {"machine": {"cpu": "x", "cores": 1, "python": "3", "pin": "4", "numpy": "2", "vmpin_commit": "c"},
+              "models": [], "scaling": {}, "noisy": [],
+              "targets": [{"target": "t", "model": "m", "value": 9.0, "limit": 1.0, "met": False}]}
+    monkeypatch.setattr(command.bench, "run", lambda *a, **k: missed)
+    assert main(["bench", "aerial_arm3", "--no-peers"]) == 0
+    assert main(["bench", "aerial_arm3", "--no-peers", "--fail-on-targets"]) == 1
+    assert "[MISSED] t on m: 9.0" in capsys.readouterr().out
 
 
 # --- CLI --------------------------------------------------------------------------------------

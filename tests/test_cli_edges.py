@@ -85,7 +85,7 @@ def test_samples_must_be_a_positive_integer_a_usage_error(samples):
 
 def test_unknown_formulation_option_is_invalid_option_naming_it():
     robot = vmpin.load(MODEL)
-    with pytest.raises(vmpin.InvalidOption, match=r"^formulation 'body' has no option 'frame'; it takes no options$"):
+    with pytest.raises(vmpin.InvalidOption, match=r"^formulation 'body' has no option 'frame'; it takes route, inertias$"):
         robot.formulation("body", frame="world")
     with pytest.raises(vmpin.InvalidOption, match="has no option 'a', 'b'"):
         robot.formulation("euler-zyx", b=1, a=2)

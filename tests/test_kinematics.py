@@ -69,8 +69,15 @@ def _configurations(model: pin.Model, count: int = 3) -> list[np.ndarray]:
     return [space.random_configuration(rng) for _ in range(count)]
 
 
-def _pinocchio_placements(data: pin.Data) -> np.ndarray:
-    return pinocchio_kinematics.element_copy(data)[1:]
+def _about_origin(lk: LinkKinematics, data: pin.Data, J: np.ndarray, dJ: np.ndarray):
+    """Pinocchio's placements, J and dJ about the origin link's position, as the kernels take them
+    (written out here: translations less the origin's, twists' linear parts less ``o x angular``)."""
+    oM = pinocchio_kinematics.element_copy(data)
+    o = oM[lk.origin + 1, 9:]
+    oM = oM[1:].copy()
+    oM[:, 9:] -= o
+    shift = lambda A: np.vstack([A[:3] - np.cross(o, A[3:].T).T, A[3:]])   # noqa: E731
+    return oM, shift(J), shift(dJ)
 
 
 @needs_numba
@@ -80,16 +87,14 @@ def test_compiled_placements_and_jacobians_equal_pinocchio(name):
     lk, data = LinkKinematics(model, route="compiled"), model.createData()
     rng = np.random.default_rng(2)
     for q in _configurations(model):
-        oM, J = lk._kinematics(q)
-        pin.computeJointJacobians(model, data, q)
-        ref = _pinocchio_placements(data)
-        assert np.abs(oM - ref).max() <= TOL * max(1.0, np.abs(ref).max())
-        assert np.abs(J - data.J).max() <= TOL * np.abs(data.J).max()
-        # dJ = nu x J (constant motion subspaces) against Pinocchio's time variation
         v = rng.normal(size=model.nv)
-        X, _, dJ, _ = lk._world(q, v)
+        oM, J = lk._kinematics(q)
+        _, _, dJ, _ = lk._world(q, v)                 # dJ = nu x J (constant motion subspaces)
         pin.computeJointJacobiansTimeVariation(model, data, q, v)
-        assert np.abs(dJ - data.dJ).max() <= TOL * (np.abs(data.dJ).max() + np.abs(data.J).max())
+        ref, J_ref, dJ_ref = _about_origin(lk, data, np.array(data.J), np.array(data.dJ))
+        assert np.abs(oM - ref).max() <= TOL * max(1.0, np.abs(ref).max())
+        assert np.abs(J - J_ref).max() <= TOL * np.abs(J_ref).max()
+        assert np.abs(dJ - dJ_ref).max() <= TOL * (np.abs(dJ_ref).max() + np.abs(J_ref).max())
 
 
 @pytest.mark.parametrize("name", list(MODELS))
@@ -149,6 +154,37 @@ def test_unknown_joint_types_take_pinocchio_kinematics_never_a_wrong_number():
         C = np.einsum("nai,naj->ij", ref.P, lk.inertias @ ref.Pdot
                       - vmpin.spatial.momentum_skew(np.einsum("nab,nb->na", lk.inertias, ref.twist)) @ ref.P)
         assert np.abs(lk.sums(q, v, layout.BODY) - C).max() <= 1e-12 * np.abs(C).max()
+
+
+@pytest.mark.parametrize("route", ["compiled", "pinocchio", "numpy"] if kernels.ENABLED else ["numpy"])
+def test_far_from_the_world_origin_M_and_C_keep_their_accuracy(route):
+    """M and C of the body formulation do not depend on the vehicle's position. Taken about the
+    vehicle (``LinkKinematics.origin``) the compiled route gets the same numbers at 2000 km
+    (the translation never enters); Pinocchio's kinematics are about the world origin, so its
+    Jacobians carry eps |p| of round-off (relative, for a robot ~1 m across), and the sums no
+    more (world-origin sums would lose |p|^2 eps: 3e-3 relative in C at 1000 km, measured on
+    the probe-model version)."""
+    model = MODELS["rov_odd_axes"]
+    lk = LinkKinematics(model, route=route)
+    q = _configurations(model)[0]
+    v = np.random.default_rng(8).normal(size=model.nv)
+    M, C = lk.inertia(q), lk.sums(q, v, layout.BODY)
+    for distance in (1e3, 1e6):
+        far = q.copy()
+        far[:3] += distance * np.array([1.0, -2.0, 0.5])
+        tol = 1e-15 if route == "compiled" else np.finfo(float).eps * np.abs(far[:3]).max()
+        assert np.abs(lk.inertia(far) - M).max() <= tol * np.abs(M).max()
+        assert np.abs(lk.sums(far, v, layout.BODY) - C).max() <= tol * np.abs(C).max()
+
+
+def test_the_origin_follows_a_fixed_base_s_root_slides():
+    model = pin.Model()
+    parent = 0
+    for k, joint in enumerate([pin.JointModelPX(), pin.JointModelPZ(), pin.JointModelRY(), pin.JointModelRY()]):
+        parent = model.addJoint(parent, joint, pin.SE3(np.eye(3), np.array([0.0, 0.0, 0.1])), f"j{k}")
+        model.appendBodyToJoint(parent, pin.Inertia.Random(), pin.SE3.Identity())
+    assert LinkKinematics(model).origin == 1
+    assert LinkKinematics(MODELS["falcon_bravo7_no_ee"]).origin == 0
 
 
 def test_routes_are_chosen_by_joint_types_and_numba():

@@ -5,13 +5,21 @@ same seeded physical states as the raw Pinocchio calls (``pin.crba``,
 ``pin.computeCoriolisMatrix``), and reported as per-call median, p10 and p90
 microseconds and as a ratio to the matching Pinocchio figure of the same run
 (machines differ; ratios travel better). ``bounded`` is the boundedness check's
-cost per sampled configuration (M at a stack of configurations and its extremes, ``checks.spectrum.sample_extremes``) against
-``pin.crba`` alone. Peers (adam-robotics, iDynTree, MuJoCo; extra ``bench``) run on
-the same URDF and states; one that is not installed is reported as missing.
+cost per sampled configuration (M at a stack of configurations and its extremes,
+``checks.spectrum.sample_extremes``) against ``pin.crba`` alone. The body formulation is
+also timed on Pinocchio's kinematics (``targets.PINOCCHIO_KINEMATICS``, the route every joint
+type takes) beside the compiled one. Peers (adam-robotics, iDynTree, MuJoCo; extra
+``bench``) run on the same URDF and states; one that is not installed is reported as missing.
 
-Each sample is one call timed with ``time.perf_counter_ns`` with the garbage
-collector off, after a warm-up pass; states cycle so no call sees the state of the
-call before (formulations cache the last state, which only ``both`` may reuse).
+Every figure of a model comes from one interleaved run (``timing.time_interleaved``): each
+pass times every call in turn, so a change of load on a shared machine reaches all of them,
+and a ratio compares calls timed minutes apart never. (Timed one block after another, as
+before, a block that met a quieter minute came out faster: "both" below "coriolis" alone on
+a hand-made ROV, issue 12.) Each sample is one call timed with ``time.perf_counter_ns``,
+the garbage collector off, after a warm-up pass; states cycle so no call sees the state of
+the call before, except ``both``, whose ``coriolis`` follows ``inertia`` at the same state and
+may reuse what depends on q only (the kinematics, the composite inertias): that is what a
+caller asking for M and C gets.
 """
 
 from __future__ import annotations
@@ -24,20 +32,22 @@ from typing import Any
 import numpy as np
 import pinocchio as pin
 
+from .. import kernels
 from ..checks.spectrum import sample_extremes
 from ..loading import load
 from ..options import positive_int, seed as valid_seed
 from ..robot import Robot
 from .machine import machine
-from .peers import bench_peers
-from .targets import evaluate_targets, scaling
-from .timing import ModelBench, Result, absent_result, summarize, time_calls, timed_result
+from .peers import peer_calls
+from .targets import PINOCCHIO_KINEMATICS, evaluate_targets, scaling
+from .timing import ModelBench, Result, absent_result, summarize, time_interleaved, timed_result
 
 QUANTITIES = ("inertia", "coriolis", "both", "bounded")
 #: Which Pinocchio figure each quantity is a ratio to.
 BASELINE_OF = {"inertia": "crba", "coriolis": "coriolis", "both": "both", "bounded": "crba"}
 #: p90 / p10 above this: the run was noisy (warned on stderr).
 NOISY_SPREAD = 2.0
+
 
 
 def pinocchio_states(robot: Robot, count: int, seed: int) -> list[tuple[np.ndarray, np.ndarray]]:
@@ -64,46 +74,60 @@ def bench_model(source: str | Robot, *, repeat: int = 50, states: int = 8, seed:
         pin.crba(model, data, s[0])
         return pin.computeCoriolisMatrix(model, data, s[0], s[1])
 
-    base: dict[str, float] = {}
-    for label, fn in (("crba", crba), ("coriolis", coriolis), ("both", both)):
-        ns = time_calls(fn, pstates, repeat)
-        base[label] = summarize(ns)[0]
-        quantity = {"crba": "inertia", "coriolis": "coriolis", "both": "both"}[label]
-        out.results.append(timed_result("pin", quantity, ns, base[label],
-                                   {"crba": "pin.crba", "coriolis": "pin.computeCoriolisMatrix",
-                                    "both": "pin.crba + pin.computeCoriolisMatrix"}[label]))
-    for name in formulations or robot.formulations():
-        out.results.extend(_bench_formulation(robot, name, pstates, repeat, base))
+    #: (formulation, quantity) -> (call, its states, per how many configurations, note)
+    calls: dict[tuple[str, str], tuple[Callable, list, int, str]] = {
+        ("pin", "inertia"): (crba, pstates, 1, "pin.crba"),
+        ("pin", "coriolis"): (coriolis, pstates, 1, "pin.computeCoriolisMatrix"),
+        ("pin", "both"): (both, pstates, 1, "pin.crba + pin.computeCoriolisMatrix")}
+    failed: list[Result] = []
+    names = list(formulations or robot.formulations())
+    built = [(name, _formulation(robot, name)) for name in names]
+    if "body" in names and kernels.ENABLED and robot.mimic is None:
+        built.append((PINOCCHIO_KINEMATICS, _formulation(robot, "body", route="pinocchio")))
+    for name, f in built:
+        if isinstance(f, Exception):
+            failed += [absent_result(name, qty, "error", f"{type(f).__name__}: {f}") for qty in QUANTITIES]
+            continue
+        try:
+            calls.update(_formulation_calls(name, f, pstates))
+        except Exception as exc:  # noqa: BLE001 - reported, not raised: one formulation must not stop the run
+            failed += [absent_result(name, qty, "error", f"{type(exc).__name__}: {exc}") for qty in QUANTITIES]
     if peers:
-        out.results.extend(bench_peers(robot, pstates, repeat, base))
+        rows, more = peer_calls(robot, pstates)
+        failed += rows
+        calls.update({key: (fn, st, 1, note) for key, (fn, st, note) in more.items()})
+    timed, errors = time_interleaved({key: (fn, st) for key, (fn, st, _, _) in calls.items()}, repeat)
+    base = {q: summarize(timed[("pin", q)])[0] for q in ("inertia", "coriolis", "both")}
+    base["crba"] = base["inertia"]
+    for key, (_, _, per, note) in calls.items():
+        name, qty = key
+        if key in errors:
+            failed.append(absent_result(name, qty, "error", errors[key]))
+            continue
+        out.results.append(timed_result(name, qty, timed[key] / per, base[BASELINE_OF.get(qty, qty)], note))
+    out.results.extend(failed)
     return out
 
 
-def _bench_formulation(robot: Robot, name: str, pstates, repeat: int, base: dict[str, float]) -> list[Result]:
+def _formulation(robot: Robot, name: str, **options):
+    """The formulation, or the exception that building it raised (a row, not a crash)."""
     try:
-        f = robot.formulation(name)
-        fstates = [f.from_pinocchio(q, v) for q, v in pstates]
-    except Exception as exc:  # noqa: BLE001 - reported, not raised: one formulation must not stop the run
-        return [absent_result(name, qty, "error", f"{type(exc).__name__}: {exc}") for qty in QUANTITIES]
+        return robot.formulation(name) if not options else type(robot.formulation(name))(robot, **options)
+    except Exception as exc:  # noqa: BLE001
+        return exc
 
-    calls = {
-        "inertia": lambda s: f.inertia(s[0]),
-        "coriolis": lambda s: f.coriolis(s[0], s[1]),
-        "both": lambda s: (f.inertia(s[0]), f.coriolis(s[0], s[1])),
-    }
+
+def _formulation_calls(name: str, f, pstates) -> dict[tuple[str, str], tuple[Callable, list, int, str]]:
+    fstates = [f.from_pinocchio(q, v) for q, v in pstates]
     configurations = [q for q, _ in fstates]
-    results = []
-    for qty, fn in (*calls.items(), ("bounded", None)):
-        try:
-            if qty == "bounded":   # the check samples configurations in a batch: cost per configuration
-                ns = time_calls(lambda _: sample_extremes(f, configurations), [None], repeat) / len(configurations)
-            else:
-                ns = time_calls(fn, fstates, repeat)
-        except Exception as exc:  # noqa: BLE001
-            results.append(absent_result(name, qty, "error", f"{type(exc).__name__}: {exc}"))
-            continue
-        results.append(timed_result(name, qty, ns, base[BASELINE_OF[qty]]))
-    return results
+    return {
+        (name, "inertia"): (lambda s: f.inertia(s[0]), fstates, 1, ""),
+        (name, "coriolis"): (lambda s: f.coriolis(s[0], s[1]), fstates, 1, ""),
+        (name, "both"): (lambda s: (f.inertia(s[0]), f.coriolis(s[0], s[1])), fstates, 1, ""),
+        # the check samples configurations in stacks: the cost per configuration
+        (name, "bounded"): (lambda _: sample_extremes(f, configurations), [None], len(configurations),
+                            "M and its extremes over a stack of configurations, per configuration"),
+    }
 
 
 def noisy(models: Sequence[ModelBench], spread: float = NOISY_SPREAD) -> list[str]:

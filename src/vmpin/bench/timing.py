@@ -1,6 +1,7 @@
 """Timing: one call at a time with ``time.perf_counter_ns``, the garbage collector off,
-after a warm-up pass; the rows (:class:`Result`) every figure is reported as, and the
-rows of one model (:class:`ModelBench`).
+after a warm-up pass (:func:`time_calls` for one call, :func:`time_interleaved` for many in
+one run); the rows (:class:`Result`) every figure is reported as, and the rows of one
+model (:class:`ModelBench`).
 """
 
 from __future__ import annotations
@@ -68,6 +69,44 @@ def time_calls(fn: Callable[[Any], object], args: Sequence[Any], repeat: int, *,
         if enabled:
             gc.enable()
     return np.asarray(samples, dtype=float)
+
+
+def time_interleaved(calls: dict[Any, tuple[Callable[[Any], object], Sequence[Any]]], repeat: int, *,
+                     budget_s: float = 2.0, min_samples: int = 10) -> tuple[dict[Any, np.ndarray], dict[Any, str]]:
+    """Per-call nanoseconds of every ``fn(a)``, ``a`` cycling over its ``args``, in one
+    interleaved run: each of ``repeat`` passes times every call once per argument, one call
+    after the other, so load changes on a shared machine reach all of them alike. A call stops
+    being timed once it has ``min_samples`` and has spent ``budget_s`` (a slow peer). Returns
+    the samples by key and, for a call that raised, its error (``Type: message``)."""
+    errors: dict[Any, str] = {}
+    live = {}
+    for key, (fn, args) in calls.items():           # warm-up pass; a failing call is a result
+        try:
+            for a in args:
+                fn(a)
+            live[key] = (fn, args)
+        except Exception as exc:  # noqa: BLE001
+            errors[key] = f"{type(exc).__name__}: {exc}"[:200]
+    samples: dict[Any, list[int]] = {key: [] for key in live}
+    spent = {key: 0 for key in live}
+    clock = time.perf_counter_ns
+    enabled = gc.isenabled()
+    gc.disable()
+    try:
+        for _ in range(repeat):
+            for key, (fn, args) in live.items():
+                if len(samples[key]) >= min_samples and spent[key] > budget_s * 1e9:
+                    continue
+                for a in args:
+                    t0 = clock()
+                    fn(a)
+                    dt = clock() - t0
+                    samples[key].append(dt)
+                    spent[key] += dt
+    finally:
+        if enabled:
+            gc.enable()
+    return {key: np.asarray(s, dtype=float) for key, s in samples.items()}, errors
 
 
 def summarize(ns: np.ndarray) -> tuple[float, float, float]:

@@ -1,10 +1,9 @@
 """``vmpin bench MODEL...``: every formulation timed beside the raw Pinocchio calls and the peers.
 
-Exit code: 0 when the run completed and every target of the issue that applies
-to the benchmarked models is met, 1 when one is missed (the table marks it),
-``--no-targets`` to exit 0 whenever the run completed (the figures are still
-reported), 2 for a bad model name or option. Tests never assert times; this exit
-code is for people and for ``benchmarks/run.py``.
+Exit code: 0 when the run completed (a measurement: the project's speed targets are
+reported, and a missed one is marked, but they are the project's, not the user's); with
+``--fail-on-targets`` (the project's own benchmark run) 1 when a target that applies is
+missed; 2 for a bad model name or option. Tests never assert times.
 """
 
 from __future__ import annotations
@@ -28,7 +27,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--seed", type=int, default=0, help="seed of the states")
     parser.add_argument("--plot", metavar="FILE.png", help="log-log time against nv")
     parser.add_argument("--no-peers", action="store_true", help="skip adam-robotics, iDynTree and MuJoCo")
-    parser.add_argument("--no-targets", action="store_true", help="exit 0 even when a target is missed")
+    parser.add_argument("--fail-on-targets", action="store_true",
+                        help="exit 1 when one of the project's speed targets is missed (the project's own run)")
+    parser.add_argument("--no-targets", action="store_true", help=argparse.SUPPRESS)   # the default now
     parser.add_argument("--progress", action="store_true", help="progress on stderr even when not a terminal")
 
 
@@ -50,7 +51,7 @@ def run(args: argparse.Namespace) -> int:
     else:
         print(format_text(doc))
     missed = [t for t in doc["targets"] if not t["met"]]
-    return ExitCode.FAILED if missed and not args.no_targets else ExitCode.OK
+    return ExitCode.FAILED if missed and args.fail_on_targets else ExitCode.OK
 
 
 def format_text(doc: dict) -> str:

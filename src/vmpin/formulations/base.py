@@ -53,11 +53,6 @@ class FormulationProtocol(Protocol):
     def inertia(self, q: np.ndarray) -> np.ndarray: ...
     def coriolis(self, q: np.ndarray, v: np.ndarray) -> np.ndarray: ...
     def inertia_dot(self, q: np.ndarray, v: np.ndarray) -> np.ndarray: ...
-    def inertia_stack(self, qs) -> np.ndarray:
-        """``(k, nv, nv)``: :meth:`inertia` at each configuration of ``qs`` (the boundedness check
-        samples in stacks; the body-based formulations do it in one compiled call)."""
-        return np.array([self.inertia(q) for q in qs]).reshape(len(qs), self.nv, self.nv)
-
     def bias(self, q: np.ndarray, v: np.ndarray) -> np.ndarray: ...
     def restoring(self, q: np.ndarray) -> np.ndarray: ...
     def damping(self, q: np.ndarray, v: np.ndarray) -> np.ndarray: ...
@@ -81,7 +76,9 @@ class Formulation:
     def __init__(self, robot: "Robot") -> None:   # noqa: F821 - vmpin.robot.Robot, not imported (it imports us)
         self.robot = robot
         self.model = robot.model
-        self.data = robot.data          # one pin.Data per robot (its size is cubic in nv), shared
+        # one pin.Data per robot (its size is cubic in nv), shared by its formulations
+        data = getattr(robot, "data", None)
+        self.data = data if data is not None else robot.model.createData()
         self.space = robot.state_space
 
     def __repr__(self) -> str:

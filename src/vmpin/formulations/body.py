@@ -173,7 +173,7 @@ class BodyFormulation(Formulation):
     def _fluid(self):
         """The robot's environment when it has added mass, else None (a robot without
         hydrodynamics is answered without building its environment)."""
-        if self.robot.hydrodynamics is None:
+        if getattr(self.robot, "hydrodynamics", False) is None:
             return None
         env = self.robot.environment
         return env if env.has_added_mass else None

@@ -21,8 +21,28 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..errors import InvalidModel
 from ..kernels.layout import BODY, NEWTON_EULER
 from ..spatial import MOMENTUM_SKEW_MAP, MOTION_CROSS_MAP, hat
+
+
+def checked_inertias(inertias, names: list[str], tolerance: float) -> np.ndarray:
+    """``inertias`` as (n, 6, 6) floats, symmetrized, or :class:`~vmpin.errors.InvalidModel`
+    naming the link: a wrong shape, a non-finite entry, ``|I - I^T| / |I| > tolerance``."""
+    I, n = np.asarray(inertias, dtype=float), len(names)
+    if I.shape != (n, 6, 6):
+        raise InvalidModel(f"link inertias must have shape ({n}, 6, 6), got {I.shape}", element="inertias",
+                           value=I.shape)
+    bad = np.flatnonzero(~np.isfinite(I).all(axis=(1, 2)))
+    if bad.size:
+        k = int(bad[0])
+        raise InvalidModel(f"the inertia of link {k + 1} ('{names[k]}') is not finite", element="inertias", value=k + 1)
+    asym = np.abs(I - I.transpose(0, 2, 1)).max(axis=(1, 2)) / np.maximum(np.abs(I).max(axis=(1, 2)), 1e-300)
+    if np.any(asym > tolerance):
+        k = int(np.argmax(asym))
+        raise InvalidModel(f"the inertia of link {k + 1} ('{names[k]}') is not symmetric (|I - I^T| / |I| = "
+                           f"{asym[k]:.2g}); symmetrize it first", element="inertias", value=k + 1)
+    return 0.5 * (I + I.transpose(0, 2, 1))
 
 
 def inverse_actions(oM: np.ndarray) -> np.ndarray:
@@ -34,6 +54,16 @@ def inverse_actions(oM: np.ndarray) -> np.ndarray:
     X[:, :3, :3] = X[:, 3:, 3:] = Rt
     X[:, :3, 3:] = -Rt @ hat(oM[:, 9:])
     return X
+
+
+def about(oM: np.ndarray, J: np.ndarray, dJ: np.ndarray | None, origin: np.ndarray):
+    """Placements, ``J``, ``dJ`` in the world's axes about the point ``origin`` (world): the sums are
+    the same about any point, and about one on the robot free of the ``|p|^2 eps`` round-off of a
+    robot far from the world's origin (``kernels/kinematics.py``). Twists: ``linear -= o x angular``."""
+    oM = oM.copy()
+    oM[:, 9:] -= origin
+    shift = lambda A: np.concatenate([A[:3] - np.cross(origin, A[3:].T).T, A[3:]])   # noqa: E731
+    return oM, shift(J), None if dJ is None else shift(dJ)
 
 
 def world_inertias(X: np.ndarray, inertias: np.ndarray) -> np.ndarray:
@@ -91,3 +121,42 @@ class CompositeSums:
         out *= self.lower
         np.copyto(out, JL.T @ f.T, where=self.upper)
         return out
+
+
+def inertia(composite: CompositeSums, inertias: np.ndarray, armature: np.ndarray, oM: np.ndarray, J: np.ndarray,
+            T: np.ndarray) -> np.ndarray:
+    """``M' = sum J'^T oI J' + T^T diag(armature) T`` from placements (n, 12) and ``J`` (6, nv)."""
+    JT = changed_columns(J, T)
+    return composite(world_inertias(inverse_actions(oM), inertias), None, JT, JT) + armature_term(armature, T, False)
+
+
+def sums(composite: CompositeSums, inertias: np.ndarray, armature: np.ndarray, oM: np.ndarray, J: np.ndarray,
+         dJ: np.ndarray | None, v: np.ndarray, kind: int, T: np.ndarray, owner: np.ndarray) -> np.ndarray:
+    """``sum J'^T (oI dJ' - B J') + T^T diag(armature) Tdot`` at Pinocchio's velocity ``v`` (``dJ`` None:
+    ``nu x J``, the joints' motion subspaces being constant)."""
+    nu = twists(J, v, composite.support_t)
+    if dJ is None:
+        dJ = jacobian_rate(J, nu, owner)
+    oI = world_inertias(inverse_actions(oM), inertias)
+    JL = changed_columns(J, T)
+    JR = np.concatenate([changed_columns(dJ, T, J), JL])
+    return composite(oI, np.negative(coupling(kind, oI, nu)), JL, JR) + armature_term(armature, T, True)
+
+
+def changed_columns(A: np.ndarray, T: np.ndarray, J: np.ndarray | None = None) -> np.ndarray:
+    """``A T`` (``J`` None) or ``A T + J Tdot`` for ``T = blockdiag(T[0], I)``: only the base columns change."""
+    if T.shape[0] == 0:
+        return A
+    out = A.copy()
+    out[:, :6] = A[:, :6] @ T[0] if J is None else A[:, :6] @ T[0] + J[:, :6] @ T[1]
+    return out
+
+
+def armature_term(armature: np.ndarray, T: np.ndarray, rates: bool) -> np.ndarray:
+    """``T^T diag(a) T`` (or ``T^T diag(a) Tdot`` when ``rates``: zero without a change)."""
+    nv = len(armature)
+    if T.shape[0] == 0:
+        return np.zeros((nv, nv)) if rates else np.diag(armature)
+    out = np.zeros((nv, nv)) if rates else np.diag(armature)
+    out[:6, :6] = T[0].T @ (armature[:6, None] * T[1 if rates else 0])
+    return out

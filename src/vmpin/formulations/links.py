@@ -33,16 +33,14 @@ import numpy as np
 import pinocchio as pin
 
 from .. import kernels
-from ..errors import InvalidModel
 from ..kernels import layout
-from ..kernels.kinematics import joint_code, motion_subspace
 from ..kernels.velocity_change import GIVEN, NONE
 from ..spatial import motion_cross
-from ..state import ROUND_OFF, UNIT_TOLERANCE, StateSpace
-from . import link_sums
+from ..state import StateSpace
+from . import link_model, link_sums
+from .link_model import ROUTES, rigid_inertias  # noqa: F401 - part of this module's API
 from .pinocchio_kinematics import PinocchioKinematics
 
-ROUTES = ("auto", "compiled", "pinocchio", "numpy")
 _NO_CHANGE = np.zeros((0, 6, 6))
 _FLOAT = np.dtype(np.float64)
 #: Largest |I - I^T| / |I| of an input link inertia (round-off of a user's sum I + A).
@@ -58,12 +56,6 @@ class LinkState:
     twist: np.ndarray    #: (n, 6) body twists P_i v
 
 
-def rigid_inertias(model: pin.Model) -> np.ndarray:
-    """``(n, 6, 6)`` spatial inertias of links 1..n in their joint frames (not diagonal)."""
-    n = model.njoints - 1
-    return np.array([model.inertias[i].matrix() for i in range(1, model.njoints)]).reshape(n, 6, 6)
-
-
 class LinkKinematics:
     """:class:`LinkState` and the sums over links (M, C, Mdot) for one Pinocchio model.
 
@@ -77,62 +69,31 @@ class LinkKinematics:
 
     def __init__(self, model: pin.Model, inertias: np.ndarray | None = None, *, armature: np.ndarray | None = None,
                  data: pin.Data | None = None, space: StateSpace | None = None, route: str = "auto") -> None:
-        if route not in ROUTES:
-            raise ValueError(f"route must be one of {ROUTES}, got {route!r}")
         self.model = model
         self.data = model.createData() if data is None else data
         self.space = StateSpace(model) if space is None else space
         self.links = list(range(1, model.njoints))
         n, nv = len(self.links), model.nv
         self.n, self.nv = n, nv
-        pin.forwardKinematics(model, self.data, pin.neutral(model))     # data.joints[i].S: some joint axes
-        codes = [joint_code(model.joints[i], lambda i=i: self.data.joints[i].S) for i in self.links]
-        known = all(code >= 0 for code, _ in codes)
-        if route == "auto":
-            route = ("compiled" if known else "pinocchio") if kernels.ENABLED else "numpy"
-        if route in ("compiled", "pinocchio") and not kernels.ENABLED:
-            raise ValueError(f"route {route!r} needs numba (VMPIN_NO_NUMBA is set, or numba is missing)")
-        if route == "compiled" and not known:
-            raise ValueError("route 'compiled' needs joints the kernel knows; this model has "
-                             + ", ".join(sorted({model.joints[i].shortname() for i, (c, _) in zip(self.links, codes)
-                                                 if c < 0})))
-        self.route = route
-        #: Pinocchio's dJ is needed (a joint whose motion subspace is not constant): not nu x J
-        self.dj_from_pinocchio = not known
+        built = link_model.build(model, self.data, self.space, armature, route)
+        self.route, self.origin, self.dj_from_pinocchio = built.route, built.origin, built.dj_from_pinocchio
         self.pinocchio = PinocchioKinematics(model, self.data)
-        owner = np.zeros(nv, dtype=int)
-        support_t = np.zeros((nv, n))
-        for k, i in enumerate(self.links):
-            joint = model.joints[i]
-            owner[joint.idx_v:joint.idx_v + joint.nv] = k
-            for j in model.supports[i]:
-                if j > 0:
-                    support_t[model.joints[j].idx_v:model.joints[j].idx_v + model.joints[j].nv, k] = 1.0
-        self._owner, self._support_t = owner, support_t
-        self._mask = support_t.T[:, None, :]
-        self._composite = link_sums.CompositeSums(support_t, owner)
-        subspaces = np.zeros((nv, 6))
-        for k, (code, axis) in enumerate(codes):
-            if code >= 0:
-                joint = model.joints[self.links[k]]
-                subspaces[joint.idx_v:joint.idx_v + joint.nv] = motion_subspace(code, axis).T
-        self._armature = np.zeros(nv) if armature is None else np.array(armature, dtype=float).reshape(nv)
-        groups = [list(range(s[0], s[0] + len(s))) for s in (*self.space._quat_slices, *self.space._circle_slices)]
-        self._ints, self._buf = layout.pack(model, rigid_inertias(model), self._armature,
-                                            np.array([c for c, _ in codes]), np.array([a for _, a in codes]).reshape(n, 3),
-                                            subspaces, groups, UNIT_TOLERANCE, ROUND_OFF, self.dj_from_pinocchio,
-                                            rigid=True)
+        self._owner, self._support_t, self._armature = built.owner, built.support_t, built.armature
+        self._ints, self._buf = built.ints, built.buf
+        self._mask = built.support_t.T[:, None, :]
+        self._composite = link_sums.CompositeSums(built.support_t, built.owner)
         self._link_inertias = layout.table(self._ints, self._buf, layout.LINK_CONST)[:, layout.INERTIA:layout.INERTIA + 36]
         self._oM = layout.table(self._ints, self._buf, layout.LINK_STATE)[:, layout.OM:layout.OM + 12]
         self._J = layout.table(self._ints, self._buf, layout.COLUMN_STATE)[:, layout.JAC:layout.JAC + 6].T
         self._T = layout.change(self._ints, self._buf)
+        self._given_key: bytes | None = None           # the q whose Pinocchio kinematics the kernels' state holds
         self._square = (nv, nv)
         self._kernels = None
-        if route in ("compiled", "pinocchio"):
+        if self.route in ("compiled", "pinocchio"):
             from ..kernels import links as compiled
 
             self._kernels = compiled
-        self._fk = route == "compiled"              # the compiled forward kinematics checks q itself
+        self._fk = self.route == "compiled"         # the compiled forward kinematics checks q itself
         if inertias is not None:
             self.set_inertias(inertias)
 
@@ -150,29 +111,26 @@ class LinkKinematics:
 
     def set_inertias(self, inertias: np.ndarray) -> None:
         """Use ``inertias`` (n, 6, 6), symmetric (to round-off), finite, in the joint frames."""
-        I = np.asarray(inertias, dtype=float)
-        if I.shape != (self.n, 6, 6):
-            raise InvalidModel(f"link inertias must have shape ({self.n}, 6, 6), got {I.shape}",
-                               element="inertias", value=I.shape)
-        bad = np.flatnonzero(~np.isfinite(I).all(axis=(1, 2)))
-        if bad.size:
-            k = int(bad[0])
-            raise InvalidModel(f"the inertia of link {k + 1} ('{self.model.names[k + 1]}') is not finite",
-                               element="inertias", value=k + 1)
-        asym = np.abs(I - I.transpose(0, 2, 1)).max(axis=(1, 2)) / np.maximum(np.abs(I).max(axis=(1, 2)), 1e-300)
-        if np.any(asym > SYMMETRY_TOLERANCE):
-            k = int(np.argmax(asym))
-            raise InvalidModel(f"the inertia of link {k + 1} ('{self.model.names[k + 1]}') is not symmetric "
-                               f"(|I - I^T| / |I| = {asym[k]:.2g}); symmetrize it first",
-                               element="inertias", value=k + 1)
-        self._link_inertias[:] = (0.5 * (I + I.transpose(0, 2, 1))).reshape(self.n, 36)
+        I = link_sums.checked_inertias(inertias, [self.model.names[i] for i in self.links], SYMMETRY_TOLERANCE)
+        self._link_inertias[:] = I.reshape(self.n, 36)
         layout.link_ints(self._ints)[:, layout.RIGID] = 0    # the general 6x6 form from now on
         self._buf[self._ints[layout.KEY]] = 0.0            # world inertias are stale
+        self._given_key = None
 
     # --- kinematics ---------------------------------------------------------------------------
     def _pinocchio_pass(self, q: np.ndarray, v: np.ndarray | None) -> None:
         """Pinocchio's pass at a checked state (``v`` only when its dJ is needed)."""
         self.pinocchio.update(q, v if self.dj_from_pinocchio else None)
+
+    def _given(self, q: np.ndarray, v: np.ndarray | None) -> bool:
+        """Pinocchio's pass at a checked state for the ``*_given`` kernels, unless the kernels' state
+        already holds this q's (a Pinocchio dJ depends on v: always redone then). Whether to load."""
+        key = q.tobytes()
+        if key == self._given_key and not self.dj_from_pinocchio:
+            return False
+        self._pinocchio_pass(q, v)
+        self._given_key = key
+        return True
 
     def _kinematics(self, q: np.ndarray, v: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
         """Placements (n, 12) and world Jacobian (6, nv) at a checked ``q`` (copies)."""
@@ -236,16 +194,15 @@ class LinkKinematics:
         if self._fk:
             self._kernels.inertia_fk(q, self._ints, self._buf, change, out)
             return out
-        self._pinocchio_pass(q, None)
         if self.route == "pinocchio":
+            load = self._given(q, None)
             self._kernels.inertia_given(self.pinocchio.placements(), self.pinocchio.J, self._ints, self._buf, change,
-                                        out)
+                                        load, out)
             return out
+        self._pinocchio_pass(q, None)
         T = _NO_CHANGE if T is None else T
-        X = link_sums.inverse_actions(self.pinocchio.placements()[1:])
-        J = _change_columns(np.array(self.pinocchio.J), T)
-        M = self._composite(link_sums.world_inertias(X, self._inertias), None, J, J)
-        return M + _change_armature(self._armature, T, rates=False)
+        oM, J, _ = self._pinocchio_world(False)
+        return link_sums.inertia(self._composite, self._inertias, self._armature, oM, J, T)
 
     def sums(self, q: object, v: object, kind: int, Tb: np.ndarray | None = None, Tb_dot: np.ndarray | None = None,
              *, T: np.ndarray | None = None) -> np.ndarray:
@@ -265,12 +222,13 @@ class LinkKinematics:
         if self._fk:
             self._kernels.sums_fk(q, v, self._ints, self._buf, kind, change, out)
             return out
-        self._pinocchio_pass(q, v)
         if self.route == "pinocchio":
+            load = self._given(q, v)
             dJ = self.pinocchio.dJ if self.dj_from_pinocchio else self.pinocchio.J[:0]
             self._kernels.sums_given(self.pinocchio.placements(), self.pinocchio.J, dJ, v, self._ints, self._buf,
-                                     kind, change, out)
+                                     kind, change, load, out)
             return out
+        self._pinocchio_pass(q, v)
         return self._numpy_sums(q, v, kind, _NO_CHANGE if T is None else T)
 
     def inertia_stack(self, qs, change: int = NONE) -> np.ndarray | None:
@@ -305,16 +263,17 @@ class LinkKinematics:
         out = np.empty(self._square)
         return out if self._kernels.sums_fk(q, v, self._ints, self._buf, kind, change, out) == 0 else None
 
+    def _pinocchio_world(self, with_dJ: bool) -> tuple[np.ndarray, np.ndarray, np.ndarray | None]:
+        """Pinocchio's placements (n, 12), ``J`` and ``dJ`` of the last pass about the origin link's
+        position (as the kernels take them: ``link_sums.about``)."""
+        oM = self.pinocchio.placements()
+        return link_sums.about(oM[1:], np.array(self.pinocchio.J), np.array(self.pinocchio.dJ) if with_dJ else None,
+                               oM[self.origin + 1, 9:])
+
     def _numpy_sums(self, q: np.ndarray, v: np.ndarray, kind: int, T: np.ndarray) -> np.ndarray:
         """The numpy twin of ``kernels.link_sums.velocity_sum`` after Pinocchio's pass."""
-        J = np.array(self.pinocchio.J)
-        nu = link_sums.twists(J, v, self._support_t)
-        dJ = np.array(self.pinocchio.dJ) if self.dj_from_pinocchio else link_sums.jacobian_rate(J, nu, self._owner)
-        oI = link_sums.world_inertias(link_sums.inverse_actions(self.pinocchio.placements()[1:]), self._inertias)
-        B = link_sums.coupling(kind, oI, nu)
-        JL = _change_columns(J, T)
-        JR = np.concatenate([_change_columns(dJ, T, J), JL])
-        return self._composite(oI, np.negative(B), JL, JR) + _change_armature(self._armature, T, rates=True)
+        oM, J, dJ = self._pinocchio_world(self.dj_from_pinocchio)
+        return link_sums.sums(self._composite, self._inertias, self._armature, oM, J, dJ, v, kind, T, self._owner)
 
 
 def _vector(x: object) -> bool:
@@ -330,22 +289,3 @@ def _stack(qs) -> np.ndarray | None:
     except (TypeError, ValueError):
         return None
     return Q if Q.ndim == 2 and len(Q) > 0 else None
-
-
-def _change_columns(A: np.ndarray, T: np.ndarray, J: np.ndarray | None = None) -> np.ndarray:
-    """``A T`` (``J`` None) or ``A T + J Tdot`` for ``T = blockdiag(T[0], I)``: only the base columns change."""
-    if T.shape[0] == 0:
-        return A
-    out = A.copy()
-    out[:, :6] = A[:, :6] @ T[0] if J is None else A[:, :6] @ T[0] + J[:, :6] @ T[1]
-    return out
-
-
-def _change_armature(armature: np.ndarray, T: np.ndarray, rates: bool) -> np.ndarray:
-    """``T^T diag(a) T`` (or ``T^T diag(a) Tdot`` when ``rates``: zero without a change)."""
-    nv = len(armature)
-    if T.shape[0] == 0:
-        return np.zeros((nv, nv)) if rates else np.diag(armature)
-    out = np.zeros((nv, nv)) if rates else np.diag(armature)
-    out[:6, :6] = T[0].T @ (armature[:6, None] * T[1 if rates else 0])
-    return out

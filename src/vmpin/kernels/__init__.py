@@ -1,22 +1,26 @@
-"""Optional compiled kernels (numba) for the hot paths, one file per concept, each the
-twin of the numpy code it replaces:
+"""Compiled kernels (numba) for the hot paths, one file per concept, each the twin of numpy
+(or Pinocchio) code it is tested against:
 
-- ``states.py``: ``normalize_units``, ``all_finite`` (twin: ``vmpin/state.py``);
-- ``link_sums.py``: ``link_sums`` and its index packing (twin: ``vmpin/formulations/links.py``);
-- ``velocity_change.py``: ``congruence_symmetric``, ``body_velocity``
-  (twin: ``vmpin/formulations/velocity_change.py``);
-- ``euler_zyx.py``: ``euler_zyx_*`` (twin: ``vmpin/formulations/euler_zyx.py``).
+- ``layout.py``: the packed ``ints``/``buf`` tables the link kernels read (plain numpy);
+- ``kinematics.py``: forward kinematics of the common joints (twin: Pinocchio's own,
+  ``vmpin/formulations/pinocchio_kinematics.py``);
+- ``link_sums.py``: M, C and Mdot as sums over links (twin: ``vmpin/formulations/link_sums.py``);
+- ``links.py``: the entry points of ``LinkKinematics`` (twin: ``vmpin/formulations/links.py``);
+- ``velocity_change.py``, ``euler_zyx.py``: ``T_b``, ``d/dt T_b`` of mixed, inertial and
+  euler-zyx (twins: ``vmpin/formulations/mixed.py``, ``inertial.py``, ``euler_zyx.py``);
+- ``spectrum.py``: extreme eigenvalues of stacks of M (twin: ``numpy.linalg.eigvalsh``);
+- ``states.py``: ``normalize_units``, ``all_finite`` (twin: ``vmpin/state.py``).
 
-At robot size numpy's per-call overhead (1-3 us a call on the reference machine)
-dominates: the numpy route of ``LinkKinematics`` takes ~35 numpy calls per C.
-With numba installed (``pip install numba``) the same sums are one compiled call;
-without it, or with ``VMPIN_NO_NUMBA=1``, vmpin uses the numpy route. Both routes
-compute the same formulas and are tested against each other and against the
-per-link reference (``tests/test_bench.py``). Kernels are cached on disk by numba
-(``cache=True``): the first process compiles them once (a few seconds).
+At robot size numpy's per-call overhead (1-3 us a call) dominates: the numpy route of a C
+takes ~35 numpy calls, the compiled one a single call. numba is a dependency of vmpin;
+``VMPIN_NO_NUMBA=1`` (or numba missing) runs the numpy route, which computes the same
+formulas and is what the kernels are tested against (``tests/test_link_sums.py``,
+``test_kinematics.py``, ``test_kernels.py``, ``test_spectrum.py``). Kernels are cached on
+disk by numba (``cache=True``): the first process of an installation compiles them (tens of
+seconds), later ones load them (``benchmarks/startup.py`` measures both; docs/performance.md).
 
-This file only holds the switch: :data:`ENABLED` (numba imported and not turned off),
-and each kernel file defines its kernels only when it is set.
+This file only holds the switch: :data:`ENABLED` (numba imported and not turned off), and
+each kernel file defines its kernels only when it is set.
 """
 
 from __future__ import annotations

@@ -47,6 +47,20 @@ _CODES = {
 }
 
 
+def origin_link(parents, codes) -> int:
+    """The link whose position the link kernels take as origin (``layout.ORIGIN``): link 0 (the
+    vehicle), followed down through a single translation joint as long as there is one (a fixed
+    base's root slides): any point gives the same M and C, one on the robot the least round-off."""
+    if not len(codes) or codes[0] not in (FREE_FLYER, PRISMATIC, TRANSLATION, PLANAR):
+        return 0
+    k = 0
+    while True:
+        kids = [c for c in range(len(codes)) if parents[c] == k and codes[c] in (PRISMATIC, TRANSLATION)]
+        if len(kids) != 1:
+            return k
+        k = kids[0]
+
+
 def joint_code(joint, motion=None) -> tuple[int, np.ndarray]:
     """``(code, axis)`` of a ``pin.JointModel``; code -1 for a type this kernel does not know
     (composite, mimic, spherical ZYX, helical, universal, ...): Pinocchio computes those.
@@ -134,8 +148,35 @@ if ENABLED:
             sc[_PJ], sc[_PJ + 1], sc[_PJ + 2] = q[i], q[i + 1], q[i + 2]
 
     @njit(inline="always", **_OPTIONS)
+    def _place(k, qn, li, lc, ls, sc, ox, oy, oz):  # pragma: no cover - compiled
+        """``oM_k = oM_parent * jM_k * X_J(q_k)`` into ``ls[k]``; a root link's translation less ``o``."""
+        P, M, X = L.PLACEMENT, L.OM, L.AXIS
+        joint_transform(li[k, L.JTYPE], qn, li[k, L.IDX_Q], lc[k, X], lc[k, X + 1], lc[k, X + 2], sc)
+        for r in range(3):                        # (A, a) = jM_k * X_J, jM_k's rotation column-major
+            j0, j1, j2 = lc[k, P + r], lc[k, P + 3 + r], lc[k, P + 6 + r]
+            sc[_AP + r] = lc[k, P + 9 + r] + j0 * sc[_PJ] + j1 * sc[_PJ + 1] + j2 * sc[_PJ + 2]
+            for c in range(3):
+                sc[_A + 3 * r + c] = j0 * sc[_RJ + c] + j1 * sc[_RJ + 3 + c] + j2 * sc[_RJ + 6 + c]
+        par = li[k, L.PARENT]
+        if par < 0:
+            ls[k, M + 9], ls[k, M + 10], ls[k, M + 11] = sc[_AP] - ox, sc[_AP + 1] - oy, sc[_AP + 2] - oz
+        for r in range(3):                        # oM_k = oM_parent * (A, a)
+            if par < 0:
+                for c in range(3):
+                    ls[k, M + 3 * c + r] = sc[_A + 3 * r + c]
+            else:
+                R0, R1, R2 = ls[par, M + r], ls[par, M + 3 + r], ls[par, M + 6 + r]
+                ls[k, M + 9 + r] = ls[par, M + 9 + r] + R0 * sc[_AP] + R1 * sc[_AP + 1] + R2 * sc[_AP + 2]
+                for c in range(3):
+                    ls[k, M + 3 * c + r] = R0 * sc[_A + c] + R1 * sc[_A + 3 + c] + R2 * sc[_A + 6 + c]
+
+    @njit(inline="always", **_OPTIONS)
     def forward_kinematics(q, ints, buf, li, lc, cc, ls, cs, sc):  # pragma: no cover - compiled
-        """World placements ``oM`` and Jacobian ``J`` at ``q`` into the state tables (layout.py).
+        """Placements ``oM`` and Jacobian ``J`` at ``q`` into the state tables (layout.py), in the
+        world's axes about the origin link's position (``layout.ORIGIN``: the vehicle, or the
+        last of a fixed base's root slides): M, C and Mdot are the same about any point, and
+        about the robot's own they are free of the ``|p|^2 eps`` round-off that the world origin
+        gives a robot 1000 m away (the boundedness check evaluates M there).
 
         Returns 0 when done, 1 when ``q`` has a non-finite entry or the wrong length, 2 when a
         unit group (quaternion, (cos, sin) pair) is off by more than the tolerance (the caller's
@@ -149,25 +190,13 @@ if ENABLED:
         status = normalize_units(q, qn, gp, gi, buf[L.TOLERANCE], buf[L.ROUND_OFF])
         if status != -1:
             return 1 if status == -2 else 2
-        P, M, X, S, J = L.PLACEMENT, L.OM, L.AXIS, L.S_LOCAL, L.JAC
+        M, S, J = L.OM, L.S_LOCAL, L.JAC
+        origin = ints[L.ORIGIN]
+        for k in range(origin + 1):                   # first the origin link's world position
+            _place(k, qn, li, lc, ls, sc, 0.0, 0.0, 0.0)
+        ox, oy, oz = ls[origin, M + 9], ls[origin, M + 10], ls[origin, M + 11]
         for k in range(ls.shape[0]):
-            joint_transform(li[k, L.JTYPE], qn, li[k, L.IDX_Q], lc[k, X], lc[k, X + 1], lc[k, X + 2], sc)
-            for r in range(3):                        # (A, a) = jM_k * X_J, jM_k's rotation column-major
-                j0, j1, j2 = lc[k, P + r], lc[k, P + 3 + r], lc[k, P + 6 + r]
-                sc[_AP + r] = lc[k, P + 9 + r] + j0 * sc[_PJ] + j1 * sc[_PJ + 1] + j2 * sc[_PJ + 2]
-                for c in range(3):
-                    sc[_A + 3 * r + c] = j0 * sc[_RJ + c] + j1 * sc[_RJ + 3 + c] + j2 * sc[_RJ + 6 + c]
-            par = li[k, L.PARENT]
-            for r in range(3):                        # oM_k = oM_parent * (A, a)
-                if par < 0:
-                    ls[k, M + 9 + r] = sc[_AP + r]
-                    for c in range(3):
-                        ls[k, M + 3 * c + r] = sc[_A + 3 * r + c]
-                else:
-                    R0, R1, R2 = ls[par, M + r], ls[par, M + 3 + r], ls[par, M + 6 + r]
-                    ls[k, M + 9 + r] = ls[par, M + 9 + r] + R0 * sc[_AP] + R1 * sc[_AP + 1] + R2 * sc[_AP + 2]
-                    for c in range(3):
-                        ls[k, M + 3 * c + r] = R0 * sc[_A + c] + R1 * sc[_A + 3 + c] + R2 * sc[_A + 6 + c]
+            _place(k, qn, li, lc, ls, sc, ox, oy, oz)
             px, py, pz = ls[k, M + 9], ls[k, M + 10], ls[k, M + 11]
             for b in range(li[k, L.IDX_V], li[k, L.IDX_V] + li[k, L.NV_J]):   # J_b = Ad(oM_k) S_b
                 for r in range(3):

@@ -28,7 +28,8 @@ N, NV, NQ, NGROUPS, DJ_GIVEN = range(5)
 LINK_INTS, OWNER, SUP_IDX, GROUP_PTR, GROUP_IDX = range(5, 10)        # offsets into ints
 LINK_CONST, COLUMN_CONST, KEY, QN, LINK_STATE, COLUMN_STATE, SCRATCH, F_KEY, CHANGE = range(10, 19)  # into buf
 BRANCHED = 19           #: 1 when some link's parent is not the link before it (a tree: M, C have zero blocks)
-HEADER = 20
+ORIGIN = 20             #: the link whose position is the origin of the kernels' world frame (kinematics.py)
+HEADER = 21
 
 # --- link int table (n rows); RIGID: the inertia is the model's rigid body (mass, com, inertia) --
 PARENT, JTYPE, IDX_Q, IDX_V, NV_J, SUP_START, SUP_END, RIGID = range(8)
@@ -62,7 +63,7 @@ F_KEY_SIZE = 37
 
 def pack(model, inertias: np.ndarray, armature: np.ndarray, joint_types: np.ndarray, axes: np.ndarray,
          motion_subspaces: np.ndarray, unit_groups: list[list[int]], tolerance: float, round_off: float,
-         dj_given: bool, rigid: bool) -> tuple[np.ndarray, np.ndarray]:
+         dj_given: bool, rigid: bool, origin: int = 0) -> tuple[np.ndarray, np.ndarray]:
     """``(ints, buf)`` for ``model`` (a ``pin.Model``).
 
     ``inertias`` (n, 6, 6) link inertias in the joint frames; ``armature`` (nv,);
@@ -73,7 +74,8 @@ def pack(model, inertias: np.ndarray, armature: np.ndarray, joint_types: np.ndar
     ``round_off`` as in ``vmpin.state``; ``dj_given``: Pinocchio's ``dJ`` is copied in
     (joints whose motion subspace is not constant) instead of ``nu x J``; ``rigid``: the
     inertias are the model's rigid bodies (``model.inertias``), so their mass, centre of mass
-    and rotational inertia are stored too (``set_rigid``).
+    and rotational inertia are stored too; ``origin``: the link whose position is the origin
+    of the kernels' world frame (``kinematics.origin_link``).
     """
     n, nv, nq = model.njoints - 1, model.nv, model.nq
     links = range(1, model.njoints)
@@ -116,6 +118,7 @@ def pack(model, inertias: np.ndarray, armature: np.ndarray, joint_types: np.ndar
     ints = np.zeros(HEADER + sum(len(a) for a in int_parts), dtype=np.int64)
     ints[N], ints[NV], ints[NQ], ints[NGROUPS], ints[DJ_GIVEN] = n, nv, nq, len(unit_groups), int(dj_given)
     ints[BRANCHED] = int(any(link_ints[k, PARENT] != k - 1 for k in range(n)))
+    ints[ORIGIN] = origin
     offset = HEADER
     for slot, part in zip(range(LINK_INTS, GROUP_IDX + 1), int_parts):
         ints[slot] = offset

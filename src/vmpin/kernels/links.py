@@ -23,7 +23,8 @@ from . import layout as L
 if ENABLED:
     from .euler_zyx import euler_zyx_state
     from .kinematics import forward_kinematics
-    from .link_sums import composite_inertias, inertia_sum, velocity_sum, world_inertias
+    from .inertias import composite_inertias, world_inertias
+    from .link_sums import inertia_sum, velocity_sum
     from .velocity_change import EULER_ZYX, GIVEN, INERTIAL, MIXED, NONE, inertial_state, mixed_state
 
     _OPTIONS = dict(cache=True, nogil=True, error_model="numpy")
@@ -130,39 +131,58 @@ if ENABLED:
         return status
 
     @njit(inline="always", **_OPTIONS)
+    def _shift_linear(cs, b, o, ox, oy, oz):  # pragma: no cover - compiled
+        """A twist column about the point ``o``: ``linear -= o x angular``."""
+        wx, wy, wz = cs[b, o + 3], cs[b, o + 4], cs[b, o + 5]
+        cs[b, o] -= oy * wz - oz * wy
+        cs[b, o + 1] -= oz * wx - ox * wz
+        cs[b, o + 2] -= ox * wy - oy * wx
+
+    @njit(inline="always", **_OPTIONS)
     def _load_given(oM_pin, J_pin, dJ_pin, ints, buf, li, lc, ls, cs, sc):  # pragma: no cover - compiled
         """Pinocchio's ``oM`` (njoints x 12 view of ``data.oMi``: link k is row k + 1), ``data.J``
         and (when the model needs it, else an empty array) ``data.dJ`` into the state tables,
         then the world and composite inertias. Marks the compiled kinematics' key stale."""
         buf[ints[L.KEY]] = 0.0
         buf[ints[L.F_KEY]] = 0.0
+        o = ints[L.ORIGIN] + 1                        # about the origin link's position (kinematics.py)
+        ox, oy, oz = oM_pin[o, 9], oM_pin[o, 10], oM_pin[o, 11]
         for k in range(ls.shape[0]):
-            for c in range(12):
+            for c in range(9):
                 ls[k, L.OM + c] = oM_pin[k + 1, c]
+            ls[k, L.OM + 9], ls[k, L.OM + 10], ls[k, L.OM + 11] = oM_pin[k + 1, 9] - ox, oM_pin[k + 1, 10] - oy, \
+                oM_pin[k + 1, 11] - oz
+        given = dJ_pin.shape[0] == 6
         for b in range(cs.shape[0]):
             for r in range(6):
                 cs[b, L.JAC + r] = J_pin[r, b]
-                if dJ_pin.shape[0] == 6:
+                if given:
                     cs[b, L.DJAC + r] = dJ_pin[r, b]
+            _shift_linear(cs, b, L.JAC, ox, oy, oz)   # lin -= o x ang
+            if given:
+                _shift_linear(cs, b, L.DJAC, ox, oy, oz)
         world_inertias(li, lc, ls, sc)
         composite_inertias(li, ls)
 
     @njit(**_OPTIONS)
-    def inertia_given(oM_pin, J_pin, ints, buf, change, out):  # pragma: no cover - compiled
-        """``M'`` from Pinocchio's kinematics (``change`` ``NONE`` or ``GIVEN``)."""
+    def inertia_given(oM_pin, J_pin, ints, buf, change, load, out):  # pragma: no cover - compiled
+        """``M'`` from Pinocchio's kinematics (``change`` ``NONE`` or ``GIVEN``), loaded first unless
+        ``load`` is False (the state already holds them: the same q as the call before)."""
         li, owner, sup, lc, cc, ls, cs, sc = L.tables(ints, buf)
         T = _given_change(change, ints, buf)
-        _load_given(oM_pin, J_pin, J_pin[:0], ints, buf, li, lc, ls, cs, sc)
+        if load:
+            _load_given(oM_pin, J_pin, J_pin[:0], ints, buf, li, lc, ls, cs, sc)
         inertia_sum(li, owner, sup, cc, ls, cs, _fkey(ints, buf), ints[L.BRANCHED] == 1, T, out)
         return 0
 
     @njit(**_OPTIONS)
-    def sums_given(oM_pin, J_pin, dJ_pin, v, ints, buf, kind, change, out):  # pragma: no cover - compiled
-        """The sums of ``kind`` from Pinocchio's kinematics (``change`` ``NONE`` or ``GIVEN``); 3 when
-        ``v`` is refused."""
+    def sums_given(oM_pin, J_pin, dJ_pin, v, ints, buf, kind, change, load, out):  # pragma: no cover - compiled
+        """The sums of ``kind`` from Pinocchio's kinematics (``change`` ``NONE`` or ``GIVEN``; ``load`` as
+        in :func:`inertia_given`); 3 when ``v`` is refused."""
         li, owner, sup, lc, cc, ls, cs, sc = L.tables(ints, buf)
         T = _given_change(change, ints, buf)
-        _load_given(oM_pin, J_pin, dJ_pin, ints, buf, li, lc, ls, cs, sc)
+        if load:
+            _load_given(oM_pin, J_pin, dJ_pin, ints, buf, li, lc, ls, cs, sc)
         ok = velocity_sum(v, li, owner, sup, cc, ls, cs, sc, _fkey(ints, buf), ints[L.DJ_GIVEN] == 1,
                           ints[L.BRANCHED] == 1, kind, T, out)
         return 0 if ok else 3

@@ -40,6 +40,10 @@ class Numbers:
     scaled_cond: float
 
 
+class Diverged(Exception):
+    """A stage met a non-finite state or force (a step the run cannot take, ``run.py``)."""
+
+
 class ForwardDynamics:
     """``v_dot`` of a formulation at ``(q, v)`` under a generalized force ``tau``."""
 
@@ -77,9 +81,10 @@ class ForwardDynamics:
         """``M^-1 rhs`` through the Jacobi-scaled Cholesky factor, refusing a singular M."""
         diag = M.diagonal()
         if not math.isfinite(float(M.sum()) + float(rhs.sum())):      # a finite sum: all finite
-            if not (np.all(np.isfinite(M)) and np.all(np.isfinite(rhs))):
-                what = "M" if not np.all(np.isfinite(M)) else "tau - C v - D v_r - g"
-                raise self._singular(f"{what} is not finite", M, q, v)
+            if not np.all(np.isfinite(M)):
+                raise self._singular("M is not finite", M, q, v)
+            if not np.all(np.isfinite(rhs)):       # M is fine: the forces overflowed, the motion diverged
+                raise Diverged(f"tau - C v - D v_r - g at t = {self.time:.6g} s is not finite")
         if diag.min() <= 0:
             raise self._singular(f"M has a non-positive diagonal entry {float(diag.min()):.3g}", M, q, v)
         w = 1.0 / np.sqrt(diag)

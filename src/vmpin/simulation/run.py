@@ -24,7 +24,7 @@ import numpy as np
 from ..errors import InvalidState, SingularConfiguration, StepTooLarge, VmpinError
 from ..state import as_vector
 from .coordinates import Coordinates
-from .forward import MAX_CONDITION, ForwardDynamics
+from .forward import MAX_CONDITION, Diverged, ForwardDynamics
 from .integrators import INTEGRATORS
 from .trajectory import Recorder, Trajectory
 
@@ -157,8 +157,7 @@ class _Run:
         return StepTooLarge(message, time=t, q=q.copy(), v=v.copy(), error=float(error), tolerance=tolerance)
 
 
-class _Diverged(Exception):
-    """A stage met a non-finite state or force (a step the run cannot take)."""
+_Diverged = Diverged          # a non-finite state or force (forward.py raises it for the forces)
 
 
 def _relative_error(delta: np.ndarray, w: np.ndarray, v0: np.ndarray, v1: np.ndarray, dv: np.ndarray) -> float:

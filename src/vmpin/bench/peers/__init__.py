@@ -33,25 +33,34 @@ def available(peer: str) -> bool:
         return False
 
 
-def bench_peers(robot: Robot, pstates, repeat: int, base: dict[str, float]) -> list:
-    """Rows for every peer (timed, missing or error)."""
-    rows = []
+def peer_calls(robot: Robot, pstates) -> tuple[list, dict]:
+    """Rows for the peers that are missing or refuse the model, and the calls of the others:
+    ``{(peer, quantity): (call, states, note)}`` (timed by the harness with vmpin's, interleaved)."""
+    rows, calls = [], {}
     for peer, module in PEERS.items():
         if not available(peer):
             note = f"not installed (pip install {module.PACKAGE})"
             rows += [absent_result(peer, q, "missing", note) for q in ("inertia", "coriolis")]
             continue
         try:
-            calls = module.build(robot, pstates)
+            built = module.build(robot, pstates)
         except Exception as exc:  # noqa: BLE001 - a peer refusing a model is a result, not a crash
             msg = str(exc).strip().splitlines()[0][:200] if str(exc).strip() else type(exc).__name__
             rows += [absent_result(peer, q, "error", msg) for q in ("inertia", "coriolis")]
             continue
-        for quantity, (fn, states, note) in calls.items():
-            try:
-                ns = time_calls(fn, states, repeat)
-            except Exception as exc:  # noqa: BLE001
-                rows.append(absent_result(peer, quantity, "error", f"{type(exc).__name__}: {exc}"[:200]))
-                continue
-            rows.append(timed_result(peer, quantity, ns, base["crba" if quantity == "inertia" else "coriolis"], note))
+        calls.update({(peer, quantity): entry for quantity, entry in built.items()})
+    return rows, calls
+
+
+def bench_peers(robot: Robot, pstates, repeat: int, base: dict[str, float]) -> list:
+    """Rows for every peer (timed, missing or error), timed on their own (the harness times
+    them interleaved with vmpin's instead, :func:`peer_calls`)."""
+    rows, calls = peer_calls(robot, pstates)
+    for (peer, quantity), (fn, states, note) in calls.items():
+        try:
+            ns = time_calls(fn, states, repeat)
+        except Exception as exc:  # noqa: BLE001
+            rows.append(absent_result(peer, quantity, "error", f"{type(exc).__name__}: {exc}"[:200]))
+            continue
+        rows.append(timed_result(peer, quantity, ns, base["crba" if quantity == "inertia" else "coriolis"], note))
     return rows
