@@ -17,7 +17,7 @@ import numpy as np
 from . import ENABLED, njit
 
 if ENABLED:
-    @njit(cache=True, nogil=True, inline="always")
+    @njit(inline="always", cache=True, nogil=True)
     def euler_zyx_base(roll, pitch, yaw, v, with_dot, Tb, Tb_dot):  # pragma: no cover - compiled
         """euler_zyx.py's ``T_b = blockdiag(R^T, T_Theta^-1)`` (R = Rz Ry Rx) and, when
         ``with_dot``, ``d/dt T_b = blockdiag(-hat(omega_b) R^T, d/dt T_Theta^-1)`` along ``v``."""
@@ -63,7 +63,7 @@ if ENABLED:
         Tb_dot[5, 4] = -cf * dr
         Tb_dot[5, 5] = -sf * ct * dr - cf * st * dp
 
-    @njit(cache=True, nogil=True, inline="always")
+    @njit(inline="always", cache=True, nogil=True)
     def euler_zyx_configuration(q, q_pin):  # pragma: no cover - compiled
         """euler_zyx.py's Pinocchio q: ``[x y z, quaternion (x y z w) of Rz Ry Rx, joints]``
         with the sign ``pin.Quaternion(R)`` gives it. False when an entry is not finite."""
@@ -97,7 +97,7 @@ if ENABLED:
             q_pin[i + 1] = q[i]
         return True
 
-    @njit(cache=True, nogil=True, inline="always")
+    @njit(cache=True, nogil=True)
     def euler_zyx_state(q, v, q_pin, T, v_body, with_rates):  # pragma: no cover - compiled
         """euler_zyx.py's Pinocchio q (:func:`euler_zyx_configuration`), ``T[0] = T_b`` and, when
         ``with_rates``, ``T[1] = d/dt T_b`` along ``v`` and ``v_body = blockdiag(T_b, I) v``

@@ -151,7 +151,7 @@ def table(ints: np.ndarray, buf: np.ndarray, slot: int) -> np.ndarray:
 
 
 if ENABLED:
-    @njit(cache=True, nogil=True, inline="always")
+    @njit(inline="always", cache=True, nogil=True)
     def tables(ints, buf):  # pragma: no cover - compiled
         """The compiled twin of :func:`table`: one view per table (link ints, column owners,
         supports, link and column constants, link and column state, scratch), made once per

@@ -108,13 +108,9 @@ if ENABLED:
     def inertia_stack_fk(Q, ints, buf, change, out):  # pragma: no cover - compiled
         """``out[k] = M'`` at each row ``Q[k]`` (a stack of configurations, compiled kinematics);
         -1 when done, else the first row the state check refuses."""
-        li, owner, sup, lc, cc, ls, cs, sc = L.tables(ints, buf)
         for k in range(Q.shape[0]):
-            q = Q[k]
-            ok, q_pin, _, T = _changed_state(change, q, q[:0], False, ints, buf)
-            if not ok or _ensure_kinematics(q_pin, ints, buf, li, lc, cc, ls, cs, sc) != 0:
+            if inertia_fk(Q[k], ints, buf, change, out[k]) != 0:
                 return k
-            inertia_sum(li, owner, sup, cc, ls, cs, _fkey(ints, buf), ints[L.BRANCHED] == 1, T, out[k])
         return -1
 
     @njit(**_OPTIONS)

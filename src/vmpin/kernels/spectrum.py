@@ -33,7 +33,7 @@ _UNIT_ROUNDOFF = 2.0 ** -53
 if ENABLED:
     _OPTIONS = dict(cache=True, nogil=True, error_model="numpy")
 
-    @njit(inline="always", **_OPTIONS)
+    @njit(**_OPTIONS)
     def _tridiagonalize(A, d, e, v, p):  # pragma: no cover - compiled
         """Householder reduction of the symmetric ``A`` (its lower triangle, overwritten) to the
         tridiagonal with diagonal ``d`` and off-diagonal ``e`` (LAPACK's dsytd2, unblocked)."""
@@ -98,7 +98,7 @@ if ENABLED:
             S += dt * r
         return count, S
 
-    @njit(inline="always", **_OPTIONS)
+    @njit(**_OPTIONS)
     def _eigenvalue(d, e2, k, lo, hi, count_lo, count_hi, pivmin):  # pragma: no cover - compiled
         """The ``k``-th (0-based, ascending) eigenvalue of the tridiagonal in ``(lo, hi]``, where
         ``count_lo <= k < count_hi`` eigenvalues are ``<= lo``, ``<= hi``: bisection on Sturm counts
@@ -127,7 +127,7 @@ if ENABLED:
             x = step
         return 0.5 * (lo + hi)
 
-    @njit(inline="always", **_OPTIONS)
+    @njit(**_OPTIONS)
     def _outer_eigenvalue(d, e2, x, pivmin):  # pragma: no cover - compiled
         """The eigenvalue of the tridiagonal nearest to ``x``, a point outside its spectrum
         (below all eigenvalues or above all): Laguerre's iteration on ``det(x I - T)``, which for
@@ -160,7 +160,7 @@ if ENABLED:
                 return x
         return x
 
-    @njit(inline="always", **_OPTIONS)
+    @njit(**_OPTIONS)
     def _exact(M, A, d, e, e2, v, p, out, row):  # pragma: no cover - compiled
         """``out[row] = (sigma_min, sigma_max)`` of the symmetric ``M``; NaN when not finite."""
         n = M.shape[0]

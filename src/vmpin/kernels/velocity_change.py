@@ -27,7 +27,7 @@ CHANGES = {"mixed": MIXED, "inertial": INERTIAL, "euler-zyx": EULER_ZYX}
 _ROUND_OFF = 4.0 * np.finfo(float).eps
 
 if ENABLED:
-    @njit(cache=True, nogil=True, inline="always")
+    @njit(inline="always", cache=True, nogil=True)
     def base_rotation(q, R):  # pragma: no cover - compiled
         """World-from-base rotation of a free-flyer ``q`` (quaternion ``x y z w`` at ``q[3:7]``);
         False when an entry of ``q[:7]`` is not finite."""
@@ -44,7 +44,7 @@ if ENABLED:
         R[2, 0], R[2, 1], R[2, 2] = tx * z - ty * w, ty * z + tx * w, 1.0 - (tx * x + ty * y)
         return True
 
-    @njit(cache=True, nogil=True, inline="always")
+    @njit(inline="always", cache=True, nogil=True)
     def _start(q, T, R):  # pragma: no cover - compiled
         """``R`` of the base and ``T`` zeroed; False when ``q[:7]`` has a non-finite entry."""
         if not base_rotation(q, R):
@@ -55,7 +55,7 @@ if ENABLED:
                     T[m, r, c] = 0.0
         return True
 
-    @njit(cache=True, nogil=True, inline="always")
+    @njit(inline="always", cache=True, nogil=True)
     def _body_velocity(v, Tb, v_body):  # pragma: no cover - compiled
         for i in range(v.shape[0]):
             if not np.isfinite(v[i]):
@@ -68,7 +68,7 @@ if ENABLED:
             v_body[r] = acc
         return True
 
-    @njit(cache=True, nogil=True, inline="always")
+    @njit(cache=True, nogil=True)
     def mixed_state(q, v, q_pin, T, v_body, with_rates):  # pragma: no cover - compiled
         """mixed.py: ``T_b = blockdiag(R^T, R^T)``, ``d/dt T_b = blockdiag(-hat(omega_b) R^T, same)``
         with ``omega_b = R^T omega``."""
@@ -93,7 +93,7 @@ if ENABLED:
             Td[3, 3 + c], Td[4, 3 + c], Td[5, 3 + c] = d0, d1, d2
         return True
 
-    @njit(cache=True, nogil=True, inline="always")
+    @njit(cache=True, nogil=True)
     def inertial_state(q, v, q_pin, T, v_body, with_rates):  # pragma: no cover - compiled
         """inertial.py: ``T_b = Ad(g^-1) = [[R^T, -R^T hat(p)], [0, R^T]]``,
         ``d/dt T_b = -(nu_b x) T_b`` with ``nu_b = T_b v[:6]``."""
