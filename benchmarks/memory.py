@@ -16,7 +16,9 @@ peak (Python and numpy allocations only):
 - ``check``: ``vmpin.check`` of the body formulation (20 samples, no line searches).
 
 ``--before SRC`` runs the ``vmpin`` step again with another source tree first on the path
-(e.g. the version with a probe model), into ``"before"``.
+(e.g. the version with a probe model), into ``"before"``, for nv 12 to 48 (that version's
+memory grows like (nv + 3 n_links)^3). Every child runs under an 8 GB address-space limit:
+a step that needs more fails (its row says so) instead of exhausting a shared machine.
 """
 
 from __future__ import annotations
@@ -31,6 +33,10 @@ from pathlib import Path
 
 RESULTS = Path(__file__).resolve().parent / "results"
 SIZES = (12, 24, 48, 96, 144, 192, 240)
+#: sizes measured with ``--before`` (the probe-model version needs ~1.3 GB at nv 48 and grows cubically)
+BEFORE_SIZES = (12, 24, 48)
+#: address-space limit of every child (bytes): an allocation beyond fails in the child, the machine is spared
+LIMIT = 8 * 2 ** 30
 STEPS = ("pinocchio", "vmpin", "check")
 
 
@@ -101,8 +107,13 @@ def measure(kind: str, nv: int, step: str, src: Path | None, cache: str) -> dict
     env = {**os.environ, "NUMBA_CACHE_DIR": cache, "PYTHONDONTWRITEBYTECODE": "1"}
     if src is not None:
         env["PYTHONPATH"] = str(src) + os.pathsep + env.get("PYTHONPATH", "")
+    import resource
+
+    def limit() -> None:
+        resource.setrlimit(resource.RLIMIT_AS, (LIMIT, LIMIT))
+
     out = subprocess.run([sys.executable, __file__, "--child", kind, str(nv), step], capture_output=True, text=True,
-                         env=env, timeout=3600)
+                         env=env, timeout=3600, preexec_fn=limit)
     if out.returncode != 0:
         lines = out.stderr.strip().splitlines()
         return {"error": lines[-1][:300] if lines else f"exit {out.returncode}"}
@@ -134,7 +145,7 @@ def main(argv: list[str] | None = None) -> int:
                 row = {"kind": kind, "nv": nv}
                 for step in STEPS:
                     row[step] = measure(kind, nv, step, None, cache)
-                if args.before is not None:
+                if args.before is not None and nv in BEFORE_SIZES:
                     row["before"] = measure(kind, nv, "vmpin", args.before, cache)
                 print(json.dumps(row), file=sys.stderr, flush=True)
                 doc["rows"].append(row)

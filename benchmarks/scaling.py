@@ -9,7 +9,9 @@ A vehicle with one serial arm (``chain_<nv>``) and a vehicle with several 6-join
 and both, and the body formulation's M, C and both, on the compiled route and on Pinocchio's
 kinematics; then ``t = a + c nv^p`` is fitted to each series (``vmpin.bench.fit_power``:
 relative least squares, ``a`` the fixed cost per call, ``p`` the growth). Medians of per-call
-times; the load average at the start and the end is recorded (the machine may be shared).
+times; the whole sweep over sizes is repeated (``--sweeps``) and each figure is the smallest of
+its medians, because load on a shared machine only adds time and a model measured during a
+busy minute would bend the fit; the load average at the start and the end is recorded.
 """
 
 from __future__ import annotations
@@ -100,11 +102,13 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--repeat", type=int, default=30, help="interleaved passes over the states")
     parser.add_argument("--states", type=int, default=4, help="seeded states per model")
     parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--sweeps", type=int, default=3, help="sweeps over the sizes (the smallest median is kept)")
     parser.add_argument("--sizes", type=int, nargs="*", default=list(SIZES), help="nv of the models (6 + 6 k for trees)")
     parser.add_argument("--out", type=Path, default=RESULTS)
     args = parser.parse_args(argv)
     t0 = time.monotonic()
     doc = {"machine": bench.machine(), "settings": {"repeat": args.repeat, "states": args.states, "seed": args.seed,
+                                                    "sweeps": args.sweeps,
                                                     "command": "python benchmarks/scaling.py " + " ".join(argv or sys.argv[1:])}}
     for kind, build in (("chain", chain), ("tree", lambda nv: tree((nv - 6) // 6))):
         points = []
@@ -112,8 +116,13 @@ def main(argv: list[str] | None = None) -> int:
             if kind == "tree" and (nv - 6) % 6:
                 continue
             robot = build(nv)
-            print(f"{kind} nv {robot.nv}", file=sys.stderr, flush=True)
-            points.append({"nv": robot.nv, "median_us": measure(robot, args.repeat, args.states, args.seed)})
+            points.append({"nv": robot.nv, "median_us": {}})
+        for sweep in range(args.sweeps):
+            for point in points:
+                robot = build(point["nv"])
+                print(f"sweep {sweep + 1}: {kind} nv {robot.nv}", file=sys.stderr, flush=True)
+                for key, us in measure(robot, args.repeat, args.states, args.seed).items():
+                    point["median_us"][key] = min(us, point["median_us"].get(key, us))
         doc[kind] = {"points": points, "fits": fits(points)}
     doc["target"] = {"what": f"body M+C exponent p <= {SCALING_TARGET:g} (chains and trees)", "limit": SCALING_TARGET,
                      "values": {kind: doc[kind]["fits"]["body M+C"]["p"] for kind in ("chain", "tree")

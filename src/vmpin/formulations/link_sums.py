@@ -62,7 +62,8 @@ def about(oM: np.ndarray, J: np.ndarray, dJ: np.ndarray | None, origin: np.ndarr
     robot far from the world's origin (``kernels/kinematics.py``). Twists: ``linear -= o x angular``."""
     oM = oM.copy()
     oM[:, 9:] -= origin
-    shift = lambda A: np.concatenate([A[:3] - np.cross(origin, A[3:].T).T, A[3:]])   # noqa: E731
+    o_hat = hat(origin)
+    shift = lambda A: np.concatenate([A[:3] - o_hat @ A[3:], A[3:]])   # noqa: E731
     return oM, shift(J), None if dJ is None else shift(dJ)
 
 
@@ -121,6 +122,14 @@ class CompositeSums:
         out *= self.lower
         np.copyto(out, JL.T @ f.T, where=self.upper)
         return out
+
+
+def congruence(M: np.ndarray, Tb: np.ndarray) -> np.ndarray:
+    """``T^T M T`` for ``T = blockdiag(Tb, I)`` (symmetric to round-off: made exactly so)."""
+    out = M.copy()
+    out[:, :6] = M[:, :6] @ Tb
+    out[:6, :] = Tb.T @ out[:6, :]
+    return 0.5 * (out + out.T)
 
 
 def inertia(composite: CompositeSums, inertias: np.ndarray, armature: np.ndarray, oM: np.ndarray, J: np.ndarray,

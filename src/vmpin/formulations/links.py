@@ -94,6 +94,8 @@ class LinkKinematics:
 
             self._kernels = compiled
         self._fk = self.route == "compiled"         # the compiled forward kinematics checks q itself
+        #: the numpy route's M is Pinocchio's CRBA while the link inertias are the model's rigid bodies
+        self._crba_exact = np.array_equal(self._armature, np.asarray(model.armature, dtype=float))
         if inertias is not None:
             self.set_inertias(inertias)
 
@@ -114,6 +116,7 @@ class LinkKinematics:
         I = link_sums.checked_inertias(inertias, [self.model.names[i] for i in self.links], SYMMETRY_TOLERANCE)
         self._link_inertias[:] = I.reshape(self.n, 36)
         layout.link_ints(self._ints)[:, layout.RIGID] = 0    # the general 6x6 form from now on
+        self._crba_exact = False
         self._buf[self._ints[layout.KEY]] = 0.0            # world inertias are stale
         self._given_key = None
 
@@ -199,8 +202,11 @@ class LinkKinematics:
             self._kernels.inertia_given(self.pinocchio.placements(), self.pinocchio.J, self._ints, self._buf, change,
                                         load, out)
             return out
-        self._pinocchio_pass(q, None)
         T = _NO_CHANGE if T is None else T
+        if self._crba_exact:                        # rigid links, the model's armature: Pinocchio's CRBA
+            M = pin.crba(self.model, self.data, q)
+            return M if T.shape[0] == 0 else link_sums.congruence(M, T[0])
+        self._pinocchio_pass(q, None)
         oM, J, _ = self._pinocchio_world(False)
         return link_sums.inertia(self._composite, self._inertias, self._armature, oM, J, T)
 
