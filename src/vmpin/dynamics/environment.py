@@ -165,6 +165,14 @@ class Environment:
             out[:3] = base_rotation(q).T @ self.current
         return out
 
+    def current_rate(self, q: np.ndarray, v: np.ndarray) -> np.ndarray:
+        """``d/dt v_c`` along the motion ``v``: ``[(R_b^T v_c) x omega_b; 0]`` (a constant world vector
+        seen from the turning vehicle, ``omega_b = v[3:6]``; zero without a current)."""
+        out = np.zeros(self.model.nv)
+        if np.any(self.current):
+            out[:3] = np.cross(base_rotation(q).T @ self.current, v[3:6])
+        return out
+
     def damped_jacobians(self, q: np.ndarray) -> list[np.ndarray]:
         """``X_b P_j`` of each damped link (6 x nv)."""
         if not self.damped:

@@ -180,6 +180,21 @@ class Formulation:
         """``v_r = v - v_c``: the motion relative to the water (``v`` without a current)."""
         return self.check_v(v) - self.current_velocity(q)
 
+    def current_acceleration(self, q: np.ndarray, v: np.ndarray) -> np.ndarray:
+        """``d/dt v_c`` along the motion ``v``, so that ``v_r_dot = v_dot - current_acceleration``:
+        ``T v_c = [R_b^T v_current; 0]`` differentiated, ``T^-1 ([(R_b^T v_current) x omega_b; 0] - Tdot v_c)``."""
+        v_c = self.current_velocity(q)
+        if not np.any(v_c):
+            return np.zeros(self.nv)
+        q_pin, v_pin = self.to_pinocchio(q, v)
+        rate = self.robot.environment.current_rate(q_pin, v_pin) - self.velocity_transform_dot(q, v) @ v_c
+        return np.linalg.solve(self.velocity_transform(q), rate)
+
+    def potential(self, q: np.ndarray) -> float:
+        """``U(q)`` with ``restoring = dU/dq``: the weights' and buoyancies' potential (J)."""
+        q_pin, _ = self.to_pinocchio(q, np.zeros(self.nv))
+        return self.robot.environment.potential(q_pin)
+
 
 def pinocchio_unbounded_coordinates(model: pin.Model) -> dict[int, str]:
     """The unbounded positions among Pinocchio's coordinates of ``model``: the vehicle

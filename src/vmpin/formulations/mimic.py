@@ -110,3 +110,6 @@ class MimicReduced(Formulation):
         """The wrapped formulation's ``v_c`` without the mimic entries (a current moves only the
         vehicle's coordinates, never a mimic joint's)."""
         return self.reduction.reduce_v(self.inner.current_velocity(self.full_q(q)))
+
+    def current_acceleration(self, q: np.ndarray, v: np.ndarray) -> np.ndarray:
+        return self.reduction.reduce_v(self.inner.current_acceleration(self.full_q(q), self.full_v(v)))

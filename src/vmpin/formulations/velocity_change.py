@@ -64,6 +64,11 @@ class VelocityChange(Formulation):
         out[:3] = self.robot.environment.current
         return out
 
+    def current_acceleration(self, q: np.ndarray, v: np.ndarray) -> np.ndarray:
+        """Zero: ``v_c = [v_current; 0]`` does not depend on the configuration."""
+        self.check_q(q)
+        return np.zeros(self.nv)
+
     def to_pinocchio(self, q: np.ndarray, v: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         q = self.check_q(q)
         v_pin = self.check_v(v).copy()

@@ -1,11 +1,16 @@
 """Forward dynamics in a formulation's own coordinates, with a solve that refuses singular M.
 
-    M(q) v_dot = tau - C(q, v) v - D(v_r) v_r - g(q)
+    M(q) v_dot = tau - C(q, v) v - D(q, v) v - g(q)                               (still water)
+    M(q) v_r_dot = tau - C(q, v_r) v_r - D(q, v) v_r - g(q),   v_r = v - v_c(q)    (a current)
 
 ``C v`` is the formulation's ``bias`` (gravity is not in vmpin's C). ``g`` is the
-formulation's ``restoring(q)`` and ``D`` its ``damping(q, v)`` when it has them (the
-hydrodynamics methods; ``v_r = relative_velocity(q, v)`` when the formulation has a current,
-else ``v``); without ``restoring`` the dynamics are gravity-free unless ``tau`` holds it.
+formulation's ``restoring(q)`` (gravity, the model's ``model.gravity`` read at every call,
+and buoyancy) and ``D`` its ``damping(q, v)``: every built-in formulation has both (the robot's
+environment, ``vmpin.dynamics``); an object without them is taken as having none. With a
+current (``current_velocity(q)`` not zero) the equations hold in the velocity relative to the
+water (``docs/hydrodynamics.md``: exact for every built-in formulation but inertial, which
+``simulate`` refuses then), and ``v_dot = v_r_dot + d/dt v_c`` (``current_acceleration``).
+Without a current both forms are the same.
 
 The solve works on the Jacobi-scaled ``S = W^-1/2 M W^-1/2`` (``W = diag M``), whose
 condition does not change with units (m or mm) or with mass ratios. A failed Cholesky
@@ -51,17 +56,44 @@ class ForwardDynamics:
         self.restoring = getattr(formulation, "restoring", None)
         self.damping = getattr(formulation, "damping", None)
         self.relative_velocity = getattr(formulation, "relative_velocity", None)
+        self.current_velocity = getattr(formulation, "current_velocity", None)
+        self.current_acceleration = getattr(formulation, "current_acceleration", None)
         self.time = 0.0                 # of the state being solved, for the error's message
+
+    # --- the water ---------------------------------------------------------------------
+    def current(self, q: np.ndarray, v: np.ndarray) -> np.ndarray | None:
+        """``v_c`` in the formulation's coordinates, or None in still water (or without the methods)."""
+        if self.current_velocity is not None:
+            v_c = np.asarray(self.current_velocity(q), dtype=float)
+        elif self.relative_velocity is not None:
+            v_c = v - np.asarray(self.relative_velocity(q, v), dtype=float)
+        else:
+            return None
+        return v_c if np.any(v_c) else None
+
+    def current_rate(self, q: np.ndarray, v: np.ndarray) -> np.ndarray:
+        """``d/dt v_c`` along ``v``: the formulation's ``current_acceleration``, else central
+        differences of ``v_c`` along ``integrate(q, +-h v)`` (``h`` moves the fastest coordinate by
+        1e-6: truncation ~1e-12 of ``|v_c|``)."""
+        if self.current_acceleration is not None:
+            return np.asarray(self.current_acceleration(q, v), dtype=float)
+        h = 1e-6 / max(float(np.max(np.abs(v))), 1e-300)
+        ahead, behind = (self.current(self.f.integrate(q, v, s), v) for s in (h, -h))
+        zero = np.zeros(len(v))
+        return ((zero if ahead is None else ahead) - (zero if behind is None else behind)) / (2 * h)
 
     def relative(self, q: np.ndarray, v: np.ndarray) -> np.ndarray:
         """``v_r``: the velocity relative to the fluid (``v`` without a current)."""
-        return v if self.relative_velocity is None else np.asarray(self.relative_velocity(q, v), dtype=float)
+        v_c = self.current(q, v)
+        return v if v_c is None else v - v_c
 
-    def passive_forces(self, q: np.ndarray, v: np.ndarray) -> np.ndarray:
-        """``C v + D(v_r) v_r + g(q)``: every left-hand-side term but ``M v_dot``."""
-        out = np.array(self.f.bias(q, v), dtype=float)
+    # --- the equations -------------------------------------------------------------------
+    def passive_forces(self, q: np.ndarray, v: np.ndarray, v_r: np.ndarray | None = None) -> np.ndarray:
+        """``C(q, v_r) v_r + D(q, v) v_r + g(q)``: every left-hand-side term but ``M v_r_dot``
+        (``v_r = v`` in still water; pass it when known)."""
+        v_r = self.relative(q, v) if v_r is None else v_r
+        out = np.array(self.f.bias(q, v_r), dtype=float)
         if self.damping is not None:
-            v_r = self.relative(q, v)
             out += np.asarray(self.damping(q, v), dtype=float) @ v_r
         if self.restoring is not None:
             out += np.asarray(self.restoring(q), dtype=float)
@@ -70,15 +102,18 @@ class ForwardDynamics:
     def acceleration(self, q: np.ndarray, v: np.ndarray, tau: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """``(v_dot, M)``; :class:`SingularConfiguration` when M cannot be solved with."""
         M = np.asarray(self.f.inertia(q), dtype=float)
-        rhs = tau - self.passive_forces(q, v)
-        return self.solve(M, rhs, q, v), M
+        v_c = self.current(q, v)
+        if v_c is None:
+            return self.solve(M, tau - self.passive_forces(q, v, v), q, v), M
+        a_r = self.solve(M, tau - self.passive_forces(q, v, v - v_c), q, v)
+        return a_r + self.current_rate(q, v), M
 
     def solve(self, M: np.ndarray, rhs: np.ndarray, q: np.ndarray, v: np.ndarray) -> np.ndarray:
         """``M^-1 rhs`` through the Jacobi-scaled Cholesky factor, refusing a singular M."""
         diag = M.diagonal()
         if not math.isfinite(float(M.sum()) + float(rhs.sum())):      # a finite sum: all finite
             if not (np.all(np.isfinite(M)) and np.all(np.isfinite(rhs))):
-                what = "M" if not np.all(np.isfinite(M)) else "tau - C v - D v_r - g"
+                what = "M" if not np.all(np.isfinite(M)) else "tau - C v_r - D v_r - g"
                 raise self._singular(f"{what} is not finite", M, q, v)
         if diag.min() <= 0:
             raise self._singular(f"M has a non-positive diagonal entry {float(diag.min()):.3g}", M, q, v)
