@@ -1,6 +1,8 @@
 """The optional plot of a run (``vmpin simulate --plot``): with a controller ``V``, the skew
-term and the tracking error against time; without one the kinetic energy's drift; and
-``sigma_min(M)`` with the condition of the Jacobi-scaled M. Needs matplotlib (extra ``plot``)."""
+term and the tracking error against time; without one the drift of the energy (kinetic plus
+potential, relative to the largest kinetic energy; the kinetic energy alone where the potential
+is unknown); and ``sigma_min(M)`` with the condition of the Jacobi-scaled M. Needs matplotlib
+(extra ``plot``)."""
 
 from __future__ import annotations
 
@@ -24,14 +26,15 @@ def plot_trajectory(trajectories: Any, path: str) -> None:
     controlled = all(run.V is not None for run in runs)
     rows = ([("V", "V = 1/2 s^T M s", "log"), ("skew_term", "|1/2 s^T (Mdot - 2C) s|", "log"),
              ("tracking_error", "tracking error |pin.difference|", "log")] if controlled else
-            [("kinetic_energy", "|E - E(0)| / E(0)", "log")]) + [("sigma_min", "sigma_min(M)", "log"),
+            [("energy", "|E - E(0)| / max E_kin", "log")]) + [("sigma_min", "sigma_min(M)", "log"),
                                                                 ("scaled_cond", "cond(Jacobi-scaled M)", "log")]
     fig, axes = plt.subplots(len(rows), 1, figsize=(7, 2.1 * len(rows)), sharex=True)
     for ax, (key, label, scale) in zip(axes, rows):
         for run in runs:
             values = run.records.get(key) if controlled and key in run.records else getattr(run, key)
-            if key == "kinetic_energy":
-                values = np.abs(values - values[0]) / max(abs(values[0]), 1e-300)
+            if key == "energy":
+                values = values if np.all(np.isfinite(values)) else run.kinetic_energy
+                values = np.abs(values - values[0]) / max(float(np.max(run.kinetic_energy)), 1e-300)
             if key == "skew_term":
                 values = np.abs(values)
             ax.plot(run.t, np.maximum(values, 1e-300), label=run.formulation)

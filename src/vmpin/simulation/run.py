@@ -1,5 +1,7 @@
-"""``vmpin.simulate``: a fixed-step run of ``M v_dot = tau - C v (- D v_r - g)`` in a
-formulation's own coordinates, guarded so that it never returns silently wrong numbers.
+"""``vmpin.simulate``: a fixed-step run of ``M v_dot + C v + D v_r + g(q) = tau`` in a
+formulation's own coordinates (``forward.py``: gravity and the robot's fluid come with every
+built-in formulation; ``robot.model.gravity.setZero()`` turns gravity off), guarded so that it
+never returns silently wrong numbers.
 
 Two guards stop a run, each with an error that carries the time, the state and the steps
 recorded so far (``.trajectory``):
@@ -21,7 +23,7 @@ from typing import Any
 
 import numpy as np
 
-from ..errors import InvalidState, SingularConfiguration, StepTooLarge, VmpinError
+from ..errors import InvalidFormulation, InvalidState, SingularConfiguration, StepTooLarge, VmpinError
 from ..state import as_vector
 from .coordinates import Coordinates
 from .forward import MAX_CONDITION, ForwardDynamics
@@ -40,7 +42,10 @@ def simulate(robot: Any, formulation: Any, q0: Any, v0: Any, duration: float, dt
              integrator: str = "rk4", *, max_condition: float = MAX_CONDITION,
              step_tolerance: float = STEP_TOLERANCE,
              progress: Callable[[str, int, int], None] | None = None) -> Trajectory:
-    """Integrate ``formulation``'s dynamics from ``(q0, v0)`` (its own coordinates) for ``duration`` s.
+    """Integrate ``formulation``'s dynamics from ``(q0, v0)`` (its own coordinates) for ``duration`` s:
+    ``M v_dot + C v + D v_r + g(q) = tau`` with the robot's environment (gravity as the model has it,
+    ``robot.model.gravity``; the fluid's added mass, damping, buoyancy and current when the robot has
+    hydrodynamics).
 
     Args:
         robot: a :class:`~vmpin.Robot` or a model source for :func:`vmpin.load`.
@@ -73,8 +78,13 @@ def simulate(robot: Any, formulation: Any, q0: Any, v0: Any, duration: float, dt
     v = as_vector(v0, f.nv, "v0").copy()
     f.to_pinocchio(q, v)                                   # InvalidState for a bad quaternion, etc.
     q = space.normalized(q)                                # round-off only, once checked
+    dynamics = ForwardDynamics(f, max_condition=max_condition)
+    if dynamics.current(q, v) is not None and not getattr(f, "exact_with_current", True):
+        raise InvalidFormulation(f"{f.name}: its equations are not exact with a current (M depends on the "
+                                 "vehicle's position, which the water's frame does not share); simulate in body, "
+                                 "mixed or euler-zyx, or set robot.hydrodynamics.current to zero")
     torque, controller = _torque(tau, f)
-    run = _Run(f, space, ForwardDynamics(f, max_condition=max_condition), torque, controller,
+    run = _Run(f, space, dynamics, torque, controller,
                Recorder(robot.name, f.name, integrator, dt, None if controller is None else controller.name))
     with np.errstate(over="ignore", invalid="ignore"):     # a blow-up is detected, not warned about
         try:
@@ -92,6 +102,7 @@ class _Run:
                  controller: Any, recorder: Recorder) -> None:
         self.f, self.space, self.dynamics = f, space, dynamics
         self.torque, self.controller, self.recorder = torque, controller, recorder
+        self.potential = getattr(f, "potential", None)      # U(q) where known (built-in formulations)
 
     def accel(self, t: float, q: np.ndarray, v: np.ndarray) -> np.ndarray:
         """``v_dot`` at one stage."""
@@ -116,7 +127,9 @@ class _Run:
         q_pin, v_pin = self.f.to_pinocchio(q, v)
         records = None if self.controller is None else self.controller.record(t, q, v)
         self.recorder.add(records, t=t, q=q, v=v, q_pinocchio=q_pin, v_pinocchio=v_pin, tau=applied,
-                          kinetic_energy=0.5 * v @ M @ v, sigma_min=numbers.sigma_min, cond=numbers.cond,
+                          kinetic_energy=0.5 * v @ M @ v,
+                          potential_energy=np.nan if self.potential is None else self.potential(q),
+                          sigma_min=numbers.sigma_min, cond=numbers.cond,
                           scaled_cond=numbers.scaled_cond, step_error=error)
         return np.sqrt(np.diag(M))
 

@@ -7,7 +7,8 @@ The JSON document is one object (strict JSON: a non-finite number is ``null``)::
      "t": [...],                      # seconds, one per recorded step
      "q": [[...]], "v": [[...]],      # Pinocchio's: q in its order, v = [base twist (base frame); joint rates]
      "q_formulation": [[...]], "v_formulation": [[...]], "tau": [[...]],   # the formulation's own coordinates
-     "kinetic_energy": [...], "sigma_min": [...], "cond": [...], "scaled_cond": [...], "step_error": [...],
+     "kinetic_energy": [...], "potential_energy": [...],     # J; potential null where unknown
+     "sigma_min": [...], "cond": [...], "scaled_cond": [...], "step_error": [...],
      "controller": null | "slotine-li" | "pd-gravity", "V": [...], "V_dot": [...], "skew_term": [...],
      "tracking_error": [...], ...,    # one list per controller record
      "stopped": null | "the reason the run ended early"}
@@ -26,7 +27,7 @@ import numpy as np
 from ..errors import InvalidState
 
 FORMAT = "vmpin-trajectory/1"
-_SERIES = ("kinetic_energy", "sigma_min", "cond", "scaled_cond", "step_error")
+_SERIES = ("kinetic_energy", "potential_energy", "sigma_min", "cond", "scaled_cond", "step_error")
 
 
 @dataclass
@@ -44,6 +45,7 @@ class Trajectory:
     v_pinocchio: np.ndarray
     tau: np.ndarray                   #: generalized force applied at each step (formulation coordinates)
     kinetic_energy: np.ndarray        #: 1/2 v^T M v
+    potential_energy: np.ndarray      #: U(q) of the restoring forces (NaN where the formulation does not say)
     sigma_min: np.ndarray             #: of M
     cond: np.ndarray                  #: of M
     scaled_cond: np.ndarray           #: of the Jacobi-scaled M (the solve's guard)
@@ -72,6 +74,11 @@ class Trajectory:
     @property
     def tracking_error(self) -> np.ndarray | None:
         return self.records.get("tracking_error")
+
+    @property
+    def energy(self) -> np.ndarray:
+        """``1/2 v^T M v + U(q)``: kept by a run without damping or forces (NaN where ``U`` is unknown)."""
+        return self.kinetic_energy + self.potential_energy
 
     def V_dot_measured(self) -> np.ndarray:
         """``dV/dt`` by differences of the recorded ``V`` along the run (second order
