@@ -110,6 +110,18 @@ class StepTooLarge(VmpinError):
         return self.q, self.v
 
 
+class ReferenceUnavailable(VmpinError):
+    """An independent reference cannot express what a run simulates (Pinocchio's ``aba`` and a
+    robot's fluid: an added mass's force depends on the acceleration).
+
+    Attributes: ``terms`` (what it cannot express, e.g. ``["added mass", "damping"]``).
+    """
+
+    def __init__(self, message: str, *, terms: Sequence[str] = ()) -> None:
+        self.terms = list(terms)
+        super().__init__(message)
+
+
 class SingularInertia(VmpinError):
     """The inertia matrix is singular: a joint has no inertia behind it.
 

@@ -51,17 +51,18 @@ def deviation(model: pin.Model, q_a: np.ndarray, v_a: np.ndarray, q_b: np.ndarra
 
 def compare_with_reference(robot: Any, trajectory: Trajectory, formulation: Any, tau: Any = None,
                            **options: Any) -> Comparison:
-    """Run ``formulation`` again at ``dt/2``, and the reference at ``dt`` and ``dt/2``, from
-    ``trajectory``'s initial state; ``tau`` as given to :func:`simulate` (mapped to Pinocchio's
-    coordinates for the reference: ``tau_pin = T^-T tau``)."""
+    """Run the reference at ``dt`` and ``dt/2``, and ``formulation`` again at ``dt/2``, from
+    ``trajectory``'s initial state, under the same gravity (``robot.model.gravity``; a robot with
+    hydrodynamics: :class:`~vmpin.errors.ReferenceUnavailable`); ``tau`` as given to
+    :func:`simulate` (mapped to Pinocchio's coordinates for the reference: ``tau_pin = T^-T tau``)."""
     f = robot.formulation(formulation) if isinstance(formulation, str) else formulation
     dt, duration = trajectory.dt, float(trajectory.t[-1])
-    half = simulate(robot, f, trajectory.q[0], trajectory.v[0], duration, dt / 2, tau,
-                    trajectory.integrator, **options)
     force = _pinocchio_torque(f, tau)
     q0, v0 = trajectory.q_pinocchio[0], trajectory.v_pinocchio[0]
-    ref = reference_run(robot, q0, v0, duration, dt, force)
+    ref = reference_run(robot, q0, v0, duration, dt, force)       # first: it refuses a robot in water
     ref_half = reference_run(robot, q0, v0, duration, dt / 2, force)
+    half = simulate(robot, f, trajectory.q[0], trajectory.v[0], duration, dt / 2, tau,
+                    trajectory.integrator, **options)
     model = robot.model
     own = deviation(model, trajectory.q_pinocchio, trajectory.v_pinocchio, half.q_pinocchio[::2],
                     half.v_pinocchio[::2]) * 16 / 15

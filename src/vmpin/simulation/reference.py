@@ -8,6 +8,12 @@ RKMK works in the exponential coordinates ``xi`` around the step's start ``q0``,
 on ``(xi, v)``, then one ``pin.integrate``. vmpin's ``rk4`` (commutator-free, no
 ``dexp``) and this method are different fourth-order schemes; their difference on one
 run is the integrators' error, of order ``dt^4``.
+
+The physics is the rigid body under the model's gravity (``robot.model.gravity`` as it is at
+the call: ``vmpin.simulate``'s, which reads the same vector). ``aba`` cannot take a fluid's
+added mass (its force depends on the acceleration, and a 6 x 6 added mass is no rigid-body
+inertia), so a robot with hydrodynamics is refused (:class:`~vmpin.errors.ReferenceUnavailable`)
+unless the caller asks for the dry rigid body (``dry=True``).
 """
 
 from __future__ import annotations
@@ -19,6 +25,7 @@ from typing import Any
 import numpy as np
 import pinocchio as pin
 
+from ..errors import ReferenceUnavailable
 from ..state import as_vector
 
 
@@ -31,15 +38,32 @@ class ReferenceRun:
     v: np.ndarray
 
 
+def fluid_terms(robot: Any) -> list[str]:
+    """The terms of ``robot``'s fluid (``robot.environment``) that the ``aba`` reference leaves out."""
+    env = robot.environment
+    found = [("added mass", env.has_added_mass), ("damping", env.has_damping),
+             ("buoyancy", bool(env.restoring_terms.bodies)), ("a current", bool(np.any(env.current)))]
+    return [name for name, present in found if present]
+
+
 def reference_run(robot: Any, q0: Any, v0: Any, duration: float, dt: float,
                   tau: Callable[[float, np.ndarray, np.ndarray], Any] | Any = None, *,
-                  gravity: bool = False) -> ReferenceRun:
+                  dry: bool = False) -> ReferenceRun:
     """Integrate ``aba`` from the Pinocchio state ``(q0, v0)`` (``tau``: None, a vector or
-    ``callable(t, q, v)`` in Pinocchio's coordinates). ``gravity=False`` (vmpin's formulations
-    have none) runs a copy of the model with gravity off."""
+    ``callable(t, q, v)`` in Pinocchio's coordinates) under the model's gravity (zero it with
+    ``robot.model.gravity.setZero()`` for a gravity-free run, as ``vmpin.simulate`` reads it too).
+
+    Raises:
+        ReferenceUnavailable: the robot has hydrodynamics, which ``aba`` cannot take; ``dry=True``
+            runs the rigid body under gravity alone anyway (a comparison the caller must want).
+    """
+    terms = fluid_terms(robot)
+    if terms and not dry:
+        raise ReferenceUnavailable(
+            f"{robot.name} has hydrodynamics ({', '.join(terms)}): the aba reference is the rigid body under "
+            "gravity alone (Pinocchio's aba cannot take an added mass, whose force depends on the acceleration); "
+            "compare with hydrodynamics=False, or pass dry=True to run the dry rigid body anyway", terms=terms)
     model = robot.model.copy()
-    if not gravity:
-        model.gravity.setZero()
     data = model.createData()
     nv = model.nv
     if tau is None:
