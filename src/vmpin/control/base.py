@@ -16,6 +16,7 @@ import numpy as np
 
 from ..errors import VmpinError
 from ..simulation.coordinates import Coordinates
+from ..simulation.forward import ForwardDynamics
 
 
 @runtime_checkable
@@ -46,15 +47,16 @@ def gain(value: Any, n: int, what: str) -> np.ndarray:
 
 
 class ModelTerms:
-    """``M``, ``C``, ``D``, ``g`` of one formulation as the control laws use them (``D`` and ``g``
-    are zero unless the formulation has ``damping`` / ``restoring``)."""
+    """``M``, ``C``, ``D``, ``g`` and the current of one formulation as the control laws use them:
+    the plant that ``vmpin.simulate`` integrates (``simulation/forward.py``: ``D`` and ``g`` are
+    zero unless the formulation has ``damping`` / ``restoring``; every built-in one has both)."""
 
     def __init__(self, formulation: Any, model: Any) -> None:
         self.f = formulation
         self.space = Coordinates(formulation, model)
-        self.damping = getattr(formulation, "damping", None)
-        self.restoring = getattr(formulation, "restoring", None)
-        self.relative_velocity = getattr(formulation, "relative_velocity", None)
+        self.plant = ForwardDynamics(formulation)
+        self.damping = self.plant.damping
+        self.restoring = self.plant.restoring
 
     def inertia(self, q: np.ndarray) -> np.ndarray:
         return np.asarray(self.f.inertia(q), dtype=float)
@@ -65,9 +67,12 @@ class ModelTerms:
     def damping_matrix(self, q: np.ndarray, v: np.ndarray) -> np.ndarray | None:
         return None if self.damping is None else np.asarray(self.damping(q, v), dtype=float)
 
-    def current(self, q: np.ndarray, v: np.ndarray) -> np.ndarray | float:
-        """The fluid's velocity in these coordinates, ``v - v_r`` (0 without a current)."""
-        return 0.0 if self.relative_velocity is None else v - np.asarray(self.relative_velocity(q, v), dtype=float)
+    def current(self, q: np.ndarray, v: np.ndarray) -> tuple[np.ndarray, np.ndarray] | None:
+        """``(v_c, d/dt v_c)``: the water's velocity in these coordinates and its rate along ``v``
+        (None in still water). The plant is then ``M (v_dot - vc_dot) + C(q, w) w + D w + g = tau``,
+        ``w = v - v_c``."""
+        v_c = self.plant.current(q, v)
+        return None if v_c is None else (v_c, self.plant.current_rate(q, v))
 
     def gravity(self, q: np.ndarray) -> np.ndarray | float:
         return 0.0 if self.restoring is None else np.asarray(self.restoring(q), dtype=float)

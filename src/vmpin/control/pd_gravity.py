@@ -1,9 +1,10 @@
 """The PD-plus-gravity set-point regulator (Takegaki and Arimoto, 1981), with buoyancy when
-the formulation's ``restoring`` has it:
+the formulation's ``restoring`` has it (every built-in formulation's: the model's gravity and
+the robot's buoyancy):
 
     tau = Kp e - Kd v + g(q),      e: the error towards q_d (tangent at q, formulation velocity)
 
-With ``V = 1/2 v^T M v + 1/2 e^T Kp e`` and the plant ``M v_dot + C v + D v_r + g = tau``,
+With ``V = 1/2 v^T M v + 1/2 e^T Kp e`` and the plant ``M v_dot + C v + D v + g = tau``,
 
     V_dot = -v^T (Kd + D) v + 1/2 v^T (Mdot - 2C) v + e^T Kp (e_dot + v),
 
@@ -13,6 +14,11 @@ Property 2 for it, but it is taken at the velocity itself, and ``v^T C(q, v) v =
 the same for every factorization with the right ``C v``: the term is zero by energy
 conservation even for newton-euler's non-skew C (tests). Slotine-Li, whose term is taken at
 ``s != v``, is where Property 2 itself is needed.
+
+With a current ``v_c`` (plant ``M (v_dot - vc_dot) + C(q, w) w + D w + g = tau``, ``w = v - v_c``)
+the damping is ``-v^T D w`` and ``V_dot`` gains the current's work
+``v^T (C(q, v) v - C(q, w) w + M vc_dot)``, which a set-point regulator does not cancel: ``V`` may
+increase and the vehicle settles where the gains balance the drag.
 
 ``record`` gives ``V``, ``V_dot`` (this formula, ``Mdot`` by central differences),
 ``skew_term`` (the middle term), ``tracking_error`` (``|pin.difference|`` to the set-point),
@@ -59,11 +65,17 @@ class PDGravity:
         e, e_dot = terms.space.error(q, v, self.q_d, self._zero)
         M, C = terms.inertia(q), terms.coriolis(q, v)
         skew = 0.5 * v @ (terms.inertia_rate(q, v) - 2 * C) @ v
+        w, current_work = v, 0.0
+        water = terms.current(q, v)
+        if water is not None:
+            v_c, vc_dot = water
+            w = v - v_c
+            current_work = v @ (C @ v - terms.coriolis(q, w) @ w + M @ vc_dot)
         dissipation = v @ self.Kd @ v
         D = terms.damping_matrix(q, v)
         if D is not None:
-            dissipation += v @ D @ (v - terms.current(q, v))
+            dissipation += v @ D @ w
         return {"V": 0.5 * v @ M @ v + 0.5 * e @ self.Kp @ e,
-                "V_dot": -dissipation + skew + e @ self.Kp @ (e_dot + v), "skew_term": skew,
+                "V_dot": -dissipation + skew + current_work + e @ self.Kp @ (e_dot + v), "skew_term": skew,
                 "tracking_error": terms.physical_error(q, self.q_d), "v_norm": float(np.linalg.norm(v)),
                 "tau_norm": float(np.linalg.norm(self.torque(t, q, v)))}

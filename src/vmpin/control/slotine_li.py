@@ -2,14 +2,20 @@
 from any formulation's M and C.
 
     v_r = v_d + Lambda e,   a_r = a_d + Lambda e_dot,   s = v - v_r,
-    tau = M a_r + C(q, v) v_r + D (v_r - v_c) + g(q) - K s
+    tau = M a_r + C(q, v) v_r + D v_r + g(q) - K s
 
 ``e`` is the error towards ``q_d`` on the manifold (``pin.difference`` for Pinocchio
 coordinates, the coordinate difference for euler-zyx; ``coordinates.py``) with its exact
-derivative, so ``a_r`` is exactly ``d/dt v_r``. The plant ``M v_dot + C v + D v_r + g = tau``
+derivative, so ``a_r`` is exactly ``d/dt v_r``. The plant ``M v_dot + C v + D v + g = tau``
 then gives ``M s_dot = -(C + D + K) s`` and, with ``V = 1/2 s^T M s``,
 
     V_dot = -s^T (K + D) s + 1/2 s^T (Mdot - 2C) s.
+
+With a current ``v_c`` the plant holds in ``w = v - v_c`` (``M (v_dot - vc_dot) + C(q, w) w + D w
++ g = tau``, ``simulation/forward.py``) and the law is the same one written relative to the water,
+``tau = M (a_r - vc_dot) + C(q, w) (v_r - v_c) + D (v_r - v_c) + g - K s``: the closed loop is
+``M s_dot = -(C(q, w) + D + K) s`` and the formula holds with ``C(q, w)``. Without a current it is
+the law above.
 
 The proof of ``s -> 0`` needs the last term to vanish (Property 2: ``Mdot - 2C`` skew) and
 ``d1 |s|^2 <= 2V <= d2 |s|^2`` (Property 1). ``record`` gives ``V``, ``V_dot`` from this
@@ -57,7 +63,8 @@ class SlotineLi:
         return v_d + self.Lambda @ e, a_d + self.Lambda @ e_dot, q_d
 
     def feedforward(self, t: float, q: np.ndarray, v: np.ndarray) -> np.ndarray:
-        """``M a_r + C(q, v) v_r (+ D (v_r - v_c) + g)``: what Pinocchio's passivity RNEA computes."""
+        """``M a_r + C(q, v) v_r + D v_r + g``: what Pinocchio's passivity RNEA computes (with a
+        current, the same relative to the water; module docstring)."""
         v_r, a_r, _ = self.reference(t, q, v)
         return self._feedforward(q, v, v_r, a_r)
 
@@ -67,17 +74,23 @@ class SlotineLi:
 
     def _feedforward(self, q: np.ndarray, v: np.ndarray, v_r: np.ndarray, a_r: np.ndarray) -> np.ndarray:
         terms = self.terms
-        out = terms.inertia(q) @ a_r + terms.coriolis(q, v) @ v_r + terms.gravity(q)
+        w, w_r, b_r = v, v_r, a_r
+        water = terms.current(q, v)
+        if water is not None:                            # relative to the water
+            v_c, vc_dot = water
+            w, w_r, b_r = v - v_c, v_r - v_c, a_r - vc_dot
+        out = terms.inertia(q) @ b_r + terms.coriolis(q, w) @ w_r + terms.gravity(q)
         D = terms.damping_matrix(q, v)
         if D is not None:
-            out = out + D @ (v_r - terms.current(q, v))
+            out = out + D @ w_r
         return out
 
     def record(self, t: float, q: np.ndarray, v: np.ndarray) -> dict[str, float]:
         v_r, _, q_d = self.reference(t, q, v)
         terms = self.terms
         s = v - v_r
-        M, C = terms.inertia(q), terms.coriolis(q, v)
+        water = terms.current(q, v)
+        M, C = terms.inertia(q), terms.coriolis(q, v if water is None else v - water[0])
         skew = 0.5 * s @ (terms.inertia_rate(q, v) - 2 * C) @ s
         dissipation = s @ self.K @ s
         D = terms.damping_matrix(q, v)
