@@ -5,7 +5,10 @@ Exit codes as for ``check``: 0 when the run reached its duration and everything 
 holds (``--reference aba``: the run equals the reference within the two runs' own accuracy;
 a controller: its Lyapunov function never increases), 1 when the run stopped
 (``SingularConfiguration``, ``StepTooLarge``) or a check does not hold, 2 for bad input, 3
-internal. The initial state is Pinocchio's ``(q, v)``: seeded random (base at the origin,
+internal. The physics is ``vmpin.simulate``'s: the model's gravity and the file's hydrodynamics;
+``--no-gravity`` zeroes the loaded model's gravity (a free-floating space robot), ``--no-hydrodynamics``
+loads a rigid body in vacuum (the ``aba`` reference needs one: it cannot take an added mass, and
+``--reference aba`` on a robot in water is bad input). The initial state is Pinocchio's ``(q, v)``: seeded random (base at the origin,
 ``v`` normal with deviation 0.5), at rest, or a JSON file ``{"q": [...], "v": [...]}``;
 ``--pitch-rate W`` sets the base's body angular velocity to ``(0, W, 0)`` (a loop through
 pitch = +pi/2 after about ``(pi/2 - pitch) / W`` s).
@@ -26,6 +29,7 @@ from ..checks.report import _finite as strict_json
 from ..errors import InvalidState, SingularConfiguration, StepTooLarge, VmpinError
 from ..loading import load
 from ..simulation import INTEGRATORS, MAX_CONDITION, STEP_TOLERANCE, simulate
+from ..simulation.reference import fluid_terms
 from . import ExitCode
 from .progress import progress_printer
 
@@ -63,10 +67,20 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--progress", action="store_true", help="progress on stderr even when not a terminal")
     parser.add_argument("--massless", choices=("warn", "error", "lock"), default="warn",
                         help="joints with no inertia behind them: warn (default), error, or lock them")
+    parser.add_argument("--no-gravity", action="store_true",
+                        help="zero the model's gravity (e.g. a free-floating space robot); buoyancy goes with it")
+    parser.add_argument("--no-hydrodynamics", action="store_true",
+                        help="ignore the file's hydrodynamic parameters (a rigid body in vacuum)")
 
 
 def run(args: argparse.Namespace) -> int:
-    robot = load(args.model, massless=args.massless)
+    robot = load(args.model, massless=args.massless, hydrodynamics=not args.no_hydrodynamics)
+    if args.no_gravity:
+        robot.model.gravity.setZero()            # the environment reads it at every call
+    if args.reference == "aba" and fluid_terms(robot):
+        raise VmpinError(f"--reference aba: {robot.name} has hydrodynamics ({', '.join(fluid_terms(robot))}), which "
+                         "Pinocchio's aba cannot take (an added mass's force depends on the acceleration); add "
+                         "--no-hydrodynamics to simulate and compare the rigid body")
     f = robot.formulation(args.formulation)
     q_pin, v_pin = initial_state(robot, args.initial, args.seed, args.pitch_rate)
     q0, v0 = f.from_pinocchio(q_pin, v_pin)
@@ -162,14 +176,16 @@ def document(robot: Any, f: Any, args: argparse.Namespace, trajectory: Any, stop
                            "duration": args.duration,
                            "controller": None if args.controller == "none" else args.controller,
                            "initial": args.initial, "seed": args.seed, "wall_seconds": wall,
+                           "gravity": [float(x) for x in robot.model.gravity.linear],
+                           "hydrodynamics": fluid_terms(robot),
                            "trajectory_file": args.trajectory, "stopped": stopped,
                            "checks": {"completed": {"holds": stopped is None, "reason": stopped}}}
     if trajectory is None:
         return doc
     doc["steps"] = len(trajectory) - 1
     doc["reached"] = float(trajectory.t[-1])
-    ke = trajectory.kinetic_energy
-    summary = {"kinetic_energy": [float(ke[0]), float(ke[-1])],
+    ke, energy = trajectory.kinetic_energy, trajectory.energy
+    summary = {"kinetic_energy": [float(ke[0]), float(ke[-1])], "energy": [float(energy[0]), float(energy[-1])],
                "sigma_min_min": float(np.min(trajectory.sigma_min)),
                "scaled_cond_max": float(np.max(trajectory.scaled_cond)),
                "step_error_max": float(np.max(trajectory.step_error))}
@@ -183,12 +199,15 @@ def document(robot: Any, f: Any, args: argparse.Namespace, trajectory: Any, stop
 def text(doc: dict[str, Any]) -> str:
     head = (f"simulate {doc['model']}: {doc['formulation']}, {doc['integrator']}, dt {doc['dt']:g} s, "
             f"controller {doc['controller'] or 'none'} ({doc['wall_seconds']:.1f} s wall)")
-    lines = [head]
+    g = np.linalg.norm(doc["gravity"])
+    water = f"; in water: {', '.join(doc['hydrodynamics'])}" if doc["hydrodynamics"] else ""
+    lines = [head, f"  gravity {f'{g:.4g} m/s^2' if g else 'off'}{water}"]
     if "steps" in doc:
         s = doc["summary"]
         lines.append(f"  reached t = {doc['reached']:.6g} s in {doc['steps']} steps")
-        lines.append(f"  kinetic energy {s['kinetic_energy'][0]:.6g} -> {s['kinetic_energy'][1]:.6g}; "
-                     f"sigma_min(M) >= {s['sigma_min_min']:.3g}; cond(Jacobi-scaled M) <= {s['scaled_cond_max']:.3g}; "
+        lines.append(f"  energy (kinetic + potential) {s['energy'][0]:.6g} -> {s['energy'][1]:.6g}; "
+                     f"kinetic {s['kinetic_energy'][0]:.6g} -> {s['kinetic_energy'][1]:.6g}")
+        lines.append(f"  sigma_min(M) >= {s['sigma_min_min']:.3g}; cond(Jacobi-scaled M) <= {s['scaled_cond_max']:.3g}; "
                      f"step error <= {s['step_error_max']:.2g}")
         for key in ("V", "tracking_error"):
             if key in s:
