@@ -25,6 +25,16 @@ def robot(name: str) -> vmpin.Robot:
 
 
 @functools.lru_cache(maxsize=None)
+def weightless(name: str) -> vmpin.Robot:
+    """The rigid body in vacuum with gravity off (``model.gravity.setZero()``, Pinocchio's switch,
+    which vmpin's environment reads at every call): a separate load, so ``robot(name)`` keeps its
+    gravity. For the tests of a free system (energy kept, order of accuracy)."""
+    r = vmpin.load(name, hydrodynamics=False)
+    r.model.gravity.setZero()
+    return r
+
+
+@functools.lru_cache(maxsize=None)
 def gravity_free(name: str) -> tuple[pin.Model, pin.Data]:
     """An independent Pinocchio model of the same robot with gravity off, for RNEA references."""
     model = robot(name).model.copy()

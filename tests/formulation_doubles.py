@@ -1,7 +1,8 @@
-"""A formulation object with what the hydrodynamics issue adds to the protocol, for the tests of
-the forward dynamics and the controllers: ``restoring(q)`` (Pinocchio's generalized gravity,
-on the left-hand side) and ``damping(q, v)`` (a constant positive-definite D, so ``D v`` is
-the force on the left), over any built-in formulation in Pinocchio's coordinates."""
+"""A formulation object for the tests of the damped paths of the forward dynamics and the
+controllers on robots without hydrodynamics: a built-in formulation (its M, C and its own
+``restoring``, the model's gravity) plus a constant positive-definite ``damping`` D, so ``D v``
+is the force on the left. The energy is computed here from Pinocchio's
+``computePotentialEnergy`` (not from vmpin's potential)."""
 
 from __future__ import annotations
 
@@ -9,31 +10,29 @@ import numpy as np
 import pinocchio as pin
 
 
-class GravityAndDamping:
-    """``formulation``'s M and C plus ``restoring`` (gravity) and ``damping`` (constant D)."""
+class Damped:
+    """``formulation``'s M, C and restoring (gravity) plus a constant damping ``D``."""
 
-    def __init__(self, r, D: np.ndarray | None, gravity: bool = True, formulation: str = "body") -> None:
+    def __init__(self, r, D: np.ndarray, formulation: str = "body") -> None:
         self.inner = r.formulation(formulation)
-        self.name = f"{formulation}+restoring+damping"
-        self.model = r.model                               # gravity 9.81 m/s^2 along -z
+        self.name = f"{formulation}+damping"
+        self.model = r.model                               # the model's gravity, as vmpin.simulate reads it
         self.data = r.model.createData()
         self.D = D
-        if not gravity:
-            self.restoring = None
-        if D is None:
-            self.damping = None
 
     def __getattr__(self, name):
         return getattr(self.inner, name)
-
-    def restoring(self, q):
-        return pin.computeGeneralizedGravity(self.model, self.data, q).copy()
 
     def damping(self, q, v):
         return self.D
 
     def energy(self, q, v):
-        return 0.5 * v @ self.inner.inertia(q) @ v + pin.computePotentialEnergy(self.model, self.data, q)
+        return energy(self.inner, self.model, self.data, q, v)
+
+
+def energy(f, model: pin.Model, data: pin.Data, q, v) -> float:
+    """``1/2 v^T M v + U``, ``U`` Pinocchio's potential energy of the weights (``f`` in Pinocchio's q)."""
+    return 0.5 * v @ f.inertia(q) @ v + pin.computePotentialEnergy(model, data, q)
 
 
 def damping_matrix(r, q0) -> np.ndarray:

@@ -10,13 +10,15 @@ against Pinocchio's RNEA.
 
 from __future__ import annotations
 
+import copy
+
 import numpy as np
 import pinocchio as pin
 import pytest
 
 import vmpin
-from conftest import robot
-from formulation_doubles import GravityAndDamping, damping_matrix
+from conftest import robot, weightless
+from formulation_doubles import Damped, damping_matrix
 from vmpin.control import PDGravity, SlotineLi, screw_motion
 from vmpin.control.lyapunov import decrease
 from vmpin.simulation import simulate
@@ -137,7 +139,7 @@ def test_pd_gravity_regulates_with_gravity_and_damping(damped):
     rng = np.random.default_rng(2)
     q0 = pin.integrate(r.model, q_d, 0.2 * rng.normal(size=r.nv))
     v0 = 0.2 * rng.normal(size=r.nv)
-    f = GravityAndDamping(r, damping_matrix(r, q0) if damped else None)
+    f = Damped(r, damping_matrix(r, q0)) if damped else r.formulation("body")   # g: the built-in restoring
     tr = simulate(r, f, q0, v0, 6.0, 0.004, PDGravity(r, f, q_d, rate=2.0))
     verdict = decrease(tr)
     assert verdict.holds and np.all(np.diff(tr.V) <= 1e-12 * tr.V[0])
@@ -166,6 +168,76 @@ def test_pd_needs_only_the_energy_identity_so_newton_euler_passes():
         tr = simulate(r, name, q0, v0, 1.0, 0.005, PDGravity(r, name, q_d, rate=1.0))
         verdict = decrease(tr)
         assert verdict.holds and verdict.max_skew_term < 1e-8 * verdict.scale, name
+
+
+# --- in water, with a current ----------------------------------------------------------------
+def rov_in_a_current(current: bool = True):
+    """bluerov2_heavy_arm4 with its own hydrodynamics (added mass, damping, weight and buoyancy) and
+    the hydrodynamic tests' current (0.3, -0.2, 0.1) m/s, or still water."""
+    from test_hydro_dynamics import CURRENT
+
+    r = vmpin.load("bluerov2_heavy_arm4")
+    r.hydrodynamics.current = CURRENT if current else np.zeros(3)
+    return r
+
+
+def integral_gap(tr, dt) -> float:
+    """``|V(T) - V(0) - integral of the formula's V_dot|`` over the integral of ``|V_dot|``."""
+    V_dot = tr.records["V_dot"]
+    integral, n = simpson(V_dot, dt)
+    return abs(tr.V[n - 1] - tr.V[0] - integral) / simpson(np.abs(V_dot), dt)[0]
+
+
+@pytest.mark.parametrize("formulation", ["body", "euler-zyx"])
+def test_slotine_li_in_a_current_keeps_its_closed_loop(formulation):
+    """With a current the plant holds relative to the water and the law is written relative to it
+    (``M (a_r - vc_dot) + C(q, w) (v_r - v_c) + D (v_r - v_c) + g - K s``, ``w = v - v_c``): the closed
+    loop is still ``M s_dot = -(C(q, w) + D + K) s``. Checked on the run: V never increases, and
+    ``V(T) - V(0)`` equals the integral of the formula's V_dot (measured gap 3e-7 of the integral of
+    |V_dot| at dt = 5 ms, both formulations), so the formula describes the loop that ran."""
+    r = rov_in_a_current()
+    desired = screw_motion(r, omega=1.5, joint_omega=2.0, base_twist=(0.3, 0, 0.2, 0.1, 0.2, 0.3))
+    q_d0, v_d0, _ = desired(0.0)
+    rng = np.random.default_rng(3)
+    q0 = pin.integrate(r.model, q_d0, 0.1 * rng.normal(size=r.nv))
+    v0 = v_d0 + 0.2 * rng.normal(size=r.nv)
+    f = r.formulation(formulation)
+    tr = simulate(r, f, *f.from_pinocchio(q0, v0), 2.0, 0.005, SlotineLi(r, f, desired, rate=2.0))
+    verdict = decrease(tr)
+    assert verdict.holds and np.all(np.diff(tr.V) < 0)
+    assert verdict.max_skew_term < 1e-8 * verdict.scale
+    assert integral_gap(tr, 0.005) < 1e-5
+    assert tr.tracking_error[-1] < 0.5 * tr.tracking_error[0]       # measured 0.52 -> 0.20 (body), 0.19
+
+
+def test_pd_in_a_current_records_the_currents_work():
+    """A set-point regulator does not cancel the current: V_dot gains the current's work
+    ``v^T (C(q, v) v - C(q, w) w + M vc_dot)`` and the damping acts on ``w``. The recorded formula is
+    what the run does (integral gap measured 6.9e-7 at dt = 5 ms; without the current's work, computed
+    here from the states, 1.6e-2), and the vehicle settles off the set-point (error 0.61 -> 0.31 in 3 s;
+    in still water the same regulator reaches 0.086 and V never increases)."""
+    from vmpin.state import with_base_rpy as rpy
+
+    runs = {}
+    for current in (True, False):
+        r = rov_in_a_current(current)
+        q_set = rpy(pin.neutral(r.model), 0.1, -0.2, 0.3)
+        rng = np.random.default_rng(4)
+        q0 = pin.integrate(r.model, q_set, 0.2 * rng.normal(size=r.nv))
+        v0 = 0.2 * rng.normal(size=r.nv)
+        runs[current] = simulate(r, "body", q0, v0, 3.0, 0.005, PDGravity(r, "body", q_set, rate=2.0))
+    moving, still = runs[True], runs[False]
+    assert integral_gap(moving, 0.005) < 1e-5 and integral_gap(still, 0.005) < 1e-5
+    f = rov_in_a_current().formulation("body")
+    work = []
+    for q, v in zip(moving.q, moving.v):
+        w = v - f.current_velocity(q)
+        work.append(v @ (f.coriolis(q, v) @ v - f.coriolis(q, w) @ w + f.inertia(q) @ f.current_acceleration(q, v)))
+    without = copy.copy(moving)
+    without.records = {**moving.records, "V_dot": moving.records["V_dot"] - np.array(work)}
+    assert integral_gap(without, 0.005) > 1e3 * integral_gap(moving, 0.005)
+    assert decrease(still).holds and still.tracking_error[-1] < 0.2 * still.tracking_error[0]
+    assert moving.tracking_error[-1] > 2 * still.tracking_error[-1]
 
 
 # --- a user's formulation -------------------------------------------------------------------
@@ -200,10 +272,12 @@ def joint_brackets(model: pin.Model, v: np.ndarray, w: np.ndarray) -> np.ndarray
 
 
 def passivity_reference(model, data, q, v, v_r, a_r):
-    """``M a_r + C(q, v) v_r`` with Pinocchio's C, from ``rnea`` and ``crba`` (gravity off) only.
+    """``M a_r + C(q, v) v_r + g(q)`` with Pinocchio's C and the model's gravity ``g`` (zero when
+    ``model.gravity`` is), from ``rnea`` and ``crba`` only.
 
-    ``b(v) = rnea(q, v, 0) = C(q, v) v`` is quadratic in v, so the polarization identity gives
-    the symmetric part: ``1/4 (b(v + w) - b(v - w)) = 1/2 (C(q, v) w + C(q, w) v)``; for
+    ``b(v) = rnea(q, v, 0) = C(q, v) v + g`` is quadratic in v plus a constant, so the polarization
+    identity gives the symmetric part (g cancels in the difference):
+    ``1/4 (b(v + w) - b(v - w)) = 1/2 (C(q, v) w + C(q, w) v)``; for
     velocities that are derivatives of coordinates that is all of the (Christoffel) C. With a
     joint whose velocity is a twist, the antisymmetric part is not zero. Pinocchio's C is, in the
     world frame, ``sum_i J_i^T (I_i Jdot_i(v) w + B(I_i, nu_i) J_i w)`` with
@@ -214,7 +288,7 @@ def passivity_reference(model, data, q, v, v_r, a_r):
     pair is left, and ``(S_j v_j) x (S_j w_j) = S_j beta_j(v, w)``, the bracket of the joint's Lie
     algebra (``joint_brackets``). Hence ``C(q, v) w - C(q, w) v = sum_i J_i^T I_i J_i beta = M beta``
     (no armature on multi-DoF joints here) and
-    ``C(q, v) w = 1/4 (b(v + w) - b(v - w)) + 1/2 M beta(v, w)``; ``M a_r = rnea(q, 0, a_r)``.
+    ``C(q, v) w = 1/4 (b(v + w) - b(v - w)) + 1/2 M beta(v, w)``; ``M a_r + g = rnea(q, 0, a_r)``.
     """
     zero = np.zeros(model.nv)
     M = pin.crba(model, data, q).copy()
@@ -222,15 +296,22 @@ def passivity_reference(model, data, q, v, v_r, a_r):
     return pin.rnea(model, data, q, zero, a_r).copy() + polarized + 0.5 * M @ joint_brackets(model, v, v_r)
 
 
-@pytest.mark.parametrize("name,root", [("falcon_bravo7_no_ee", "free-flyer"), ("talos", "free-flyer"),
-                                       ("ball_wrist_rov", "free-flyer"), ("planar_floating", "free-flyer"),
-                                       ("falcon_bravo7_no_ee", "fixed")])
-def test_feedforward_equals_the_passivity_rnea(name, root):
+@pytest.mark.parametrize("name,root,gravity", [
+    ("falcon_bravo7_no_ee", "free-flyer", True), ("talos", "free-flyer", True), ("ball_wrist_rov", "free-flyer", True),
+    ("planar_floating", "free-flyer", True), ("falcon_bravo7_no_ee", "fixed", True),
+    ("falcon_bravo7_no_ee", "free-flyer", False), ("falcon_bravo7_no_ee", "fixed", False)])
+def test_feedforward_equals_the_passivity_rnea(name, root, gravity):
     """Pinocchio 4.1.0 has no ``passivityRNEA`` (an open upstream pull request adds it); the
-    reference is then ``rnea`` with the polarization identity (``passivity_reference``)."""
-    r = robot(name) if root == "free-flyer" else vmpin.load(name, root="fixed")
-    model = r.model.copy()
-    model.gravity.setZero()
+    reference is then ``rnea`` with the polarization identity (``passivity_reference``). Both sides
+    have the model's gravity: the feedforward through the formulation's ``restoring``, the
+    reference through ``rnea``; or both have none (``model.gravity.setZero()``)."""
+    if root == "fixed":
+        r = vmpin.load(name, root="fixed", hydrodynamics=False)
+        if not gravity:
+            r.model.gravity.setZero()
+    else:
+        r = robot(name) if gravity else weightless(name)
+    model = r.model.copy()                  # the reference's own model, with the robot's gravity
     data = model.createData()
     f = r.formulation("pinocchio")
     rng = np.random.default_rng(0)
@@ -252,6 +333,9 @@ def test_feedforward_equals_the_passivity_rnea(name, root):
         else:
             theirs = passivity_reference(model, data, q, v, v_r, a_r)
         assert np.linalg.norm(ours - theirs) <= 1e-11 * np.linalg.norm(theirs), (name, k)
+        # the weights are a sizeable part of what is compared (or absent with gravity off)
+        weights = np.linalg.norm(pin.computeGeneralizedGravity(model, data, q))
+        assert weights > 0.05 * np.linalg.norm(theirs) if gravity else weights == 0.0
 
 
 def test_polarization_alone_misses_the_quasi_velocity_term():

@@ -1,6 +1,11 @@
 """``vmpin.simulate`` against references it does not share code with: Pinocchio's ``aba``
 integrated by Runge-Kutta-Munthe-Kaas on the manifold (``vmpin.simulation.reference``), a
-fine run of the same, the energy of a free system, and the energy balance of a damped one.
+fine run of the same, the energy of a free system (``test_simulate_forces.py``: the energy
+under gravity, the balance of a damped run, the fluid).
+
+``vmpin.simulate`` runs the robot's full equations, gravity included (``model.gravity``); the
+order and energy tests are about a free system and use ``weightless`` robots (a separate load
+with ``model.gravity.setZero()``), the reference tests run both.
 
 Tolerances come from the runs' own accuracy: a fourth-order run's error is estimated by
 halving its step (``|x(h) - x(h/2)| 16/15``); ratios of errors are held to bands around the
@@ -17,7 +22,7 @@ import pinocchio as pin
 import pytest
 
 import vmpin
-from conftest import robot
+from conftest import robot, weightless
 from vmpin.simulation import Trajectory, reference_run, simulate
 from vmpin.simulation.compare import deviation
 from vmpin.state import base_rpy, with_base_rpy
@@ -56,7 +61,7 @@ def test_rk4_is_fourth_order_on_the_manifold():
     # Truth: the reference at h = 1/1600 s (its own error ~3e-12, far below the smallest error
     # here, 2e-7). Measured ratios when h halves (0.04 -> 0.02 -> 0.01 s): 16.06, 16.02 (body),
     # 16.15, 16.07 (euler-zyx), 16.04, 16.00 (mixed).
-    r = robot("falcon_bravo7_no_ee")
+    r = weightless("falcon_bravo7_no_ee")
     q0, v0 = start(r, 0)
     truth = reference_run(r, q0, v0, 1.0, 1 / 1600)
     assert max(abs(base_rpy(q)[1]) for q in truth.q) < 1.0          # far from pitch = +-pi/2
@@ -72,7 +77,7 @@ def test_rk4_is_fourth_order_on_the_manifold():
 
 def test_semi_implicit_euler_is_first_order():
     # Measured ratios 2.004, 2.002 for h = 4, 2, 1 ms.
-    r = robot("falcon_bravo7_no_ee")
+    r = weightless("falcon_bravo7_no_ee")
     q0, v0 = start(r, 0)
     truth = reference_run(r, q0, v0, 0.5, 1 / 1600)
     errors = []
@@ -87,9 +92,8 @@ def test_classical_rk4_with_one_integrate_is_only_second_order():
     """Why ``rk4`` composes two exponentials: averaging the four stages' twists into one
     ``pin.integrate`` (written here) drops their commutators; the error then falls by about
     4 when h halves (measured 4.26, 4.06), not 16."""
-    r = robot("falcon_bravo7_no_ee")
+    r = weightless("falcon_bravo7_no_ee")
     model = r.model.copy()
-    model.gravity.setZero()
     data = model.createData()
     q0, v0 = start(r, 0)
     truth = reference_run(r, q0, v0, 1.0, 1 / 1600)
@@ -119,7 +123,7 @@ def test_classical_rk4_with_one_integrate_is_only_second_order():
 def test_energy_of_a_free_system_is_kept_to_the_integrators_order(name, formulation):
     # Largest |E(t) - E(0)| / E(0) over 1 s. Measured ratios for h = 0.02 -> 0.01 s: 15.6 to 17.8 with
     # rk4; 1.98 to 2.01 with semi-implicit Euler (h = 2 -> 1 ms), both robots, the four formulations.
-    r = robot(name)
+    r = weightless(name)
     q0, v0 = start(r, 0)
     for integrator, steps, band in (("rk4", (0.02, 0.01), (10, 22)),
                                     ("semi-implicit-euler", (0.002, 0.001), (1.6, 2.6))):
@@ -133,9 +137,19 @@ def test_energy_of_a_free_system_is_kept_to_the_integrators_order(name, formulat
 
 
 # --- every formulation equals the aba reference --------------------------------------------
+def sim_robot(name: str, gravity: bool) -> vmpin.Robot:
+    if gravity:
+        return vmpin.load(name) if name.endswith(".urdf") else robot(name)
+    return weightless(name)
+
+
+@pytest.mark.parametrize("gravity", [True, False], ids=["gravity", "free"])
 @pytest.mark.parametrize("name", SIM_ROBOTS)
-def test_every_formulation_follows_the_aba_reference(name):
-    r = vmpin.load(name) if name.endswith(".urdf") else robot(name)
+def test_every_formulation_follows_the_aba_reference(name, gravity):
+    """Both runs under the model's gravity (``simulate`` through every formulation's ``restoring``,
+    ``aba`` through ``model.gravity``), or both without."""
+    r = sim_robot(name, gravity)
+    assert bool(np.any(r.model.gravity.linear)) == gravity
     q0, v0 = start(r, 4, 0.5)
     duration, h = 0.5, 0.005
     ref = reference_run(r, q0, v0, duration, h)

@@ -34,6 +34,30 @@ def test_torque_free_run_against_the_aba_reference(capsys):
     assert doc["checks"]["completed"] == {"holds": True, "reason": None}
 
 
+def test_no_gravity_and_the_energy(capsys):
+    """The model's gravity by default (the reference follows it: both runs above fall); ``--no-gravity``
+    zeroes it, and the energy (kinetic plus potential) is kept either way (rk4 at 10 ms: measured change
+    over 0.5 s 4e-10 of the kinetic energy with gravity, 7e-14 without; 1e-6 asserted)."""
+    for flags, g in (([], [0.0, 0.0, -9.81]), (["--no-gravity"], [0.0, 0.0, 0.0])):
+        code, doc = run_json(capsys, FALCON, "--duration", "0.5", "--dt", "0.01", "--reference", "aba", *flags)
+        assert code == ExitCode.OK and doc["gravity"] == pytest.approx(g) and doc["hydrodynamics"] == []
+        E, kinetic = doc["summary"]["energy"], doc["summary"]["kinetic_energy"]
+        assert abs(E[1] - E[0]) < 1e-6 * kinetic[0]
+        assert (abs(kinetic[1] - kinetic[0]) > 0.5 * kinetic[0]) == bool(g[2])      # falling: measured 22 times
+
+
+def test_reference_aba_in_water_is_bad_input_unless_dry(capsys):
+    code = main(["simulate", "bluerov2_heavy_arm4", "--duration", "0.1", "--dt", "0.01", "--reference", "aba"])
+    err = capsys.readouterr().err.strip()
+    assert code == ExitCode.BAD_INPUT and len(err.splitlines()) == 1
+    assert "added mass" in err and "--no-hydrodynamics" in err and "Traceback" not in err
+    code, doc = run_json(capsys, "bluerov2_heavy_arm4", "--duration", "0.1", "--dt", "0.01", "--reference", "aba",
+                         "--no-hydrodynamics")
+    assert code == ExitCode.OK and doc["hydrodynamics"] == [] and doc["checks"]["reference"]["holds"]
+    code, doc = run_json(capsys, "bluerov2_heavy_arm4", "--duration", "0.1", "--dt", "0.01")     # in water, no check
+    assert code == ExitCode.OK and doc["hydrodynamics"] == ["added mass", "damping", "buoyancy"]
+
+
 def test_euler_zyx_loop_stops_at_the_singularity_with_exit_1(capsys, tmp_path):
     q0, v0 = loop_start(load(LOOP_ROV), 0.0, 1.0)
     dt = crossing_time(load(LOOP_ROV), q0, v0) / 150          # step 150 lands on pitch = pi/2
