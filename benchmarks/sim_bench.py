@@ -4,7 +4,9 @@ Pinocchio's ``aba`` + ``integrate`` on the same model, and a controller's per-st
 
     python benchmarks/sim_bench.py [MODEL ...]     # writes benchmarks/results/sim_bench.{json,md}
 
-Candidates, all torque-free with gravity off from the same seeded state (dt = 2 ms):
+Candidates, all torque-free with gravity off from the same seeded state (dt = 2 ms), on the
+rigid body in vacuum (``hydrodynamics=False``, ``model.gravity.setZero()``: vmpin's runs still
+evaluate ``restoring``, zero here):
 
 - ``vmpin.simulate`` (rk4 and semi-implicit Euler) in each formulation, end to end as a user
   runs it: the guarded solve, the step-error estimate, and the per-step record (sigma_min and
@@ -71,7 +73,6 @@ def mujoco_stepper(robot: vmpin.Robot, q: np.ndarray, v: np.ndarray, integrator:
 
 def aba_loop(robot: vmpin.Robot, q0: np.ndarray, v0: np.ndarray):
     model = robot.model.copy()
-    model.gravity.setZero()
     data = model.createData()
     zero = np.zeros(model.nv)
 
@@ -112,7 +113,6 @@ def per_call(fn, calls: int) -> float:
 
 def controller_costs(robot: vmpin.Robot, q: np.ndarray, v: np.ndarray, rounds: int) -> dict:
     model = robot.model.copy()
-    model.gravity.setZero()
     data = model.createData()
     zero = np.zeros(robot.nv)
     slotine = SlotineLi(robot, "body", screw_motion(robot), rate=5.0)
@@ -131,7 +131,8 @@ def controller_costs(robot: vmpin.Robot, q: np.ndarray, v: np.ndarray, rounds: i
 
 
 def bench_model(name: str, steps: int, rounds: int) -> dict:
-    robot = vmpin.load(name)
+    robot = vmpin.load(name, hydrodynamics=False)       # the same physics for every candidate:
+    robot.model.gravity.setZero()                       # a rigid body in vacuum, gravity off
     rng = np.random.default_rng(0)
     q0 = robot.state_space.random_configuration(rng)
     q0[:3] = 0.0
