@@ -124,8 +124,9 @@ def falcon_tumble():
 
 
 def test_near_miss_spikes_the_euler_rates():
-    # Measured: pitch peaks at 1.540 rad, |v| of euler-zyx 2 -> 56 rad/s at t = 0.2 s, roll and yaw
-    # end near 3.0 and 2.9 rad; body's |v| stays 2.
+    # Measured (under gravity, as without it: the attitude of a dry free-floating robot does not feel
+    # uniform gravity): pitch peaks at 1.550 rad, |v| of euler-zyx 2 -> 126 rad/s at t = 0.19 s, roll
+    # and yaw end near 3.06 and 2.84 rad.
     r, q0, v0 = falcon_tumble()
     tr = simulate(r, "euler-zyx", *r.formulation("euler-zyx").from_pinocchio(q0, v0), 0.6, 0.001)
     assert 1.5 < tr.q[:, 4].max() < np.pi / 2
@@ -140,10 +141,10 @@ def test_near_miss_at_a_coarse_step_stops_with_step_too_large():
     with pytest.raises(vmpin.StepTooLarge) as caught:
         simulate(r, f, qf, vf, 0.6, 0.01)
     exc = caught.value
-    assert 0.1 < exc.time < 0.25 and exc.error > exc.tolerance          # at the spike (t ~ 0.18 s)
+    assert 0.1 < exc.time < 0.25 and exc.error > exc.tolerance          # at the spike (measured t = 0.17 s)
     assert len(exc.trajectory) == round(exc.time / 0.01) + 1
     # The guard is what keeps wrong numbers out: without it the run ends far from the reference
-    # (measured 0.22), whose own error estimate is 3.3e-6.
+    # (measured 0.26; 0.22 with gravity off), whose own error estimate is 3.3e-6.
     wrong = simulate(r, f, qf, vf, 0.6, 0.01, step_tolerance=np.inf)
     ref, estimate = accuracy(r, q0, v0, 0.6, 0.01)
     assert estimate < 1e-4

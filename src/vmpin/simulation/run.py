@@ -31,8 +31,8 @@ from .integrators import INTEGRATORS
 from .trajectory import Recorder, Trajectory
 
 #: Largest relative error estimate of one step that a run accepts (measured on falcon_bravo7_no_ee
-#: tumbling past pitch = pi/2: 5e-8 for body at h = 0.01 s; euler-zyx 8e-5 at h = 2e-3 s,
-#: final error 7e-6 rad, and 3e-2 at h = 0.01 s, final error 0.04 rad).
+#: tumbling past pitch = pi/2, docs/simulation.md: 4e-8 for body at h = 0.01 s, final error 3e-6;
+#: euler-zyx 8e-5 at h = 2e-3 s, final error 5e-5, and 3e-2 at h = 0.01 s, final error 0.26).
 STEP_TOLERANCE = 1e-3
 
 Torque = Callable[[float, np.ndarray, np.ndarray], Any]
