@@ -165,3 +165,17 @@ def test_current_acceleration_is_the_rate_of_the_current_velocity():
                 fd = (f.current_velocity(f.integrate(q, v, h)) - f.current_velocity(f.integrate(q, v, -h))) / (2 * h)
                 scale = np.linalg.norm(CURRENT) * np.linalg.norm(v)
                 assert np.linalg.norm(f.current_acceleration(q, v) - fd) <= 1e-8 * scale, (r.name, fname)
+
+
+def test_a_user_formulation_in_a_current_simulates_like_the_builtin_it_wraps():
+    """A ``UserFormulation`` has ``relative_velocity`` but no ``current_acceleration``: the run takes
+    the current's rate by central differences along ``integrate`` (truncation ~1e-12), and follows
+    body's run (measured 2e-12 of the largest velocity; 1e-8 asserted)."""
+    r = wet("bluerov2_heavy_arm4", current=True)
+    body = r.formulation("body")
+    user = vmpin.UserFormulation(r, inertia=body.inertia, coriolis=body.coriolis, name="mine")
+    assert not hasattr(user, "current_acceleration")
+    q0, v0 = start(r)
+    a, b = simulate(r, user, q0, v0, 0.5, 0.01), simulate(r, body, q0, v0, 0.5, 0.01)
+    np.testing.assert_allclose(a.v, b.v, rtol=0, atol=1e-8 * np.abs(b.v).max())
+    assert np.all(np.isnan(a.potential_energy)) and np.all(np.isfinite(b.potential_energy))
