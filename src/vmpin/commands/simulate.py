@@ -6,10 +6,11 @@ holds (``--reference aba``: the run equals the reference within the two runs' ow
 a controller: its Lyapunov function never increases), 1 when the run stopped
 (``SingularConfiguration``, ``StepTooLarge``) or a check does not hold, 2 for bad input, 3
 internal. The physics is ``vmpin.simulate``'s: the model's gravity and the file's hydrodynamics;
-``--no-gravity`` zeroes the loaded model's gravity (a free-floating space robot), ``--no-hydrodynamics``
-loads a rigid body in vacuum (the ``aba`` reference needs one: it cannot take an added mass, and
-``--reference aba`` on a robot in water is bad input). The initial state is Pinocchio's ``(q, v)``: seeded random (base at the origin,
-``v`` normal with deviation 0.5), at rest, or a JSON file ``{"q": [...], "v": [...]}``;
+``--no-gravity`` zeroes the loaded model's gravity (a free-floating space robot),
+``--no-hydrodynamics`` loads a rigid body in vacuum (the ``aba`` reference needs one: it cannot
+take an added mass, and ``--reference aba`` on a robot in water is bad input). The initial state
+is Pinocchio's ``(q, v)``: seeded random (base at the origin, ``v`` normal with deviation 0.5),
+at rest, or a JSON file ``{"q": [...], "v": [...]}``;
 ``--pitch-rate W`` sets the base's body angular velocity to ``(0, W, 0)`` (a loop through
 pitch = +pi/2 after about ``(pi/2 - pitch) / W`` s).
 """
@@ -207,8 +208,8 @@ def text(doc: dict[str, Any]) -> str:
         lines.append(f"  reached t = {doc['reached']:.6g} s in {doc['steps']} steps")
         lines.append(f"  energy (kinetic + potential) {s['energy'][0]:.6g} -> {s['energy'][1]:.6g}; "
                      f"kinetic {s['kinetic_energy'][0]:.6g} -> {s['kinetic_energy'][1]:.6g}")
-        lines.append(f"  sigma_min(M) >= {s['sigma_min_min']:.3g}; cond(Jacobi-scaled M) <= {s['scaled_cond_max']:.3g}; "
-                     f"step error <= {s['step_error_max']:.2g}")
+        lines.append(f"  sigma_min(M) >= {s['sigma_min_min']:.3g}; "
+                     f"cond(Jacobi-scaled M) <= {s['scaled_cond_max']:.3g}; step error <= {s['step_error_max']:.2g}")
         for key in ("V", "tracking_error"):
             if key in s:
                 lines.append(f"  {key}: {s[key][0]:.4g} -> {s[key][1]:.4g}")
