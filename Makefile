@@ -35,7 +35,7 @@ test: $(VENV)/.installed-dev browser
 	VMPIN_FAST=1 $(BIN)/python -m pytest -q
 	VMPIN_FAST=1 VMPIN_NO_NUMBA=1 $(BIN)/python -m pytest -q -p no:cacheprovider \
 	  tests/test_formulations.py tests/test_body.py tests/test_references.py tests/test_readme.py \
-	  tests/test_simulate.py
+	  tests/test_simulate.py tests/test_simulate_water.py
 
 $(VENV)/.installed-bench: pyproject.toml | $(BIN)/python
 	$(PIP) install -q -e '.[dev,bench]'
