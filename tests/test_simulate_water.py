@@ -84,6 +84,14 @@ def test_inertial_refuses_a_current_in_one_line():
     assert "\n" not in str(caught.value)
     r.hydrodynamics.current = np.zeros(3)
     assert len(simulate(r, f, q, v, 0.02, 0.01)) == 3
+    from test_mimic import ELBOW                    # reduced to a mimic robot's coordinates: the same
+
+    elbow = vmpin.load(ELBOW)
+    elbow.hydrodynamics = {"current": list(CURRENT), "links": {elbow.links[0]: {"volume": 0.01}}}
+    f = elbow.formulation("inertial")
+    assert not f.exact_with_current and elbow.formulation("body").exact_with_current
+    with pytest.raises(InvalidFormulation, match="not exact with a current"):
+        simulate(elbow, f, *f.from_pinocchio(*elbow.random_state(1)), 0.02, 0.01)
 
 
 def potential(r: vmpin.Robot, data: pin.Data, q: np.ndarray) -> float:

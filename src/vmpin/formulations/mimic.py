@@ -30,6 +30,7 @@ class MimicReduced(Formulation):
         self.G = self.reduction.G
         self.name, self.section, self.summary = inner.name, inner.section, inner.summary
         self.expected = inner.expected
+        self.exact_with_current = inner.exact_with_current
         if hasattr(inner, "singular_configurations"):
             self.singular_configurations = self._singular_configurations
 
