@@ -53,13 +53,16 @@ def test_the_paper_table_on_falcon():
 def test_report_json_schema_and_text():
     report = check(robot("borinot"), ["body", "euler-zyx"], samples=5, seed=3)
     d = json.loads(json.dumps(report.to_dict()))
-    assert set(d["model"]) == {"name", "source", "nq", "nv", "links", "mass"}
+    assert set(d["model"]) == {"name", "source", "nq", "nv", "links", "mass", "massless_joints", "locked_joints"}
+    assert set(d["how"]) == {"consistency", "skew", "bounded", "states"}
     assert d["seed"] == 3 and d["samples"] == 5
     body = d["formulations"]["body"]
     assert set(body["expected"]) >= {"consistent", "bounded", "skew"}
     assert set(body["consistency"]) >= {"holds", "max_rel_error", "tolerance"}
     assert set(body["skew"]) >= {"holds", "max_rel_residual", "tolerance", "worst_state"}
-    assert set(body["bounded"]) >= {"holds", "d1", "d2", "argmin_q", "argmax_q", "reason"}
+    assert set(body["bounded"]) >= {"holds", "d1", "d2", "d1_scaled", "argmin_q", "argmax_q", "reason", "argument",
+                                    "found_by", "structure"}
+    assert body["bounded"]["argument"] == "proof" and body["consistency"]["coverage"]["states"] == 5
     assert len(body["skew"]["worst_state"]["q"]) == robot("borinot").nq
     text = str(report)
     assert "body" in text and "euler-zyx" in text and "as predicted" in text
@@ -110,7 +113,7 @@ def test_pinocchio_composite_joint_trap_is_caught():
     r = robot("falcon_bravo7_no_ee")
     report = check(r, [composite_user_formulation(r), "body"], samples=SAMPLES, seed=0)
     comp = report.formulations["composite-zyx"]
-    assert not comp.consistency.holds and comp.consistency.max_rel_error > 0.1
+    assert not comp.consistency.holds and comp.consistency.max_rel_error > 1e-2   # per equation, in [0, 1]
     assert not comp.skew.holds
     assert not comp.bounded.holds and "pitch = " in comp.bounded.reason      # its declared singular set
     assert not comp.ok and not report.ok

@@ -32,11 +32,15 @@ def test_bad_model_gives_exit_2_and_one_line(entry, capsys, tmp_path):
 
 
 @pytest.mark.parametrize("entry", SINGULAR, ids=[m["file"] for m in SINGULAR])
-def test_singular_inertia_warns_then_fails_or_refuses(entry, capsys):
+def test_singular_inertia_warns_and_is_predicted_or_refuses(entry, capsys):
     code = main(["check", str(BAD / entry["file"]), "--samples", "3", "--formulation", "body"])
     out, err = capsys.readouterr()
-    assert code == ExitCode.FAILED                    # it ran; Property 1 does not hold (d1 = 0)
-    assert entry["fragment"] in err and "NO (exp yes)" in out
+    if entry["file"] == "massless_robot.urdf":        # no mass at all: nothing to check (issue 10)
+        assert code == ExitCode.BAD_INPUT and "no mass at all" in err and len(err.strip().splitlines()) == 1
+        return
+    # it ran; the loader's finding is the prediction: Property 1 does not hold, as predicted (issue 10)
+    assert code == ExitCode.OK, out
+    assert entry["fragment"] in err and "NO (exp NO)" in out and "as predicted" in out
     code = main(["check", str(BAD / entry["file"]), "--massless", "error"])
     _, err = capsys.readouterr()
     assert code == ExitCode.BAD_INPUT and entry["fragment"] in err and len(err.strip().splitlines()) == 1

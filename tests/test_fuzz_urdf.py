@@ -34,6 +34,8 @@ import pytest
 from hypothesis import HealthCheck, event, given, settings
 from hypothesis import strategies as st
 
+from vmpin.structure import SINGULAR_TOL  # the loader's threshold of singularity (issue 10)
+
 REPO = Path(__file__).resolve().parent.parent
 GOOD = Path(__file__).parent / "data" / "good"
 EXAMPLES = int(os.environ.get("VMPIN_FUZZ_EXAMPLES", 500))
@@ -79,12 +81,17 @@ def _worker() -> None:
             q = pin.integrate(model, pin.neutral(model), rng.standard_normal(model.nv))
             mass_matrix = np.array(pin.crba(model, model.createData(), q))
             eig = np.linalg.eigvalsh((mass_matrix + mass_matrix.T) / 2) if model.nv else [0.0]
+            # singularity as the loader judges it (issue 10): the Jacobi-scaled D^-1/2 M D^-1/2
+            d = np.sqrt(np.abs(np.diagonal(mass_matrix)))
+            scaled = mass_matrix / np.outer(d, d) if model.nv and np.all(d > 0) else np.zeros((1, 1))
+            scaled_eig = np.linalg.eigvalsh((scaled + scaled.T) / 2)
             answer = {"status": "loaded", "nv": model.nv,
                       "free_flyer": model.njoints > 1
                       and model.joints[1].shortname() == "JointModelFreeFlyer",
                       "finite": bool(np.all(np.isfinite(mass_matrix))),
                       "asymmetry": float(np.max(np.abs(mass_matrix - mass_matrix.T), initial=0.0)),
                       "min_eig": float(eig[0]), "max_eig": float(eig[-1]),
+                      "scaled_min_eig": float(scaled_eig[0]),
                       "mass": float(sum(model.inertias[j].mass for j in range(1, model.njoints)))}
         except VmpinError as exc:
             answer = {"status": "refused", "error": type(exc).__name__, "message": str(exc)}
@@ -311,7 +318,7 @@ def test_mutant_loads_or_is_refused_cleanly(worker, workdir, mutant, massless):
     assert answer["finite"], why()
     scale = answer["max_eig"]
     assert answer["asymmetry"] <= 1e-12 * scale, why()
-    assert answer["min_eig"] > 1e-13 * scale, why()
+    assert answer["min_eig"] > 0 and answer["scaled_min_eig"] > SINGULAR_TOL, why()
     # oracle for silently dropped elements: Pinocchio's total mass is the file's
     expected = _file_mass(data)
     assert abs(answer["mass"] - expected) <= 1e-9 * max(expected, 1.0), why()
@@ -350,7 +357,7 @@ def test_bad_corpus_through_the_loader(worker, massless):
         context = f"{entry['file']}: {answer}"
         if answer["status"] == "loaded":
             assert entry.get("stage") == "check_model" and massless == "lock", context
-            assert answer["free_flyer"] and answer["min_eig"] > 1e-13 * answer["max_eig"], context
+            assert answer["free_flyer"] and answer["scaled_min_eig"] > SINGULAR_TOL, context
             continue
         assert answer["status"] == "refused", context
         assert answer["error"] == entry["error"], context

@@ -86,6 +86,15 @@ class InvalidFormulation(VmpinError):
     """A user formulation does not follow the formulation protocol."""
 
 
+class NonFiniteOutput(InvalidFormulation):
+    """A formulation returned NaN or inf (``what``: which method, e.g. ``"coriolis"``).
+    ``vmpin.check`` reports it as a failed verdict with the state, not as an error."""
+
+    def __init__(self, message: str, *, what: str | None = None) -> None:
+        self.what = what
+        super().__init__(message)
+
+
 class ViewerError(VmpinError):
     """The meshcat viewer could not start or render."""
 

@@ -47,12 +47,24 @@ def load(source: str | os.PathLike | Robot, *, root: str = "free-flyer", massles
     model = _build_model(src, root)
     if src.srdf is not None and src.rotor_parameters:
         _load_armature(model, src)
-    model = _check_inertia(model, src.label, massless)
-    return Robot(model, name=src.name, source=src.label, path=src.path, package_dirs=src.package_dirs,
-                 geometry=lambda kind: _build_geometry(model, src, kind))
+    model, found, locked = _inertia_findings(model, src.label, massless)
+    robot = Robot(model, name=src.name, source=src.label, path=src.path, package_dirs=src.package_dirs,
+                  geometry=lambda kind: _build_geometry(model, src, kind))
+    robot.massless_joints, robot.locked_joints = found, locked
+    return robot
 
 
 def _check_inertia(model: pin.Model, label: str, massless: str) -> pin.Model:
+    """The model to use after the massless check (``mount`` calls this)."""
+    return _inertia_findings(model, label, massless)[0]
+
+
+def _inertia_findings(model: pin.Model, label: str, massless: str) -> tuple[pin.Model, list[str], list[str]]:
+    """The model to use, the joints with no inertia behind them (M singular), and those locked."""
+    if not any(inertia.mass > 0 for inertia in model.inertias):
+        raise SingularInertia(f"{label}: the robot has no mass at all (every link's mass is 0): there are no "
+                              "dynamics to check", joints=[model.names[j] for j in range(1, model.njoints)],
+                              source=label)
     try:
         validate.check_model(model, label)
     except SingularInertia as exc:
@@ -60,10 +72,17 @@ def _check_inertia(model: pin.Model, label: str, massless: str) -> pin.Model:
             raise
         if massless == "warn":
             warnings.warn(str(exc), SingularInertiaWarning, stacklevel=3)
-            return model
-        model = lock_joints(model, validate.singular_joints(model))
-        validate.check_model(model, label)
-    return model
+            return model, list(exc.joints), []
+        joints = validate.singular_joints(model)
+        locked = [model.names[j] for j in joints]
+        if joints:
+            model = lock_joints(model, joints)
+            warnings.warn(f"{label}: locked joint{'s' if len(locked) > 1 else ''} "
+                          f"{', '.join(repr(n) for n in locked)} at the neutral position (no inertia behind "
+                          "them; massless='lock')", SingularInertiaWarning, stacklevel=3)
+        validate.check_model(model, label)              # what locking cannot fix is an error
+        return model, [], locked
+    return model, [], []
 
 
 def lock_joints(model: pin.Model, joints: list[int]) -> pin.Model:

@@ -35,6 +35,10 @@ class Robot:
         self.package_dirs = list(package_dirs)
         self._geometry = geometry
         self._formulations: dict[str, Formulation] = {}
+        #: Joints the loader found with no inertia behind them (M singular everywhere; ``load``).
+        self.massless_joints: list[str] = []
+        #: Joints ``load(massless="lock")`` removed (locked at their neutral position).
+        self.locked_joints: list[str] = []
 
     def __repr__(self) -> str:
         return f"<Robot '{self.name}' nq={self.nq} nv={self.nv} links={len(self.links)} mass={self.mass:.4g} kg>"

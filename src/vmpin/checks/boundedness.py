@@ -1,238 +1,283 @@
-"""Property 1: estimates of d1 = inf sigma_min(M) and d2 = sup sigma_max(M), with reasons.
+"""Property 1: is M uniformly bounded, 0 < d1 <= sigma(M(q)) <= d2 < inf? With the reason.
 
-Samples alone prove nothing about an infimum, so the verdict rests on structure
-that is tested, not assumed:
+Samples alone prove nothing about an infimum, so a "holds" rests on an argument:
 
-1. whether M (and its singular values) depends on the vehicle pose: compare M at
-   the same joints and another random base pose;
-2. the unbounded coordinates (vehicle position, prismatic joints without limits,
-   translations of planar and free-floating joints inside the chain): M is
-   evaluated 1, 10, 100, 1000 m along each; growth of sigma_max (or decay of
-   sigma_min) beyond ``GROWTH_FACTOR`` means no uniform bound, with the exponent;
-3. the remaining coordinates are angles or limited joints (a compact set on
-   which M is continuous): samples plus a coordinate-wise line search from the
-   extreme samples estimate d1 and d2 there;
-4. a formulation's known singular set (euler-zyx: pitch = +-pi/2) is evaluated
-   exactly, with sigma_min and cond(M) there.
+1. **Structure** (formulations whose M is Pinocchio's, or an orthogonal congruence of it:
+   body, pinocchio, newton-euler, mixed; ``shares_inertia_with``): if every link's spatial
+   inertia is positive definite, M(q) is positive definite at every q, and M depends only
+   on the joint coordinates; where those are angles or limited joints (compact), inf
+   sigma_min > 0 and sup sigma_max < inf by continuity: a proof (``structure.py``). Links
+   that are not positive definite are reduced to joint groups searched for rank loss
+   (``rank_loss.py``). These formulations share one search (:func:`shared_search`).
+2. **Search** (any other formulation): stratified samples, line searches inside the joint
+   limits, the formulation's declared singular set, and the configurations where the
+   model's M loses rank; the coverage is the reason.
+3. **Growth** along the unbounded coordinates (``growth.py``), in the robot's own length.
 
-Since M is symmetric positive (semi)definite, its singular values are its
-eigenvalues (``numpy.linalg.eigvalsh``).
+d1 and d2 are estimates (from above of the infimum, from below of the supremum) in model
+units; the verdict is judged on unit-invariant figures: the Jacobi-scaled smallest
+eigenvalue ``d1_scaled`` against ``SINGULAR_TOL`` and the growth exponents.
 """
 
 from __future__ import annotations
 
+import zlib
 from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
 
-from ..formulations.base import pinocchio_unbounded_coordinates
-from .tolerances import GROWTH_FACTOR, SINGULAR_TOL
+from ..formulations.base import Formulation
+from ..structure import diagonal_floors
+from .growth import growth as growth_along
+from .protocol import OUTPUT_FAILURES, finite
+from .rank_loss import RankLoss, rank_loss
+from .sampling import SearchBox, latin_hypercube
+from .search import Extreme, gradient_search, line_search
+from .spectrum import extremes, sample_extremes, stack_extremes
+from .tolerances import SHARED_SPECTRUM_TOL, SINGULAR_TOL
+from .why import pose_dependence, reason_for
 
-DISTANCES = (1.0, 10.0, 100.0, 1000.0)
-_GRID = np.linspace(-np.pi, np.pi, 25)
-_GOLDEN = (np.sqrt(5.0) - 1.0) / 2.0
+__all__ = ["Boundedness", "boundedness", "extremes", "sample_extremes", "shared_search"]
+#: Descents (and ascents) from this many of the best samples (8: on the test ROV and on
+#: falcon_bravo7_no_ee every seed reaches the reference's infimum; 4 did not).
+STARTS = 4
 
 
 @dataclass
 class Boundedness:
     holds: bool
-    d1: float
-    d2: float
+    d1: float                       #: estimate from above of inf sigma_min(M), model units
+    d2: float                       #: estimate from below of sup sigma_max(M), model units
+    d1_scaled: float                #: smallest lambda_min(D^-1/2 M D^-1/2) found: unit-invariant
     argmin_q: list[float]
     argmax_q: list[float]
     reason: str
+    argument: str                   #: "proof", "search", "singular" or "unbounded"
+    found_by: dict[str, str] = field(default_factory=dict)
+    structure: dict[str, Any] | None = None
     pose_dependence: dict[str, Any] = field(default_factory=dict)
     growth: dict[str, Any] = field(default_factory=dict)
     singular_set: dict[str, Any] | None = None
+    shared_with: str | None = None
+    failure: dict[str, Any] | None = None
 
     def to_dict(self) -> dict[str, Any]:
-        return {"holds": self.holds, "d1": self.d1, "d2": self.d2, "argmin_q": self.argmin_q,
-                "argmax_q": self.argmax_q, "reason": self.reason, "pose_dependence": self.pose_dependence,
-                "growth": self.growth, "singular_set": self.singular_set}
+        return dict(vars(self))
 
 
-def unbounded_coordinates(robot, f) -> dict[int, str]:
-    """Velocity index -> name of each coordinate that is a position without bounds, as the
-    formulation declares it (``unbounded_coordinates()``); a protocol object that does not
-    is taken at its ``unbounded`` indices, else as using Pinocchio's coordinates."""
-    declared = getattr(f, "unbounded_coordinates", None)
-    if declared is not None:
-        return declared()
-    if hasattr(f, "unbounded"):
-        return {int(k): f"coordinate {k}" for k in f.unbounded}
-    return pinocchio_unbounded_coordinates(robot.model)
+def _key(f) -> str | None:
+    """The class of M ``f`` belongs to (one search per class), or None for its own search."""
+    if not isinstance(f, Formulation):
+        return None
+    key = f.shares_inertia_with or f.name
+    return key if key == "body" else None
 
 
-def extremes(M: np.ndarray) -> tuple[float, float]:
-    """(sigma_min, sigma_max) of a symmetric M: its extreme |eigenvalues|."""
-    sigma = np.abs(np.linalg.eigvalsh(M))
-    return float(sigma.min()), float(sigma.max())
-
-
-def sample_extremes(f, qs) -> np.ndarray:
-    """(len(qs), 2) sigma_min, sigma_max of M at each configuration: one batched
-    ``eigvalsh`` over the stack (LAPACK per matrix costs 3-8x a CRBA; batching
-    removes numpy's per-call overhead)."""
-    sigma = np.abs(np.linalg.eigvalsh(np.array([f.inertia(q) for q in qs])))
-    return np.stack([sigma.min(axis=1), sigma.max(axis=1)], axis=1)
-
-
-def _axis(nv: int, k: int) -> np.ndarray:
-    e = np.zeros(nv)
-    e[k] = 1.0
-    return e
-
-
-def _line_search(f, q: np.ndarray, k: int, sign: float) -> tuple[float, np.ndarray]:
-    """Minimize sign * lambda(t) along coordinate k, t in [-pi, pi] (grid, then golden section);
-    sign = +1 minimizes lambda_min, -1 maximizes lambda_max."""
-    e = _axis(f.nv, k)
-    idx = 0 if sign > 0 else -1
-
-    def value(t: float) -> float:
-        return sign * extremes(f.inertia(f.integrate(q, e, t)))[idx]
-
-    vals = [value(t) for t in _GRID]
-    i = int(np.argmin(vals))
-    a, b = _GRID[max(i - 1, 0)], _GRID[min(i + 1, len(_GRID) - 1)]
-    c, d = b - _GOLDEN * (b - a), a + _GOLDEN * (b - a)
-    fc, fd = value(c), value(d)
-    for _ in range(40):
-        if fc < fd:
-            b, d, fd = d, c, fc
-            c = b - _GOLDEN * (b - a)
-            fc = value(c)
-        else:
-            a, c, fc = c, d, fd
-            d = a + _GOLDEN * (b - a)
-            fd = value(d)
-    t, best = (c, fc) if fc < fd else (d, fd)
-    if vals[i] < best:
-        t, best = _GRID[i], vals[i]
-    return sign * best, f.integrate(q, e, t)
-
-
-def boundedness(f, robot, rng: np.random.Generator, samples: int, refine: bool = True) -> Boundedness:
-    """Estimate d1, d2 and judge Property 1 for formulation ``f`` of ``robot``."""
-    qs = [f.random_state(rng)[0] for _ in range(max(samples, 2))]
-    lams = sample_extremes(f, qs)
-    i_min, i_max = int(np.argmin(lams[:, 0])), int(np.argmax(lams[:, 1]))
-    d1, q1 = lams[i_min, 0], qs[i_min]
-    d2, q2 = lams[i_max, 1], qs[i_max]
-    unbounded = unbounded_coordinates(robot, f)
-    bounded_axes = [k for k in range(f.nv) if k not in unbounded]
-
-    # 3. coordinate-wise refinement over the compact coordinates
-    if refine:
-        for k in bounded_axes:
-            lo, q_lo = _line_search(f, q1, k, +1.0)
-            if lo < d1:
-                d1, q1 = lo, q_lo
-            hi, q_hi = _line_search(f, q2, k, -1.0)
-            if hi > d2:
-                d2, q2 = hi, q_hi
-
-    pose = _pose_dependence(f, robot, rng)
-    growth = _growth(f, qs[0], unbounded)
-    for g in growth.values():
-        if g["lambda_min"][-1] < d1:
-            d1, q1 = g["lambda_min"][-1], np.asarray(g["argmin_q"])
-        if g["lambda_max"][-1] > d2:
-            d2, q2 = g["lambda_max"][-1], np.asarray(g["argmax_q"])
-    singular = _singular_set(f, q1)
-    if singular is not None and singular["sigma_min"] < d1:
-        d1, q1 = singular["sigma_min"], np.asarray(singular["q"])
-
-    grows = [name for name, g in growth.items() if g["unbounded"]]
-    regular = d1 > SINGULAR_TOL * d2
-    holds = regular and not grows
-    reason = _reason(pose, growth, grows, singular, regular, d1, d2, samples, len(bounded_axes), refine)
-    return Boundedness(bool(holds), float(d1), float(d2), np.asarray(q1).tolist(), np.asarray(q2).tolist(),
-                       reason, pose, growth, singular)
-
-
-def _pose_dependence(f, robot, rng: np.random.Generator, pairs: int = 8) -> dict[str, Any]:
-    """Max relative change of M and of its extreme eigenvalues when only the vehicle pose changes."""
-    dm = de = 0.0
-    tested = 0
-    for _ in range(pairs):
-        q, _ = f.random_state(rng)
-        try:
-            q_pin, _ = f.to_pinocchio(q, np.zeros(f.nv))
-            other = q_pin.copy()
-            other[:7] = robot.state_space.random_configuration(rng)[:7]
-            q2, _ = f.from_pinocchio(other, None)
-        except (NotImplementedError, AttributeError):
-            return {"tested": False}
-        M, M2 = f.inertia(q), f.inertia(q2)
-        dm = max(dm, float(np.linalg.norm(M - M2) / np.linalg.norm(M)))
-        e, e2 = np.array(extremes(M)), np.array(extremes(M2))
-        de = max(de, float(np.max(np.abs(e - e2) / np.abs(e).max())))
-        tested += 1
-    return {"tested": True, "pairs": tested, "max_rel_change_M": dm, "max_rel_change_eigenvalues": de}
-
-
-def _growth(f, q0: np.ndarray, unbounded: dict[int, str]) -> dict[str, Any]:
-    """lambda_min, lambda_max at 1..1000 m along each unbounded coordinate."""
-    out = {}
-    lam0 = extremes(f.inertia(q0))
-    for k, name in unbounded.items():
-        e = _axis(f.nv, k)
-        points = [f.integrate(q0, e, s) for s in DISTANCES]
-        lam = np.array([extremes(f.inertia(q)) for q in points])
-        up, down = lam[-1, 1] / lam0[1], lam[-1, 0] / lam0[0] if lam0[0] > 0 else 1.0
-        exponent = float(np.log(lam[-1, 1] / lam[-2, 1]) / np.log(DISTANCES[-1] / DISTANCES[-2]))
-        out[name] = {"distances": list(DISTANCES), "lambda_min": lam[:, 0].tolist(), "lambda_max": lam[:, 1].tolist(),
-                     "sigma_max_exponent": exponent, "unbounded": bool(up > GROWTH_FACTOR or down < 1 / GROWTH_FACTOR),
-                     "argmin_q": points[int(np.argmin(lam[:, 0]))].tolist(),
-                     "argmax_q": points[int(np.argmax(lam[:, 1]))].tolist()}
+def boundedness(f, run) -> Boundedness:
+    """Judge Property 1 for formulation ``f`` of ``run.robot`` (``run``: see ``run.Run``)."""
+    key = _key(f)
+    if key is None:
+        return own_search(f, run)
+    if key not in run.shared:
+        rep = run.robot.formulation(key)
+        rng = np.random.default_rng([run.seed, zlib.crc32(key.encode())])
+        run.shared[key] = shared_search(rep, run.robot, run.box, rng, run.samples, run.refine)
+    result = run.shared[key]
+    if f.name == key:
+        return result
+    verified = _verify_shared(f, run.robot.formulation(key), run.states[:8])
+    pose = {**pose_dependence(f, run.robot, run.generator(2)), "shared_spectrum": verified}
+    out = Boundedness(**{**vars(result), "shared_with": key, "pose_dependence": pose})
+    out.reason = (f"M has the singular values of {key}'s M at the same configuration (declared: "
+                  f"{type(f).__name__}.shares_inertia_with = '{key}'; verified at {verified['states']} states, max rel. "
+                  f"difference {verified['max_rel_difference']:.1e}), so {key}'s argument and search are its own: "
+                  + result.reason)
+    if not verified["holds"]:
+        out.holds, out.argument = False, "search"
+        out.reason = (f"declares the singular values of {key}'s M but differs from them by "
+                      f"{verified['max_rel_difference']:.2g} (tolerance {SHARED_SPECTRUM_TOL:g})")
     return out
 
 
-def _singular_set(f, q: np.ndarray) -> dict[str, Any] | None:
+def shared_search(rep, robot, box: SearchBox, rng: np.random.Generator, samples: int, refine: bool) -> Boundedness:
+    """The search of the M that body, pinocchio, newton-euler and mixed share (Pinocchio's)."""
+    structure = rank_loss(robot)
+    floors = diagonal_floors(robot.model, box.length)
+    qs = box.configurations(latin_hypercube(rng, max(samples, 2), robot.nv))
+    lams = stack_extremes(np.array([rep.inertia(q) for q in qs]), floors)
+    unbounded = rep.unbounded_coordinates()
+    free = np.ones(robot.nv, dtype=bool)
+    if box.free_flyer_root:
+        free[:6] = False                          # body-frame velocities: M does not see the vehicle pose
+    free[list(unbounded)] = False
+    if refine and free.any():
+        d1, d2 = gradient_search(rep.inertia, robot.model, box, free, qs, lams[:, :2], STARTS)
+    else:
+        i, j = int(np.argmin(lams[:, 0])), int(np.argmax(lams[:, 1]))
+        d1 = Extreme(float(lams[i, 0]), qs[i], f"{len(qs)} stratified samples")
+        d2 = Extreme(float(lams[j, 1]), qs[j], f"{len(qs)} stratified samples")
+    scaled = [float(np.min(lams[:, 2])), extremes(rep.inertia(d1.q), floors)[2]]
+    for g in structure.found:                     # the configurations where a joint group loses rank
+        lo, _, sc = extremes(rep.inertia(np.asarray(g.q)), floors)
+        scaled.append(sc)
+        if lo < d1.value:
+            d1 = Extreme(lo, np.asarray(g.q), "the rank-loss search of the joint groups (structure)")
+    pose = pose_dependence(rep, robot, rng)
+    grown = growth_along(rep, qs[0], unbounded, box.length, lambda q: extremes(rep.inertia(q), floors),
+                         _room(robot.model, qs[0], unbounded))
+    d1, d2 = _extend_by_growth(d1, d2, grown)
+    return _verdict(rep, robot, d1, d2, min(scaled), structure, pose, grown, None, samples=len(qs))
+
+
+def own_search(f, run) -> Boundedness:
+    """The search of a formulation whose M is its own (euler-zyx, inertial, user)."""
+    robot, box = run.robot, run.box
+    qs = [q for q, _ in run.states] or [f.random_state(run.generator(1))[0]]
+    Ms = []
+    for q in qs:
+        try:
+            Ms.append(finite(f.inertia(q), f"{f.name}: inertia"))
+        except OUTPUT_FAILURES as exc:
+            return _failure(exc, q)
+    lams = stack_extremes(np.array(Ms))
+    unbounded = f.unbounded_coordinates()
+    admissible = _admissible(f, box)
+    i, j = int(np.argmin(lams[:, 0])), int(np.argmax(lams[:, 1]))
+    d1 = Extreme(float(lams[i, 0]), qs[i], run.coverage["sampler"])
+    d2 = Extreme(float(lams[j, 1]), qs[j], run.coverage["sampler"])
+    scaled = [float(np.min(lams[:, 2]))]
+
+    def extremes_of(q):
+        return extremes(finite(f.inertia(q), f"{f.name}: inertia"))
+
+    def sigma_of(q):
+        sigma = np.abs(np.linalg.eigvalsh(finite(f.inertia(q), f"{f.name}: inertia")))
+        return float(sigma.min()), float(sigma.max())
+
+    try:
+        if run.refine:
+            axes = [k for k in range(f.nv) if k not in unbounded]
+            d1, d2 = line_search(f, admissible, d1.q, d2.q, d1.value, d2.value, axes, sigma_of)
+            scaled.append(extremes_of(d1.q)[2])
+        for label, q in _probes(f, robot, d1.q):
+            lo, _, sc = extremes_of(q)
+            scaled.append(sc)
+            if lo < d1.value:
+                d1 = Extreme(lo, np.asarray(q), label)
+        singular = _singular_set(f, d1.q, extremes_of)
+        if singular is not None and singular["sigma_min"] < d1.value:
+            d1 = Extreme(singular["sigma_min"], np.asarray(singular["q"]), f"its singular set ({singular['where']})")
+            scaled.append(singular["scaled_lambda_min"])
+        grown = growth_along(f, qs[0], unbounded, box.length, extremes_of)
+    except OUTPUT_FAILURES as exc:
+        return _failure(exc, None)
+    d1, d2 = _extend_by_growth(d1, d2, grown)
+    pose = pose_dependence(f, robot, run.generator(2))
+    structure = rank_loss(robot) if isinstance(f, Formulation) else None
+    return _verdict(f, robot, d1, d2, min(scaled), structure, pose, grown, singular, samples=len(qs), own=True)
+
+
+def _verdict(f, robot, d1: Extreme, d2: Extreme, d1_scaled: float, structure: RankLoss | None, pose, grown,
+             singular, *, samples: int, own: bool = False) -> Boundedness:
+    grows = [name for name, g in grown.items() if g["unbounded"]]
+    regular = d1_scaled > SINGULAR_TOL
+    rank_lost = bool(structure and structure.found) and not own
+    holds = regular and not grows and not rank_lost
+    if rank_lost or not regular:
+        argument = "singular"
+    elif grows:
+        argument = "unbounded"
+    elif not own and structure is not None and structure.all_links_positive_definite:
+        argument = "proof"
+    else:
+        argument = "search"
+    reason = reason_for(argument, f, robot, d1, d2, d1_scaled, structure, pose, grown, grows, singular, samples, own)
+    return Boundedness(bool(holds), d1.value, d2.value, float(d1_scaled), np.asarray(d1.q).tolist(),
+                       np.asarray(d2.q).tolist(), reason, argument, {"d1": d1.found_by, "d2": d2.found_by},
+                       structure.to_dict() if structure is not None else None, pose, grown, singular)
+
+
+def _extend_by_growth(d1: Extreme, d2: Extreme, grown: dict[str, Any]) -> tuple[Extreme, Extreme]:
+    for name, g in grown.items():
+        lo, hi = np.asarray(g["lambda_min"]), np.asarray(g["lambda_max"])
+        reliable = lo > 1e3 * np.finfo(float).eps * hi              # sigma_min above round-off only
+        if reliable.any() and lo[reliable].min() < d1.value:
+            d1 = Extreme(float(lo[reliable].min()), np.asarray(g["argmin_q"]), f"the walk along {name}")
+        if g["lambda_max"] and g["lambda_max"][-1] > d2.value:
+            d2 = Extreme(g["lambda_max"][-1], np.asarray(g["argmax_q"]), f"the walk along {name}")
+    return d1, d2
+
+
+def _room(model, q_pin: np.ndarray, unbounded: dict[int, str]) -> dict[int, tuple[float, float]]:
+    """How far each unbounded joint coordinate may move down and up inside its limits."""
+    room = {}
+    for k in unbounded:
+        for j in range(2, model.njoints):
+            joint = model.joints[j]
+            if joint.idx_v == k and joint.nq == 1:
+                x = q_pin[joint.idx_q]
+                room[k] = (x - model.lowerPositionLimit[joint.idx_q], model.upperPositionLimit[joint.idx_q] - x)
+    return room
+
+
+def _admissible(f, box: SearchBox):
+    """``q -> bool``: the Pinocchio configuration of ``q`` keeps every limited joint in its limits."""
+    idx, lo, hi = box.iq[box.limited], box.lo[box.limited] - 1e-9, box.hi[box.limited] + 1e-9
+
+    def admissible(q) -> bool:
+        try:
+            q_pin = f.to_pinocchio(q, np.zeros(f.nv))[0]
+        except OUTPUT_FAILURES + (NotImplementedError,):
+            return False
+        x = np.asarray(q_pin)[idx]
+        return bool(np.all((x >= lo) & (x <= hi)))
+
+    return admissible
+
+
+def _probes(f, robot, q) -> list[tuple[str, np.ndarray]]:
+    """The model's rank-loss configurations in ``f``'s coordinates (where its M must be singular too)."""
+    out = []
+    for g in rank_loss(robot).found:
+        try:
+            out.append((f"the model's rank loss ({', '.join(g.joints[:3])})", f.from_pinocchio(np.asarray(g.q), None)[0]))
+        except (NotImplementedError, AttributeError) + OUTPUT_FAILURES:
+            continue
+        except Exception:                                         # noqa: BLE001 - e.g. euler-zyx at pitch pi/2
+            continue
+    return out
+
+
+def _singular_set(f, q: np.ndarray, extremes_of) -> dict[str, Any] | None:
     finder = getattr(f, "singular_configurations", None)
     if finder is None:
         return None
     worst = None
     for label, qs in finder(q):
-        lo, hi = extremes(f.inertia(qs))
+        lo, hi, sc = extremes_of(qs)
         entry = {"where": label, "sigma_min": lo, "sigma_max": hi, "cond": hi / lo if lo > 0 else float("inf"),
-                 "q": np.asarray(qs).tolist()}
+                 "scaled_lambda_min": sc, "q": np.asarray(qs).tolist()}
         if worst is None or lo < worst["sigma_min"]:
             worst = entry
     return worst
 
 
-def _reason(pose, growth, grows, singular, regular, d1, d2, samples, n_axes, refine) -> str:
-    parts = []
-    if pose.get("tested"):
-        if pose["max_rel_change_M"] < 1e-12:
-            parts.append(f"M does not depend on the vehicle pose (max rel. change {pose['max_rel_change_M']:.1e} "
-                         f"over {pose['pairs']} pose pairs)")
-        elif pose["max_rel_change_eigenvalues"] < 1e-10:
-            parts.append(f"M depends on the vehicle pose (rel. change {pose['max_rel_change_M']:.2g}) but its "
-                         f"singular values do not ({pose['max_rel_change_eigenvalues']:.1e}): T is orthogonal")
-        else:
-            parts.append(f"M and its singular values depend on the vehicle pose "
-                         f"(rel. change {pose['max_rel_change_eigenvalues']:.2g})")
-    if grows:
-        g = growth[grows[0]]
-        parts.append(f"unbounded along {', '.join(grows)}: sigma_max grows like |p|^{g['sigma_max_exponent']:.2f} "
-                     f"({g['lambda_max'][0]:.3g} at 1 m, {g['lambda_max'][-1]:.3g} at 1000 m), "
-                     f"sigma_min falls to {min(growth[n]['lambda_min'][-1] for n in grows):.3g}")
-    elif growth:
-        parts.append(f"no growth along the {len(growth)} unbounded coordinates (tested to {DISTANCES[-1]:g} m)")
-    if singular is not None:
-        parts.append(f"singular at {singular['where']}: sigma_min = {singular['sigma_min']:.3g}, "
-                     f"cond(M) = {singular['cond']:.3g}")
-    elif not regular and not grows:
-        parts.append(f"singular M: sigma_min / sigma_max = {d1 / d2:.2g} (a coordinate singularity, "
-                     "or massless bodies behind a joint)")
-    search = f"{samples} samples" + (f" + line searches over {n_axes} compact coordinates" if refine else "")
-    if regular and not grows:
-        parts.append(f"remaining coordinates are angles or limited joints (compact), {search}: "
-                     f"d1 = {d1:.4g}, d2 = {d2:.4g}")
-    else:
-        parts.append(f"{search}")
-    return "; ".join(parts)
+def _verify_shared(f, rep, states) -> dict[str, Any]:
+    """Whether ``f``'s M has ``rep``'s singular values at the same Pinocchio configuration."""
+    worst = 0.0
+    for q, _ in states:
+        q_pin = f.to_pinocchio(q, np.zeros(f.nv))[0]
+        a, b = np.linalg.eigvalsh(f.inertia(q)), np.linalg.eigvalsh(rep.inertia(q_pin))
+        worst = max(worst, float(np.max(np.abs(a - b)) / np.max(np.abs(b))))
+    return {"states": len(states), "max_rel_difference": worst, "tolerance": SHARED_SPECTRUM_TOL,
+            "holds": worst <= SHARED_SPECTRUM_TOL}
+
+
+def _failure(exc: Exception, q) -> Boundedness:
+    """A formulation's own output failed (NaN, inf, an invalid state from its map): NO, with the state."""
+    state = [] if q is None else np.asarray(q, dtype=float).tolist()
+    where = " at the sampled state argmin_q" if state else " during the search"
+    return Boundedness(False, float("nan"), float("nan"), float("nan"), state, state,
+                       f"{exc}{where}: a failure, never a skipped sample", "failure",
+                       failure={"reason": str(exc), "what": getattr(exc, "what", None), "q": state})

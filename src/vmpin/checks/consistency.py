@@ -1,5 +1,15 @@
 """Consistency: ``M a + C v`` against Pinocchio's RNEA, mapped into the formulation's
-coordinates (the check that catches a wrong C whose skew test passes)."""
+coordinates (the check that catches a wrong C whose skew test passes), judged per equation.
+
+The reference is ``tau = T^T rnea(q_pin, T v, T a + Tdot v)`` with gravity off. Each
+equation k is judged against its own terms,
+
+    e_k = |M a + C v - tau|_k / (sum_j |M_kj a_j| + sum_j |C_kj v_j| + |tau_k|),
+
+so the light arm's equations count as much as the heavy vehicle's, and a change of
+units (which scales each equation by a constant) changes nothing. The largest e_k
+over equations and states is the residual; NaN or inf anywhere is a failure.
+"""
 
 from __future__ import annotations
 
@@ -10,6 +20,7 @@ import numpy as np
 import pinocchio as pin
 
 from ..formulations.base import Formulation
+from .protocol import OUTPUT_FAILURES, finite
 from .report import state_record
 from .tolerances import CONSISTENCY_TOL, CONSISTENCY_TOL_FD, FD_STEP
 
@@ -17,40 +28,62 @@ from .tolerances import CONSISTENCY_TOL, CONSISTENCY_TOL_FD, FD_STEP
 @dataclass
 class Consistency:
     holds: bool
-    max_rel_error: float
+    max_rel_error: float            #: largest e_k over equations and states
     tolerance: float
     method: str
     worst_state: dict[str, list[float]] = field(default_factory=dict)
+    worst_equation: int | None = None
+    coverage: dict[str, Any] = field(default_factory=dict)
+    failure: dict[str, Any] | None = None
 
     def to_dict(self) -> dict[str, Any]:
-        return {"holds": self.holds, "max_rel_error": self.max_rel_error, "tolerance": self.tolerance,
-                "method": self.method, "worst_state": self.worst_state}
+        return dict(vars(self))
 
 
-def consistency(f, robot, states, rng: np.random.Generator) -> Consistency:
-    """max |M a + C v - tau_ref| / |tau_ref| with ``tau_ref = T^T rnea(q_pin, T v, T a + Tdot v)``,
-    Pinocchio's RNEA with gravity off."""
-    model = robot.model.copy()
+def per_equation(residual: np.ndarray, terms: np.ndarray) -> np.ndarray:
+    """``|residual_k| / terms_k`` (0 where both vanish, inf where only the terms do)."""
+    r = np.abs(residual)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        e = r / terms
+    return np.where(r == 0, 0.0, np.where(terms > 0, e, np.inf))
+
+
+def consistency(f, run) -> Consistency:
+    """Per-equation ``|M a + C v - tau_ref|`` with ``tau_ref = T^T rnea(q_pin, T v, T a + Tdot v)``."""
+    model = run.robot.model.copy()
     model.gravity.setZero()
     data = model.createData()
     analytic = isinstance(f, Formulation)
-    worst, worst_state = 0.0, {}
-    for q, v in states:
-        a = rng.normal(size=f.nv)
-        q_pin, v_pin = f.to_pinocchio(q, v)
-        T = f.velocity_transform(q)
-        if analytic:
-            Tdot_v = f.velocity_transform_dot(q, v) @ v
-        else:
-            h = FD_STEP / max(1.0, np.abs(v).max())
-            Tdot_v = (f.velocity_transform(f.integrate(q, v, h)) - f.velocity_transform(f.integrate(q, v, -h))) @ v / (2 * h)
-        tau_ref = T.T @ pin.rnea(model, data, q_pin, v_pin, T @ a + Tdot_v)
-        M, C = f.inertia(q), f.coriolis(q, v)
-        lhs = M @ a + C @ v
-        scale = np.linalg.norm(tau_ref) + 1e-12 * (np.linalg.norm(M) * np.linalg.norm(a) + 1e-300)
-        err = float(np.linalg.norm(lhs - tau_ref) / scale)
-        if err >= worst:
-            worst, worst_state = err, {**state_record(q, v), "a": a.tolist()}
     tol = CONSISTENCY_TOL if analytic else CONSISTENCY_TOL_FD
-    return Consistency(worst <= tol, worst, tol, "analytic T, Tdot" if analytic else "T from to_pinocchio, Tdot by differences",
-                       worst_state)
+    method = ("per equation; analytic T, Tdot" if analytic else
+              "per equation; T from to_pinocchio, Tdot v by central differences")
+    worst, worst_state, worst_k = 0.0, {}, None
+    for (q, v), a in zip(run.states, run.accelerations):
+        try:
+            q_pin, v_pin = f.to_pinocchio(q, v)
+            T = finite(f.velocity_transform(q), f"{f.name}: velocity_transform")
+            if analytic:
+                Tdot_v = f.velocity_transform_dot(q, v) @ v
+            else:
+                h = FD_STEP / max(run.box.speed(T @ v), 1e-300)
+                ahead = finite(f.velocity_transform(f.integrate(q, v, h)), f"{f.name}: velocity_transform")
+                behind = finite(f.velocity_transform(f.integrate(q, v, -h)), f"{f.name}: velocity_transform")
+                Tdot_v = (ahead - behind) @ v / (2 * h)
+            tau = T.T @ pin.rnea(model, data, q_pin, v_pin, T @ a + Tdot_v)
+            M = finite(f.inertia(q), f"{f.name}: inertia")
+            C = finite(f.coriolis(q, v), f"{f.name}: coriolis")
+        except OUTPUT_FAILURES as exc:
+            return Consistency(False, float("inf"), tol, method, {**state_record(q, v), "a": a.tolist()}, None,
+                               run.coverage, {"reason": f"{exc}: a failure, not a skipped sample",
+                                              "what": getattr(exc, "what", None)})
+        Ma, Cv = M * a, C * v
+        terms = np.abs(Ma).sum(axis=1) + np.abs(Cv).sum(axis=1) + np.abs(tau)
+        e = per_equation(Ma.sum(axis=1) + Cv.sum(axis=1) - tau, terms)
+        k = int(np.argmax(np.where(np.isnan(e), np.inf, e)))
+        if not np.isfinite(e[k]):                  # a residual where every term vanishes (or NaN): the worst
+            return Consistency(False, float("inf"), tol, method, {**state_record(q, v), "a": a.tolist()}, k,
+                               run.coverage, {"reason": f"equation {k} has a residual {Ma.sum(axis=1)[k] + Cv.sum(axis=1)[k] - tau[k]:.3g} "
+                                              "where all its terms vanish"})
+        if e[k] >= worst:
+            worst, worst_state, worst_k = float(e[k]), {**state_record(q, v), "a": a.tolist()}, k
+    return Consistency(bool(worst <= tol), worst, tol, method, worst_state, worst_k, run.coverage)

@@ -22,7 +22,7 @@ def plot_report(report: Any, path: str, pitches: np.ndarray | None = None) -> No
         import matplotlib.pyplot as plt
     except ImportError:
         raise VmpinError("--plot needs matplotlib: pip install 'vmpin[plot]'") from None
-    from .boundedness import extremes
+    from .spectrum import extremes
 
     robot = report.robot
     pitches = np.linspace(-np.pi, np.pi, 721) if pitches is None else pitches
@@ -33,7 +33,7 @@ def plot_report(report: Any, path: str, pitches: np.ndarray | None = None) -> No
         if name not in robot.formulations():
             continue
         f = robot.formulation(name)
-        sig = [extremes(f.inertia(f.from_pinocchio(with_pitch(q_pin, pitch), None)[0])) for pitch in pitches]
+        sig = [extremes(f.inertia(f.from_pinocchio(with_pitch(q_pin, pitch), None)[0]))[:2] for pitch in pitches]
         sig = np.maximum(np.array(sig), 1e-18)
         line, = ax.semilogy(pitches, sig[:, 0], label=f"{name} sigma_min")
         ax.semilogy(pitches, sig[:, 1], "--", color=line.get_color(), alpha=0.6)

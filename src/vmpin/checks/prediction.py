@@ -1,11 +1,22 @@
 """What the theory predicts for a formulation on a given robot: the paper's table, changed
-where the robot's structure changes it (a translation joint inside the chain makes every
-M unbounded)."""
+where the robot's structure changes it.
+
+Property 1 of the paper's bounded formulations fails on a robot whose M is singular or
+unbounded whatever the parameterization:
+
+- joints the loader found with no inertia behind them (``robot.massless_joints``: M is
+  singular at every configuration; ``--massless lock`` removes them);
+- a joint group of links that are not positive definite losing rank inside the joint
+  limits (``rank_loss.py``: a fact of the model, found by the structural search that the
+  measured verdict also reports, so prediction and measurement share that evidence);
+- a translation joint inside the chain without limits (M grows along it).
+"""
 
 from __future__ import annotations
 
 from ..formulations.base import Expected, Formulation
 from ..robot import Robot
+from .rank_loss import rank_loss
 
 
 def expected_for(f, robot: Robot) -> tuple[Expected, str]:
@@ -13,8 +24,26 @@ def expected_for(f, robot: Robot) -> tuple[Expected, str]:
     if not isinstance(f, Formulation):
         return Expected(True, True, True), ""
     expected = f.expected
-    inner = [name for k, name in f.unbounded_coordinates().items() if k >= 6]
-    if inner and expected.bounded:
-        return (Expected(expected.consistent, False, expected.skew),
-                f"M grows with the unbounded {', '.join(inner)}: no uniform bound")
+    if not expected.bounded:
+        return expected, ""
+    why = structural_reasons(f, robot)
+    if why:
+        return Expected(expected.consistent, False, expected.skew), "; ".join(why)
     return expected, ""
+
+
+def structural_reasons(f: Formulation, robot: Robot) -> list[str]:
+    """Why the structure of ``robot`` denies Property 1 to any formulation of it (empty: it does not)."""
+    why = []
+    massless = list(getattr(robot, "massless_joints", []))
+    if massless:
+        names = ", ".join(f"'{n}'" for n in massless[:6]) + (f" and {len(massless) - 6} more" if len(massless) > 6 else "")
+        why.append(f"M is singular: joints {names} have no inertia behind them (hint: --massless lock)")
+    else:
+        found = rank_loss(robot).found
+        if found:
+            why.append("M loses rank inside the joint limits: " + "; ".join(g.describe() for g in found))
+    inner = [name for name in f.unbounded_coordinates().values() if not name.startswith("vehicle ")]
+    if inner:
+        why.append(f"M grows with the unbounded {', '.join(inner)}: no uniform bound")
+    return why

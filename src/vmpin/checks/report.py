@@ -17,6 +17,19 @@ from .text import format_report
 
 #: The checks whose verdicts the paper's table predicts (:attr:`FormulationReport.measured`).
 PAPER_CHECKS = ("consistency", "bounded", "skew")
+#: How each verdict is reached (the JSON's ``how``; docs/verdicts.md says it at length).
+HOW = {
+    "consistency": "per equation k: |M a + C v - tau_ref|_k / (sum_j |M_kj a_j| + sum_j |C_kj v_j| + |tau_k|), "
+                   "tau_ref from Pinocchio's RNEA (gravity off) mapped by T; max over equations and states",
+    "skew": "per row of the Jacobi-scaled matrices: |N + N^T|_k / (|Mdot|_k + 2|C|_k + 2|C^T|_k), N = Mdot - 2C, "
+            "Mdot by central differences of M along the motion; max over rows and states",
+    "bounded": "argument 'proof' (every link's spatial inertia positive definite and M a function of compact "
+               "coordinates), 'search' (joint groups searched for rank loss, or samples and line searches, with "
+               "the coverage), 'singular' (a configuration where M loses rank) or 'unbounded' (the fitted growth "
+               "exponent along a translation); d1, d2 in model units, judged on the unit-free scaled d1",
+    "states": "Latin hypercube over the joint limits (every interval of width 2*range/N of each joint coordinate "
+              "holds a state), velocities and accelerations D^-1/2 z in the physical M's Jacobi scaling",
+}
 
 
 def state_record(q: np.ndarray, v: np.ndarray | None = None) -> dict[str, list[float]]:
@@ -90,8 +103,10 @@ class Report:
     def _dict(self) -> dict[str, Any]:
         r = self.robot
         return {"model": {"name": r.name, "source": r.source, "nq": r.nq, "nv": r.nv, "links": r.links,
-                          "mass": r.mass},
+                          "mass": r.mass, "massless_joints": list(getattr(r, "massless_joints", [])),
+                          "locked_joints": list(getattr(r, "locked_joints", []))},
                 "seed": self.seed, "samples": self.samples, "ok": self.ok,
+                "how": HOW,
                 "formulations": {name: fr.to_dict() for name, fr in self.formulations.items()}}
 
     def __str__(self) -> str:

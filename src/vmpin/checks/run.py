@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import time
 from collections.abc import Callable, Iterable, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
@@ -22,26 +22,34 @@ from ..robot import Robot
 from .boundedness import boundedness
 from .consistency import consistency
 from .prediction import expected_for
+from .protocol import adapt
 from .report import FormulationReport, Report
+from .sampling import SearchBox, sample_states
 from .skew import skew
 
-DEFAULT_SAMPLES = 100
-_PROTOCOL = ("name", "nq", "nv", "inertia", "coriolis", "random_state", "to_pinocchio", "integrate",
-             "velocity_transform")
+#: States per check (consistency, skew; the boundedness search's samples): with Latin
+#: hypercube sampling every interval of width 2 * range / 160 of each joint coordinate
+#: holds a state, 0.079 rad for a full turn (a C wrong only within 0.05 rad of one
+#: angle is found for every seed).
+DEFAULT_SAMPLES = 160
 
 
 @dataclass
 class Run:
-    """What the checks of one formulation share: the robot, the sampled states, the generator
-    that drew them (consistency continues it), and the options."""
+    """What the checks of one formulation share: the robot, the sampled states with an
+    acceleration each and their coverage, the options, and the searches shared between
+    formulations (``shared``: one boundedness search per class of M)."""
 
     robot: Robot
     states: list[tuple[np.ndarray, np.ndarray]]
-    rng: np.random.Generator
+    accelerations: list[np.ndarray]
+    coverage: dict[str, Any]
     seed: int
     index: int
     samples: int
     refine: bool
+    box: SearchBox
+    shared: dict[str, Any] = field(default_factory=dict)
 
     def generator(self, k: int) -> np.random.Generator:
         """A generator of a check's own (``k`` >= 1): adding a check changes no other's numbers."""
@@ -50,9 +58,9 @@ class Run:
 
 #: The checks run on every formulation, in the report's order: name -> ``(f, run) -> result``.
 CHECKS: dict[str, Callable[[Any, Run], Any]] = {
-    "consistency": lambda f, run: consistency(f, run.robot, run.states, run.rng),
-    "skew": lambda f, run: skew(f, run.states),
-    "bounded": lambda f, run: boundedness(f, run.robot, run.generator(1), run.samples, refine=run.refine),
+    "consistency": lambda f, run: consistency(f, run),
+    "skew": lambda f, run: skew(f, run),
+    "bounded": lambda f, run: boundedness(f, run),
 }
 
 
@@ -63,6 +71,8 @@ def check(robot: Robot | str, formulations: Iterable[str | Any] | None = None, *
     if isinstance(samples, bool) or not isinstance(samples, (int, np.integer)) or samples < 1:
         raise InvalidFormulation(f"samples must be a positive integer, got {samples!r}")
     chosen = _resolve(robot, formulations)
+    box = SearchBox.of(robot.model)
+    shared: dict[str, Any] = {}
     results: dict[str, FormulationReport] = {}
     for index, f in enumerate(chosen):
         if progress:
@@ -70,8 +80,8 @@ def check(robot: Robot | str, formulations: Iterable[str | Any] | None = None, *
         start = time.perf_counter()
         # One generator per formulation and purpose: adding a formulation changes no other's numbers.
         rng = np.random.default_rng([seed, index])
-        states = [f.random_state(rng) for _ in range(samples)]
-        run = Run(robot, states, rng, seed, index, samples, refine)
+        states, accelerations, coverage = sample_states(f, robot, box, samples, rng)
+        run = Run(robot, states, accelerations, coverage, seed, index, samples, refine, box, shared)
         checks = {name: fn(f, run) for name, fn in CHECKS.items()}
         expected, why = expected_for(f, robot)
         results[f.name] = FormulationReport(f.name, getattr(f, "section", "user"), getattr(f, "summary", ""),
@@ -92,11 +102,7 @@ def _resolve(robot: Robot, formulations: Iterable[str | Any] | None) -> Sequence
         if isinstance(item, str):
             f = robot.formulation(item)
         else:
-            missing = [attr for attr in _PROTOCOL if not hasattr(item, attr)]
-            if missing:
-                raise InvalidFormulation(f"{type(item).__name__} lacks {', '.join(missing)} of the formulation "
-                                         "protocol (wrap plain functions in vmpin.UserFormulation)")
-            f = item
+            f = adapt(item, robot)
         if f.name in names:
             raise UnknownFormulation(f"formulation '{f.name}' given twice", name=f.name)
         names.add(f.name)

@@ -4,6 +4,18 @@
 (``integrate``, on the manifold for Pinocchio coordinates), so a wrong ``C`` cannot hide
 behind a matching wrong ``Mdot``; the formulation's own ``inertia_dot`` is only compared
 with it.
+
+Judged row by row on the Jacobi-scaled matrices (``X~ = D^-1/2 X D^-1/2``, ``D = diag M``,
+invariant to any diagonal change of units and to the overall mass):
+
+    s_k = |(N~ + N~^T)_k| / (|Mdot~_k| + 2 |C~_k| + 2 |C~^T_k| + FD_NOISE |M~_k| / (h SKEW_TOL)),
+
+``N = Mdot - 2C``, so the light arm's rows count as much as the heavy vehicle's. The last
+term is what the central difference resolves (its round-off, ``FD_NOISE |M~_k| / h``) over
+the tolerance: a row that barely moves at a state (a heavy vehicle while a 1e-9 kg link
+spins) is judged against what can be seen there, not against nothing; it adds ~2 % to a
+row that moves. The largest s_k over rows
+and states is the residual; NaN or inf anywhere is a failure.
 """
 
 from __future__ import annotations
@@ -13,8 +25,10 @@ from typing import Any
 
 import numpy as np
 
+from .consistency import per_equation
+from .protocol import OUTPUT_FAILURES, finite
 from .report import state_record
-from .tolerances import FD_STEP, SKEW_TOL
+from .tolerances import FD_NOISE, FD_STEP, SKEW_TOL
 
 
 @dataclass
@@ -24,34 +38,61 @@ class Skew:
     tolerance: float
     worst_state: dict[str, list[float]] = field(default_factory=dict)
     analytic_mdot_error: float | None = None    #: max |Mdot_analytic - Mdot_fd| / |Mdot_fd|
+    worst_row: int | None = None
+    method: str = "row-wise on the Jacobi-scaled matrices; Mdot by central differences of M along the motion"
+    coverage: dict[str, Any] = field(default_factory=dict)
+    failure: dict[str, Any] | None = None
 
     def to_dict(self) -> dict[str, Any]:
-        return {"holds": self.holds, "max_rel_residual": self.max_rel_residual, "tolerance": self.tolerance,
-                "worst_state": self.worst_state, "analytic_mdot_error": self.analytic_mdot_error}
+        return dict(vars(self))
 
 
-def inertia_dot_fd(f, q: np.ndarray, v: np.ndarray) -> np.ndarray:
+def inertia_dot_fd(f, q: np.ndarray, v: np.ndarray, h: float = FD_STEP) -> np.ndarray:
     """Central difference of ``inertia()`` along the motion, on the manifold via ``integrate``."""
-    h = FD_STEP / max(1.0, np.abs(v).max())
-    return (f.inertia(f.integrate(q, v, h)) - f.inertia(f.integrate(q, v, -h))) / (2 * h)
+    return (finite(f.inertia(f.integrate(q, v, h)), f"{f.name}: inertia")
+            - finite(f.inertia(f.integrate(q, v, -h)), f"{f.name}: inertia")) / (2 * h)
 
 
-def skew(f, states) -> Skew:
-    """max |N + N^T| / (|Mdot| + 2|C|), ``N = Mdot - 2C``, Mdot from differences of M."""
+def scaling(M: np.ndarray) -> np.ndarray:
+    """``D^-1/2`` as a vector; a coordinate without inertia (``M_kk <= 0``) is judged in the
+    units of the heaviest one."""
+    d = np.diagonal(M).copy()
+    d[~(d > 0)] = max(float(d.max(initial=0.0)), 1e-300)
+    return 1.0 / np.sqrt(d)
+
+
+def skew(f, run) -> Skew:
+    """Row-wise ``|N~ + N~^T| / (|Mdot~| + 2|C~| + 2|C~^T|)``, Mdot from differences of M."""
     has_analytic = getattr(f, "has_inertia_dot", True)
-    worst, worst_state, mdot_err = 0.0, {}, 0.0
-    for q, v in states:
-        Md = inertia_dot_fd(f, q, v)
-        C = f.coriolis(q, v)
-        N = Md - 2 * C
-        res = float(np.linalg.norm(N + N.T) / (np.linalg.norm(Md) + 2 * np.linalg.norm(C) + 1e-300))
-        if res >= worst:
-            worst, worst_state = res, state_record(q, v)
+    worst, worst_state, worst_k, mdot_err = 0.0, {}, None, 0.0
+    for q, v in run.states:
+        try:
+            T = finite(f.velocity_transform(q), f"{f.name}: velocity_transform")
+            h = FD_STEP / max(run.box.speed(T @ v), 1e-300)
+            Md = inertia_dot_fd(f, q, v, h)
+            M = finite(f.inertia(q), f"{f.name}: inertia")
+            C = finite(f.coriolis(q, v), f"{f.name}: coriolis")
+        except OUTPUT_FAILURES as exc:
+            return Skew(False, float("inf"), SKEW_TOL, state_record(q, v), None, None, coverage=run.coverage,
+                        failure={"reason": f"{exc}: a failure, not a skipped sample", "what": getattr(exc, "what", None)})
+        s = scaling(M)
+        S = s[:, None] * s[None, :]
+        N, Ds, Cs = (Md - 2 * C) * S, Md * S, C * S
+        terms = (np.linalg.norm(Ds, axis=1) + 2 * np.linalg.norm(Cs, axis=1) + 2 * np.linalg.norm(Cs, axis=0)
+                 + FD_NOISE / (h * SKEW_TOL) * np.linalg.norm(M * S, axis=1))
+        res = per_equation(np.linalg.norm(N + N.T, axis=1), terms)
+        k = int(np.argmax(res))
+        if res[k] >= worst:
+            worst, worst_state, worst_k = float(res[k]), state_record(q, v), k
         if has_analytic:
             try:
-                Ma = f.inertia_dot(q, v)
+                Ma = finite(f.inertia_dot(q, v), f"{f.name}: inertia_dot")
             except NotImplementedError:
                 has_analytic = False
                 continue
+            except OUTPUT_FAILURES:
+                mdot_err = float("inf")
+                continue
             mdot_err = max(mdot_err, float(np.linalg.norm(Ma - Md) / (np.linalg.norm(Md) + 1e-300)))
-    return Skew(worst <= SKEW_TOL, worst, SKEW_TOL, worst_state, mdot_err if has_analytic else None)
+    return Skew(bool(worst <= SKEW_TOL), worst, SKEW_TOL, worst_state, mdot_err if has_analytic else None, worst_k,
+                coverage=run.coverage)

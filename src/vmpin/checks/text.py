@@ -18,9 +18,13 @@ def _mark(holds: bool) -> str:
 def format_report(report: Any) -> str:
     r = report.robot
     lines = [f"{r.name}: nq={r.nq} nv={r.nv}, {len(r.links)} links, {r.mass:.4g} kg  "
-             f"(source {r.source}; {report.samples} samples, seed {report.seed})", ""]
+             f"(source {r.source}; {report.samples} samples, seed {report.seed})"]
+    locked = list(getattr(r, "locked_joints", []))
+    if locked:
+        lines.append(f"locked (massless, --massless lock): {', '.join(locked)}")
+    lines.append("")
     head = f"{'formulation':<14} {'paper':<16} {'consistent':<14} {'bounded (P1)':<14} {'skew (P2)':<14} " \
-           f"{'|Ma+Cv-tau|':>11} {'|N+N^T|':>9} {'d1':>9} {'d2':>9}  verdict"
+           f"{'|Ma+Cv-tau|':>11} {'|N+N^T|':>9} {'d1':>9} {'d2':>9} {'scaled d1':>9}  verdict"
     lines += [head, "-" * len(head)]
     for name, fr in report.formulations.items():
         e, m = fr.expected, fr.measured
@@ -30,15 +34,30 @@ def format_report(report: Any) -> str:
             cells = [_mark(m.consistent), _mark(m.bounded), _mark(m.skew)]
         verdict = "as predicted" if fr.ok and not fr.user else ("holds" if fr.ok else
                                                                 ("FAILS" if fr.user else "UNEXPECTED"))
+        b = fr.bounded
         lines.append(f"{name:<14} {fr.section[:16]:<16} {cells[0]:<14} {cells[1]:<14} {cells[2]:<14} "
                      f"{fr.consistency.max_rel_error:>11.1e} {fr.skew.max_rel_residual:>9.1e} "
-                     f"{fr.bounded.d1:>9.2e} {fr.bounded.d2:>9.2e}  {verdict}")
+                     f"{b.d1:>9.2e} {b.d2:>9.2e} {b.d1_scaled:>9.2e}  {verdict}")
     lines += ["", "Property 1 (bounded M), why:"]
+    shown: dict[str, str] = {}
     for name, fr in report.formulations.items():
         why = f" [prediction: {fr.expected_reason}]" if fr.expected_reason else ""
-        lines.append(f"  {name}: {fr.bounded.reason}{why}")
-    lines += ["", f"tolerances: consistency {_first(report, 'consistency')}, skew {_first(report, 'skew')}, "
-              f"singular M below sigma_min/sigma_max = {SINGULAR_TOL:g}",
+        b = fr.bounded
+        if b.shared_with and b.shared_with in shown:
+            lines.append(f"  {name}: the same singular values as {b.shared_with} (declared, verified to "
+                         f"{b.pose_dependence['shared_spectrum']['max_rel_difference']:.1e}): its search, above{why}")
+            continue
+        shown[name] = b.reason
+        lines.append(f"  {name}: [{b.argument}] {b.reason}{why}")
+    failures = [f"  {name} {what}: {getattr(fr, what).failure['reason']}" for name, fr in report.formulations.items()
+                for what in ("consistency", "skew") if getattr(getattr(fr, what), "failure", None)]
+    if failures:
+        lines += ["", "failures:"] + failures
+    coverage = next(iter(report.formulations.values())).consistency.coverage if report.formulations else {}
+    lines += ["", f"states: {report.samples} per formulation, {coverage.get('sampler', '')}"
+              + (f"; {coverage['guarantee']}" if coverage.get("guarantee") else ""),
+              f"tolerances (per equation / per scaled row): consistency {_first(report, 'consistency')}, skew "
+              f"{_first(report, 'skew')}; singular M at scaled d1 <= {SINGULAR_TOL:g} (d1, d2 in model units)",
               "everything as predicted" if report.ok else "SOME VERDICTS DIFFER FROM THE PREDICTION"]
     return "\n".join(lines)
 

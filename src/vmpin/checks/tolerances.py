@@ -1,23 +1,39 @@
 """The tolerances and steps every check is judged with, each with its reason.
 
-All are relative: residuals are divided by the size of what they compare (see each
-check's docstring), so they do not depend on the robot's mass or size.
+All are relative and unit-free: residuals are judged per equation against that
+equation's own terms (consistency) or on the Jacobi-scaled matrices (skew,
+singularity), so they depend neither on the units (m or mm) nor on mass ratios (a
+1e5 kg vehicle does not hide a 0.1 kg link). See docs/verdicts.md.
 """
 
 from __future__ import annotations
 
-#: Consistency with analytic ``T``, ``Tdot`` (built-in formulations): round-off of a few
-#: hundred 6x6 products is ~1e-14.
+from ..structure import LIMITLESS_RANGE, SINGULAR_TOL
+
+#: Consistency with analytic ``T``, ``Tdot`` (built-in formulations), per equation:
+#: ``|r_k| / (sum_j |M_kj a_j| + sum_j |C_kj v_j| + |tau_k|)``; the round-off of the sums
+#: behind each term is ~1e-14 of the terms.
 CONSISTENCY_TOL = 1e-9
-#: Consistency with ``Tdot v`` by central differences (user formulations): O(h^2) ~ 1e-10.
+#: Consistency with ``Tdot v`` by central differences (user formulations): O(h^2) ~ 1e-10
+#: of the terms, plus round-off / h ~ 1e-11.
 CONSISTENCY_TOL_FD = 1e-6
-#: Skew residual with ``Mdot`` by central differences of step ``FD_STEP``: truncation ~1e-10,
-#: round-off ~1e-11.
+#: Skew residual, row by row on the Jacobi-scaled matrices, with ``Mdot`` by central
+#: differences of step ``FD_STEP``: truncation ~1e-10, round-off ~1e-11.
 SKEW_TOL = 1e-6
-#: ``sigma_min / sigma_max`` below this is a singular M (cond > 1e10).
-SINGULAR_TOL = 1e-10
-#: ``lambda_max(1000 m) / lambda_max(0)`` above this (or ``lambda_min`` below its inverse):
-#: unbounded growth along a coordinate.
-GROWTH_FACTOR = 100.0
-#: Step of the central differences along the motion (divided by ``max(1, |v|_inf)``).
+#: Fitted exponent of sigma_max (or minus that of sigma_min) along a translation above
+#: which M is unbounded there: M is a polynomial of degree <= 2 in a translation, so its
+#: exponent tends to 0 (constant) or to 1-2 (unbounded) once the distance is large.
+GROWTH_EXPONENT = 0.5
+#: Step of the central differences along the motion; the sampled motion moves the
+#: configuration at unit speed (rad/s and robot lengths/s, ``sampling.py``).
 FD_STEP = 1e-5
+#: Round-off of a central difference of M, relative to |M| and times the step, with a
+#: margin: measured up to ~600 eps on a 1e-9 kg link (each entry of M sums the round-off of
+#: its subtree), so 1e4 eps. skew.py judges a row against at least FD_NOISE |M| / (h SKEW_TOL).
+FD_NOISE = 1e4 * 2.220446049250313e-16
+#: Two formulations that declare the same singular values (``shares_inertia_with``) must
+#: agree to this, relative to sigma_max, at the states where that is verified.
+SHARED_SPECTRUM_TOL = 1e-9
+
+__all__ = ["CONSISTENCY_TOL", "CONSISTENCY_TOL_FD", "FD_NOISE", "FD_STEP", "GROWTH_EXPONENT", "LIMITLESS_RANGE",
+           "SHARED_SPECTRUM_TOL", "SINGULAR_TOL", "SKEW_TOL"]

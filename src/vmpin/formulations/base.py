@@ -21,6 +21,9 @@ from typing import ClassVar, Protocol, runtime_checkable
 import numpy as np
 import pinocchio as pin
 
+from ..state import has_free_flyer_root
+from ..structure import LIMITLESS_RANGE, length_scale
+
 
 @dataclass(frozen=True)
 class Expected:
@@ -57,6 +60,10 @@ class Formulation:
     expected: ClassVar[Expected]
     #: Whether the formulation changes the vehicle's velocity, so needs joint 1 to be a free-flyer.
     requires_free_flyer: ClassVar[bool] = False
+    #: The formulation whose M has the same singular values as this one's at the same
+    #: Pinocchio configuration (the same M, or an orthogonal congruence of it): the
+    #: boundedness check then runs one search for both and shares it. None: its own.
+    shares_inertia_with: ClassVar[str | None] = None
 
     def __init__(self, robot: "Robot") -> None:   # noqa: F821 - vmpin.robot.Robot, not imported (it imports us)
         self.robot = robot
@@ -137,20 +144,70 @@ class Formulation:
         return self.coriolis(q, v) @ self.check_v(v)
 
 
-def pinocchio_unbounded_coordinates(model: pin.Model) -> dict[int, str]:
+def limitless(model: pin.Model, joint: int, length: float | None = None) -> bool:
+    """Whether a prismatic joint has no usable limits: an infinite one, or a range beyond
+    ``LIMITLESS_RANGE`` robot lengths (URDF cannot say "unlimited" for a prismatic joint, so
+    models write 1e9 or 1e16; judged against the robot's own length, so m and mm agree)."""
+    iq = model.joints[joint].idx_q
+    lo, hi = model.lowerPositionLimit[iq], model.upperPositionLimit[iq]
+    if not (np.isfinite(lo) and np.isfinite(hi)):
+        return True
+    return bool(hi - lo > LIMITLESS_RANGE * (length_scale(model) if length is None else length))
+
+
+def pinocchio_unbounded_coordinates(model: pin.Model, length: float | None = None) -> dict[int, str]:
     """The unbounded positions among Pinocchio's coordinates of ``model``: the vehicle
     translation, translations of free-flyer, translation and planar joints inside the
-    chain, and prismatic joints without limits (velocity index -> name)."""
-    found = {0: "vehicle x", 1: "vehicle y", 2: "vehicle z"}
-    for j in range(2, model.njoints):
+    chain, and prismatic joints without limits (:func:`limitless`) (velocity index -> name)."""
+    found = {0: "vehicle x", 1: "vehicle y", 2: "vehicle z"} if has_free_flyer_root(model) else {}
+    L = length_scale(model) if length is None else length
+    for j in range(2 if found else 1, model.njoints):
         joint, name = model.joints[j], model.names[j]
-        kind, iv, iq = joint.shortname(), joint.idx_v, joint.idx_q
+        kind, iv = joint.shortname(), joint.idx_v
         if kind in ("JointModelFreeFlyer", "JointModelTranslation"):
             found.update({iv + k: f"joint '{name}' translation {'xyz'[k]}" for k in range(3)})
         elif kind == "JointModelPlanar":
             found.update({iv + k: f"joint '{name}' translation {'xy'[k]}" for k in range(2)})
-        elif kind.startswith("JointModelP"):              # prismatic joints
-            lo, hi = model.lowerPositionLimit[iq], model.upperPositionLimit[iq]
-            if not (np.isfinite(lo) and np.isfinite(hi) and hi - lo < 1e6):
-                found[iv] = f"joint '{name}' (prismatic, no limits)"
+        elif kind in ("JointModelPX", "JointModelPY", "JointModelPZ", "JointModelPrismaticUnaligned") \
+                and limitless(model, j, L):
+            found[iv] = f"joint '{name}' (prismatic, no limits)"
     return found
+
+
+def infer_unbounded_coordinates(f, model: pin.Model, rng: np.random.Generator | None = None) -> dict[int, str]:
+    """The coordinates of any formulation ``f`` (its ``integrate`` and ``to_pinocchio``) that
+    are unbounded positions: moving ``1e3 L`` along coordinate k moves one of Pinocchio's
+    unbounded positions (:func:`pinocchio_unbounded_coordinates`) by at least half that
+    (an angle moves a position by at most the robot's size, a translation by the distance)."""
+    L = length_scale(model)
+    targets = pinocchio_unbounded_coordinates(model, L)
+    if not targets:
+        return {}
+    q_index = {k: _q_index(model, k) for k in targets}
+
+    def positions(q) -> np.ndarray:
+        q_pin, _ = f.to_pinocchio(q, np.zeros(f.nv))
+        return np.array([q_pin[i] for i in q_index.values()])
+
+    q0, _ = f.random_state(np.random.default_rng(0) if rng is None else rng)
+    p0, s = positions(q0), 1e3 * L
+    found = {}
+    for k in range(f.nv):
+        e = np.zeros(f.nv)
+        e[k] = 1.0
+        try:
+            moved = np.abs(positions(f.integrate(q0, e, s)) - p0)
+        except Exception:                 # noqa: BLE001 - a user's map that refuses the point: not a position
+            continue
+        if moved.max() > 0.5 * s:
+            found[k] = f"coordinate {k} ({list(targets.values())[int(np.argmax(moved))]})"
+    return found
+
+
+def _q_index(model: pin.Model, v_index: int) -> int:
+    """The q index of a translation's velocity index (free-flyer, translation, planar, prismatic)."""
+    for j in range(1, model.njoints):
+        joint = model.joints[j]
+        if joint.idx_v <= v_index < joint.idx_v + joint.nv:
+            return joint.idx_q + (v_index - joint.idx_v)
+    raise IndexError(v_index)

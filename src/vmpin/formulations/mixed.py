@@ -21,6 +21,7 @@ class MixedFormulation(VelocityChange):
     section = "iDynTree mixed"
     summary = "base velocity [pdot, omega] in the world frame"
     expected = Expected(consistent=True, bounded=True, skew=True)
+    shares_inertia_with = "body"     # M' = T^T M T with T orthogonal: the same singular values
 
     def base_transform(self, q: np.ndarray) -> np.ndarray:
         Rt = base_rotation(q).T

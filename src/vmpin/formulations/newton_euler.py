@@ -24,6 +24,7 @@ class NewtonEulerFormulation(BodyFormulation):
     section = "3.2, eq. 9-11"
     summary = "C = sum P^T (I Pdot + (P v) x* I P): right C v, not skew"
     expected = Expected(consistent=True, bounded=True, skew=False)
+    shares_inertia_with = "body"     # only C differs: the same M
 
     #: World-frame ``B_i`` (links.py): ``P^T (I Pdot + (nu x*) I P) = J^T oI dJ - J^T (oI (nu x) - (nu x*) oI) J``
     #: and ``(nu x*) oI = -(oI (nu x))^T``, so ``B_i = oI (nu x) + (oI (nu x))^T``.

@@ -23,6 +23,7 @@ class PinocchioFormulation(BodyFormulation):
     section = "Pinocchio"
     summary = "pin.crba and pin.computeCoriolisMatrix"
     expected = Expected(consistent=True, bounded=True, skew=True)
+    shares_inertia_with = "body"     # pin.crba: the same M
 
     def coriolis_unchecked(self, q: np.ndarray, v: np.ndarray) -> np.ndarray:
         return pin.computeCoriolisMatrix(self.model, self.data, q, v).copy()

@@ -14,9 +14,9 @@ from collections.abc import Callable, Sequence
 import numpy as np
 import pinocchio as pin
 
-from ..errors import InvalidFormulation
+from ..errors import InvalidFormulation, NonFiniteOutput
 from ..state import as_vector
-from .base import Expected
+from .base import Expected, infer_unbounded_coordinates, pinocchio_unbounded_coordinates
 
 Array = np.ndarray
 
@@ -30,12 +30,15 @@ class UserFormulation:
         to_pinocchio: ``(q, v) -> (q_pin, v_pin)``, linear in ``v``; default: identity
             (your coordinates are Pinocchio's).
         integrate: ``(q, v, dt) -> q`` moving along ``v`` (first order suffices);
-            default ``pin.integrate`` for Pinocchio coordinates, else ``q + dt v``.
+            default ``pin.integrate`` for Pinocchio coordinates, else through
+            ``to_pinocchio``/``from_pinocchio`` when both are given, else ``q + dt v``.
         random_state: ``rng -> (q, v)``; default: the robot's random state mapped with
             ``from_pinocchio`` when given, else normal samples.
         inertia_dot: analytic ``Mdot(q, v)``, compared with finite differences if given.
         unbounded: velocity indices whose coordinates are unbounded (positions);
-            default: the vehicle translation ``(0, 1, 2)`` in Pinocchio coordinates.
+            default: inferred from the model as for the built-in formulations (the
+            vehicle translation and limitless prismatic joints, found through
+            ``integrate`` and ``to_pinocchio``: ``base.infer_unbounded_coordinates``).
         singular_configurations: ``q -> [(label, q_singular), ...]``, a known singular
             set near ``q`` (e.g. pitch = +-pi/2 of Euler angles) evaluated exactly by the
             boundedness check.
@@ -72,7 +75,7 @@ class UserFormulation:
                                                       in singular_configurations(self._q(q))]
         same = to_pinocchio is None and self.nq == robot.nq and self.nv == robot.nv
         self.pinocchio_coordinates = same
-        self.unbounded = tuple(unbounded) if unbounded is not None else ((0, 1, 2) if same else ())
+        self._unbounded = None if unbounded is None else {int(k): f"coordinate {int(k)}" for k in unbounded}
         if not same and to_pinocchio is None:
             raise InvalidFormulation(f"UserFormulation '{name}': nq={self.nq}, nv={self.nv} differ from the "
                                      f"robot's ({robot.nq}, {robot.nv}); give to_pinocchio")
@@ -119,6 +122,9 @@ class UserFormulation:
             return as_vector(self._integrate(q, v, dt), self.nq, f"{self.name}: integrate(q, v, dt)")
         if self.pinocchio_coordinates:
             return pin.integrate(self.robot.model, q, dt * v)
+        if self._to_pinocchio is not None and self._from_pinocchio is not None:
+            q_pin, v_pin = self.to_pinocchio(q, v)
+            return self._q(self._from_pinocchio(pin.integrate(self.robot.model, q_pin, dt * v_pin), None)[0])
         return q + dt * v
 
     def random_state(self, rng: np.random.Generator) -> tuple[Array, Array]:
@@ -132,8 +138,17 @@ class UserFormulation:
         return self._q(q), rng.normal(size=self.nv)
 
     def unbounded_coordinates(self) -> dict[int, str]:
-        """The ``unbounded`` velocity indices, each named ``coordinate k``."""
-        return {int(k): f"coordinate {k}" for k in self.unbounded}
+        """Velocity index -> name of the unbounded positions: the ``unbounded`` given, else
+        inferred from the model (Pinocchio's own for Pinocchio coordinates)."""
+        if self._unbounded is None:
+            self._unbounded = (pinocchio_unbounded_coordinates(self.robot.model) if self.pinocchio_coordinates
+                               else infer_unbounded_coordinates(self, self.robot.model))
+        return dict(self._unbounded)
+
+    @property
+    def unbounded(self) -> tuple[int, ...]:
+        """The indices of :meth:`unbounded_coordinates`."""
+        return tuple(self.unbounded_coordinates())
 
     def velocity_transform(self, q: Array) -> Array:
         """``T`` (robot nv x nv) from ``to_pinocchio``'s linear velocity map, column by column."""
@@ -157,5 +172,5 @@ class UserFormulation:
             raise InvalidFormulation(f"{self.name}: {what} must return shape ({self.nv}, {self.nv}), "
                                      f"got {arr.shape}")
         if not np.all(np.isfinite(arr)):
-            raise InvalidFormulation(f"{self.name}: {what} returned NaN or inf")
+            raise NonFiniteOutput(f"{self.name}: {what} returned NaN or inf", what=what)
         return arr

@@ -6,6 +6,8 @@ overflow, not unusual designs.
 
 from __future__ import annotations
 
+from vmpin.structure import SINGULAR_TOL
+
 #: Files larger than this are refused before they are read (20 MiB; the
 #: largest example-robot-data URDF, pr2, is 130 kB).
 MAX_FILE_BYTES = 20 * 1024 * 1024
@@ -25,7 +27,8 @@ LIMITS: dict[str, float] = {
 INERTIA_REL_TOL = 1e-6
 INERTIA_ABS_TOL = 1e-12
 
-#: Singularity threshold of :func:`~vmpin.validate.check_model`: an eigenvalue of M (or of a
-#: joint's diagonal block) at most this times the largest eigenvalue of M is
-#: taken as zero.
-SINGULAR_REL_TOL = 1e-12
+#: Singularity threshold of :func:`~vmpin.validate.check_model`: the one of the checker
+#: (``vmpin.structure.SINGULAR_TOL``, also in ``checks/tolerances.py``), applied to the
+#: Jacobi-scaled M and to each joint's Jacobi-scaled diagonal block, so that neither the
+#: units nor a light link next to a heavy vehicle makes M "singular".
+SINGULAR_REL_TOL = SINGULAR_TOL

@@ -1,5 +1,10 @@
 """Checks of the built :class:`pinocchio.Model`: a singular joint-space inertia
-matrix M (massless bodies leaving a joint with no inertia behind it)."""
+matrix M (massless bodies leaving a joint with no inertia behind it).
+
+Singularity is judged as the checker judges it (``vmpin.structure``): on the
+Jacobi-scaled ``D^-1/2 M D^-1/2`` against the one threshold ``SINGULAR_TOL``, with a
+diagonal entry below the round-off of its own subtree taken as zero; so millimetres
+and metres, or a 1e-9 kg link on a heavy vehicle, get the same answer."""
 
 from __future__ import annotations
 
@@ -7,6 +12,7 @@ import numpy as np
 
 from vmpin.errors import InvalidModel, SingularInertia
 from vmpin.state import is_free_flyer
+from vmpin.structure import diagonal_floors, jacobi_scaled
 
 from .limits import SINGULAR_REL_TOL
 from .messages import _name
@@ -69,16 +75,19 @@ def _mass_matrices(model, samples: int, seed: int) -> list[np.ndarray]:
 
 
 def _singular_blocks(model, mass_matrix: np.ndarray) -> dict[int, tuple[int, float]]:
-    """joint id -> (DoF index of the null direction, block eigenvalue) for singular blocks."""
-    largest = float(np.max(np.abs(np.linalg.eigvalsh(mass_matrix)))) if mass_matrix.size else 0.0
-    tol = SINGULAR_REL_TOL * largest
+    """joint id -> (DoF index of the null direction, scaled block eigenvalue) for singular blocks."""
+    floors = diagonal_floors(model)
     found = {}
     for j in range(1, model.njoints):
         iv, nv = model.idx_vs[j], model.nvs[j]
         if nv == 0:
             continue
-        w, u = np.linalg.eigh(mass_matrix[iv:iv + nv, iv:iv + nv])
-        if w[0] <= tol:
+        scaled, zero = jacobi_scaled(mass_matrix[iv:iv + nv, iv:iv + nv], floors[iv:iv + nv])
+        if zero.any():
+            found[j] = (iv + int(np.argmax(zero)), 0.0)
+            continue
+        w, u = np.linalg.eigh(scaled)
+        if w[0] <= SINGULAR_REL_TOL:
             found[j] = (iv + int(np.argmax(np.abs(u[:, 0]))), float(w[0]))
     return found
 
@@ -89,15 +98,21 @@ def _singularity(model, mass_matrix: np.ndarray, source: str) -> Exception | Non
         return None
     if not np.all(np.isfinite(mass_matrix)):
         return InvalidModel("inertia matrix M has NaN or inf entries", file=source)
-    eigenvalues, vectors = np.linalg.eigh(mass_matrix)
-    largest = float(eigenvalues[-1])
+    raw, raw_vectors = np.linalg.eigh(mass_matrix)
+    largest = float(raw[-1])
+    if largest > 0 and raw[0] < -1e-9 * largest:
+        return InvalidModel(f"inertia matrix M is not positive definite (eigenvalue "
+                            f"{raw[0]:.3g}, joints {_joints(model, raw_vectors[:, 0])})",
+                            file=source)
     if largest <= 0:
         return SingularInertia(f"{source}: the robot has no mass and no inertia at all "
                                f"(largest eigenvalue of M {largest:.3g}): joint "
                                f"{_name(model.names[1])} has no inertia behind it",
                                joints=[model.names[1]], source=source)
-    if eigenvalues[0] < -1e-9 * largest:
-        return InvalidModel(f"inertia matrix M is not positive definite (eigenvalue "
+    scaled, zero = jacobi_scaled(mass_matrix, diagonal_floors(model))
+    eigenvalues, vectors = np.linalg.eigh(scaled)
+    if eigenvalues[0] < -1e-9:
+        return InvalidModel(f"inertia matrix M is not positive definite (scaled eigenvalue "
                             f"{eigenvalues[0]:.3g}, joints {_joints(model, vectors[:, 0])})",
                             file=source)
     blocks = _singular_blocks(model, mass_matrix)
@@ -108,15 +123,15 @@ def _singularity(model, mass_matrix: np.ndarray, source: str) -> Exception | Non
         return SingularInertia(
             f"{source}: joint{'s' if len(blocks) > 1 else ''} {names}: no inertia behind "
             f"{they}, the bodies moved are massless along the joint's motion "
-            f"(block eigenvalue {min(w for _, w in blocks.values()):.3g}, largest eigenvalue "
-            f"of M {largest:.3g}); M is singular",
+            f"(scaled block eigenvalue {min(w for _, w in blocks.values()):.3g}); M is singular",
             joints=[model.names[j] for j in sorted(blocks)], source=source)
-    if eigenvalues[0] <= SINGULAR_REL_TOL * largest:
+    if zero.any() or eigenvalues[0] <= SINGULAR_REL_TOL:
+        vector = zero.astype(float) if zero.any() else vectors[:, 0]
         return SingularInertia(
-            f"{source}: inertia matrix M is singular (eigenvalue {eigenvalues[0]:.3g}, "
-            f"largest {largest:.3g}): joints {_joints(model, vectors[:, 0])} move together "
+            f"{source}: inertia matrix M is singular (scaled eigenvalue {max(eigenvalues[0], 0.0):.3g}, "
+            f"at most {SINGULAR_REL_TOL:g}): joints {_joints(model, vector)} move together "
             f"with no inertia (massless bodies between them)",
-            joints=[model.names[j] for j, _ in _carriers(model, vectors[:, 0])], source=source)
+            joints=[model.names[j] for j, _ in _carriers(model, vector)], source=source)
     return None
 
 

@@ -1,0 +1,200 @@
+"""The states the checks sample: stratified configurations, physical velocities.
+
+Configurations are drawn in Pinocchio's tangent coordinates at the neutral
+configuration by Latin hypercube sampling: each coordinate's range is cut into N
+equal strata and each stratum holds exactly one of the N samples, so every
+interval of width ``2 * range / N`` of every coordinate holds a sample, whatever the
+seed. Ranges are the joint limits (:class:`SearchBox`); the vehicle's position is drawn
+in a box of half-width ``2 L`` (L the robot's length, ``structure.length_scale``) and
+its orientation uniformly on SO(3) (Shoemake's map of three stratified uniforms).
+
+Velocities and accelerations are physical: for every other state drawn in the
+Jacobi-scaled coordinates of the physical M (``T^T M_pin T`` in the formulation's
+coordinates, never the formulation's own M), ``v = D^-1/2 z``, ``z ~ N(0, I)`` (equal
+kinetic energy per coordinate: the light links move fast), for the others ``z_k`` in
+each coordinate's own unit (rad/s, L/s: all move alike); then scaled so the configuration
+moves at unit speed. A change of units (m or mm) or of the overall mass only rescales
+``v`` as a whole, so the same physical states are sampled.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+import pinocchio as pin
+
+from ..formulations.base import limitless, pinocchio_unbounded_coordinates
+from ..state import has_free_flyer_root
+from ..structure import angular_dofs, length_scale
+
+
+def latin_hypercube(rng: np.random.Generator, n: int, dims: int) -> np.ndarray:
+    """(n, dims) in [0, 1): one sample in each of the n strata of every coordinate."""
+    strata = np.argsort(rng.random((dims, n)), axis=1).T
+    return (strata + rng.random((n, dims))) / n
+
+
+def shoemake(u: np.ndarray) -> np.ndarray:
+    """Unit quaternions (x y z w), uniform on SO(3) for u uniform in [0, 1)^3 (Shoemake 1992)."""
+    u1, u2, u3 = u[..., 0], 2 * np.pi * u[..., 1], 2 * np.pi * u[..., 2]
+    a, b = np.sqrt(1 - u1), np.sqrt(u1)
+    return np.stack([a * np.sin(u2), a * np.cos(u2), b * np.sin(u3), b * np.cos(u3)], axis=-1)
+
+
+@dataclass
+class SearchBox:
+    """The range of every tangent coordinate of a Pinocchio model: joint limits where the
+    joint has them, ``[-pi, pi]`` for angles without, ``+-2 L`` around 0 for positions
+    without bounds (``unbounded``: the vehicle position, limitless prismatic joints)."""
+
+    model: pin.Model
+    length: float
+    lo: np.ndarray
+    hi: np.ndarray
+    unbounded: dict[int, str]
+    limited: np.ndarray                 #: (nv,) the coordinate is a 1-DoF joint with limits
+    iq: np.ndarray                      #: (nv,) its q index there, else -1
+    free_flyer_root: bool
+    angular: np.ndarray = field(repr=False, default=None)  # type: ignore[assignment]
+
+    @classmethod
+    def of(cls, model: pin.Model) -> "SearchBox":
+        L = length_scale(model)
+        unbounded = pinocchio_unbounded_coordinates(model, L)
+        lo, hi = np.full(model.nv, -np.pi), np.full(model.nv, np.pi)
+        limited, iq = np.zeros(model.nv, dtype=bool), np.full(model.nv, -1)
+        for j in range(1, model.njoints):
+            joint = model.joints[j]
+            if joint.nv == 1 and joint.nq == 1:
+                a, b = model.lowerPositionLimit[joint.idx_q], model.upperPositionLimit[joint.idx_q]
+                if np.isfinite(a) and np.isfinite(b) and b > a and not limitless(model, j, L):
+                    if joint.shortname() in ("JointModelRX", "JointModelRY", "JointModelRZ",
+                                             "JointModelRevoluteUnaligned"):
+                        b = min(b, a + 2 * np.pi)               # one turn covers every angle
+                    lo[joint.idx_v], hi[joint.idx_v] = a, b
+                    limited[joint.idx_v], iq[joint.idx_v] = True, joint.idx_q
+        for k in unbounded:
+            lo[k], hi[k] = _window(model, k, L)
+        box = cls(model, L, lo, hi, unbounded, limited, iq, has_free_flyer_root(model))
+        box.angular = angular_dofs(model)
+        return box
+
+    def configurations(self, u: np.ndarray) -> list[np.ndarray]:
+        """Pinocchio configurations of points ``u`` in [0, 1)^nv of the box (for a free-flyer
+        root, u[:, 0:3] place the vehicle in its box and u[:, 3:6] orient it uniformly)."""
+        xi = self.lo + (self.hi - self.lo) * u
+        neutral = pin.neutral(self.model)
+        out = []
+        for row, urow in zip(xi, u):
+            step = row.copy()
+            if self.free_flyer_root:
+                step[:6] = 0.0
+            q = pin.integrate(self.model, neutral, step)
+            if self.free_flyer_root:
+                q[:3] = row[:3]
+                q[3:7] = shoemake(urow[3:6])
+            out.append(q)
+        return out
+
+    def clip(self, q: np.ndarray) -> np.ndarray:
+        """``q`` with every limited joint inside its limits (the projection of a search step)."""
+        idx = self.iq[self.limited]
+        q = q.copy()
+        q[idx] = np.clip(q[idx], self.lo[self.limited], self.hi[self.limited])
+        return q
+
+    def speed(self, v_pin: np.ndarray) -> float:
+        """How fast a Pinocchio velocity moves the configuration: rad/s for angles, L/s for positions."""
+        v = np.abs(v_pin)
+        return float(max(np.max(v[self.angular], initial=0.0), np.max(v[~self.angular], initial=0.0) / self.length))
+
+
+def _window(model: pin.Model, k: int, L: float) -> tuple[float, float]:
+    """Where an unbounded position is sampled: ``+-2 L`` around 0, inside its limits if it has any."""
+    a, b = -np.inf, np.inf
+    for j in range(2, model.njoints):
+        joint = model.joints[j]
+        if joint.idx_v == k and joint.nq == 1:
+            a, b = model.lowerPositionLimit[joint.idx_q], model.upperPositionLimit[joint.idx_q]
+    lo, hi = max(-2 * L, a), min(2 * L, b)
+    return (lo, hi) if hi > lo else (a, a + 4 * L) if np.isfinite(a) else (b - 4 * L, b)
+
+
+def physical_rates(box: SearchBox, M_phys: np.ndarray, T: np.ndarray, z: np.ndarray, jacobi: bool = True) -> np.ndarray:
+    """Rates in the formulation's coordinates, scaled to unit configuration speed as a whole.
+    ``jacobi``: ``D^-1/2 z`` (D = diag of the physical M there: every coordinate with the same
+    kinetic energy, so light links move fast); else ``z_k`` in each coordinate's own speed unit
+    (rad/s, L/s: heavy and light coordinates move alike). A coordinate without inertia moves
+    at its own unit speed in both."""
+    d = np.diagonal(M_phys)
+    unit = np.array([max(box.speed(T[:, k]), 1e-300) for k in range(len(z))])
+    v = z / unit
+    if jacobi:
+        massive = d > 0
+        v[massive] = z[massive] / np.sqrt(d[massive])
+    speed = box.speed(T @ v)
+    return v / speed if speed > 0 else v
+
+
+def coverage(n: int, how: str, box: SearchBox | None) -> dict[str, Any]:
+    """What a set of sampled states covers, for the report."""
+    if box is None:
+        return {"states": n, "sampler": how}
+    spans = {k: float(box.hi[k] - box.lo[k]) for k in range(box.model.nv)}
+    return {"states": n, "sampler": how,
+            "guarantee": f"every interval of width 2*range/{n} of each joint coordinate holds a sample",
+            "widest_gap_rad": max((2 * s / n for k, s in spans.items() if box.angular[k] and k >= 6), default=0.0),
+            "vehicle_box_half_width": 2 * box.length if box.free_flyer_root else None}
+
+
+def sample_states(f, robot, box: SearchBox, n: int, rng: np.random.Generator) \
+        -> tuple[list[tuple[np.ndarray, np.ndarray]], list[np.ndarray], dict[str, Any]]:
+    """``n`` states ``(q, v)`` of ``f``, an acceleration for each, and their coverage.
+
+    Configurations are stratified (Latin hypercube in Pinocchio's coordinates, mapped by
+    ``from_pinocchio``) unless ``f`` brings its own sampler (a user's ``random_state``) or
+    ``from_pinocchio`` does not map back to the same physical configuration; velocities
+    and accelerations are physical (:func:`physical_rates`)."""
+    stratified = _stratifies(f, robot, box, rng)
+    if stratified:
+        q_pins = box.configurations(latin_hypercube(rng, n, robot.nv))
+        qs = [f.from_pinocchio(q, None)[0] for q in q_pins]
+        how = "Latin hypercube over the joint limits (Pinocchio coordinates), vehicle pose uniform"
+    else:
+        qs = [f.random_state(rng)[0] for _ in range(n)]
+        how = "the formulation's own random_state (not stratified)"
+    data = robot.model.createData()
+    states, accelerations = [], []
+    for i, q in enumerate(qs):
+        z, w = rng.normal(size=f.nv), rng.normal(size=f.nv)
+        try:
+            T = np.asarray(f.velocity_transform(q), dtype=float)
+            q_pin = f.to_pinocchio(q, np.zeros(f.nv))[0]
+            M_phys = T.T @ pin.crba(robot.model, data, q_pin) @ T
+            if not np.all(np.isfinite(M_phys)):
+                raise ValueError
+            jacobi = i % 2 == 0                       # every other state: equal energies, then equal speeds
+            states.append((q, physical_rates(box, M_phys, T, z, jacobi)))
+            accelerations.append(physical_rates(box, M_phys, T, w, jacobi))
+        except Exception:          # noqa: BLE001 - a user's map that fails here fails its checks with a reason
+            states.append((q, z))
+            accelerations.append(w)
+    return states, accelerations, coverage(n, how, box if stratified else None)
+
+
+def _stratifies(f, robot, box: SearchBox, rng: np.random.Generator) -> bool:
+    """Whether ``f``'s states can be drawn from stratified Pinocchio configurations: it has no
+    sampler of its own and ``to_pinocchio(from_pinocchio(q))`` gives back ``q``."""
+    if getattr(f, "_random_state", None) is not None:
+        return False
+    probe = np.random.default_rng(rng.integers(2**32))
+    for q_pin in box.configurations(probe.random((3, robot.nv))):
+        try:
+            back = f.to_pinocchio(f.from_pinocchio(q_pin, None)[0], np.zeros(f.nv))[0]
+            if np.linalg.norm(pin.difference(robot.model, q_pin, np.asarray(back, dtype=float))) > 1e-8:
+                return False
+        except Exception:          # noqa: BLE001 - NotImplementedError, a singular map, a user's error
+            return False
+    return True

@@ -1,0 +1,204 @@
+"""Estimates of d1 = inf sigma_min(M) and d2 = sup sigma_max(M) over the compact coordinates.
+
+A search can only find configurations, so d1 is an estimate *from above* of the
+infimum and d2 one *from below* of the supremum; the report says how each was found.
+
+- :func:`gradient_search` (Pinocchio's coordinates, the M that body, pinocchio,
+  newton-euler and mixed share): from the ``starts`` best sampled configurations,
+  projected steepest descent of sigma_min (ascent of sigma_max) with the exact
+  gradient ``d lambda / d q_k = u^T (dM/dq_k) u``: one ``pin.computeRNEADerivatives``
+  with ``v = 0``, ``a = u`` and gravity off gives ``d(M u)/dq`` (finite differences on
+  the manifold for joints whose motion subspace is not constant, Pinocchio #2053).
+  Every step is projected onto the joint limits.
+- :func:`line_search` (any formulation, its own coordinates): coordinate-wise grid and
+  golden-section line searches from the extreme samples; a point whose Pinocchio
+  configuration breaks a joint limit is not admissible.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+import pinocchio as pin
+
+from .minimize import golden_line
+from .sampling import SearchBox
+from .spectrum import max_eigenpair, min_eigenpair
+
+#: Joints whose motion subspace varies with q: Pinocchio's RNEA derivatives are wrong for
+#: them (issue #2053), so the gradient falls back to finite differences.
+_VARYING_SUBSPACE = ("JointModelComposite", "JointModelSphericalZYX", "JointModelMimic")
+MAX_STEPS = 200                 #: accepted steps per descent
+FD_GRADIENT_STEP = 1e-6
+LINE_POINTS, LINE_ITERATIONS = 17, 30    #: a line search: grid, then golden section to ~1e-6 of the bracket
+SCOUTS = 32                     #: short descents from this many of the best samples ...
+SCOUT_STEPS = 8                 #: ... of this many steps each
+
+
+@dataclass
+class Extreme:
+    """One estimate (d1 or d2): the value, where, and how it was found."""
+
+    value: float
+    q: np.ndarray
+    found_by: str
+    evaluations: int = 0
+    details: dict[str, Any] = field(default_factory=dict)
+
+
+class GradientSearch:
+    """Projected gradient descent of sigma_min / ascent of sigma_max of Pinocchio's M."""
+
+    def __init__(self, inertia, model: pin.Model, box: SearchBox, free: np.ndarray) -> None:
+        self.inertia = inertia                      # q -> M (the representative formulation's)
+        self.model = model.copy()
+        self.model.gravity.setZero()
+        self.data = self.model.createData()
+        self.box = box
+        self.free = free                            # (nv,) bool: coordinates the search moves
+        self.exact = not any(model.joints[j].shortname().startswith(_VARYING_SUBSPACE)
+                             for j in range(1, model.njoints))
+        self.evaluations = 0
+
+    def _value(self, q: np.ndarray, sign: float) -> tuple[float, np.ndarray]:
+        self.evaluations += 1
+        lam, u = (min_eigenpair if sign > 0 else max_eigenpair)(self.inertia(q))
+        return lam, u
+
+    def gradient(self, q: np.ndarray, u: np.ndarray, sign: float) -> np.ndarray:
+        """``d lambda / d q`` (tangent coordinates) of the eigenvalue whose eigenvector is ``u``."""
+        if self.exact:
+            pin.computeRNEADerivatives(self.model, self.data, q, np.zeros(self.model.nv), u)
+            g = u @ self.data.dtau_dq
+        else:
+            g = np.zeros(self.model.nv)
+            for k in np.flatnonzero(self.free):
+                e = np.zeros(self.model.nv)
+                e[k] = FD_GRADIENT_STEP
+                up = self._value(pin.integrate(self.model, q, e), sign)[0]
+                down = self._value(pin.integrate(self.model, q, -e), sign)[0]
+                g[k] = (up - down) / (2 * FD_GRADIENT_STEP)
+        return np.where(self.free, g, 0.0)
+
+    def run(self, q0: np.ndarray, sign: float, max_steps: int = MAX_STEPS) -> tuple[float, np.ndarray, int]:
+        """Minimize ``sign * lambda`` from ``q0`` (sign +1: lambda_min, -1: lambda_max) by
+        projected quasi-Newton steps (BFGS on the free coordinates, steepest descent when
+        that is no descent direction), each step clipped to the joint limits.
+        Returns (lambda, q, accepted steps)."""
+        q = self.box.clip(q0)
+        lam, u = self._value(q, sign)
+        g = sign * self.gradient(q, u, sign)
+        H = np.eye(self.model.nv)
+        steps, active = 0, None
+        while steps < max_steps:
+            moving = self.free & ~self._blocked(q, -g)
+            if active is None or np.any(moving != active):
+                H, active = np.eye(self.model.nv), moving      # a new active set: restart the curvature
+            idx = np.flatnonzero(moving)
+            d = np.zeros(self.model.nv)
+            d[idx] = -(H[np.ix_(idx, idx)] @ g[idx])
+            if not g @ d < 0:
+                d = np.where(moving, -g, 0.0)
+                H = np.eye(self.model.nv)
+            if not g @ d < 0:
+                break                                   # no descent direction left: a (local) optimum
+            scale = np.abs(d).max()
+            t = min(1.0, 0.5 / scale)                   # at most half a radian per coordinate
+            accepted = False
+            while t * scale > 1e-10:
+                trial = self.box.clip(pin.integrate(self.model, q, t * d))
+                lam_t, u_t = self._value(trial, sign)
+                if sign * lam_t < sign * lam + 1e-4 * t * (g @ d):
+                    accepted = True
+                    break
+                t /= 2
+            if not accepted:
+                break
+            g_t = sign * self.gradient(trial, u_t, sign)
+            s_k = pin.difference(self.model, q, trial)
+            y_k = g_t - g
+            if s_k @ y_k > 1e-12 * np.linalg.norm(s_k) * np.linalg.norm(y_k):
+                rho = 1.0 / (s_k @ y_k)
+                V = np.eye(len(s_k)) - rho * np.outer(s_k, y_k)
+                H = V @ H @ V.T + rho * np.outer(s_k, s_k)
+            small = abs(lam_t - lam) <= 1e-13 * abs(lam)
+            q, lam, u, g = trial, lam_t, u_t, g_t
+            steps += 1
+            if small:
+                break
+        return lam, q, steps
+
+    def _blocked(self, q: np.ndarray, d: np.ndarray) -> np.ndarray:
+        """Limited coordinates at a limit with ``d`` pointing out of the box."""
+        x = self._coordinate(q)
+        return self.box.limited & (((x <= self.box.lo + 1e-12) & (d < 0)) | ((x >= self.box.hi - 1e-12) & (d > 0)))
+
+    def _coordinate(self, q: np.ndarray) -> np.ndarray:
+        """The limited joints' positions as a (nv,) vector (others 0), to compare with the box."""
+        out = np.zeros(self.model.nv)
+        out[self.box.limited] = q[self.box.iq[self.box.limited]]
+        return out
+
+
+def gradient_search(inertia, model: pin.Model, box: SearchBox, free: np.ndarray, qs: list[np.ndarray],
+                    lams: np.ndarray, starts: int) -> tuple[Extreme, Extreme]:
+    """d1 and d2 from the sampled ``lams`` (n, 2) at ``qs``, then descents in two rounds: a
+    short one (``SCOUT_STEPS``) from the ``SCOUTS`` best samples, then to convergence from the
+    ``starts`` best of those (a sample's value alone picks the basin badly)."""
+    search = GradientSearch(inertia, model, box, free)
+    results = []
+    for column, sign in ((0, 1.0), (1, -1.0)):
+        order = np.argsort(sign * lams[:, column])[:max(SCOUTS, starts)]
+        scouted = [search.run(qs[i], sign, SCOUT_STEPS) for i in order]
+        finalists = sorted(scouted, key=lambda r: sign * r[0])[:starts]
+        best, best_q = lams[order[0], column], qs[order[0]]
+        steps = [n for _, _, n in scouted]
+        for lam0, q0, _ in finalists:
+            lam, q, n = search.run(q0, sign)
+            steps.append(n)
+            if sign * lam < sign * best:
+                best, best_q = lam, q
+        how = (f"{len(qs)} stratified samples, then projected {'descent' if sign > 0 else 'ascent'} with the "
+               f"{'exact' if search.exact else 'finite-difference'} gradient u^T (dM/dq) u: {SCOUT_STEPS} steps "
+               f"from each of the {len(order)} {'smallest' if sign > 0 else 'largest'}, to convergence from the "
+               f"{len(finalists)} best of those ({sum(steps)} accepted steps)")
+        results.append(Extreme(abs(float(best)), np.asarray(best_q), how, search.evaluations,
+                               {"samples": len(qs), "scouts": len(order), "finalists": len(finalists),
+                                "steps": int(sum(steps)),
+                                "gradient": "exact (RNEA derivatives)" if search.exact else "finite differences"}))
+    return results[0], results[1]
+
+
+def line_search(f, admissible, q1: np.ndarray, q2: np.ndarray, d1: float, d2: float, axes: list[int],
+                sigma_of) -> tuple[Extreme, Extreme]:
+    """Coordinate-wise line searches in ``f``'s own coordinates over ``[-pi, pi]`` displacements
+    along each of ``axes``, from the samples ``q1`` (smallest sigma_min) and ``q2`` (largest
+    sigma_max); ``admissible(q)`` refuses a point outside the joint limits; ``sigma_of(q)``
+    gives (sigma_min, sigma_max)."""
+    evaluations = 0
+    out = []
+    for q0, best, sign in ((q1, d1, 1.0), (q2, d2, -1.0)):
+        q_best = q0
+        for k in axes:
+            e = np.zeros(f.nv)
+            e[k] = 1.0
+            base = q_best
+
+            def value(t: float, base=base, e=e) -> float:
+                q = f.integrate(base, e, t)
+                if not admissible(q):
+                    return np.inf
+                lo, hi = sigma_of(q)
+                return sign * (lo if sign > 0 else hi)
+
+            t, val, n = golden_line(value, -np.pi, np.pi, LINE_POINTS, LINE_ITERATIONS)
+            evaluations += n
+            if np.isfinite(val) and val < sign * best:
+                best, q_best = sign * val, f.integrate(base, e, t)
+        out.append(Extreme(float(best), np.asarray(q_best), "", evaluations))
+    how = (f"line searches over {len(axes)} coordinates (grid of {LINE_POINTS} + {LINE_ITERATIONS} golden-section "
+           "steps, inside the joint limits)")
+    out[0].found_by = out[1].found_by = how
+    return out[0], out[1]
