@@ -2,7 +2,13 @@
 
 - ``run.py``: :func:`check` (the checks of :data:`run.CHECKS` on each formulation);
 - ``consistency.py``, ``skew.py`` (Property 2), ``boundedness.py`` (Property 1): the checks;
-- ``tolerances.py``: what they are judged with, and why;
+  for Property 1 also ``rank_loss.py`` (joint groups of links that are not positive
+  definite), ``search.py`` (d1, d2), ``growth.py`` (unbounded coordinates), ``why.py``
+  (the reason's words), ``spectrum.py`` (the one place eigenvalues of M are computed),
+  ``minimize.py`` (box-constrained searches);
+- ``sampling.py``: the stratified states; ``protocol.py``: what a plain protocol object
+  gets derived, and the guard against NaN/inf;
+- ``tolerances.py``: what they are judged with, and why (docs/verdicts.md);
 - ``prediction.py``: what the theory predicts for a formulation on a robot;
 - ``report.py``: :class:`Report` and its JSON document; ``text.py``: its table;
   ``plot.py``: its plot.

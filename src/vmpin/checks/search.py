@@ -63,9 +63,15 @@ class GradientSearch:
         self.evaluations = 0
 
     def _value(self, q: np.ndarray, sign: float) -> tuple[float, np.ndarray]:
+        """The extreme eigenvalue at q and its eigenvector."""
         self.evaluations += 1
-        lam, u = (min_eigenpair if sign > 0 else max_eigenpair)(self.inertia(q))
-        return lam, u
+        return (min_eigenpair if sign > 0 else max_eigenpair)(self.inertia(q))
+
+    def _eigenvalue(self, q: np.ndarray, sign: float) -> float:
+        """The extreme eigenvalue alone (a trial point of a line search)."""
+        self.evaluations += 1
+        w = np.linalg.eigvalsh(self.inertia(q))
+        return float(w[0] if sign > 0 else w[-1])
 
     def gradient(self, q: np.ndarray, u: np.ndarray, sign: float) -> np.ndarray:
         """``d lambda / d q`` (tangent coordinates) of the eigenvalue whose eigenvector is ``u``."""
@@ -77,8 +83,8 @@ class GradientSearch:
             for k in np.flatnonzero(self.free):
                 e = np.zeros(self.model.nv)
                 e[k] = FD_GRADIENT_STEP
-                up = self._value(pin.integrate(self.model, q, e), sign)[0]
-                down = self._value(pin.integrate(self.model, q, -e), sign)[0]
+                up = self._eigenvalue(pin.integrate(self.model, q, e), sign)
+                down = self._eigenvalue(pin.integrate(self.model, q, -e), sign)
                 g[k] = (up - down) / (2 * FD_GRADIENT_STEP)
         return np.where(self.free, g, 0.0)
 
@@ -109,9 +115,10 @@ class GradientSearch:
             accepted = False
             while t * scale > 1e-10:
                 trial = self.box.clip(pin.integrate(self.model, q, t * d))
-                lam_t, u_t = self._value(trial, sign)
+                lam_t = self._eigenvalue(trial, sign)
                 if sign * lam_t < sign * lam + 1e-4 * t * (g @ d):
                     accepted = True
+                    lam_t, u_t = self._value(trial, sign)
                     break
                 t /= 2
             if not accepted:

@@ -1,0 +1,163 @@
+"""The search behind d1 and d2 (issue 10): one search for the M that body, pinocchio,
+newton-euler and mixed share, refined by the gradient of sigma_min, inside the joint
+limits; checked against an exhaustive reference written here."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pinocchio as pin
+import pytest
+
+import vmpin
+from vmpin.checks import check
+from vmpin.checks.sampling import SearchBox
+from vmpin.checks.search import GradientSearch
+
+DATA = Path(__file__).parent / "data" / "soundness"
+#: d1 is an estimate from above of inf sigma_min; on this ROV vmpin's default search lands within
+#: 1e-5 of the reference (measured over seeds 0-5); 1e-3 leaves room for other local minima of
+#: sigma_min (the two best basins of falcon_bravo7_no_ee differ by 1.6e-4).
+D1_ACCURACY = 1e-3
+
+
+def _joint_box(model: pin.Model) -> tuple[list, np.ndarray, np.ndarray]:
+    """(q index, is a (cos, sin) pair) of every joint after the free-flyer, and its angle limits."""
+    joints, lo, hi = [], [], []
+    for j in range(2, model.njoints):
+        jm = model.joints[j]
+        circle = jm.nq == 2
+        joints.append((jm.idx_q, circle))
+        lo.append(-np.pi if circle else model.lowerPositionLimit[jm.idx_q])
+        hi.append(np.pi if circle else model.upperPositionLimit[jm.idx_q])
+    return joints, np.array(lo), np.array(hi)
+
+
+def reference_infimum(model: pin.Model, samples: int = 20_000, seed: int = 12345) -> float:
+    """An exhaustive reference for inf sigma_min(M) over the joint angles (M does not depend on the
+    vehicle pose): uniform samples within the limits, then coordinate descent (41-point grid and
+    golden section per coordinate, sweeps until no gain) from the 20 best."""
+    data = model.createData()
+    joints, lo, hi = _joint_box(model)
+
+    def sigma_min(theta):
+        q = pin.neutral(model)
+        for (iq, circle), t in zip(joints, theta):
+            q[iq:iq + 2 if circle else iq + 1] = [np.cos(t), np.sin(t)] if circle else [t]
+        return np.linalg.eigvalsh(pin.crba(model, data, q))[0]
+
+    rng = np.random.default_rng(seed)
+    thetas = lo + (hi - lo) * rng.random((samples, len(joints)))
+    values = np.array([sigma_min(t) for t in thetas])
+    gr = (np.sqrt(5) - 1) / 2
+    best = values.min()
+    for i in np.argsort(values)[:20]:
+        th, f = thetas[i].copy(), values[i]
+        for _ in range(30):
+            before = f
+            for k in range(len(th)):
+                def along(t, k=k):
+                    x = th.copy()
+                    x[k] = t
+                    return sigma_min(x)
+                grid = np.linspace(lo[k], hi[k], 41)
+                m = int(np.argmin([along(t) for t in grid]))
+                a, b = grid[max(m - 1, 0)], grid[min(m + 1, 40)]
+                c, d = b - gr * (b - a), a + gr * (b - a)
+                fc, fd = along(c), along(d)
+                for _ in range(60):
+                    if fc < fd:
+                        b, d, fd = d, c, fc
+                        c = b - gr * (b - a)
+                        fc = along(c)
+                    else:
+                        a, c, fc = c, d, fd
+                        d = a + gr * (b - a)
+                        fd = along(d)
+                t, ft = (c, fc) if fc < fd else (d, fd)
+                if ft < f:
+                    th[k], f = t, ft
+            if before - f <= 1e-12 * before:
+                break
+        best = min(best, f)
+    return float(best)
+
+
+@pytest.fixture(scope="module")
+def rov():
+    return vmpin.load(DATA / "rov_arm4.urdf")
+
+
+@pytest.fixture(scope="module")
+def rov_report(rov):
+    return check(rov, samples=vmpin.checks.DEFAULT_SAMPLES, seed=0)
+
+
+def test_d1_against_an_exhaustive_reference(rov, rov_report):
+    ref = reference_infimum(rov.model)
+    body = rov_report.formulations["body"].bounded
+    assert body.d1 <= ref * (1 + D1_ACCURACY), (body.d1, ref)
+    # and it is attained where it says: sigma_min of Pinocchio's M at argmin_q
+    s = np.linalg.eigvalsh(pin.crba(rov.model, rov.model.createData(), np.array(body.argmin_q)))
+    assert s[0] == pytest.approx(body.d1, rel=1e-9)
+    assert "estimate from above" in body.reason and "gradient" in body.found_by["d1"]
+
+
+def test_one_M_one_search(rov_report):
+    """body, pinocchio, newton-euler and mixed: the same d1, d2 and states, from one search."""
+    rows = [rov_report.formulations[n].bounded for n in ("body", "pinocchio", "newton-euler", "mixed")]
+    assert len({(b.d1, b.d2, tuple(b.argmin_q)) for b in rows}) == 1
+    assert [b.shared_with for b in rows] == [None, "body", "body", "body"]
+    for b in rows[1:]:
+        assert b.pose_dependence["shared_spectrum"]["holds"]
+        assert b.pose_dependence["shared_spectrum"]["max_rel_difference"] < 1e-12   # round-off of a congruence
+    assert rov_report.formulations["mixed"].bounded.pose_dependence["max_rel_change_M"] > 1e-3   # M does move
+
+
+def test_gradient_of_sigma_min_against_differences_on_the_manifold(rov):
+    """u^T (dM/dq) u from RNEA derivatives equals central differences of sigma_min along
+    pin.integrate, coordinate by coordinate."""
+    f = rov.formulation("body")
+    box = SearchBox.of(rov.model)
+    search = GradientSearch(f.inertia, rov.model, box, np.r_[np.zeros(6, bool), np.ones(rov.nv - 6, bool)])
+    q = rov.state_space.random_configuration(np.random.default_rng(4))
+    w, U = np.linalg.eigh(f.inertia(q))
+    g = search.gradient(q, U[:, 0], 1.0)
+    h = 1e-5
+    for k in range(6, rov.nv):
+        e = np.zeros(rov.nv)
+        e[k] = h
+        fd = (np.linalg.eigvalsh(f.inertia(pin.integrate(rov.model, q, e)))[0]
+              - np.linalg.eigvalsh(f.inertia(pin.integrate(rov.model, q, -e)))[0]) / (2 * h)
+        assert g[k] == pytest.approx(fd, rel=1e-5, abs=1e-9 * w[0])     # truncation h^2 ~ 1e-10
+
+
+def test_searches_stay_inside_the_joint_limits():
+    """A revolute limited to [1, 1.3] rad gets its argmin inside; a prismatic rail of [0, 5000] m
+    its d2 at the far end (sigma_max grows with the carriage's distance), in every formulation
+    that samples configurations."""
+    r = vmpin.load(DATA / "limited_joints.urdf")
+    report = check(r, samples=40, seed=1)
+    hinge = r.model.joints[r.model.getJointId("flap_hinge")].idx_q
+    rail = r.model.joints[r.model.getJointId("rail")].idx_q
+    for name in ("body", "pinocchio", "mixed", "inertial", "euler-zyx"):
+        f, b = r.formulation(name), report.formulations[name].bounded
+        assert 1.0 <= f.to_pinocchio(np.array(b.argmin_q), np.zeros(f.nv))[0][hinge] <= 1.3, name
+    body = report.formulations["body"].bounded
+    assert body.argmax_q[rail] == pytest.approx(5000.0, rel=1e-9)
+    # the reference: sigma_max with the carriage at the far end, over the hinge's range
+    data = r.model.createData()
+    q = pin.neutral(r.model)
+    q[rail] = 5000.0
+    best = 0.0
+    for x in np.linspace(1.0, 1.3, 31):
+        q[hinge] = x
+        best = max(best, np.linalg.eigvalsh(pin.crba(r.model, data, q))[-1])
+    assert body.d2 >= best * (1 - 1e-9)
+    for name, fr in report.formulations.items():
+        f = r.formulation(name)
+        for state in (fr.skew.worst_state, fr.consistency.worst_state, {"q": fr.bounded.argmax_q}):
+            q_pin = f.to_pinocchio(np.array(state["q"]), np.zeros(f.nv))[0]
+            assert 1.0 <= q_pin[hinge] <= 1.3 and 0.0 <= q_pin[rail] <= 5000.0, name
+    assert report.ok
