@@ -62,7 +62,8 @@ def _check_inertia(model: pin.Model, label: str, massless: str) -> pin.Model:
 def _inertia_findings(model: pin.Model, label: str, massless: str) -> tuple[pin.Model, list[str], list[str]]:
     """The model to use, the joints with no inertia behind them (M singular), and those locked."""
     if not any(inertia.mass > 0 for inertia in model.inertias):
-        raise SingularInertia(f"{label}: the robot has no mass at all (every link's mass is 0): there are no "
+        raise SingularInertia(f"{label}: the robot has no mass at all (every link's mass is 0; joint "
+                              f"'{model.names[1] if model.njoints > 1 else ''}' moves nothing): there are no "
                               "dynamics to check", joints=[model.names[j] for j in range(1, model.njoints)],
                               source=label)
     try:

@@ -156,20 +156,27 @@ def own_search(f, run) -> Boundedness:
         return float(sigma.min()), float(sigma.max())
 
     try:
-        if run.refine:
+        singular = _singular_set(f, d1.q, extremes_of)
+        grown = growth_along(f, qs[0], unbounded, box.length, extremes_of)
+        decided = [f"its singular set ({singular['where']})"] if singular and \
+            singular["scaled_lambda_min"] <= SINGULAR_TOL else []
+        decided += [f"growth along {name}" for name, g in grown.items() if g["unbounded"]]
+        if run.refine and not decided:
             axes = [k for k in range(f.nv) if k not in unbounded]
             d1, d2 = line_search(f, admissible, d1.q, d2.q, d1.value, d2.value, axes, sigma_of)
             scaled.append(extremes_of(d1.q)[2])
+        elif run.refine:
+            d1.found_by = d2.found_by = (f"{run.coverage['sampler']} (no line searches: the verdict is decided by "
+                                         f"{decided[0]})")
         for label, q in _probes(f, robot, d1.q):
             lo, _, sc = extremes_of(q)
             scaled.append(sc)
             if lo < d1.value:
                 d1 = Extreme(lo, np.asarray(q), label)
-        singular = _singular_set(f, d1.q, extremes_of)
-        if singular is not None and singular["sigma_min"] < d1.value:
-            d1 = Extreme(singular["sigma_min"], np.asarray(singular["q"]), f"its singular set ({singular['where']})")
+        if singular is not None:
             scaled.append(singular["scaled_lambda_min"])
-        grown = growth_along(f, qs[0], unbounded, box.length, extremes_of)
+            if singular["sigma_min"] < d1.value:
+                d1 = Extreme(singular["sigma_min"], np.asarray(singular["q"]), f"its singular set ({singular['where']})")
     except OUTPUT_FAILURES as exc:
         return _failure(exc, None)
     d1, d2 = _extend_by_growth(d1, d2, grown)
