@@ -35,7 +35,8 @@ def test_singular_M_from_the_loader_is_predicted(name, capsys):
     for fr in report.formulations.values():
         assert not fr.expected.bounded and not fr.measured.bounded and fr.ok, fr.name
     body = report.formulations["body"]
-    assert "no inertia behind them" in body.expected_reason and "--massless lock" in body.expected_reason
+    hint = "give it an <inertial>" if name == "massless_base.urdf" else "--massless lock"   # lock cannot remove a vehicle
+    assert "no inertia behind them" in body.expected_reason and hint in body.expected_reason
     assert all(j in body.expected_reason for j in r.massless_joints)
     assert main(["check", str(DATA / name), "--samples", "8", "--no-refine"]) == ExitCode.OK
     out, err = capsys.readouterr()

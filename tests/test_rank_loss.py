@@ -4,6 +4,7 @@ reported is confirmed here by numpy's SVD of Pinocchio's CRBA at the reported st
 
 from __future__ import annotations
 
+import json
 import warnings
 from pathlib import Path
 
@@ -15,6 +16,7 @@ import vmpin
 from conftest import robot
 from vmpin.checks import check
 from vmpin.checks.rank_loss import analyse
+from vmpin.cli import ExitCode, main
 
 DATA = Path(__file__).parent / "data" / "soundness"
 SAMPLES = 12
@@ -112,3 +114,17 @@ def test_human_spherical_joints_from_three_revolutes():
         assert cond_inverse(r, g.q) < 1e-10        # each reported configuration really loses rank
     report = check(r, ["body"], samples=SAMPLES, refine=False)                # the structure decides
     assert report.ok and "left_shoulder_X = 1.571" in report.formulations["body"].bounded.reason
+
+
+def test_json_says_how_the_verdict_was_reached(capsys):
+    assert main(["check", str(DATA / "point_mass_hip.urdf"), "--json", "--samples", "8",
+                 "--formulation", "body", "--formulation", "euler-zyx"]) == ExitCode.OK
+    doc = json.loads(capsys.readouterr().out)
+    body = doc["formulations"]["body"]["bounded"]
+    assert body["argument"] == "singular" and body["d1"] < 1e-12 * body["d2"]
+    (group,) = body["structure"]["groups"]
+    assert group["rank_loss"] and group["internal"] == ["hip_roll", "hip_yaw"] and group["coverage"]["grid_points"] == 4096
+    assert {"d1", "d2"} <= set(body["found_by"]) and body["structure"]["length_scale"] > 0
+    assert doc["formulations"]["body"]["consistency"]["coverage"]["sampler"].startswith("Latin hypercube")
+    assert doc["formulations"]["euler-zyx"]["bounded"]["argument"] == "singular"
+    assert set(doc["how"]) == {"consistency", "skew", "bounded", "states"}

@@ -38,7 +38,9 @@ def structural_reasons(f: Formulation, robot: Robot) -> list[str]:
     massless = list(getattr(robot, "massless_joints", []))
     if massless:
         names = ", ".join(f"'{n}'" for n in massless[:6]) + (f" and {len(massless) - 6} more" if len(massless) > 6 else "")
-        why.append(f"M is singular: joints {names} have no inertia behind them (hint: --massless lock)")
+        vehicle = robot.has_free_flyer and robot.model.names[1] in massless
+        hint = "the vehicle's body has no inertia: give it an <inertial>" if vehicle else "hint: --massless lock"
+        why.append(f"M is singular: joints {names} have no inertia behind them ({hint})")
     else:
         found = rank_loss(robot).found
         if found:
