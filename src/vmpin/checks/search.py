@@ -30,7 +30,8 @@ from .spectrum import max_eigenpair, min_eigenpair
 #: Joints whose motion subspace varies with q: Pinocchio's RNEA derivatives are wrong for
 #: them (issue #2053), so the gradient falls back to finite differences.
 _VARYING_SUBSPACE = ("JointModelComposite", "JointModelSphericalZYX", "JointModelMimic")
-MAX_STEPS = 200                 #: accepted steps per descent
+MAX_STEPS = 200                 #: accepted steps per descent, at most
+STALL_STEPS, STALL_GAIN = 20, 1e-10  #: a descent that gains less than 1e-10 in 20 steps has converged
 FD_GRADIENT_STEP = 1e-6
 LINE_POINTS, LINE_ITERATIONS = 17, 30    #: a line search: grid, then golden section to ~1e-6 of the bracket
 SCOUTS = 32                     #: short descents from this many of the best samples ...
@@ -97,7 +98,7 @@ class GradientSearch:
         lam, u = self._value(q, sign)
         g = sign * self.gradient(q, u, sign)
         H = np.eye(self.model.nv)
-        steps, active = 0, None
+        steps, active, history = 0, None, [lam]
         while steps < max_steps:
             moving = self.free & ~self._blocked(q, -g)
             if active is None or np.any(moving != active):
@@ -130,11 +131,11 @@ class GradientSearch:
                 rho = 1.0 / (s_k @ y_k)
                 V = np.eye(len(s_k)) - rho * np.outer(s_k, y_k)
                 H = V @ H @ V.T + rho * np.outer(s_k, s_k)
-            small = abs(lam_t - lam) <= 1e-13 * abs(lam)
             q, lam, u, g = trial, lam_t, u_t, g_t
             steps += 1
-            if small:
-                break
+            history.append(lam)
+            if len(history) > STALL_STEPS and abs(history[-1 - STALL_STEPS] - lam) <= STALL_GAIN * abs(lam):
+                break                                   # stalled: less than STALL_GAIN in STALL_STEPS steps
         return lam, q, steps
 
     def _blocked(self, q: np.ndarray, d: np.ndarray) -> np.ndarray:
