@@ -10,8 +10,9 @@ $(BIN)/python:
 	$(PYTHON) -m venv $(VENV)
 	$(PIP) install -q --upgrade pip
 
+# What the README's examples use: vmpin and matplotlib for `--plot` (the plot extra).
 $(VENV)/.installed-run: pyproject.toml | $(BIN)/python
-	$(PIP) install -q -e .
+	$(PIP) install -q -e '.[plot]'
 	touch $@
 
 $(VENV)/.installed-dev: pyproject.toml | $(BIN)/python
@@ -33,7 +34,8 @@ browser:
 test: $(VENV)/.installed-dev browser
 	VMPIN_FAST=1 $(BIN)/python -m pytest -q
 	VMPIN_FAST=1 VMPIN_NO_NUMBA=1 $(BIN)/python -m pytest -q -p no:cacheprovider \
-	  tests/test_formulations.py tests/test_body.py tests/test_references.py tests/test_readme.py
+	  tests/test_formulations.py tests/test_body.py tests/test_references.py tests/test_readme.py \
+	  tests/test_simulate.py
 
 $(VENV)/.installed-bench: pyproject.toml | $(BIN)/python
 	$(PIP) install -q -e '.[dev,bench]'

@@ -30,7 +30,7 @@ def cond_inverse(r: vmpin.Robot, q) -> float:
 
 def test_point_mass_hip_loses_rank_at_roll_minus_half_pi():
     r = vmpin.load(DATA / "point_mass_hip.urdf")
-    (group,) = analyse(r.model).groups
+    (group,) = analyse(r).groups
     assert group.rank_loss and group.joints[:3] == ["hip_pitch", "hip_roll", "hip_yaw"]
     assert group.at["hip_roll"] == pytest.approx(-np.pi / 2, abs=1e-6)     # where pitch and yaw align
     assert cond_inverse(r, group.q) < 1e-12                                 # round-off of an exact zero
@@ -44,7 +44,7 @@ def test_point_mass_hip_loses_rank_at_roll_minus_half_pi():
 
 def test_gimbal_wrist_from_three_revolutes_loses_rank_at_middle_half_pi():
     r = vmpin.load(DATA / "gimbal_wrist.urdf")
-    (group,) = analyse(r.model).groups
+    (group,) = analyse(r).groups
     assert group.rank_loss and group.internal == ["wrist_x"]
     assert abs(group.at["wrist_x"]) == pytest.approx(np.pi / 2, abs=1e-6)
     assert cond_inverse(r, group.q) < 1e-12
@@ -57,7 +57,7 @@ def test_gimbal_wrist_out_of_reach_is_no_rank_loss_with_its_coverage():
     search whose coverage it states; a reference written here (5001 values of wrist_x, the
     other joints random) agrees that M stays regular."""
     r = vmpin.load(DATA / "gimbal_wrist_limited.urdf")
-    (group,) = analyse(r.model).groups
+    (group,) = analyse(r).groups
     assert not group.rank_loss and group.coverage["grid_points"] >= 721
     assert -1.0 <= group.at["wrist_x"] <= 1.0
     body = check(r, ["body"], samples=SAMPLES).formulations["body"]
@@ -76,14 +76,14 @@ def test_gimbal_wrist_out_of_reach_is_no_rank_loss_with_its_coverage():
 def test_massless_leaves_are_singular_everywhere_without_a_search():
     with pytest.warns(vmpin.SingularInertiaWarning):
         r = vmpin.load(DATA / "massless_fingers.urdf")
-    groups = analyse(r.model).groups
+    groups = analyse(r).groups
     assert all(g.everywhere and g.rank_loss for g in groups)
     assert sorted(g.joints[0] for g in groups) == ["finger_left_joint", "finger_right_joint"]
 
 
 def test_structural_proof_when_every_link_is_positive_definite():
     r = vmpin.load(DATA / "rov_arm4.urdf")
-    assert analyse(r.model).all_links_positive_definite
+    assert analyse(r).all_links_positive_definite
     body = check(r, ["body"], samples=SAMPLES).formulations["body"].bounded
     assert body.holds and body.argument == "proof" and body.reason.startswith("proof: every link's spatial inertia")
 
@@ -92,7 +92,7 @@ def test_icub_reduced_right_hip():
     """The example-robot-data robot of the issue: point-mass hip links, r_hip_roll = -pi/2 inside
     its limits. Found by the structural search, confirmed by the SVD, predicted and measured."""
     r = robot("icub_reduced")
-    found = analyse(r.model).found
+    found = analyse(r).found
     hip = next(g for g in found if "r_hip_roll" in g.at)
     assert hip.at["r_hip_roll"] == pytest.approx(-np.pi / 2, abs=1e-5)
     assert cond_inverse(r, hip.q) < 1e-12
@@ -107,7 +107,7 @@ def test_human_spherical_joints_from_three_revolutes():
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
         r = robot("human")
-    found = analyse(r.model).found
+    found = analyse(r).found
     names = {name for g in found for name in g.at}
     assert {"left_shoulder_X", "right_shoulder_X", "middle_cervical_X"} <= names
     for g in found:

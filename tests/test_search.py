@@ -13,9 +13,10 @@ import pytest
 import vmpin
 from vmpin.checks import check
 from vmpin.checks.sampling import SearchBox
-from vmpin.checks.search import GradientSearch
+from vmpin.checks.space import SearchSpace
 
 DATA = Path(__file__).parent / "data" / "soundness"
+MODELS = Path(__file__).parent / "data" / "models"
 #: d1 is an estimate from above of inf sigma_min; on this ROV vmpin's default search lands within
 #: 1e-5 of the reference (measured over seeds 0-5); 1e-3 leaves room for other local minima of
 #: sigma_min (the two best basins of falcon_bravo7_no_ee differ by 1.6e-4).
@@ -115,22 +116,33 @@ def test_one_M_one_search(rov_report):
     assert rov_report.formulations["mixed"].bounded.pose_dependence["max_rel_change_M"] > 1e-3   # M does move
 
 
-def test_gradient_of_sigma_min_against_differences_on_the_manifold(rov):
-    """u^T (dM/dq) u from RNEA derivatives equals central differences of sigma_min along
-    pin.integrate, coordinate by coordinate."""
-    f = rov.formulation("body")
-    box = SearchBox.of(rov.model)
-    search = GradientSearch(f.inertia, rov.model, box, np.r_[np.zeros(6, bool), np.ones(rov.nv - 6, bool)])
-    q = rov.state_space.random_configuration(np.random.default_rng(4))
-    w, U = np.linalg.eigh(f.inertia(q))
-    g = search.gradient(q, U[:, 0], 1.0)
+@pytest.mark.parametrize("source, hydro", [(DATA / "rov_arm4.urdf", False),
+                                           (MODELS / "urdf_mimic_elbow.urdf", False),
+                                           ("bluerov2_heavy_arm4", True)], ids=["rov_arm4", "mimic", "fluid"])
+def test_gradient_of_sigma_min_against_differences_on_the_manifold(source, hydro):
+    """u^T (dM/dq) u from RNEA derivatives (mapped through G with mimic joints; the added mass
+    by its own differences) equals central differences of sigma_min and sigma_max of the
+    formulation's M along the formulation's own integrate, coordinate by coordinate."""
+    r = vmpin.load(source, hydrodynamics=hydro)
+    f = r.formulation("body")                       # with mimic joints: MimicReduced, reduced q
+    box = SearchBox.for_robot(r)
+    space = SearchSpace(f, r, box)
+    assert (space.fluid is not None) == hydro and space.nv == f.nv
+    q_red, _ = f.random_state(np.random.default_rng(4))
+    q = f.to_pinocchio(q_red, np.zeros(f.nv))[0]
+    free = np.r_[np.zeros(6, bool), np.ones(f.nv - 6, bool)]
     h = 1e-5
-    for k in range(6, rov.nv):
-        e = np.zeros(rov.nv)
-        e[k] = h
-        fd = (np.linalg.eigvalsh(f.inertia(pin.integrate(rov.model, q, e)))[0]
-              - np.linalg.eigvalsh(f.inertia(pin.integrate(rov.model, q, -e)))[0]) / (2 * h)
-        assert g[k] == pytest.approx(fd, rel=1e-5, abs=1e-9 * w[0])     # truncation h^2 ~ 1e-10
+    for column, sign in ((0, 1.0), (-1, -1.0)):
+        w, U = np.linalg.eigh(f.inertia(q_red))
+        g = space.gradient(q, U[:, column], sign, free)
+        assert not g[:6].any()
+        for k in range(6, f.nv):
+            e = np.zeros(f.nv)
+            e[k] = 1.0
+            fd = (np.linalg.eigvalsh(f.inertia(f.integrate(q_red, e, h)))[column]
+                  - np.linalg.eigvalsh(f.inertia(f.integrate(q_red, e, -h)))[column]) / (2 * h)
+            # truncation h^2 ~ 1e-10 of the terms, round-off eps |M| / h ~ 1e-11 |M|
+            assert g[k] == pytest.approx(fd, rel=1e-5, abs=1e-8 * abs(w).max()), (k, sign)
 
 
 def test_searches_stay_inside_the_joint_limits():

@@ -2,7 +2,8 @@
 
 From, Schjolberg, Gravdahl, Pettersen, Fossen, "On the boundedness property of
 the inertia matrix and skew-symmetric property of the Coriolis matrix for
-vehicle-manipulator systems", ASME JDSMC 134(4), 2012.
+vehicle-manipulator systems", ASME J. Dyn. Sys., Meas., Control 134(4), 044501,
+2012, doi:10.1115/1.4006077. Conventions and units: ``docs/conventions.md``.
 """
 
 from __future__ import annotations
@@ -10,13 +11,16 @@ from __future__ import annotations
 from .errors import (
     InvalidFormulation,
     InvalidModel,
+    InvalidOption,
     InvalidState,
     MissingMeshWarning,
     ModelNotFound,
+    NameConflictWarning,
     NonPhysicalInertiaWarning,
     SingularConfiguration,
     SingularInertia,
     SingularInertiaWarning,
+    StepTooLarge,
     UnknownFormulation,
     VmpinError,
     ViewerError,
@@ -26,6 +30,7 @@ from .robot import Robot
 from .loading import load
 from .mount import mount
 from .checks import Report, check
+from .simulation import Trajectory, simulate
 
 __version__ = "0.1.0"
 
@@ -36,15 +41,19 @@ __all__ = sorted([
     "FormulationProtocol",
     "InvalidFormulation",
     "InvalidModel",
+    "InvalidOption",
     "InvalidState",
     "MissingMeshWarning",
     "ModelNotFound",
+    "NameConflictWarning",
     "NonPhysicalInertiaWarning",
     "Report",
     "Robot",
     "SingularConfiguration",
     "SingularInertia",
     "SingularInertiaWarning",
+    "StepTooLarge",
+    "Trajectory",
     "UnknownFormulation",
     "UserFormulation",
     "ViewerError",
@@ -53,4 +62,5 @@ __all__ = sorted([
     "check",
     "load",
     "mount",
+    "simulate",
 ])

@@ -4,12 +4,20 @@ Joint 1 is a ``JointModelFreeFlyer``, the vehicle (the paper's ``i = b``), unles
 was loaded with ``root="fixed"``. :func:`vmpin.load` (``loading.py``) and :func:`vmpin.mount`
 (``mount.py``) make one; geometry (meshes) is loaded only when asked for. The viewer shows
 one with ``vmpin.viewer.view(robot)``.
+
+Besides the model a Robot keeps what loading did to it: ``notes`` (one line each: composite
+joints split, mimic joints coupled, an example-robot-data name resolved), ``split_joints``
+(``composite.py``), ``renamed`` (names that :func:`vmpin.mount` prefixed, new -> original) and
+``mimic`` (``mimic.py``): with mimic joints, ``nq``/``nv`` count the independent coordinates,
+``model.nq``/``model.nv`` Pinocchio's, and every formulation is reduced by ``G``
+(``formulations/mimic.py``). ``robot.hydrodynamics`` holds the fluid's parameters
+(or None); ``robot.environment`` binds them, with gravity, to the model for the formulations.
 """
 
 from __future__ import annotations
 
 import warnings
-from collections.abc import Callable
+from collections.abc import Callable, Mapping, Sequence
 from functools import cached_property
 from pathlib import Path
 from typing import Any
@@ -17,8 +25,15 @@ from typing import Any
 import numpy as np
 import pinocchio as pin
 
-from .errors import UnknownFormulation
+from .composite import Split, composite_joints, split_composite_joints, split_note
+from .dynamics import Environment, Hydrodynamics
+from .dynamics.dicts import from_dict
+from .dynamics.gazebo import link_masses
+from .errors import InvalidHydrodynamics, UnknownFormulation
 from .formulations import FORMULATIONS, Formulation
+from .formulations.mimic import MimicReduced
+from .mimic import MimicJoint, MimicMap
+from .options import generator, keyword_options
 from .state import StateSpace, has_free_flyer_root
 
 
@@ -27,7 +42,15 @@ class Robot:
 
     def __init__(self, model: pin.Model, *, name: str, source: str, path: Path | None = None,
                  package_dirs: tuple[str, ...] = (),
-                 geometry: Callable[[pin.GeometryType], pin.GeometryModel | None] | None = None) -> None:
+                 geometry: Callable[[pin.GeometryType], pin.GeometryModel | None] | None = None,
+                 notes: Sequence[str] = (), mimic_joints: Sequence[MimicJoint] = (),
+                 split_joints: Sequence[Split] = (), renamed: Mapping[str, str] | None = None,
+                 hydrodynamics: Hydrodynamics | dict | None = None) -> None:
+        notes, split_joints = list(notes), list(split_joints)
+        if composite_joints(model):                 # a model built by hand: the formulations need simple joints
+            model, more = split_composite_joints(model)
+            notes.append(split_note(more))
+            split_joints += more
         self.model = model
         self.name = name
         self.source = source
@@ -35,6 +58,16 @@ class Robot:
         self.package_dirs = list(package_dirs)
         self._geometry = geometry
         self._formulations: dict[str, Formulation] = {}
+        #: What loading did to the model, one line each (shown by ``vmpin check``).
+        self.notes: list[str] = notes
+        #: Composite joints of the parsed model, each split into simple joints (``composite.py``).
+        self.split_joints: list[Split] = split_joints
+        #: Names changed by :func:`vmpin.mount` on a conflict: new name -> original name.
+        self.renamed: dict[str, str] = dict(renamed or {})
+        #: The mimic constraints (``mimic.py``), or None.
+        self.mimic: MimicMap | None = MimicMap(model, mimic_joints, source) if mimic_joints else None
+        self._environment: Environment | None = None
+        self.hydrodynamics = hydrodynamics
         #: Joints the loader found with no inertia behind them (M singular everywhere; ``load``).
         self.massless_joints: list[str] = []
         #: Joints ``load(massless="lock")`` removed (locked at their neutral position).
@@ -46,11 +79,13 @@ class Robot:
     # --- model facts ------------------------------------------------------------------
     @property
     def nq(self) -> int:
-        return self.model.nq
+        """Configuration size: Pinocchio's, less the mimic joints' coordinates."""
+        return self.model.nq - (self.mimic.count if self.mimic else 0)
 
     @property
     def nv(self) -> int:
-        return self.model.nv
+        """Degrees of freedom: Pinocchio's, less the mimic joints'."""
+        return self.model.nv - (self.mimic.count if self.mimic else 0)
 
     @cached_property
     def data(self) -> pin.Data:
@@ -77,10 +112,60 @@ class Robot:
     def state_space(self) -> StateSpace:
         return StateSpace(self.model)
 
+    def neutral(self) -> np.ndarray:
+        """Pinocchio's neutral configuration; with mimic joints, their coordinates set from the
+        joints they mimic (their offsets)."""
+        return self._constrained_q(pin.neutral(self.model))
+
+    def random_configuration(self, rng: np.random.Generator) -> np.ndarray:
+        """A Pinocchio ``q`` (:meth:`StateSpace.random_configuration`) that keeps the mimic constraints."""
+        return self._constrained_q(self.state_space.random_configuration(rng))
+
     def random_state(self, rng: np.random.Generator | int | None = None) -> tuple[np.ndarray, np.ndarray]:
-        """A Pinocchio state ``(q, v)``: see :meth:`StateSpace.random_configuration`."""
-        rng = np.random.default_rng(rng)
-        return self.state_space.random_configuration(rng), self.state_space.random_velocity(rng)
+        """A Pinocchio state ``(q, v)``: see :meth:`StateSpace.random_configuration`; with mimic
+        joints, one that keeps their constraints."""
+        rng = generator(rng)
+        q, v = self.random_configuration(rng), self.state_space.random_velocity(rng)
+        if self.mimic is None:
+            return q, v
+        red = self.mimic.reduction()
+        return q, red.expand_v(red.reduce_v(v))
+
+    def pinocchio_velocity(self, v: np.ndarray) -> np.ndarray:
+        """Pinocchio's velocity (``model.nv``) of ``nv`` independent velocities: ``G v`` with mimic
+        joints, else ``v`` itself."""
+        return v if self.mimic is None else self.mimic.reduction().expand_v(v)
+
+    def _constrained_q(self, q: np.ndarray) -> np.ndarray:
+        if self.mimic is None:
+            return q
+        red = self.mimic.reduction()
+        return red.expand_q(red.reduce_q(q))
+
+    # --- the environment: gravity and the fluid ---------------------------------------------
+    @property
+    def hydrodynamics(self) -> Hydrodynamics | None:
+        """The fluid's per-link parameters, density and current (None: a rigid body in vacuum).
+        Edit it in place (``set_link``, ``update``, ``current``, ``fluid_density``) or assign a
+        :class:`~vmpin.dynamics.Hydrodynamics`, a dict (``dynamics/dicts.py``) or None."""
+        return self._hydrodynamics
+
+    @hydrodynamics.setter
+    def hydrodynamics(self, value: Hydrodynamics | dict | None) -> None:
+        if isinstance(value, dict):
+            value = from_dict(value, link_masses(self.model))
+        if value is not None and not isinstance(value, Hydrodynamics):
+            raise InvalidHydrodynamics(f"hydrodynamics must be a Hydrodynamics, a dict or None, got "
+                                       f"{type(value).__name__}")
+        environment = Environment(self.model, value)            # checks the link names now
+        self._hydrodynamics, self._environment = value, environment
+
+    @property
+    def environment(self) -> Environment:
+        """Gravity and hydrodynamics bound to the model (rebuilt after every edit)."""
+        if not self._environment.is_current(self.model, self._hydrodynamics):
+            self._environment = Environment(self.model, self._hydrodynamics)
+        return self._environment
 
     # --- geometry (lazy) --------------------------------------------------------------
     @cached_property
@@ -108,16 +193,25 @@ class Robot:
         return [name for name, cls in FORMULATIONS.items() if cls.applies_to(self)]
 
     def formulation(self, name: str, **options: Any) -> Formulation:
-        """The formulation ``name`` of this robot (one instance per name without options)."""
+        """The formulation ``name`` of this robot (one instance per name without options).
+
+        ``options`` go to the formulation's constructor; one it does not take is an
+        :class:`~vmpin.errors.InvalidOption` that lists those it does."""
         cls = FORMULATIONS.get(name)
         if cls is None:
             raise UnknownFormulation(f"unknown formulation '{name}'; known: {', '.join(FORMULATIONS)}",
                                      name=name, known=list(FORMULATIONS))
         if not cls.applies_to(self):
-            raise UnknownFormulation(f"formulation '{name}' needs a free-flyer base; {self.name} is fixed-base",
+            raise UnknownFormulation(f"formulation '{name}' needs a free-flyer base; {self.name} is fixed-base "
+                                     f"(these apply: {', '.join(self.formulations())})",
                                      name=name, known=self.formulations())
         if options:
-            return cls(self, **options)
+            keyword_options(cls, options, f"formulation '{name}'")
+            return self._constrained(cls(self, **options))
         if name not in self._formulations:
-            self._formulations[name] = cls(self)
+            self._formulations[name] = self._constrained(cls(self))
         return self._formulations[name]
+
+    def _constrained(self, f: Formulation) -> Formulation:
+        """``f`` on the independent coordinates when the robot has mimic joints."""
+        return MimicReduced(f) if self.mimic is not None else f

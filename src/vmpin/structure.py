@@ -11,11 +11,18 @@ singular exactly where the principal block of one group is, and that depends onl
 the angles of the joints *inside* the run (the run hangs from a link whose twist is
 zero, and a joint's own angle does not change the span of its motion subspace).
 
+In a fluid each link's inertia is ``I_i + A_i`` (``A_i`` its added mass, positive
+semidefinite: ``vmpin.dynamics``), and the same argument runs on those: a massless float
+with added mass is a body, a link is judged on ``I_i + A_i`` (:func:`link_inertia`). A joint
+with armature (rotor inertia ``a_k > 0`` on M's diagonal) cannot carry a null vector either,
+so its DoF leaves its group.
+
 Everything here is invariant to the units (m or mm) and to mass ratios:
 
 - :func:`length_scale` is a length of the robot itself;
 - a link is positive definite when ``m_i > 0`` and the eigenvalues of its rotational
-  inertia about its centre of mass exceed ``SINGULAR_TOL * m_i * L^2``;
+  inertia about its centre of mass exceed ``SINGULAR_TOL * m_i * L^2`` (with added mass:
+  the translational block and its Schur complement, :func:`deficiency`);
 - singularity of a matrix is judged on its Jacobi scaling ``D^-1/2 M D^-1/2``
   (``D = diag M``), invariant to any diagonal change of units and to the overall mass.
 
@@ -25,6 +32,7 @@ Everything here is invariant to the units (m or mm) and to mass ratios:
 
 from __future__ import annotations
 
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 
 import numpy as np
@@ -72,26 +80,46 @@ class DeficientLink:
     joint: int          #: the Pinocchio joint carrying it
     name: str           #: that joint's name
     kind: str           #: "massless", "no mass", "point mass", "thin" or "flat"
-    mass: float
+    mass: float         #: the rigid body's mass (the fluid's added mass not counted)
 
 
-def deficient_links(model: pin.Model, L: float | None = None) -> list[DeficientLink]:
-    """The links (by joint) whose spatial inertia is not positive definite, judged against
-    ``m_i L^2`` (module docstring)."""
+#: The fluid's added mass of each link: Pinocchio joint id -> 6 x 6 ``A_i`` in that joint's frame
+#: (``vmpin.dynamics``; positive semidefinite, added to the link's ``I_i`` in M).
+AddedMass = Mapping[int, np.ndarray]
+
+
+def link_inertia(model: pin.Model, joint: int, added: AddedMass | None = None) -> np.ndarray:
+    """The generalized 6 x 6 inertia of the link on ``joint`` in its frame (linear first):
+    ``I_i + A_i`` (``A_i`` the fluid's added mass, if any). ``M = sum_i P_i^T (I_i + A_i) P_i``."""
+    K = np.asarray(model.inertias[joint].matrix(), dtype=float)
+    return K + added[joint] if added and joint in added else K
+
+
+def deficiency(K: np.ndarray, L: float) -> str | None:
+    """None if the 6 x 6 inertia ``K`` is positive definite, else what it lacks, judged without
+    units: the translational block ``K_ll`` (``m I`` for a rigid body) against its largest
+    eigenvalue ``m``, and the rotational inertia about the centre, the Schur complement
+    ``K_aa - K_al K_ll^-1 K_la`` (``I_c`` for a rigid body), against ``SINGULAR_TOL m L^2``."""
+    mu = np.linalg.eigvalsh(K[:3, :3])
+    m = float(mu[-1])
+    if not m > 0:
+        return "massless" if not np.any(np.linalg.eigvalsh(K[3:, 3:]) > 0) else "no mass"
+    if mu[0] <= SINGULAR_TOL * m:
+        return "no mass"
+    schur = K[3:, 3:] - K[3:, :3] @ np.linalg.solve(K[:3, :3], K[:3, 3:])
+    zero = int(np.sum(np.linalg.eigvalsh(0.5 * (schur + schur.T)) <= SINGULAR_TOL * m * L * L))
+    return None if zero == 0 else {3: "point mass", 1: "thin"}.get(zero, "flat")
+
+
+def deficient_links(model: pin.Model, L: float | None = None, added: AddedMass | None = None) -> list[DeficientLink]:
+    """The links (by joint) whose generalized inertia ``I_i + A_i`` is not positive definite,
+    judged against ``m_i L^2`` (:func:`deficiency`)."""
     L = length_scale(model) if L is None else L
     out = []
     for j in range(1, model.njoints):
-        inertia = model.inertias[j]
-        m = float(inertia.mass)
-        moments = np.linalg.eigvalsh(inertia.inertia)
-        if m <= 0:
-            kind = "massless" if not np.any(moments > 0) else "no mass"
-        else:
-            zero = int(np.sum(moments <= SINGULAR_TOL * m * L * L))
-            if zero == 0:
-                continue
-            kind = {3: "point mass", 1: "thin"}.get(zero, "flat")
-        out.append(DeficientLink(j, model.names[j], kind, m))
+        kind = deficiency(link_inertia(model, j, added), L)
+        if kind is not None:
+            out.append(DeficientLink(j, model.names[j], kind, float(model.inertias[j].mass)))
     return out
 
 
@@ -132,6 +160,26 @@ def joint_groups(model: pin.Model, deficient: list[DeficientLink]) -> list[Joint
     return groups
 
 
+def pinocchio_inertia(robot) -> Callable[[np.ndarray], np.ndarray]:
+    """``q_pin -> M``: the physical M of ``robot`` in Pinocchio's coordinates (all of
+    ``robot.model``'s, mimic joints included), ``crba`` (with armature) plus the fluid's
+    ``M_A = sum_i P_i^T A_i P_i`` when ``robot.environment`` has added mass."""
+    model = robot.model
+    data = model.createData()
+    env = getattr(robot, "environment", None)
+    if env is None or not env.has_added_mass:
+        return lambda q: pin.crba(model, data, q)
+    return lambda q: pin.crba(model, data, q) + env.added_inertia_at(q)
+
+
+def added_mass_of(robot) -> dict[int, np.ndarray]:
+    """:data:`AddedMass` of ``robot`` (empty in vacuum)."""
+    env = getattr(robot, "environment", None)
+    if env is None or not env.has_added_mass:
+        return {}
+    return {int(k) + 1: np.asarray(A) for k, A in zip(env.added_links, env.added_mass)}
+
+
 def angular_dofs(model: pin.Model) -> np.ndarray:
     """Per velocity index, whether it is a rotation (rad) rather than a translation (length)."""
     out = np.ones(model.nv, dtype=bool)
@@ -147,15 +195,18 @@ _LINEAR_DOFS = {"JointModelFreeFlyer": range(3), "JointModelTranslation": range(
 _PRISMATIC = {"JointModelPX", "JointModelPY", "JointModelPZ", "JointModelPrismaticUnaligned"}
 
 
-def diagonal_floors(model: pin.Model, L: float | None = None) -> np.ndarray:
+def diagonal_floors(model: pin.Model, L: float | None = None, added: AddedMass | None = None) -> np.ndarray:
     """Per velocity index, the size below which a diagonal entry of Pinocchio's M is round-off
-    of zero: ``64 eps`` times the mass that DoF moves (its subtree), times ``L^2`` for a
-    rotation. Relative to the subtree, so a light link is never taken for a massless one."""
+    of zero: ``64 eps`` times the mass that DoF moves (its subtree, with the fluid's added mass),
+    times ``L^2`` for a rotation. Relative to the subtree, so a light link is never taken for a
+    massless one."""
     L = length_scale(model) if L is None else L
+    masses = [float(np.linalg.eigvalsh(link_inertia(model, k, added)[:3, :3])[-1]) if k else 0.0
+              for k in range(model.njoints)]
     floors = np.zeros(model.nv)
     for j in range(1, model.njoints):
         joint = model.joints[j]
-        moved = sum(float(model.inertias[k].mass) for k in model.subtrees[j])
+        moved = sum(masses[k] for k in model.subtrees[j])
         floors[joint.idx_v:joint.idx_v + joint.nv] = 64 * np.finfo(float).eps * moved
     return floors * np.where(angular_dofs(model), L * L, 1.0)
 

@@ -28,12 +28,12 @@ from typing import Any
 import numpy as np
 
 from ..formulations.base import Formulation
-from ..structure import diagonal_floors
 from .growth import growth as growth_along
 from .protocol import OUTPUT_FAILURES, finite
 from .rank_loss import RankLoss, rank_loss
 from .sampling import SearchBox, latin_hypercube
 from .search import Extreme, gradient_search, line_search
+from .space import SearchSpace
 from .spectrum import extremes, sample_extremes, stack_extremes
 from .tolerances import SHARED_SPECTRUM_TOL, SINGULAR_TOL
 from .why import pose_dependence, reason_for
@@ -101,33 +101,39 @@ def boundedness(f, run) -> Boundedness:
 
 
 def shared_search(rep, robot, box: SearchBox, rng: np.random.Generator, samples: int, refine: bool) -> Boundedness:
-    """The search of the M that body, pinocchio, newton-euler and mixed share (Pinocchio's)."""
+    """The search of the M that body, pinocchio, newton-euler and mixed share (Pinocchio's, with
+    the fluid's added mass; with mimic joints ``G^T M G``: ``space.py``). It moves through
+    Pinocchio configurations; the extremes are reported in ``rep``'s coordinates."""
     structure = rank_loss(robot)
-    floors = diagonal_floors(robot.model, box.length)
-    qs = box.configurations(latin_hypercube(rng, max(samples, 2), robot.nv))
-    lams = stack_extremes(np.array([rep.inertia(q) for q in qs]), floors)
+    space = SearchSpace(rep, robot, box)
+    floors = space.floors
+    q_pins = box.configurations(latin_hypercube(rng, max(samples, 2), box.model.nv))
+    lams = stack_extremes(np.array([space.inertia(q) for q in q_pins]), floors)
     unbounded = rep.unbounded_coordinates()
-    free = np.ones(robot.nv, dtype=bool)
+    free = np.ones(rep.nv, dtype=bool)
     if box.free_flyer_root:
         free[:6] = False                          # body-frame velocities: M does not see the vehicle pose
     free[list(unbounded)] = False
+    free[list(rep.rigid_translation_coordinates())] = False     # nor a fixed base's root slides
     if refine and free.any():
-        d1, d2 = gradient_search(rep.inertia, robot.model, box, free, qs, lams[:, :2], STARTS)
+        d1, d2 = gradient_search(space, free, q_pins, lams[:, :2], STARTS)
     else:
         i, j = int(np.argmin(lams[:, 0])), int(np.argmax(lams[:, 1]))
-        d1 = Extreme(float(lams[i, 0]), qs[i], f"{len(qs)} stratified samples")
-        d2 = Extreme(float(lams[j, 1]), qs[j], f"{len(qs)} stratified samples")
-    scaled = [float(np.min(lams[:, 2])), extremes(rep.inertia(d1.q), floors)[2]]
+        d1 = Extreme(float(lams[i, 0]), q_pins[i], f"{len(q_pins)} stratified samples")
+        d2 = Extreme(float(lams[j, 1]), q_pins[j], f"{len(q_pins)} stratified samples")
+    scaled = [float(np.min(lams[:, 2])), extremes(space.inertia(d1.q), floors)[2]]
     for g in structure.found:                     # the configurations where a joint group loses rank
-        lo, _, sc = extremes(rep.inertia(np.asarray(g.q)), floors)
+        lo, _, sc = extremes(space.inertia(np.asarray(g.q)), floors)
         scaled.append(sc)
         if lo < d1.value:
             d1 = Extreme(lo, np.asarray(g.q), "the rank-loss search of the joint groups (structure)")
+    d1.q, d2.q = space.to_rep(np.asarray(d1.q)), space.to_rep(np.asarray(d2.q))
     pose = pose_dependence(rep, robot, rng)
-    grown = growth_along(rep, qs[0], unbounded, box.length, lambda q: extremes(rep.inertia(q), floors),
-                         _room(robot.model, qs[0], unbounded))
+    q0 = space.to_rep(q_pins[0])
+    grown = growth_along(rep, q0, unbounded, box.length, lambda q: extremes(rep.inertia(q), floors),
+                         _room(robot.model, q_pins[0], {int(space.keep_v[k]): k for k in unbounded}))
     d1, d2 = _extend_by_growth(d1, d2, grown)
-    return _verdict(rep, robot, d1, d2, min(scaled), structure, pose, grown, None, samples=len(qs))
+    return _verdict(rep, robot, d1, d2, min(scaled), structure, pose, grown, None, samples=len(q_pins))
 
 
 def own_search(f, run) -> Boundedness:
@@ -195,7 +201,7 @@ def _verdict(f, robot, d1: Extreme, d2: Extreme, d1_scaled: float, structure: Ra
         argument = "singular"
     elif grows:
         argument = "unbounded"
-    elif not own and structure is not None and structure.all_links_positive_definite:
+    elif not own and structure is not None and structure.proved:
         argument = "proof"
     else:
         argument = "search"
@@ -216,15 +222,16 @@ def _extend_by_growth(d1: Extreme, d2: Extreme, grown: dict[str, Any]) -> tuple[
     return d1, d2
 
 
-def _room(model, q_pin: np.ndarray, unbounded: dict[int, str]) -> dict[int, tuple[float, float]]:
-    """How far each unbounded joint coordinate may move down and up inside its limits."""
+def _room(model, q_pin: np.ndarray, unbounded: dict[int, int]) -> dict[int, tuple[float, float]]:
+    """How far each unbounded joint coordinate may move down and up inside its limits
+    (``unbounded``: Pinocchio velocity index -> the formulation's; keyed by the latter)."""
     room = {}
-    for k in unbounded:
+    for k, own in unbounded.items():
         for j in range(2, model.njoints):
             joint = model.joints[j]
             if joint.idx_v == k and joint.nq == 1:
                 x = q_pin[joint.idx_q]
-                room[k] = (x - model.lowerPositionLimit[joint.idx_q], model.upperPositionLimit[joint.idx_q] - x)
+                room[own] = (x - model.lowerPositionLimit[joint.idx_q], model.upperPositionLimit[joint.idx_q] - x)
     return room
 
 
@@ -275,7 +282,7 @@ def _verify_shared(f, rep, states) -> dict[str, Any]:
     worst = 0.0
     for q, _ in states:
         q_pin = f.to_pinocchio(q, np.zeros(f.nv))[0]
-        a, b = np.linalg.eigvalsh(f.inertia(q)), np.linalg.eigvalsh(rep.inertia(q_pin))
+        a, b = np.linalg.eigvalsh(f.inertia(q)), np.linalg.eigvalsh(rep.inertia(rep.from_pinocchio(q_pin, None)[0]))
         worst = max(worst, float(np.max(np.abs(a - b)) / np.max(np.abs(b))))
     return {"states": len(states), "max_rel_difference": worst, "tolerance": SHARED_SPECTRUM_TOL,
             "holds": worst <= SHARED_SPECTRUM_TOL}

@@ -1,8 +1,11 @@
-"""Consistency: ``M a + C v`` against Pinocchio's RNEA, mapped into the formulation's
-coordinates (the check that catches a wrong C whose skew test passes), judged per equation.
+"""Consistency: ``M a + C v`` against Pinocchio's RNEA (with the fluid's added-mass wrenches when
+the robot has them, ``dynamics/reference.py``), mapped into the formulation's coordinates (the
+check that catches a wrong C whose skew test passes), judged per equation.
 
-The reference is ``tau = T^T rnea(q_pin, T v, T a + Tdot v)`` with gravity off. Each
-equation k is judged against its own terms,
+The reference is ``tau = T^T rnea(q_pin, T v, T a + Tdot v, fext)`` with gravity off and
+``fext`` Kirchhoff's added-mass wrench of each link in a fluid (damping, buoyancy and current
+off: ``M`` and ``C`` hold the added mass, ``dissipativity.py`` and ``restoring.py`` judge the
+rest). Each equation k is judged against its own terms,
 
     e_k = |M a + C v - tau|_k / (sum_j |M_kj a_j| + sum_j |C_kj v_j| + |tau_k|),
 
@@ -17,8 +20,8 @@ from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
-import pinocchio as pin
 
+from ..dynamics import Reference
 from ..formulations.base import Formulation
 from .protocol import OUTPUT_FAILURES, finite
 from .report import state_record
@@ -49,10 +52,8 @@ def per_equation(residual: np.ndarray, terms: np.ndarray) -> np.ndarray:
 
 
 def consistency(f, run) -> Consistency:
-    """Per-equation ``|M a + C v - tau_ref|`` with ``tau_ref = T^T rnea(q_pin, T v, T a + Tdot v)``."""
-    model = run.robot.model.copy()
-    model.gravity.setZero()
-    data = model.createData()
+    """Per-equation ``|M a + C v - tau_ref|`` with ``tau_ref = T^T rnea(q_pin, T v, T a + Tdot v, fext)``."""
+    reference = Reference(run.robot.environment)
     analytic = isinstance(f, Formulation)
     tol = CONSISTENCY_TOL if analytic else CONSISTENCY_TOL_FD
     method = ("per equation; analytic T, Tdot" if analytic else
@@ -69,7 +70,7 @@ def consistency(f, run) -> Consistency:
                 ahead = finite(f.velocity_transform(f.integrate(q, v, h)), f"{f.name}: velocity_transform")
                 behind = finite(f.velocity_transform(f.integrate(q, v, -h)), f"{f.name}: velocity_transform")
                 Tdot_v = (ahead - behind) @ v / (2 * h)
-            tau = T.T @ pin.rnea(model, data, q_pin, v_pin, T @ a + Tdot_v)
+            tau = T.T @ reference.torque(q_pin, v_pin, T @ a + Tdot_v)
             M = finite(f.inertia(q), f"{f.name}: inertia")
             C = finite(f.coriolis(q, v), f"{f.name}: coriolis")
         except OUTPUT_FAILURES as exc:

@@ -45,7 +45,8 @@ def structural_reasons(f: Formulation, robot: Robot) -> list[str]:
         found = rank_loss(robot).found
         if found:
             why.append("M loses rank inside the joint limits: " + "; ".join(g.describe() for g in found))
-    inner = [name for name in f.unbounded_coordinates().values() if not name.startswith("vehicle ")]
+    rigid = f.rigid_translation_coordinates()      # the vehicle's x, y, z; a fixed base's root slides
+    inner = [name for k, name in f.unbounded_coordinates().items() if k not in rigid]
     if inner:
         why.append(f"M grows with the unbounded {', '.join(inner)}: no uniform bound")
     return why

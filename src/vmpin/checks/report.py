@@ -103,8 +103,10 @@ class Report:
     def _dict(self) -> dict[str, Any]:
         r = self.robot
         return {"model": {"name": r.name, "source": r.source, "nq": r.nq, "nv": r.nv, "links": r.links,
-                          "mass": r.mass, "massless_joints": list(getattr(r, "massless_joints", [])),
-                          "locked_joints": list(getattr(r, "locked_joints", []))},
+                          "mass": r.mass, "notes": list(getattr(r, "notes", ())),
+                          "massless_joints": list(getattr(r, "massless_joints", [])),
+                          "locked_joints": list(getattr(r, "locked_joints", [])),
+                          "hydrodynamics": r.hydrodynamics.describe() if r.hydrodynamics is not None else None},
                 "seed": self.seed, "samples": self.samples, "ok": self.ok,
                 "how": HOW,
                 "formulations": {name: fr.to_dict() for name, fr in self.formulations.items()}}

@@ -18,12 +18,15 @@ import numpy as np
 from ..errors import InvalidFormulation, UnknownFormulation
 from ..formulations.base import Formulation
 from ..loading import load
+from ..options import positive_int, seed as valid_seed
 from ..robot import Robot
 from .boundedness import boundedness
 from .consistency import consistency
+from .dissipativity import dissipativity
 from .prediction import expected_for
 from .protocol import adapt
 from .report import FormulationReport, Report
+from .restoring import restoring
 from .sampling import SearchBox, sample_states
 from .skew import skew
 
@@ -61,17 +64,18 @@ CHECKS: dict[str, Callable[[Any, Run], Any]] = {
     "consistency": lambda f, run: consistency(f, run),
     "skew": lambda f, run: skew(f, run),
     "bounded": lambda f, run: boundedness(f, run),
+    "dissipative": lambda f, run: dissipativity(f, run.robot, run.states),
+    "restoring": lambda f, run: restoring(f, run.robot, run.generator(3)),
 }
 
 
 def check(robot: Robot | str, formulations: Iterable[str | Any] | None = None, *, samples: int = DEFAULT_SAMPLES,
           seed: int = 0, refine: bool = True, progress: Callable[[str, int, int], None] | None = None) -> Report:
     """Check ``formulations`` (names, formulation objects, or :class:`UserFormulation`) of ``robot``."""
+    samples, seed = positive_int(samples, "samples"), valid_seed(seed)
     robot = load(robot)
-    if isinstance(samples, bool) or not isinstance(samples, (int, np.integer)) or samples < 1:
-        raise InvalidFormulation(f"samples must be a positive integer, got {samples!r}")
     chosen = _resolve(robot, formulations)
-    box = SearchBox.of(robot.model)
+    box = SearchBox.for_robot(robot)
     shared: dict[str, Any] = {}
     results: dict[str, FormulationReport] = {}
     for index, f in enumerate(chosen):

@@ -7,6 +7,9 @@ interval of width ``2 * range / N`` of every coordinate holds a sample, whatever
 seed. Ranges are the joint limits (:class:`SearchBox`); the vehicle's position is drawn
 in a box of half-width ``2 L`` (L the robot's length, ``structure.length_scale``) and
 its orientation uniformly on SO(3) (Shoemake's map of three stratified uniforms).
+With mimic joints (``vmpin/mimic.py``) every configuration keeps their constraints: the
+mimic joint's coordinate follows the one it mimics, whose range is narrowed so that both
+stay inside their limits (:meth:`SearchBox.of`).
 
 Velocities and accelerations are physical: for every other state drawn in the
 Jacobi-scaled coordinates of the physical M (``T^T M_pin T`` in the formulation's
@@ -27,7 +30,7 @@ import pinocchio as pin
 
 from ..formulations.base import limitless, pinocchio_unbounded_coordinates
 from ..state import has_free_flyer_root
-from ..structure import angular_dofs, length_scale
+from ..structure import angular_dofs, length_scale, pinocchio_inertia
 
 
 def latin_hypercube(rng: np.random.Generator, n: int, dims: int) -> np.ndarray:
@@ -58,9 +61,12 @@ class SearchBox:
     iq: np.ndarray                      #: (nv,) its q index there, else -1
     free_flyer_root: bool
     angular: np.ndarray = field(repr=False, default=None)  # type: ignore[assignment]
+    reduction: Any = None               #: the mimic joints' ``Reduction`` (``mimic.py``), or None
 
     @classmethod
-    def of(cls, model: pin.Model) -> "SearchBox":
+    def of(cls, model: pin.Model, reduction: Any = None) -> "SearchBox":
+        """The box of ``model``; with ``reduction`` (``robot.mimic.reduction()``) its
+        configurations keep the mimic constraints."""
         L = length_scale(model)
         unbounded = pinocchio_unbounded_coordinates(model, L)
         lo, hi = np.full(model.nv, -np.pi), np.full(model.nv, np.pi)
@@ -79,7 +85,34 @@ class SearchBox:
             lo[k], hi[k] = _window(model, k, L)
         box = cls(model, L, lo, hi, unbounded, limited, iq, has_free_flyer_root(model))
         box.angular = angular_dofs(model)
+        if reduction is not None and len(reduction.pairs_v):
+            box.reduction = reduction
+            box._couple_limits()
         return box
+
+    @classmethod
+    def for_robot(cls, robot: Any) -> "SearchBox":
+        """The box of ``robot.model`` keeping ``robot.mimic``'s constraints."""
+        mimic = getattr(robot, "mimic", None)
+        return cls.of(robot.model, mimic.reduction() if mimic is not None else None)
+
+    def _couple_limits(self) -> None:
+        """Narrow each mimicked joint's range to where ``k q_a + c`` keeps the mimic joint in its
+        limits (left as it is when the two ranges do not meet: the model cannot keep both)."""
+        red = self.reduction
+        for (m, a), (_, a_q), k, c in zip(red.pairs_v, red.pairs_q, red.multiplier, red.offset):
+            if not self.limited[m]:
+                continue
+            ends = sorted(((self.lo[m] - c) / k, (self.hi[m] - c) / k))
+            lo, hi = max(self.lo[a], ends[0]), min(self.hi[a], ends[1])
+            if lo < hi:
+                self.lo[a], self.hi[a] = lo, hi
+                self.limited[a], self.iq[a] = True, a_q
+
+    def constrained(self, q: np.ndarray) -> np.ndarray:
+        """``q`` with every mimic joint's coordinate set from the joint it mimics."""
+        red = self.reduction
+        return q if red is None else red.expand_q(red.reduce_q(q))
 
     def configurations(self, u: np.ndarray) -> list[np.ndarray]:
         """Pinocchio configurations of points ``u`` in [0, 1)^nv of the box (for a free-flyer
@@ -95,7 +128,7 @@ class SearchBox:
             if self.free_flyer_root:
                 q[:3] = row[:3]
                 q[3:7] = shoemake(urow[3:6])
-            out.append(q)
+            out.append(self.constrained(q))
         return out
 
     def clip(self, q: np.ndarray) -> np.ndarray:
@@ -103,7 +136,7 @@ class SearchBox:
         idx = self.iq[self.limited]
         q = q.copy()
         q[idx] = np.clip(q[idx], self.lo[self.limited], self.hi[self.limited])
-        return q
+        return self.constrained(q)
 
     def speed(self, v_pin: np.ndarray) -> float:
         """How fast a Pinocchio velocity moves the configuration: rad/s for angles, L/s for positions."""
@@ -159,20 +192,21 @@ def sample_states(f, robot, box: SearchBox, n: int, rng: np.random.Generator) \
     and accelerations are physical (:func:`physical_rates`)."""
     stratified = _stratifies(f, robot, box, rng)
     if stratified:
-        q_pins = box.configurations(latin_hypercube(rng, n, robot.nv))
+        q_pins = box.configurations(latin_hypercube(rng, n, box.model.nv))
         qs = [f.from_pinocchio(q, None)[0] for q in q_pins]
-        how = "Latin hypercube over the joint limits (Pinocchio coordinates), vehicle pose uniform"
+        how = "Latin hypercube over the joint limits (Pinocchio coordinates)" + \
+            (", vehicle pose uniform" if box.free_flyer_root else "")
     else:
         qs = [f.random_state(rng)[0] for _ in range(n)]
         how = "the formulation's own random_state (not stratified)"
-    data = robot.model.createData()
+    inertia = pinocchio_inertia(robot)
     states, accelerations = [], []
     for i, q in enumerate(qs):
         z, w = rng.normal(size=f.nv), rng.normal(size=f.nv)
         try:
             T = np.asarray(f.velocity_transform(q), dtype=float)
             q_pin = f.to_pinocchio(q, np.zeros(f.nv))[0]
-            M_phys = T.T @ pin.crba(robot.model, data, q_pin) @ T
+            M_phys = T.T @ inertia(q_pin) @ T
             if not np.all(np.isfinite(M_phys)):
                 raise ValueError
             jacobi = i % 2 == 0                       # every other state: equal energies, then equal speeds
@@ -190,7 +224,7 @@ def _stratifies(f, robot, box: SearchBox, rng: np.random.Generator) -> bool:
     if getattr(f, "_random_state", None) is not None:
         return False
     probe = np.random.default_rng(rng.integers(2**32))
-    for q_pin in box.configurations(probe.random((3, robot.nv))):
+    for q_pin in box.configurations(probe.random((3, box.model.nv))):
         try:
             back = f.to_pinocchio(f.from_pinocchio(q_pin, None)[0], np.zeros(f.nv))[0]
             if np.linalg.norm(pin.difference(robot.model, q_pin, np.asarray(back, dtype=float))) > 1e-8:

@@ -3,13 +3,12 @@
 A search can only find configurations, so d1 is an estimate *from above* of the
 infimum and d2 one *from below* of the supremum; the report says how each was found.
 
-- :func:`gradient_search` (Pinocchio's coordinates, the M that body, pinocchio,
-  newton-euler and mixed share): from the ``starts`` best sampled configurations,
-  projected steepest descent of sigma_min (ascent of sigma_max) with the exact
-  gradient ``d lambda / d q_k = u^T (dM/dq_k) u``: one ``pin.computeRNEADerivatives``
-  with ``v = 0``, ``a = u`` and gravity off gives ``d(M u)/dq`` (finite differences on
-  the manifold for joints whose motion subspace is not constant, Pinocchio #2053).
-  Every step is projected onto the joint limits.
+- :func:`gradient_search` (Pinocchio's coordinates, mimic joints reduced: ``space.py``; the
+  M that body, pinocchio, newton-euler and mixed share): from the ``starts`` best sampled
+  configurations, projected quasi-Newton descent of sigma_min (ascent of sigma_max) with the
+  gradient ``d lambda / d q_k = u^T (dM/dq_k) u`` (``SearchSpace.gradient``: RNEA
+  derivatives, the fluid's added mass by differences). Every step is projected onto the
+  joint limits.
 - :func:`line_search` (any formulation, its own coordinates): coordinate-wise grid and
   golden-section line searches from the extreme samples; a point whose Pinocchio
   configuration breaks a joint limit is not admissible.
@@ -21,18 +20,12 @@ from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
-import pinocchio as pin
 
 from .minimize import golden_line
-from .sampling import SearchBox
-from .spectrum import max_eigenpair, min_eigenpair
+from .space import SearchSpace
 
-#: Joints whose motion subspace varies with q: Pinocchio's RNEA derivatives are wrong for
-#: them (issue #2053), so the gradient falls back to finite differences.
-_VARYING_SUBSPACE = ("JointModelComposite", "JointModelSphericalZYX", "JointModelMimic")
 MAX_STEPS = 200                 #: accepted steps per descent, at most
 STALL_STEPS, STALL_GAIN = 20, 1e-10  #: a descent that gains less than 1e-10 in 20 steps has converged
-FD_GRADIENT_STEP = 1e-6
 LINE_POINTS, LINE_ITERATIONS = 17, 30    #: a line search: grid, then golden section to ~1e-6 of the bracket
 SCOUTS = 32                     #: short descents from this many of the best samples ...
 SCOUT_STEPS = 8                 #: ... of this many steps each
@@ -50,86 +43,64 @@ class Extreme:
 
 
 class GradientSearch:
-    """Projected gradient descent of sigma_min / ascent of sigma_max of Pinocchio's M."""
+    """Projected gradient descent of sigma_min / ascent of sigma_max of the shared M, in a
+    :class:`~vmpin.checks.space.SearchSpace` (Pinocchio's coordinates, mimic joints reduced)."""
 
-    def __init__(self, inertia, model: pin.Model, box: SearchBox, free: np.ndarray) -> None:
-        self.inertia = inertia                      # q -> M (the representative formulation's)
-        self.model = model.copy()
-        self.model.gravity.setZero()
-        self.data = self.model.createData()
-        self.box = box
+    def __init__(self, space: SearchSpace, free: np.ndarray) -> None:
+        self.space = space
         self.free = free                            # (nv,) bool: coordinates the search moves
-        self.exact = not any(model.joints[j].shortname().startswith(_VARYING_SUBSPACE)
-                             for j in range(1, model.njoints))
-        self.evaluations = 0
+        self.exact = space.exact
 
-    def _value(self, q: np.ndarray, sign: float) -> tuple[float, np.ndarray]:
-        """The extreme eigenvalue at q and its eigenvector."""
-        self.evaluations += 1
-        return (min_eigenpair if sign > 0 else max_eigenpair)(self.inertia(q))
-
-    def _eigenvalue(self, q: np.ndarray, sign: float) -> float:
-        """The extreme eigenvalue alone (a trial point of a line search)."""
-        self.evaluations += 1
-        w = np.linalg.eigvalsh(self.inertia(q))
-        return float(w[0] if sign > 0 else w[-1])
+    @property
+    def evaluations(self) -> int:
+        return self.space.evaluations
 
     def gradient(self, q: np.ndarray, u: np.ndarray, sign: float) -> np.ndarray:
         """``d lambda / d q`` (tangent coordinates) of the eigenvalue whose eigenvector is ``u``."""
-        if self.exact:
-            pin.computeRNEADerivatives(self.model, self.data, q, np.zeros(self.model.nv), u)
-            g = u @ self.data.dtau_dq
-        else:
-            g = np.zeros(self.model.nv)
-            for k in np.flatnonzero(self.free):
-                e = np.zeros(self.model.nv)
-                e[k] = FD_GRADIENT_STEP
-                up = self._eigenvalue(pin.integrate(self.model, q, e), sign)
-                down = self._eigenvalue(pin.integrate(self.model, q, -e), sign)
-                g[k] = (up - down) / (2 * FD_GRADIENT_STEP)
-        return np.where(self.free, g, 0.0)
+        return self.space.gradient(q, u, sign, self.free)
 
     def run(self, q0: np.ndarray, sign: float, max_steps: int = MAX_STEPS) -> tuple[float, np.ndarray, int]:
         """Minimize ``sign * lambda`` from ``q0`` (sign +1: lambda_min, -1: lambda_max) by
         projected quasi-Newton steps (BFGS on the free coordinates, steepest descent when
         that is no descent direction), each step clipped to the joint limits.
         Returns (lambda, q, accepted steps)."""
-        q = self.box.clip(q0)
-        lam, u = self._value(q, sign)
+        space, n = self.space, self.space.nv
+        q = space.clip(q0)
+        lam, u = space.eigenpair(q, sign)
         g = sign * self.gradient(q, u, sign)
-        H = np.eye(self.model.nv)
+        H = np.eye(n)
         steps, active, history = 0, None, [lam]
         while steps < max_steps:
-            moving = self.free & ~self._blocked(q, -g)
+            moving = self.free & ~space.blocked(q, -g)
             if active is None or np.any(moving != active):
-                H, active = np.eye(self.model.nv), moving      # a new active set: restart the curvature
+                H, active = np.eye(n), moving                  # a new active set: restart the curvature
             idx = np.flatnonzero(moving)
-            d = np.zeros(self.model.nv)
+            d = np.zeros(n)
             d[idx] = -(H[np.ix_(idx, idx)] @ g[idx])
             if not g @ d < 0:
                 d = np.where(moving, -g, 0.0)
-                H = np.eye(self.model.nv)
+                H = np.eye(n)
             if not g @ d < 0:
                 break                                   # no descent direction left: a (local) optimum
             scale = np.abs(d).max()
             t = min(1.0, 0.5 / scale)                   # at most half a radian per coordinate
             accepted = False
             while t * scale > 1e-10:
-                trial = self.box.clip(pin.integrate(self.model, q, t * d))
-                lam_t = self._eigenvalue(trial, sign)
+                trial = space.clip(space.integrate(q, t * d))
+                lam_t = space.eigenvalue(trial, sign)
                 if sign * lam_t < sign * lam + 1e-4 * t * (g @ d):
                     accepted = True
-                    lam_t, u_t = self._value(trial, sign)
+                    lam_t, u_t = space.eigenpair(trial, sign)
                     break
                 t /= 2
             if not accepted:
                 break
             g_t = sign * self.gradient(trial, u_t, sign)
-            s_k = pin.difference(self.model, q, trial)
+            s_k = space.difference(q, trial)
             y_k = g_t - g
             if s_k @ y_k > 1e-12 * np.linalg.norm(s_k) * np.linalg.norm(y_k):
                 rho = 1.0 / (s_k @ y_k)
-                V = np.eye(len(s_k)) - rho * np.outer(s_k, y_k)
+                V = np.eye(n) - rho * np.outer(s_k, y_k)
                 H = V @ H @ V.T + rho * np.outer(s_k, s_k)
             q, lam, u, g = trial, lam_t, u_t, g_t
             steps += 1
@@ -138,24 +109,16 @@ class GradientSearch:
                 break                                   # stalled: less than STALL_GAIN in STALL_STEPS steps
         return lam, q, steps
 
-    def _blocked(self, q: np.ndarray, d: np.ndarray) -> np.ndarray:
-        """Limited coordinates at a limit with ``d`` pointing out of the box."""
-        x = self._coordinate(q)
-        return self.box.limited & (((x <= self.box.lo + 1e-12) & (d < 0)) | ((x >= self.box.hi - 1e-12) & (d > 0)))
 
-    def _coordinate(self, q: np.ndarray) -> np.ndarray:
-        """The limited joints' positions as a (nv,) vector (others 0), to compare with the box."""
-        out = np.zeros(self.model.nv)
-        out[self.box.limited] = q[self.box.iq[self.box.limited]]
-        return out
-
-
-def gradient_search(inertia, model: pin.Model, box: SearchBox, free: np.ndarray, qs: list[np.ndarray],
-                    lams: np.ndarray, starts: int) -> tuple[Extreme, Extreme]:
-    """d1 and d2 from the sampled ``lams`` (n, 2) at ``qs``, then descents in two rounds: a
-    short one (``SCOUT_STEPS``) from the ``SCOUTS`` best samples, then to convergence from the
-    ``starts`` best of those (a sample's value alone picks the basin badly)."""
-    search = GradientSearch(inertia, model, box, free)
+def gradient_search(space: SearchSpace, free: np.ndarray, qs: list[np.ndarray], lams: np.ndarray,
+                    starts: int) -> tuple[Extreme, Extreme]:
+    """d1 and d2 from the sampled ``lams`` (n, 2) at the Pinocchio configurations ``qs``, then
+    descents in two rounds: a short one (``SCOUT_STEPS``) from the ``SCOUTS`` best samples,
+    then to convergence from the ``starts`` best of those (a sample's value alone picks the
+    basin badly). The extremes' ``q`` are Pinocchio configurations."""
+    search = GradientSearch(space, free)
+    gradient = ("exact (RNEA derivatives" + (", the added mass by central differences)" if space.fluid else ")")
+                if search.exact else "finite differences")
     results = []
     for column, sign in ((0, 1.0), (1, -1.0)):
         order = np.argsort(sign * lams[:, column])[:max(SCOUTS, starts)]
@@ -174,8 +137,7 @@ def gradient_search(inertia, model: pin.Model, box: SearchBox, free: np.ndarray,
                f"{len(finalists)} best of those ({sum(steps)} accepted steps)")
         results.append(Extreme(abs(float(best)), np.asarray(best_q), how, search.evaluations,
                                {"samples": len(qs), "scouts": len(order), "finalists": len(finalists),
-                                "steps": int(sum(steps)),
-                                "gradient": "exact (RNEA derivatives)" if search.exact else "finite differences"}))
+                                "steps": int(sum(steps)), "gradient": gradient}))
     return results[0], results[1]
 
 

@@ -34,6 +34,14 @@ FD_NOISE = 1e4 * 2.220446049250313e-16
 #: Two formulations that declare the same singular values (``shares_inertia_with``) must
 #: agree to this, relative to sigma_max, at the states where that is verified.
 SHARED_SPECTRUM_TOL = 1e-9
+#: Dissipativity: ``v_r^T D v_r`` below ``-DISSIPATION_TOL`` times the gross power
+#: ``sum_k |v_r,k (D v_r)_k|`` is energy created (the rest is round-off of a few 6 x 6 products).
+DISSIPATION_TOL = 1e-10
+#: Restoring: ``|g_k - dU/dq_k|`` over the gross ``sum_i |w_i dz_i/dq_k|`` (central differences of
+#: step ``FD_STEP``: truncation ~1e-10, round-off of heights ~1e-10).
+RESTORING_TOL = 1e-6
+#: States of the restoring check (each costs 2 nv potential evaluations).
+RESTORING_STATES = 8
 
-__all__ = ["CONSISTENCY_TOL", "CONSISTENCY_TOL_FD", "FD_NOISE", "FD_STEP", "GROWTH_EXPONENT", "LIMITLESS_RANGE",
-           "SHARED_SPECTRUM_TOL", "SINGULAR_TOL", "SKEW_TOL"]
+__all__ = ["CONSISTENCY_TOL", "CONSISTENCY_TOL_FD", "DISSIPATION_TOL", "FD_NOISE", "FD_STEP", "GROWTH_EXPONENT",
+           "LIMITLESS_RANGE", "RESTORING_STATES", "RESTORING_TOL", "SHARED_SPECTRUM_TOL", "SINGULAR_TOL", "SKEW_TOL"]

@@ -75,15 +75,52 @@ def _links_words(structure) -> str:
     return f"the links of joints {', '.join(parts)}{more} are not positive definite"
 
 
+def _proof_words(f, robot, structure, L: float) -> str:
+    env = getattr(robot, "environment", None)
+    fluid = env is not None and env.has_added_mass
+    inertia = "generalized inertia I_i + A_i (the fluid's added mass A_i included)" if fluid else "spatial inertia"
+    if structure.all_links_positive_definite:
+        test = ("its translational block and its rotational block about the centre" if fluid else
+                "m_i > 0, rotational inertia eigenvalues")
+        links = (f"every link's {inertia} is positive definite ({test} > {SINGULAR_TOL:g} m_i L^2, L = {L:.3g})")
+    else:
+        links = (f"{_links_words(structure)} ({inertia}), but none of their joint groups can lose rank: "
+                 + "; ".join(g.describe() for g in structure.groups))
+    rigid = f.rigid_translation_coordinates()
+    unbounded = f.unbounded_coordinates()
+    inner = [name for k, name in unbounded.items() if k not in rigid]
+    slides = [_coordinate_label(robot, f, k, unbounded) for k in sorted(rigid) if k >= (6 if robot.has_free_flyer else 0)]
+    independent = (["the vehicle pose"] if robot.has_free_flyer else []) + \
+        ([f"the root slides {', '.join(slides)}"] if slides else [])
+    where = (f"M does not depend on {' or '.join(independent)} (body-frame velocities) and depends continuously on "
+             "the other coordinates, angles or limited joints (compact)" if independent else
+             "M depends continuously on the joint coordinates, angles or limited joints (compact)")
+    if inner:
+        where += (f"; along the unbounded {', '.join(inner)} M is a polynomial of degree <= 2 (a translation), "
+                  "found constant by the walk")
+    return (f"proof: {links}, so M(q) is positive definite at every q; {where}: inf sigma_min > 0 and "
+            "sup sigma_max < inf by continuity")
+
+
+def _coordinate_label(robot, f, k: int, unbounded: dict[int, str]) -> str:
+    """A velocity coordinate's name: the unbounded name, else its Pinocchio joint's (``f``'s
+    coordinates end with Pinocchio's joints)."""
+    if k in unbounded:
+        return unbounded[k]
+    model, red = robot.model, getattr(f, "reduction", None)          # MimicReduced: its kept columns
+    full = int(red.keep_v[k]) if red is not None else k + (model.nv - f.nv)
+    for j in range(1, model.njoints):
+        if model.joints[j].idx_v <= full < model.joints[j].idx_v + model.joints[j].nv:
+            return f"'{model.names[j]}'"
+    return f"coordinate {k}"
+
+
 def reason_for(argument: str, f, robot, d1, d2, d1_scaled: float, structure, pose, grown, grows, singular,
                samples: int, own: bool) -> str:
     parts = [p for p in (_pose_words(pose), _growth_words(grown, grows)) if p]
     L = structure.length if structure is not None else None
     if argument == "proof":
-        parts.insert(0, f"proof: every link's spatial inertia is positive definite (m_i > 0, rotational inertia "
-                        f"eigenvalues > {SINGULAR_TOL:g} m_i L^2, L = {L:.3g}), so M(q) is positive definite at every "
-                        "q; M depends only on the joint coordinates (body-frame velocities), which are angles or "
-                        "limited joints (compact): inf sigma_min > 0 and sup sigma_max < inf by continuity")
+        parts.insert(0, _proof_words(f, robot, structure, L))
     elif argument == "search" and not own and structure is not None:
         groups = "; ".join(g.describe() for g in structure.groups)
         parts.insert(0, f"{_links_words(structure)}: M is positive definite wherever none of their joint groups "

@@ -9,6 +9,7 @@ import sys
 from ..checks import DEFAULT_SAMPLES, check
 from ..loading import load
 from . import ExitCode
+from .arguments import plot_file, seed
 from .progress import progress_printer
 
 
@@ -22,15 +23,22 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--plot", metavar="FILE.png", help="sigma(M) against pitch and skew residuals")
     parser.add_argument("--progress", action="store_true", help="progress on stderr even when not a terminal")
     parser.add_argument("--no-refine", action="store_true", help="sampling only, no line searches for d1/d2")
+    parser.add_argument("--root", choices=("free-flyer", "fixed"), default="free-flyer",
+                        help="free-flyer (default): joint 1 is the vehicle; fixed: the model's own root")
     parser.add_argument("--massless", choices=("warn", "error", "lock"), default="warn",
                         help="joints with no inertia behind them (singular M): warn (default), error, "
                              "or lock them")
+    parser.add_argument("--no-hydrodynamics", action="store_true",
+                        help="ignore the file's hydrodynamic parameters (a rigid body in vacuum)")
 
 
 def run(args: argparse.Namespace) -> int:
     if args.samples < 1:
         raise_bad(f"--samples must be positive, got {args.samples}")
-    robot = load(args.model, massless=args.massless)
+    seed(args.seed)
+    plot_file(args.plot)                     # before the run, not after it
+    robot = load(args.model, root=args.root, massless=args.massless,
+                 hydrodynamics=not args.no_hydrodynamics)
     show = args.progress or sys.stderr.isatty()
     report = check(robot, args.formulation, samples=args.samples, seed=args.seed, refine=not args.no_refine,
                    progress=progress_printer("check " + robot.name) if show else None)
@@ -47,6 +55,6 @@ def run(args: argparse.Namespace) -> int:
 
 
 def raise_bad(message: str) -> None:
-    from ..errors import VmpinError
+    from ..errors import InvalidOption
 
-    raise VmpinError(message)
+    raise InvalidOption(message)

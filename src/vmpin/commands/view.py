@@ -13,6 +13,7 @@ from types import FrameType
 
 from ..errors import VmpinError
 from . import ExitCode
+from .arguments import output_file, seed
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -21,8 +22,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         help="show sigma_min(M) and cond(M) of this formulation (repeatable; "
                              "default: euler-zyx and body)")
     parser.add_argument("--animate", metavar="pitch-sweep|random|FILE.json",
-                        help="pitch the vehicle through +-pi/2, random states, or a JSON list of "
-                             "Pinocchio q vectors")
+                        help="pitch the vehicle through +-pi/2, random states, or a JSON file: a list of "
+                             "Pinocchio q vectors, or a run written by vmpin simulate --trajectory")
     parser.add_argument("--frames", type=int, metavar="N", help="frames of pitch-sweep or random")
     parser.add_argument("--seed", type=int, default=0,
                         help="seed of --animate random and of the --momenta velocity")
@@ -34,6 +35,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                              "at the sweep's mean rate, joints still)")
     parser.add_argument("--momenta-angular", action="store_true",
                         help="also the angular momenta l_i (cyan; implies --momenta)")
+    parser.add_argument("--no-hydrodynamics", action="store_true",
+                        help="ignore the file's hydrodynamic parameters (no centres of buoyancy drawn)")
     parser.add_argument("--static", metavar="OUT.html",
                         help="write a self-contained page of the scene and animation; without "
                              "--port, exit after writing it")
@@ -43,12 +46,16 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
+    from ..loading import load
     from ..viewer import view
 
     if args.frames is not None and args.frames < 1:
         raise VmpinError(f"--frames must be positive, got {args.frames}")
+    seed(args.seed)
+    output_file(args.static, "--static")
     serve = not args.no_wait and not (args.static and args.port is None)
-    viewer = view(args.model, formulation=args.formulation, animate=args.animate, static=args.static,
+    robot = load(args.model, hydrodynamics=not args.no_hydrodynamics)
+    viewer = view(robot, formulation=args.formulation, animate=args.animate, static=args.static,
                   port=args.port, geometry=args.geometry, frames=args.frames, seed=args.seed,
                   momenta="both" if args.momenta_angular else args.momenta)
     with viewer, (_until_interrupted() if serve else contextlib.nullcontext(threading.Event())) as stopped:
@@ -64,11 +71,21 @@ def run(args: argparse.Namespace) -> int:
                 print(f"wrote {args.static}", flush=True)
             if serve:
                 print(f"meshcat: {viewer.url}  (Ctrl-C to stop)", flush=True)
+            elif not args.static:
+                print(_set_up_only(viewer), flush=True)
         if serve:
             while not stopped.wait(0.5):
                 pass
             print("stopped", file=sys.stderr)
     return ExitCode.OK
+
+
+def _set_up_only(viewer) -> str:
+    """What ``--no-wait`` without ``--static`` did: the scene was built, nothing is left to see."""
+    animation = (f", {viewer.trajectory.name} of {len(viewer.trajectory.qs)} frames" if viewer.trajectory else "")
+    return (f"set up {viewer.robot.name}: {viewer.geometry_kind} ({viewer.geometry_model.ngeoms} geometries), "
+            f"panel {', '.join(viewer.formulations)}{animation}; --no-wait: no server kept and nothing written "
+            "(--static OUT.html writes a page that opens without a server)")
 
 
 @contextlib.contextmanager

@@ -6,7 +6,7 @@ velocities change):
     M' = T^T M T,    C' = T^T (C T + M Tdot),    Mdot' = Tdot^T M T + T^T Mdot T + T^T M Tdot
 
 ``Mdot' - 2C' = T^T (Mdot - 2C) T + (Tdot^T M T - T^T M Tdot)`` stays skew, but
-``M'`` is bounded only if ``T`` is (math.md's table). ``M``, ``C``, ``Mdot`` are the
+``M'`` is bounded only if ``T`` is (``docs/conventions.md``). ``M``, ``C``, ``Mdot`` are the
 paper's W-form ones (:class:`~vmpin.formulations.body.BodyFormulation`); the block
 structure keeps the congruence to a few 6 x 6 products. Subclasses give ``T_b``
 and ``d/dt T_b``.
@@ -55,6 +55,14 @@ class VelocityChange(Formulation):
         Td = np.zeros((self.nv, self.nv))
         Td[:6, :6] = self.base_transform_dot(self.check_q(q), self.check_v(v))
         return Td
+
+    def current_velocity(self, q: np.ndarray) -> np.ndarray:
+        """``[v_current; 0; ...]``: for mixed, inertial and euler-zyx ``T_b [v; 0] = [R^T v; 0]``
+        (their linear rows start with ``R^T``, and ``Ad(g^-1) [v; 0] = [R^T v; 0]``)."""
+        self.check_q(q)
+        out = np.zeros(self.nv)
+        out[:3] = self.robot.environment.current
+        return out
 
     def to_pinocchio(self, q: np.ndarray, v: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         q = self.check_q(q)

@@ -10,7 +10,8 @@ its shaft's and head's nodes the length, so an animation moves all three.
 
 Velocities: the pitch sweep turns the base about its pitch axis (the body y axis, roll =
 yaw = 0) at the sweep's own mean pitch rate (its pitch span over its duration) with the
-joints still; every other state or trajectory uses one seeded random velocity
+joints still; a simulated run (``vmpin simulate --trajectory``) uses its own velocities; every
+other state or trajectory uses one seeded random velocity
 (``normal(0, 1)`` per component, ``numpy.random.default_rng(seed)``) unless one is given.
 """
 
@@ -58,7 +59,8 @@ class Arrows:
 def world_momenta(robot: Robot, q: np.ndarray, v: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Centres of mass ``oMi[i] * c_i``, ``R_i p_i`` and ``R_i l_i`` of links 1..n, each (nlinks, 3)."""
     model = robot.model
-    h = robot.formulation("body").momenta(q, v)
+    body = robot.formulation("body")
+    h = getattr(body, "inner", body).momenta(q, v)        # Pinocchio's (q, v), mimic joints included
     data = model.createData()
     pin.forwardKinematics(model, data, q)
     placements = [data.oMi[i] for i in range(1, model.njoints)]
@@ -74,14 +76,16 @@ def velocities(robot: Robot, trajectory: Trajectory | None, v: np.ndarray | None
     if v is not None:
         v = robot.state_space.check_v(v)
     if trajectory is None:
-        return [v if v is not None else np.random.default_rng(seed).normal(size=robot.nv)]
+        return [v if v is not None else robot.pinocchio_velocity(np.random.default_rng(seed).normal(size=robot.nv))]
+    if v is None and trajectory.vs is not None:         # a simulated run: its own velocities
+        return list(trajectory.vs)
     if v is None and trajectory.name == "pitch-sweep" and robot.has_free_flyer:
         pitches = [base_rpy(q)[1] for q in trajectory.qs]
         seconds = max(sum(trajectory.durations[:-1]) / fps, 1e-9)
-        v = np.zeros(robot.nv)
+        v = np.zeros(robot.model.nv)
         v[4] = (pitches[-1] - pitches[0]) / seconds    # free flyer v = [v_lin, omega] in the base frame
     if v is None:
-        v = np.random.default_rng(seed).normal(size=robot.nv)
+        v = robot.pinocchio_velocity(np.random.default_rng(seed).normal(size=robot.nv))
     return [v] * len(trajectory.qs)
 
 

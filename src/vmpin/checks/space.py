@@ -1,0 +1,124 @@
+"""The coordinates the search of the shared M moves in: Pinocchio's, less the mimic joints'.
+
+The M that body, pinocchio, newton-euler and mixed share is a function of Pinocchio's
+configuration ``q`` (all of ``robot.model``'s coordinates, kept on the mimic constraints by
+:meth:`SearchBox.constrained`). Without mimic joints the search moves in Pinocchio's tangent
+coordinates. With them (``vmpin/mimic.py``) the representative formulation's M is
+``G^T M_pin(q) G`` on the independent coordinates: a step ``d`` moves ``q`` along ``G d``
+(which keeps the linear constraints), and since the tangent map of ``q = expand(q_red)`` is
+``G``, the gradient of an eigenvalue of ``G^T M_pin G`` with unit eigenvector ``u`` is
+
+    d lambda / d q_red = G^T (w^T (dM_pin/dq) w),   w = G u.
+
+``w^T (dM/dq_k) w`` of the rigid body is ``w^T d(M w)/dq_k``: one
+``pin.computeRNEADerivatives`` with ``v = 0``, ``a = w`` and gravity off (the RNEA at rest is
+``M a``). The fluid's ``w^T M_A w = sum_i |P_i w|^2_{A_i}`` is not in Pinocchio's recursion:
+its gradient is taken by central differences on the manifold. Joints whose motion subspace
+varies with ``q`` (composite, SphericalZYX, Pinocchio's own mimic; Pinocchio #2053) get
+central differences of the eigenvalue itself.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+import pinocchio as pin
+
+from ..structure import added_mass_of, diagonal_floors
+from .sampling import SearchBox
+from .spectrum import max_eigenpair, min_eigenpair
+
+#: Joints whose motion subspace varies with q: Pinocchio's RNEA derivatives are wrong for
+#: them (issue #2053), so the gradient falls back to finite differences.
+_VARYING_SUBSPACE = ("JointModelComposite", "JointModelSphericalZYX", "JointModelMimic")
+FD_GRADIENT_STEP = 1e-6
+
+
+class SearchSpace:
+    """Pinocchio configurations, tangent vectors in the representative formulation's
+    velocity coordinates (``rep``: body, or its mimic reduction), and M's eigenvalues there."""
+
+    def __init__(self, rep: Any, robot: Any, box: SearchBox) -> None:
+        self.rep, self.box = rep, box
+        model = robot.model
+        self.model = model.copy()
+        self.model.gravity.setZero()
+        self.data = self.model.createData()
+        red = box.reduction
+        self.G = None if red is None else red.G
+        self.keep_v = np.arange(model.nv) if red is None else np.asarray(red.keep_v)
+        self.nv = len(self.keep_v)
+        self.lo, self.hi = box.lo[self.keep_v], box.hi[self.keep_v]
+        self.limited, self.iq = box.limited[self.keep_v], box.iq[self.keep_v]
+        env = robot.environment
+        self.fluid = env if env.has_added_mass else None
+        self.exact = not any(model.joints[j].shortname().startswith(_VARYING_SUBSPACE)
+                             for j in range(1, model.njoints))
+        floors = diagonal_floors(model, box.length, added_mass_of(robot))
+        self.floors = floors if self.G is None else np.square(self.G).T @ floors
+        self.evaluations = 0
+
+    # --- configurations ---------------------------------------------------------------
+    def to_rep(self, q: np.ndarray) -> np.ndarray:
+        """The representative formulation's ``q`` of a Pinocchio configuration."""
+        red = self.box.reduction
+        return q if red is None else red.reduce_q(q)
+
+    def full(self, d: np.ndarray) -> np.ndarray:
+        """A tangent vector in Pinocchio's coordinates: ``G d``."""
+        return d if self.G is None else self.G @ d
+
+    def integrate(self, q: np.ndarray, d: np.ndarray) -> np.ndarray:
+        return self.box.constrained(pin.integrate(self.model, q, self.full(d)))
+
+    def difference(self, q: np.ndarray, q2: np.ndarray) -> np.ndarray:
+        return pin.difference(self.model, q, q2)[self.keep_v]
+
+    def clip(self, q: np.ndarray) -> np.ndarray:
+        """``q`` inside the joint limits (and on the mimic constraints)."""
+        return self.box.clip(q)
+
+    def blocked(self, q: np.ndarray, d: np.ndarray) -> np.ndarray:
+        """Limited coordinates at a limit with ``d`` pointing out of the box."""
+        x = np.zeros(self.nv)
+        x[self.limited] = q[self.iq[self.limited]]
+        return self.limited & (((x <= self.lo + 1e-12) & (d < 0)) | ((x >= self.hi - 1e-12) & (d > 0)))
+
+    # --- M and its extreme eigenvalues ------------------------------------------------
+    def inertia(self, q: np.ndarray) -> np.ndarray:
+        return self.rep.inertia(self.to_rep(q))
+
+    def eigenpair(self, q: np.ndarray, sign: float) -> tuple[float, np.ndarray]:
+        """The smallest (``sign`` +1) or largest (-1) eigenvalue at ``q`` and its eigenvector."""
+        self.evaluations += 1
+        return (min_eigenpair if sign > 0 else max_eigenpair)(self.inertia(q))
+
+    def eigenvalue(self, q: np.ndarray, sign: float) -> float:
+        """The extreme eigenvalue alone (a trial point of a line search)."""
+        self.evaluations += 1
+        w = np.linalg.eigvalsh(self.inertia(q))
+        return float(w[0] if sign > 0 else w[-1])
+
+    def gradient(self, q: np.ndarray, u: np.ndarray, sign: float, free: np.ndarray) -> np.ndarray:
+        """``d lambda / d q`` (tangent coordinates, zero where not ``free``) of the eigenvalue
+        whose unit eigenvector is ``u``."""
+        steps = [k for k in np.flatnonzero(free)]
+        if not self.exact:
+            return self._differences(lambda x: self.eigenvalue(x, sign), q, steps)
+        w = self.full(u)
+        pin.computeRNEADerivatives(self.model, self.data, q, np.zeros(self.model.nv), w)
+        g = w @ self.data.dtau_dq
+        g = g if self.G is None else self.G.T @ g
+        if self.fluid is not None:
+            g = g + self._differences(lambda x: float(w @ self.fluid.added_inertia_at(x) @ w), q, steps)
+        return np.where(free, g, 0.0)
+
+    def _differences(self, value, q: np.ndarray, coordinates: list[int]) -> np.ndarray:
+        """Central differences of ``value`` along the tangent coordinates ``coordinates``."""
+        g = np.zeros(self.nv)
+        for k in coordinates:
+            e = np.zeros(self.nv)
+            e[k] = FD_GRADIENT_STEP
+            g[k] = (value(self.integrate(q, e)) - value(self.integrate(q, -e))) / (2 * FD_GRADIENT_STEP)
+        return g
