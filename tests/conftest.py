@@ -25,6 +25,16 @@ def robot(name: str) -> vmpin.Robot:
 
 
 @functools.lru_cache(maxsize=None)
+def weightless(source, root: str = "free-flyer") -> vmpin.Robot:
+    """The rigid body in vacuum with gravity off: every formulation's ``restoring(q)`` (gravity
+    and buoyancy, issue 15) is then zero, so a run without ``tau`` is torque-free, as the
+    simulation and control tests' gravity-free ``aba`` and ``rnea`` references assume."""
+    r = vmpin.load(source, root=root, hydrodynamics=False)
+    r.model.gravity.setZero()
+    return r
+
+
+@functools.lru_cache(maxsize=None)
 def gravity_free(name: str) -> tuple[pin.Model, pin.Data]:
     """An independent Pinocchio model of the same robot with gravity off, for RNEA references."""
     model = robot(name).model.copy()

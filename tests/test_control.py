@@ -15,7 +15,7 @@ import pinocchio as pin
 import pytest
 
 import vmpin
-from conftest import robot
+from conftest import robot, weightless
 from formulation_doubles import GravityAndDamping, damping_matrix
 from vmpin.control import PDGravity, SlotineLi, screw_motion
 from vmpin.control.lyapunov import decrease
@@ -228,9 +228,8 @@ def passivity_reference(model, data, q, v, v_r, a_r):
 def test_feedforward_equals_the_passivity_rnea(name, root):
     """Pinocchio 4.1.0 has no ``passivityRNEA`` (an open upstream pull request adds it); the
     reference is then ``rnea`` with the polarization identity (``passivity_reference``)."""
-    r = robot(name) if root == "free-flyer" else vmpin.load(name, root="fixed")
+    r = weightless(name, root)                        # the reference is rnea with gravity off
     model = r.model.copy()
-    model.gravity.setZero()
     data = model.createData()
     f = r.formulation("pinocchio")
     rng = np.random.default_rng(0)

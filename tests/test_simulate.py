@@ -17,7 +17,7 @@ import pinocchio as pin
 import pytest
 
 import vmpin
-from conftest import robot
+from conftest import weightless
 from vmpin.simulation import Trajectory, reference_run, simulate
 from vmpin.simulation.compare import deviation
 from vmpin.state import base_rpy, with_base_rpy
@@ -56,7 +56,7 @@ def test_rk4_is_fourth_order_on_the_manifold():
     # Truth: the reference at h = 1/1600 s (its own error ~3e-12, far below the smallest error
     # here, 2e-7). Measured ratios when h halves (0.04 -> 0.02 -> 0.01 s): 16.06, 16.02 (body),
     # 16.15, 16.07 (euler-zyx), 16.04, 16.00 (mixed).
-    r = robot("falcon_bravo7_no_ee")
+    r = weightless("falcon_bravo7_no_ee")
     q0, v0 = start(r, 0)
     truth = reference_run(r, q0, v0, 1.0, 1 / 1600)
     assert max(abs(base_rpy(q)[1]) for q in truth.q) < 1.0          # far from pitch = +-pi/2
@@ -72,7 +72,7 @@ def test_rk4_is_fourth_order_on_the_manifold():
 
 def test_semi_implicit_euler_is_first_order():
     # Measured ratios 2.004, 2.002 for h = 4, 2, 1 ms.
-    r = robot("falcon_bravo7_no_ee")
+    r = weightless("falcon_bravo7_no_ee")
     q0, v0 = start(r, 0)
     truth = reference_run(r, q0, v0, 0.5, 1 / 1600)
     errors = []
@@ -87,7 +87,7 @@ def test_classical_rk4_with_one_integrate_is_only_second_order():
     """Why ``rk4`` composes two exponentials: averaging the four stages' twists into one
     ``pin.integrate`` (written here) drops their commutators; the error then falls by about
     4 when h halves (measured 4.26, 4.06), not 16."""
-    r = robot("falcon_bravo7_no_ee")
+    r = weightless("falcon_bravo7_no_ee")
     model = r.model.copy()
     model.gravity.setZero()
     data = model.createData()
@@ -119,7 +119,7 @@ def test_classical_rk4_with_one_integrate_is_only_second_order():
 def test_energy_of_a_free_system_is_kept_to_the_integrators_order(name, formulation):
     # Largest |E(t) - E(0)| / E(0) over 1 s. Measured ratios for h = 0.02 -> 0.01 s: 15.6 to 17.8 with
     # rk4; 1.98 to 2.01 with semi-implicit Euler (h = 2 -> 1 ms), both robots, the four formulations.
-    r = robot(name)
+    r = weightless(name)
     q0, v0 = start(r, 0)
     for integrator, steps, band in (("rk4", (0.02, 0.01), (10, 22)),
                                     ("semi-implicit-euler", (0.002, 0.001), (1.6, 2.6))):
@@ -135,7 +135,7 @@ def test_energy_of_a_free_system_is_kept_to_the_integrators_order(name, formulat
 # --- every formulation equals the aba reference --------------------------------------------
 @pytest.mark.parametrize("name", SIM_ROBOTS)
 def test_every_formulation_follows_the_aba_reference(name):
-    r = vmpin.load(name) if name.endswith(".urdf") else robot(name)
+    r = weightless(name)
     q0, v0 = start(r, 4, 0.5)
     duration, h = 0.5, 0.005
     ref = reference_run(r, q0, v0, duration, h)
@@ -157,7 +157,7 @@ def test_every_formulation_follows_the_aba_reference(name):
 def test_a_wrong_bias_is_far_outside_the_reference_tolerance():
     """The comparison above can fail: body's C scaled by 1.01 (a 1 % error in C v) deviates by
     far more than the tolerance."""
-    r = robot("falcon_bravo7_no_ee")
+    r = weightless("falcon_bravo7_no_ee")
     body = r.formulation("body")
     wrong = vmpin.UserFormulation(r, inertia=body.inertia, coriolis=lambda q, v: 1.01 * body.coriolis(q, v),
                                   name="wrong")
@@ -170,7 +170,7 @@ def test_a_wrong_bias_is_far_outside_the_reference_tolerance():
 
 
 def test_a_user_formulation_simulates_like_the_builtin_it_wraps():
-    r = robot("falcon_bravo7_no_ee")
+    r = weightless("falcon_bravo7_no_ee")
     body = r.formulation("body")
     user = vmpin.UserFormulation(r, inertia=body.inertia, coriolis=body.coriolis, name="mine")
     q0, v0 = start(r, 1)
@@ -180,7 +180,7 @@ def test_a_user_formulation_simulates_like_the_builtin_it_wraps():
 
 
 def test_quaternions_and_circle_pairs_stay_unit():
-    r = robot("falcon_bravo7_no_ee")                     # joint1, joint4, joint6 are (cos, sin) pairs
+    r = weightless("falcon_bravo7_no_ee")                     # joint1, joint4, joint6 are (cos, sin) pairs
     q0, v0 = start(r, 2, 2.0)
     for name in ("body", "euler-zyx"):
         tr = run_in(r, name, q0, v0, 3.0, 0.002)
@@ -192,7 +192,7 @@ def test_quaternions_and_circle_pairs_stay_unit():
 
 
 def test_recorded_sigma_min_and_cond_are_those_of_M():
-    r = robot("falcon_bravo7_no_ee")
+    r = weightless("falcon_bravo7_no_ee")
     f = r.formulation("euler-zyx")
     tr = run_in(r, "euler-zyx", *start(r, 5), 0.1, 0.01)
     for k in (0, 5, 10):

@@ -17,7 +17,7 @@ import pinocchio as pin
 import pytest
 
 import vmpin
-from conftest import robot
+from conftest import weightless
 from vmpin.simulation import reference_run, simulate
 from vmpin.simulation.compare import deviation
 from vmpin.state import with_base_rpy
@@ -64,7 +64,7 @@ def crossing_time(r: vmpin.Robot, q0, v0) -> float:
 
 
 def test_loop_is_planar_and_its_pitch_reaches_pi_over_2():
-    r = vmpin.load(LOOP_ROV)
+    r = weightless(LOOP_ROV)
     q0, v0 = loop_start(r, 1.0, 1.0)
     ref = reference_run(r, q0, v0, 1.0, 0.01)
     assert np.max(np.abs(ref.v[:, [3, 5]])) < 1e-12               # no roll or yaw rate: stays planar
@@ -72,7 +72,7 @@ def test_loop_is_planar_and_its_pitch_reaches_pi_over_2():
 
 
 def test_euler_zyx_stops_with_singular_configuration_on_the_singular_set():
-    r = vmpin.load(LOOP_ROV)
+    r = weightless(LOOP_ROV)
     q0, v0 = loop_start(r, 1.0, 1.0)
     t_star = crossing_time(r, q0, v0)
     K = 100
@@ -96,7 +96,7 @@ def test_euler_zyx_stops_with_singular_configuration_on_the_singular_set():
 
 
 def test_body_passes_the_same_loop_smoothly_and_matches_the_reference():
-    r = vmpin.load(LOOP_ROV)
+    r = weightless(LOOP_ROV)
     q0, v0 = loop_start(r, 1.0, 1.0)
     h = crossing_time(r, q0, v0) / 100
     tr, found, estimate = accuracy(r, q0, v0, 200 * h, h, "body")
@@ -107,7 +107,7 @@ def test_body_passes_the_same_loop_smoothly_and_matches_the_reference():
 def test_euler_zyx_off_the_grid_passes_the_planar_loop_and_matches_the_reference():
     """When no stage lands near pitch = pi/2, the planar loop's Euler angles are smooth (roll and
     yaw rates stay 0) and the euler-zyx run is as accurate as body's."""
-    r = vmpin.load(LOOP_ROV)
+    r = weightless(LOOP_ROV)
     q0, v0 = loop_start(r, 1.0, 1.0)
     tr, found, estimate = accuracy(r, q0, v0, 1.2, 0.01, "euler-zyx")
     assert tr.q[:, 4].max() > np.pi / 2 + 0.3                      # it did pass the singular pitch
@@ -116,7 +116,7 @@ def test_euler_zyx_off_the_grid_passes_the_planar_loop_and_matches_the_reference
 
 # --- a near miss: falcon_bravo7_no_ee --------------------------------------------------------
 def falcon_tumble():
-    r = robot("falcon_bravo7_no_ee")
+    r = weightless("falcon_bravo7_no_ee")
     q0 = with_base_rpy(pin.neutral(r.model), 0.0, 1.2, 0.0)
     v0 = np.zeros(r.nv)
     v0[4] = 2.0

@@ -53,15 +53,18 @@ def compare_with_reference(robot: Any, trajectory: Trajectory, formulation: Any,
                            **options: Any) -> Comparison:
     """Run ``formulation`` again at ``dt/2``, and the reference at ``dt`` and ``dt/2``, from
     ``trajectory``'s initial state; ``tau`` as given to :func:`simulate` (mapped to Pinocchio's
-    coordinates for the reference: ``tau_pin = T^-T tau``)."""
+    coordinates for the reference: ``tau_pin = T^-T tau``). A formulation with ``restoring(q)``
+    (every built-in one) runs with the model's gravity, so the reference does too; the
+    reference knows no fluid (added mass, damping, buoyancy): compare rigid bodies in vacuum."""
     f = robot.formulation(formulation) if isinstance(formulation, str) else formulation
     dt, duration = trajectory.dt, float(trajectory.t[-1])
     half = simulate(robot, f, trajectory.q[0], trajectory.v[0], duration, dt / 2, tau,
                     trajectory.integrator, **options)
     force = _pinocchio_torque(f, tau)
     q0, v0 = trajectory.q_pinocchio[0], trajectory.v_pinocchio[0]
-    ref = reference_run(robot, q0, v0, duration, dt, force)
-    ref_half = reference_run(robot, q0, v0, duration, dt / 2, force)
+    gravity = hasattr(f, "restoring")          # the run has the formulation's g(q): the model's gravity
+    ref = reference_run(robot, q0, v0, duration, dt, force, gravity=gravity)
+    ref_half = reference_run(robot, q0, v0, duration, dt / 2, force, gravity=gravity)
     model = robot.model
     own = deviation(model, trajectory.q_pinocchio, trajectory.v_pinocchio, half.q_pinocchio[::2],
                     half.v_pinocchio[::2]) * 16 / 15
