@@ -5,7 +5,8 @@ Property 1 of the paper's bounded formulations fails on a robot whose M is singu
 unbounded whatever the parameterization:
 
 - joints the loader found with no inertia behind them (``robot.massless_joints``: M is
-  singular at every configuration; ``--massless lock`` removes them);
+  singular at every configuration; ``--massless lock`` removes them); in a fluid, whose added
+  mass can give such a link inertia, the structural search below decides instead;
 - a joint group of links that are not positive definite losing rank inside the joint
   limits (``rank_loss.py``: a fact of the model, found by the structural search that the
   measured verdict also reports, so prediction and measurement share that evidence);
@@ -35,7 +36,11 @@ def expected_for(f, robot: Robot) -> tuple[Expected, str]:
 def structural_reasons(f: Formulation, robot: Robot) -> list[str]:
     """Why the structure of ``robot`` denies Property 1 to any formulation of it (empty: it does not)."""
     why = []
-    massless = list(getattr(robot, "massless_joints", []))
+    env = getattr(robot, "environment", None)
+    # The loader judges the rigid body; in a fluid the added mass can give a massless link inertia,
+    # so there the structure (links judged on I_i + A_i) decides alone.
+    fluid = env is not None and env.has_added_mass
+    massless = [] if fluid else list(getattr(robot, "massless_joints", []))
     if massless:
         names = ", ".join(f"'{n}'" for n in massless[:6]) + (f" and {len(massless) - 6} more" if len(massless) > 6 else "")
         vehicle = robot.has_free_flyer and robot.model.names[1] in massless
