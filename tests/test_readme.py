@@ -20,16 +20,18 @@ EPS = np.finfo(float).eps
 #: A printed figure of the table (the columns are printed with an exponent: 7.50e-04, 2.2e-11).
 NUMBER = re.compile(r"[-+]?\d+(?:\.(\d+))?e([-+]\d+)\Z")
 #: The numeric columns of the table, in order, and what each one is.
-COLUMNS = ("|Ma+Cv-tau|", "|N+N^T|", "d1", "d2")
-#: Relative accuracy of d1 and d2 as estimates of an infimum and a supremum (samples plus line
-#: searches). body, pinocchio, newton-euler and mixed have the same singular values (the same M,
-#: or an orthogonal congruence of it), so a check gives four estimates of the same d1 and d2 from
-#: different samples: on falcon_bravo7_no_ee they agree within 0.6 % (d1) and 0.01 % (d2), and
-#: the test below keeps that claim true. With the same seed another machine draws the same
-#: samples, and a line search can only take another path where two values are equal up to
-#: round-off; 2 % covers both.
+COLUMNS = ("|Ma+Cv-tau|", "|N+N^T|", "d1", "d2", "scaled d1")
+#: Relative accuracy of d1 and d2 as estimates of an infimum and a supremum (samples, then
+#: descents or line searches). With the same seed another machine draws the same samples, and a
+#: descent can only take another path where two values are equal up to round-off; how much the
+#: path matters shows across seeds: on falcon_bravo7_no_ee (seeds 0-7, measured) body's d1 and d2
+#: agree to six digits and euler-zyx's d2 within 0.5 %, and the test below keeps that claim true
+#: for seeds 0-2 (inertial's d1 is a sample minimum, no descent: only the seed's own samples).
+#: 2 % covers both.
 ESTIMATE_RTOL = 0.02
-SAME_SPECTRUM = ("body", "pinocchio", "newton-euler", "mixed")
+#: The scaled d1 (smallest Jacobi-scaled eigenvalue met by the search, not itself minimized):
+#: 0.0322 .. 0.0333 for body over seeds 0-7 (3.4 %); 10 %.
+SCALED_RTOL = 0.1
 
 
 def test_readme_python_example_runs():
@@ -67,12 +69,16 @@ def accuracy(column: str, fr, nv: int) -> float:
       seeded states whose error (finite differences, ~1e-10) is far below the printed digits.
     - ``d1``, ``d2``: estimates, :data:`ESTIMATE_RTOL`; plus the round-off of a computed
       eigenvalue, n eps sigma_max (a backward-stable symmetric eigensolver), which is all there
-      is of d1 where M is singular (euler-zyx at pitch +-pi/2) or nearly so (inertial at 1000 m).
+      is of d1 where M is singular (euler-zyx at pitch +-pi/2).
+    - ``scaled d1``: :data:`SCALED_RTOL`, plus n eps (the scaled matrix has unit diagonal), all
+      there is of it where M is singular.
     """
     if column == "|Ma+Cv-tau|":
         return fr.consistency.tolerance
     if column == "|N+N^T|":
         return fr.skew.tolerance
+    if column == "scaled d1":
+        return SCALED_RTOL * abs(fr.bounded.d1_scaled) + nv * EPS
     value = fr.bounded.d1 if column == "d1" else fr.bounded.d2
     return ESTIMATE_RTOL * abs(value) + nv * EPS * fr.bounded.d2
 
@@ -90,14 +96,15 @@ def test_readme_check_table_matches_a_fresh_check(report):
     fresh_header, fresh = table(str(report))
     readme_header, readme = table(README.read_text())
     assert readme_header == fresh_header
-    assert [c for c in COLUMNS if c in fresh_header.split()] == list(COLUMNS)
+    assert [c for c in COLUMNS if c in fresh_header] == list(COLUMNS)
     assert list(readme) == list(fresh) == list(report.formulations)
     nv = report.robot.nv
     for name, fr in report.formulations.items():
         words = [t for t in readme[name] if not NUMBER.match(t)]
         assert words == [t for t in fresh[name] if not NUMBER.match(t)], name     # verdicts, marks
         printed = [t for t in readme[name] if NUMBER.match(t)]
-        values = [fr.consistency.max_rel_error, fr.skew.max_rel_residual, fr.bounded.d1, fr.bounded.d2]
+        values = [fr.consistency.max_rel_error, fr.skew.max_rel_residual, fr.bounded.d1, fr.bounded.d2,
+                  fr.bounded.d1_scaled]
         assert len(printed) == len(COLUMNS), readme[name]
         for column, token, value in zip(COLUMNS, printed, values):
             allowed = half_unit(token) + accuracy(column, fr, nv)
@@ -106,8 +113,15 @@ def test_readme_check_table_matches_a_fresh_check(report):
 
 
 def test_d1_d2_estimates_agree_within_the_stated_accuracy(report):
-    """The claim behind :data:`ESTIMATE_RTOL`: four formulations with the same singular values give
-    d1 and d2 from different samples, and the estimates agree within it."""
-    for what in ("d1", "d2"):
-        estimates = np.array([getattr(report.formulations[n].bounded, what) for n in SAME_SPECTRUM])
-        assert estimates.max() / estimates.min() - 1 <= ESTIMATE_RTOL, (what, estimates)
+    """The claim behind :data:`ESTIMATE_RTOL` and :data:`SCALED_RTOL`: other seeds (other samples,
+    other descents) give d1, d2 and the scaled d1 within them."""
+    import vmpin
+
+    for seed in (1, 2):
+        other = vmpin.check(report.robot, ["body", "euler-zyx"], seed=seed).formulations
+        for name in ("body", "euler-zyx"):
+            a, b = report.formulations[name].bounded, other[name].bounded
+            assert abs(b.d2 / a.d2 - 1) <= ESTIMATE_RTOL, (name, seed, a.d2, b.d2)
+            if name == "body":                  # euler-zyx's d1 and scaled d1 are round-off (singular)
+                assert abs(b.d1 / a.d1 - 1) <= ESTIMATE_RTOL, (seed, a.d1, b.d1)
+                assert abs(b.d1_scaled / a.d1_scaled - 1) <= SCALED_RTOL, (seed, a.d1_scaled, b.d1_scaled)
