@@ -55,7 +55,7 @@ def test_report_json_schema_and_text():
     d = json.loads(json.dumps(report.to_dict()))
     assert set(d["model"]) == {"name", "source", "nq", "nv", "links", "mass", "notes", "hydrodynamics",
                                "massless_joints", "locked_joints"}
-    assert set(d["how"]) == {"consistency", "skew", "bounded", "states"}
+    assert set(d["how"]) == {"consistency", "skew", "bounded", "dissipative", "restoring", "states"}
     assert d["seed"] == 3 and d["samples"] == 5
     body = d["formulations"]["body"]
     assert set(body["expected"]) >= {"consistent", "bounded", "skew"}

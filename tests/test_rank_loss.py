@@ -127,4 +127,4 @@ def test_json_says_how_the_verdict_was_reached(capsys):
     assert {"d1", "d2"} <= set(body["found_by"]) and body["structure"]["length_scale"] > 0
     assert doc["formulations"]["body"]["consistency"]["coverage"]["sampler"].startswith("Latin hypercube")
     assert doc["formulations"]["euler-zyx"]["bounded"]["argument"] == "singular"
-    assert set(doc["how"]) == {"consistency", "skew", "bounded", "states"}
+    assert set(doc["how"]) == {"consistency", "skew", "bounded", "dissipative", "restoring", "states"}

@@ -20,13 +20,20 @@ PAPER_CHECKS = ("consistency", "bounded", "skew")
 #: How each verdict is reached (the JSON's ``how``; docs/verdicts.md says it at length).
 HOW = {
     "consistency": "per equation k: |M a + C v - tau_ref|_k / (sum_j |M_kj a_j| + sum_j |C_kj v_j| + |tau_k|), "
-                   "tau_ref from Pinocchio's RNEA (gravity off) mapped by T; max over equations and states",
+                   "tau_ref from Pinocchio's RNEA (gravity off; in water with each link's added-mass wrench) mapped "
+                   "by T; max over equations and states",
     "skew": "per row of the Jacobi-scaled matrices: |N + N^T|_k / (|Mdot|_k + 2|C|_k + 2|C^T|_k), N = Mdot - 2C, "
             "Mdot by central differences of M along the motion; max over rows and states",
-    "bounded": "argument 'proof' (every link's spatial inertia positive definite and M a function of compact "
-               "coordinates), 'search' (joint groups searched for rank loss, or samples and line searches, with "
+    "bounded": "argument 'proof' (every link's inertia, in water I_i + A_i, positive definite, or no joint group "
+               "able to lose rank, and M a function of compact coordinates), 'search' (joint groups, with mimic "
+               "joints blocks of G^T M G, searched for rank loss, or samples and line searches, with "
                "the coverage), 'singular' (a configuration where M loses rank) or 'unbounded' (the fitted growth "
                "exponent along a translation); d1, d2 in model units, judged on the unit-free scaled d1",
+    "dissipative": "v_r^T D(q, v_r) v_r >= 0 along each sampled direction at every speed (the power is "
+                   "s^2 a + s^3 b), relative to the gross power; structural where every link's damping terms are "
+                   "positive semidefinite",
+    "restoring": "g(q) = dU/dq per coordinate, central differences of the potential on the manifold, relative to "
+                 "each equation's gross term",
     "states": "Latin hypercube over the joint limits (every interval of width 2*range/N of each joint coordinate "
               "holds a state), velocities and accelerations D^-1/2 z in the physical M's Jacobi scaling",
 }
