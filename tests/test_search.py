@@ -173,3 +173,22 @@ def test_searches_stay_inside_the_joint_limits():
             q_pin = f.to_pinocchio(np.array(state["q"]), np.zeros(f.nv))[0]
             assert 1.0 <= q_pin[hinge] <= 1.3 and 0.0 <= q_pin[rail] <= 5000.0, name
     assert report.ok
+
+
+def test_extreme_eigenpairs_by_inverse_iteration():
+    """The descents' eigenpairs (eigvalsh, then inverse iteration): talos's two smallest
+    eigenvalues are 2e-6 apart out of a spectrum of width 90, and a repeated one has a whole
+    eigenspace. Judged by the residual |M u - lambda u| (round-off: a few eps |M| / gap ~ 1e-12)."""
+    from vmpin.checks.spectrum import max_eigenpair, min_eigenpair
+
+    r = vmpin.load("talos")
+    f = r.formulation("body")
+    rng = np.random.default_rng(1)
+    Ms = [f.inertia(r.random_state(rng)[0]) for _ in range(10)]
+    Ms.append(np.diag([2.0, 2.0, 5.0, 7.0, 7.0]))                    # repeated extremes
+    for M in Ms:
+        w = np.linalg.eigvalsh(M)
+        for pair, lam in ((min_eigenpair, w[0]), (max_eigenpair, w[-1])):
+            value, u = pair(M)
+            assert value == lam and np.linalg.norm(u) == pytest.approx(1.0, abs=1e-12)
+            assert np.linalg.norm(M @ u - value * u) <= 1e-9 * abs(w).max()

@@ -140,8 +140,13 @@ class SearchBox:
 
     def speed(self, v_pin: np.ndarray) -> float:
         """How fast a Pinocchio velocity moves the configuration: rad/s for angles, L/s for positions."""
-        v = np.abs(v_pin)
-        return float(max(np.max(v[self.angular], initial=0.0), np.max(v[~self.angular], initial=0.0) / self.length))
+        return float(self.speeds(np.asarray(v_pin)[:, None])[0])
+
+    def speeds(self, V: np.ndarray) -> np.ndarray:
+        """:meth:`speed` of each column of ``V`` (nv x k)."""
+        V = np.abs(V)
+        angles = np.max(V[self.angular], axis=0, initial=0.0)
+        return np.maximum(angles, np.max(V[~self.angular], axis=0, initial=0.0) / self.length)
 
 
 def _window(model: pin.Model, k: int, L: float) -> tuple[float, float]:
@@ -162,7 +167,7 @@ def physical_rates(box: SearchBox, M_phys: np.ndarray, T: np.ndarray, z: np.ndar
     (rad/s, L/s: heavy and light coordinates move alike). A coordinate without inertia moves
     at its own unit speed in both."""
     d = np.diagonal(M_phys)
-    unit = np.array([max(box.speed(T[:, k]), 1e-300) for k in range(len(z))])
+    unit = np.maximum(box.speeds(T), 1e-300)
     v = z / unit
     if jacobi:
         massive = d > 0

@@ -37,16 +37,42 @@ def extremes(M: np.ndarray, floors: np.ndarray | None = None) -> tuple[float, fl
     return float(row[0]), float(row[1]), float(row[2])
 
 
+#: Inverse iteration's shift beyond the end of the spectrum, relative to its width: the other
+#: eigenvectors' components shrink by at least this over their gap per step.
+_SHIFT = 1e-10
+_STEPS = 3
+_START = np.random.default_rng(12345)
+
+
+def _extreme_eigenpair(M: np.ndarray, largest: bool) -> tuple[float, np.ndarray]:
+    """The extreme eigenvalue of symmetric M (``eigvalsh``) and a unit eigenvector by inverse
+    iteration with a shift just outside the spectrum (three ``solve`` of ``M - sigma I``).
+
+    Measured on 38 x 38 matrices with OpenBLAS on two busy cores: ``eigh`` (all eigenvectors)
+    1.6 to 16 ms per call, ``eigvalsh`` plus three solves 0.1 to 0.2 ms. Where the extreme
+    eigenvalue is (nearly) repeated the vector is one of its eigenspace, all a gradient of the
+    extreme eigenvalue can use there."""
+    M = np.asarray(M, dtype=float)
+    w = np.linalg.eigvalsh(M)
+    lam = float(w[-1] if largest else w[0])
+    width = float(w[-1] - w[0]) or abs(lam) or 1.0
+    sigma = lam + _SHIFT * width if largest else lam - _SHIFT * width
+    A = M - sigma * np.eye(len(M))
+    x = _START.standard_normal(len(M)) if len(M) else np.zeros(0)
+    for _ in range(_STEPS):
+        x = np.linalg.solve(A, x)
+        x /= np.linalg.norm(x)
+    return lam, x
+
+
 def min_eigenpair(M: np.ndarray) -> tuple[float, np.ndarray]:
     """The smallest eigenvalue of M and its unit eigenvector (for gradients of sigma_min)."""
-    w, u = np.linalg.eigh(M)
-    return float(w[0]), u[:, 0]
+    return _extreme_eigenpair(M, largest=False)
 
 
 def max_eigenpair(M: np.ndarray) -> tuple[float, np.ndarray]:
     """The largest eigenvalue of M and its unit eigenvector (for gradients of sigma_max)."""
-    w, u = np.linalg.eigh(M)
-    return float(w[-1]), u[:, -1]
+    return _extreme_eigenpair(M, largest=True)
 
 
 def sample_extremes(f, qs) -> np.ndarray:
