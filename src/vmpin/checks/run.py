@@ -15,7 +15,7 @@ from typing import Any
 
 import numpy as np
 
-from ..errors import InvalidFormulation, UnknownFormulation
+from ..errors import UnknownFormulation
 from ..formulations.base import Formulation
 from ..loading import load
 from ..options import positive_int, seed as valid_seed

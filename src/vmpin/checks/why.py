@@ -89,7 +89,8 @@ def _proof_words(f, robot, structure, L: float) -> str:
     rigid = f.rigid_translation_coordinates()
     unbounded = f.unbounded_coordinates()
     inner = [name for k, name in unbounded.items() if k not in rigid]
-    slides = [_coordinate_label(robot, f, k, unbounded) for k in sorted(rigid) if k >= (6 if robot.has_free_flyer else 0)]
+    first = 6 if robot.has_free_flyer else 0                      # the vehicle's x, y, z are its pose
+    slides = [_coordinate_label(robot, f, k, unbounded) for k in sorted(rigid) if k >= first]
     independent = (["the vehicle pose"] if robot.has_free_flyer else []) + \
         ([f"the root slides {', '.join(slides)}"] if slides else [])
     where = (f"M does not depend on {' or '.join(independent)} (body-frame velocities) and depends continuously on "
