@@ -25,11 +25,11 @@ def robot(name: str) -> vmpin.Robot:
 
 
 @functools.lru_cache(maxsize=None)
-def weightless(name: str) -> vmpin.Robot:
+def weightless(source, root: str = "free-flyer") -> vmpin.Robot:
     """The rigid body in vacuum with gravity off (``model.gravity.setZero()``, Pinocchio's switch,
     which vmpin's environment reads at every call): a separate load, so ``robot(name)`` keeps its
     gravity. For the tests of a free system (energy kept, order of accuracy)."""
-    r = vmpin.load(name, hydrodynamics=False)
+    r = vmpin.load(source, root=root, hydrodynamics=False)
     r.model.gravity.setZero()
     return r
 

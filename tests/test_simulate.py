@@ -171,7 +171,7 @@ def test_every_formulation_follows_the_aba_reference(name, gravity):
 def test_a_wrong_bias_is_far_outside_the_reference_tolerance():
     """The comparison above can fail: body's C scaled by 1.01 (a 1 % error in C v) deviates by
     far more than the tolerance."""
-    r = robot("falcon_bravo7_no_ee")
+    r = weightless("falcon_bravo7_no_ee")
     body = r.formulation("body")
     wrong = vmpin.UserFormulation(r, inertia=body.inertia, coriolis=lambda q, v: 1.01 * body.coriolis(q, v),
                                   name="wrong")
@@ -184,7 +184,7 @@ def test_a_wrong_bias_is_far_outside_the_reference_tolerance():
 
 
 def test_a_user_formulation_simulates_like_the_builtin_it_wraps():
-    r = robot("falcon_bravo7_no_ee")
+    r = weightless("falcon_bravo7_no_ee")
     body = r.formulation("body")
     user = vmpin.UserFormulation(r, inertia=body.inertia, coriolis=body.coriolis, name="mine")
     q0, v0 = start(r, 1)
@@ -194,7 +194,7 @@ def test_a_user_formulation_simulates_like_the_builtin_it_wraps():
 
 
 def test_quaternions_and_circle_pairs_stay_unit():
-    r = robot("falcon_bravo7_no_ee")                     # joint1, joint4, joint6 are (cos, sin) pairs
+    r = weightless("falcon_bravo7_no_ee")                     # joint1, joint4, joint6 are (cos, sin) pairs
     q0, v0 = start(r, 2, 2.0)
     for name in ("body", "euler-zyx"):
         tr = run_in(r, name, q0, v0, 3.0, 0.002)
@@ -206,7 +206,7 @@ def test_quaternions_and_circle_pairs_stay_unit():
 
 
 def test_recorded_sigma_min_and_cond_are_those_of_M():
-    r = robot("falcon_bravo7_no_ee")
+    r = weightless("falcon_bravo7_no_ee")
     f = r.formulation("euler-zyx")
     tr = run_in(r, "euler-zyx", *start(r, 5), 0.1, 0.01)
     for k in (0, 5, 10):

@@ -39,6 +39,7 @@ from .rebuild import lock_joints, with_free_flyer_root
 from .robot import Robot
 from .sources import ModelSource, resolve
 from .state import has_free_flyer_root
+from .structure import SINGULAR_TOL, diagonal_floors, scaled_min_eigenvalue
 
 ROOTS = ("free-flyer", "fixed")
 MASSLESS = ("warn", "error", "lock")
@@ -88,13 +89,15 @@ def load(source: str | os.PathLike | Robot, *, root: str = "free-flyer", massles
         built = _urdf_model(src, free_flyer)
     else:
         built = _mjcf_model(src, free_flyer)
-    model, mimics = _check_inertia(built.model, src.label, massless, built.mimics)
+    model, mimics, found, locked = _inertia_findings(built.model, src.label, massless, built.mimics)
     geometry = built.geometry if built.geometry is not None and model is built.model else \
         (lambda kind: _build_geometry(model, src, kind))
-    return Robot(model, name=src.name, source=src.label, path=src.path, package_dirs=src.package_dirs,
-                 geometry=geometry, notes=list(src.notes) + built.notes, mimic_joints=mimics,
-                 split_joints=built.splits,
-                 hydrodynamics=hydrodynamics_for(hydrodynamics, src.path, src.format, model))
+    robot = Robot(model, name=src.name, source=src.label, path=src.path, package_dirs=src.package_dirs,
+                  geometry=geometry, notes=list(src.notes) + built.notes, mimic_joints=mimics,
+                  split_joints=built.splits,
+                  hydrodynamics=hydrodynamics_for(hydrodynamics, src.path, src.format, model))
+    robot.massless_joints, robot.locked_joints = found, locked
+    return robot
 
 
 # --- one function per source format ---------------------------------------------------------
@@ -213,16 +216,29 @@ def _mjcf_joint_names(root: ET.Element, body: str) -> list[str] | None:
 def _check_inertia(model: pin.Model, label: str, massless: str,
                    mimics: list[MimicJoint] = ()) -> tuple[pin.Model, list[MimicJoint]]:
     """The massless-joint policy; with mimic joints M is judged on the independent coordinates."""
+    model, mimics, _, _ = _inertia_findings(model, label, massless, mimics)
+    return model, mimics
+
+
+def _inertia_findings(model: pin.Model, label: str, massless: str, mimics: list[MimicJoint] = ()) \
+        -> tuple[pin.Model, list[MimicJoint], list[str], list[str]]:
+    """The model to use, its mimic joints, the joints with no inertia behind them (M singular:
+    ``robot.massless_joints``) and those locked (``robot.locked_joints``)."""
+    if not any(inertia.mass > 0 for inertia in model.inertias):
+        raise SingularInertia(f"{label}: the robot has no mass at all (every link's mass is 0; joint "
+                              f"'{model.names[1] if model.njoints > 1 else ''}' moves nothing): there are no "
+                              "dynamics to check", joints=[model.names[j] for j in range(1, model.njoints)],
+                              source=label)
     try:
         validate.check_model(model, label)
     except SingularInertia as exc:
         if mimics and _regular_when_coupled(model, mimics):
-            return model, list(mimics)
+            return model, list(mimics), [], []
         if massless == "error":
             raise
         if massless == "warn":
             warnings.warn(str(exc), SingularInertiaWarning, stacklevel=3)
-            return model, list(mimics)
+            return model, list(mimics), list(exc.joints), []
         locked = set(validate.singular_joints(model))
         names = {model.names[j] for j in locked}
         names |= {m.joint for m in mimics if m.mimicked in names}        # a mimic of a locked joint stays put
@@ -230,23 +246,30 @@ def _check_inertia(model: pin.Model, label: str, massless: str,
         for m in mimics:
             if m.joint in names and m.mimicked in names:
                 reference[model.joints[model.getJointId(m.joint)].idx_q] = m.offset
-        model = lock_joints(model, [model.getJointId(n) for n in sorted(names)], reference)
+        removed = [n for n in model.names[1:] if n in names]               # in the model's order
+        if removed:
+            model = lock_joints(model, [model.getJointId(n) for n in sorted(names)], reference)
+            warnings.warn(f"{label}: locked joint{'s' if len(removed) > 1 else ''} "
+                          f"{', '.join(repr(n) for n in removed)} at the neutral position (no inertia behind "
+                          "them; massless='lock')", SingularInertiaWarning, stacklevel=3)
         mimics = [m for m in mimics if m.joint not in names and m.mimicked not in names]
-        validate.check_model(model, label)
-    return model, list(mimics)
+        validate.check_model(model, label)              # what locking cannot fix is an error
+        return model, list(mimics), [], removed
+    return model, list(mimics), [], []
 
 
 def _regular_when_coupled(model: pin.Model, mimics: list[MimicJoint], samples: int = 2) -> bool:
     """Whether ``G^T M G`` is regular at random configurations (a massless joint that mimics
-    another leaves the coupled M regular)."""
+    another leaves the coupled M regular), judged as the checker judges: Jacobi-scaled, against
+    ``SINGULAR_TOL`` (``structure.py``)."""
     red = MimicMap(model, mimics).reduction()
     rng = np.random.default_rng(0)
     data = model.createData()
     for _ in range(samples):
         q = pin.integrate(model, pin.neutral(model), rng.normal(size=model.nv))
         q = red.expand_q(red.reduce_q(q))
-        sigma = np.linalg.eigvalsh(red.G.T @ pin.crba(model, data, q) @ red.G)
-        if not sigma.min() > validate.SINGULAR_REL_TOL * sigma.max():
+        floors = np.square(red.G).T @ diagonal_floors(model)      # a column's round-off: its rows'
+        if not scaled_min_eigenvalue(red.G.T @ pin.crba(model, data, q) @ red.G, floors) > SINGULAR_TOL:
             return False
     return True
 

@@ -31,6 +31,8 @@ class MimicReduced(Formulation):
         self.name, self.section, self.summary = inner.name, inner.section, inner.summary
         self.expected = inner.expected
         self.exact_with_current = inner.exact_with_current
+        #: Congruent by G to the wrapped one's M: the class of M is the wrapped formulation's.
+        self.shares_inertia_with = inner.shares_inertia_with
         if hasattr(inner, "singular_configurations"):
             self.singular_configurations = self._singular_configurations
 

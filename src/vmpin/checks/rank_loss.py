@@ -1,0 +1,278 @@
+"""Where M can lose rank: the joint groups of links that are not positive definite.
+
+``structure.py`` proves M positive definite where every link's spatial inertia is,
+and reduces the rest to a few :class:`~vmpin.structure.JointGroup`: M(q) is singular
+exactly when the principal block of M on one group's DoFs is, and that depends
+only on the angles of the group's internal joints. So each group is searched on its
+own low-dimensional set: a dense grid over its internal joints within their limits
+(``GRID_BUDGET`` points), then compass search from the ``REFINE_STARTS`` best grid
+points, minimizing the Jacobi-scaled smallest eigenvalue of the block (unit- and
+mass-ratio-invariant); below ``SINGULAR_TOL`` is a rank loss, reported with the
+joints and the configuration. Other joints sit at one fixed generic configuration:
+they do not change whether the block is singular.
+
+A group whose every DoF has armature, or whose DoFs are each coupled by a mimic joint to a
+link with inertia, has no coordinate of its own: regular by the structure alone. With mimic
+joints the blocks are those of ``G^T M G`` (:func:`blocks`); in a fluid the links' inertias
+are ``I_i + A_i`` and M has the added mass (``structure.pinocchio_inertia``).
+
+The result is a fact of the model (not of a formulation or a seed): it is computed
+once per robot (:func:`rank_loss`) and used by the prediction and by the measured
+verdict of every formulation.
+"""
+
+from __future__ import annotations
+
+import itertools
+import weakref
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+import pinocchio as pin
+
+from ..structure import (SINGULAR_TOL, DeficientLink, JointGroup, added_mass_of, deficient_links, diagonal_floors,
+                         joint_groups, pinocchio_inertia, scaled_min_eigenvalue)
+from .minimize import compass_search
+from .sampling import SearchBox
+
+#: Grid points per group (the grid has ``floor(GRID_BUDGET ** (1/d))`` points per internal
+#: coordinate, at most ``MAX_PER_AXIS``): 4096 crba calls cost ~20-40 ms.
+GRID_BUDGET = 4096
+MAX_PER_AXIS = 721               #: 0.5 degree over a full turn for a single internal joint
+REFINE_STARTS = 8
+
+
+@dataclass
+class GroupFinding:
+    """What the search of one joint group (or of groups a mimic joint couples) found."""
+
+    joints: list[str]                   #: the group's joints: its links' and the terminals'
+    links: dict[str, str]               #: joint -> kind of the link it carries ("point mass", ...)
+    internal: list[str]                 #: the joints whose angles were searched
+    rank_loss: bool
+    everywhere: bool                    #: no inertia at all behind these joints: singular at every q
+    scaled_min: float                   #: smallest Jacobi-scaled eigenvalue of the group's block found
+    q: list[float]                      #: Pinocchio configuration of that minimum
+    at: dict[str, float]                #: internal joint -> its value there
+    coverage: dict[str, Any] = field(default_factory=dict)
+    columns: int = 0                    #: coordinates (of M's, mimic joints reduced) the block has
+    regular_because: str = ""           #: why a block without coordinates is regular
+
+    @property
+    def proved(self) -> bool:
+        """Regular by the structure alone: no coordinate lives on the group only, or no angle
+        can change whether its block is singular (no internal joint)."""
+        return not self.rank_loss and (self.columns == 0 or not self.internal)
+
+    def describe(self) -> str:
+        joints = ", ".join(f"'{j}'" for j in self.joints)
+        if self.everywhere:
+            return f"joints {joints} have no inertia behind them: M is singular at every configuration"
+        if self.columns == 0:
+            return f"joints {joints}: regular at every configuration ({self.regular_because})"
+        where = ", ".join(f"{k} = {v:.4g}" for k, v in self.at.items()) or "any configuration"
+        if self.rank_loss:
+            return f"joints {joints} lose rank at {where} (scaled lambda_min {self.scaled_min:.2g})"
+        c = self.coverage
+        if not self.internal:
+            return (f"joints {joints}: regular, and no angle can change that (no internal joint; "
+                    f"scaled lambda_min {self.scaled_min:.3g})")
+        return (f"joints {joints}: no rank loss found (smallest scaled lambda_min {self.scaled_min:.3g} at {where}; "
+                f"{c['grid_points']} grid points over {len(self.internal)} internal joint(s) "
+                f"+ compass search from the {c['refine_starts']} best)")
+
+    def to_dict(self) -> dict[str, Any]:
+        return dict(vars(self))
+
+
+@dataclass(frozen=True)
+class Block:
+    """The principal block of M (mimic joints reduced) where one null vector can live: one
+    joint group, or the groups that a mimic joint's column couples."""
+
+    groups: tuple[JointGroup, ...]
+    columns: tuple[int, ...]            #: columns of ``G^T M G`` (of M without mimic joints)
+    coordinates: tuple[int, ...]        #: independent tangent coordinates of the internal joints
+
+
+@dataclass
+class RankLoss:
+    """The structural analysis of one robot's M: deficient links, their groups, what was found."""
+
+    length: float                        #: L, the robot's length (model units)
+    deficient: list[DeficientLink]
+    groups: list[GroupFinding]
+
+    @property
+    def all_links_positive_definite(self) -> bool:
+        return not self.deficient
+
+    @property
+    def proved(self) -> bool:
+        """M positive definite at every configuration by the structure alone: every link's
+        inertia is, or every joint group is regular whatever the angles (``GroupFinding.proved``)."""
+        return all(g.proved for g in self.groups)
+
+    @property
+    def found(self) -> list[GroupFinding]:
+        """The groups that lose rank somewhere inside the limits."""
+        return [g for g in self.groups if g.rank_loss]
+
+    def to_dict(self) -> dict[str, Any]:
+        return {"length_scale": self.length,
+                "links_not_positive_definite": [{"joint": d.name, "kind": d.kind, "mass": d.mass}
+                                                for d in self.deficient],
+                "groups": [g.to_dict() for g in self.groups]}
+
+
+_CACHE: "weakref.WeakKeyDictionary[Any, tuple[Any, RankLoss]]" = weakref.WeakKeyDictionary()
+
+
+def rank_loss(robot: Any) -> RankLoss:
+    """The structural analysis of ``robot``'s M (computed once per robot and environment:
+    the fluid's added mass enters the link inertias)."""
+    env = getattr(robot, "environment", None)
+    cached = _CACHE.get(robot)
+    if cached is None or cached[0] is not env:
+        _CACHE[robot] = (env, analyse(robot))
+    return _CACHE[robot][1]
+
+
+def analyse(robot: Any) -> RankLoss:
+    model = robot.model
+    box = SearchBox.for_robot(robot)
+    added = added_mass_of(robot)
+    deficient = deficient_links(model, box.length, added)
+    kinds = {d.joint: d for d in deficient}
+    floors = diagonal_floors(model, box.length, added)
+    inertia = pinocchio_inertia(robot)
+    rng = np.random.default_rng(0)                 # one generic configuration for the other joints
+    q_generic = box.configurations(rng.random((1, model.nv)))[0]
+    xi_generic = pin.difference(model, pin.neutral(model), q_generic)
+    findings = [_search(model, box, block, kinds, floors, inertia, q_generic, xi_generic)
+                for block in blocks(model, joint_groups(model, deficient), box.reduction)]
+    return RankLoss(box.length, deficient, findings)
+
+
+def blocks(model: pin.Model, groups: list[JointGroup], reduction: Any = None) -> list[Block]:
+    """The blocks to search. Without mimic joints, one per group (its DoFs). With them, a null
+    vector ``u`` of ``G^T M G`` makes ``G u`` one of M, which lives on the groups' DoFs: ``u``
+    uses only the columns of ``G`` whose rows all lie there, and a column whose rows reach two
+    groups couples them into one block."""
+    def coordinates(members: list[JointGroup]) -> tuple[int, ...]:
+        mimicked = {} if reduction is None else {int(m): int(a) for m, a in reduction.pairs_v}
+        out = [mimicked.get(model.joints[j].idx_v + k, model.joints[j].idx_v + k)
+               for g in members for j in g.internal for k in range(model.joints[j].nv)]
+        return tuple(sorted(set(out)))
+
+    if reduction is None:
+        return [Block((g,), g.dofs, coordinates([g])) for g in groups]
+    owner = {dof: i for i, g in enumerate(groups) for dof in g.dofs}
+    root = list(range(len(groups)))
+
+    def find(i: int) -> int:
+        while root[i] != i:
+            i = root[i]
+        return i
+
+    usable = []
+    for c in range(reduction.G.shape[1]):
+        rows = np.flatnonzero(reduction.G[:, c])
+        if all(int(r) in owner for r in rows):
+            members = sorted({find(owner[int(r)]) for r in rows})
+            for i in members[1:]:
+                root[i] = members[0]
+            usable.append((c, members[0]))
+    out = []
+    for i in sorted({find(i) for i in range(len(groups))}):
+        members = [g for k, g in enumerate(groups) if find(k) == i]
+        columns = tuple(c for c, k in usable if find(k) == i)
+        out.append(Block(tuple(members), columns, coordinates(members)))
+    return out
+
+
+def _search(model, box: SearchBox, block: Block, kinds, floors, inertia, q_generic, xi_generic) -> GroupFinding:
+    reduction = box.reduction
+    columns = np.array(block.columns, dtype=int)
+    if reduction is None:
+        select = None
+        block_floors = floors[columns]
+    else:
+        select = reduction.G[:, columns]
+        block_floors = np.square(select).T @ floors
+    coords = list(block.coordinates)
+    lo, hi = box.lo[coords], box.hi[coords]
+    neutral = pin.neutral(model)
+    free_root = box.free_flyer_root
+
+    def configuration(x: np.ndarray) -> np.ndarray:
+        xi = xi_generic.copy()
+        xi[coords] = x
+        q = pin.integrate(model, neutral, xi)
+        if free_root:
+            q[:7] = q_generic[:7]
+        return box.constrained(q)
+
+    def part(M: np.ndarray) -> np.ndarray:
+        return M[np.ix_(columns, columns)] if select is None else select.T @ M @ select
+
+    def value(x: np.ndarray) -> float:
+        if not columns.size:
+            return 1.0
+        return float(scaled_min_eigenvalue(part(inertia(configuration(x))), block_floors))
+
+    links = [j for g in block.groups for j in g.links]
+    terminals = [j for g in block.groups for j in g.terminals]
+    everywhere = bool(columns.size) and bool(links) and not terminals and all(
+        kinds[j].kind == "massless" for j in links)
+    names = [model.names[j] for j in links + terminals]
+    kinds_of = {model.names[j]: kinds[j].kind for j in links}
+    internal = [model.names[j] for g in block.groups for j in g.internal]
+    if everywhere or not coords or not columns.size:
+        x = xi_generic[coords]
+        best = 0.0 if everywhere else value(x)
+        finding = _finding(model, coords, names, kinds_of, internal, best, x, configuration(x), everywhere,
+                           {"grid_points": 1, "refine_starts": 0, "evaluations": 1}, len(columns))
+        if not columns.size:
+            finding.regular_because = (
+                "every joint of the group has armature, rotor inertia on M's diagonal, so no null vector can move "
+                "it" if not any(g.dofs for g in block.groups) else "each of its coordinates also moves, through a "
+                "mimic joint, a link with inertia or a joint with armature")
+        return finding
+    per_axis = int(min(MAX_PER_AXIS, max(3, np.floor(GRID_BUDGET ** (1.0 / len(coords)) + 1e-9))))
+    axes = [np.linspace(a, b, per_axis) for a, b in zip(lo, hi)]
+    grid = np.array(list(itertools.product(*axes)))
+    Ms = np.array([part(inertia(configuration(x))) for x in grid])
+    vals = np.asarray(scaled_min_eigenvalue(Ms, block_floors))
+    order = np.argsort(vals)[:REFINE_STARTS]
+    best_x, best = grid[order[0]], float(vals[order[0]])
+    evaluations = len(grid)
+    spacing = (hi - lo) / max(per_axis - 1, 1)
+    for i in order:
+        x, fx, n = compass_search(value, grid[i], lo, hi, spacing, stop_below=1e-3 * SINGULAR_TOL)
+        evaluations += n
+        if fx < best:
+            best_x, best = x, fx
+        if best <= 1e-3 * SINGULAR_TOL:
+            break
+    return _finding(model, coords, names, kinds_of, internal, best, best_x, configuration(best_x), False,
+                    {"grid_points": len(grid), "per_axis": per_axis, "refine_starts": len(order),
+                     "evaluations": evaluations, "ranges": [[float(a), float(b)] for a, b in zip(lo, hi)]},
+                    len(columns))
+
+
+def _finding(model, coords, names, links, internal, best, x, q, everywhere, coverage, columns) -> GroupFinding:
+    labels = [_coordinate_name(model, k) for k in coords]
+    at = {label: float(value) for label, value in zip(labels, x)}
+    return GroupFinding(names, links, internal, bool(best <= SINGULAR_TOL), everywhere, float(best),
+                        np.asarray(q).tolist(), at, coverage, columns)
+
+
+def _coordinate_name(model: pin.Model, k: int) -> str:
+    """The name of tangent coordinate ``k``: its joint's, with ``[i]`` for a joint of several."""
+    for j in range(1, model.njoints):
+        joint = model.joints[j]
+        if joint.idx_v <= k < joint.idx_v + joint.nv:
+            return model.names[j] if joint.nv == 1 else f"{model.names[j]}[{k - joint.idx_v}]"
+    return f"coordinate {k}"
