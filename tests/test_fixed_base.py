@@ -30,13 +30,17 @@ def test_only_the_formulations_that_apply(gantry):
 
 
 def test_every_joint_is_searched_and_none_is_a_vehicle(gantry):
+    """Every link is positive definite: a proof (issue 10), whose reason names the rail as a root
+    slide M does not depend on; the descents move the two other joints."""
     report = vmpin.check(gantry, samples=5, seed=0)
     assert report.ok, str(report)
     text = str(report)
     assert "vehicle" not in text
     for fr in report.formulations.values():
-        assert "line searches over 3 compact coordinates" in fr.bounded.reason
-        assert fr.bounded.pose_dependence == {"tested": False}
+        assert fr.bounded.argument == "proof", fr.bounded.reason
+        assert "M does not depend on the root slides 'rail'" in fr.bounded.reason
+        assert "projected descent" in fr.bounded.found_by["d1"]
+        assert fr.bounded.pose_dependence.get("tested") is False
         assert fr.bounded.growth == {}
 
 

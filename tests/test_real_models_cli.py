@@ -23,7 +23,8 @@ EXPECTED = {
     ("urdf_mimic_elbow.urdf", "fixed"): ExitCode.OK,
     ("urdf_rov_base_link.urdf", "free-flyer"): ExitCode.OK,
     ("urdf_arm_shared_names.urdf", "free-flyer"): ExitCode.OK,
-    ("urdf_gantry_arm.urdf", "free-flyer"): ExitCode.FAILED,        # massless 'world' vehicle: d1 = 0, measured
+    # massless 'world' vehicle: d1 = 0, measured, and predicted from the loader's finding (issue 10)
+    ("urdf_gantry_arm.urdf", "free-flyer"): ExitCode.OK,
     ("urdf_gantry_arm.urdf", "fixed"): ExitCode.OK,
 }
 

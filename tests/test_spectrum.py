@@ -22,7 +22,16 @@ EPS = np.finfo(float).eps
 
 
 def _reference(Ms):
-    return spectrum.extremes_numpy(Ms)
+    sigma = np.abs(np.linalg.eigvalsh(Ms))
+    return np.stack([sigma.min(axis=1), sigma.max(axis=1)], axis=1)
+
+
+def _compiled(Ms, certified):
+    from vmpin.kernels.spectrum import stack_extremes as compiled
+
+    out = np.empty((len(Ms), 2))
+    compiled(np.ascontiguousarray(Ms), certified, out)
+    return out
 
 
 def _tolerance(Ms):
@@ -63,10 +72,11 @@ def stacks():
 STACKS = dict(stacks())
 
 
+@pytest.mark.skipif(not kernels.ENABLED, reason="numba is off: eigvalsh is the only route")
 @pytest.mark.parametrize("name", list(STACKS))
-def test_exact_extremes_equal_eigvalsh(name):
+def test_compiled_exact_extremes_equal_eigvalsh(name):
     Ms = STACKS[name]
-    got = spectrum.stack_extremes(Ms, exact=True)
+    got = _compiled(Ms, False)
     tol = _tolerance(Ms) + 1e-300
     assert np.all(np.abs(got - _reference(Ms)) <= tol[:, None]), np.abs(got - _reference(Ms)).max(axis=0)
 
@@ -76,13 +86,17 @@ def test_certified_extremes_locate_and_value_the_extremes_exactly(name):
     """argmin of sigma_min and argmax of sigma_max, and their values, are the exact route's;
     every other row's numbers bound its own exact values on the side that rules it out."""
     Ms = STACKS[name]
-    exact = spectrum.stack_extremes(Ms, exact=True)
-    got = spectrum.stack_extremes(Ms, exact=False)
+    got = spectrum.stack_extremes(Ms, exact=False)[:, :2]
+    # the values at the extremes are the compiled exact route's, bit for bit; LAPACK's to its accuracy
+    exact = _compiled(Ms, False) if kernels.ENABLED else _reference(Ms)
     i, j = int(np.argmin(got[:, 0])), int(np.argmax(got[:, 1]))
     assert got[i, 0] == exact[:, 0].min() and got[j, 1] == exact[:, 1].max()
     assert exact[i, 0] == exact[:, 0].min() and exact[j, 1] == exact[:, 1].max()
     assert np.all(got[:, 0] <= exact[:, 0]) and np.all(got[:, 0] >= got[i, 0])
     assert np.all(got[:, 1] >= exact[:, 1]) and np.all(got[:, 1] <= got[j, 1])
+    tol = _tolerance(Ms).max() + 1e-300
+    lapack = spectrum.stack_extremes(Ms, exact=True)[:, :2]
+    assert abs(got[i, 0] - lapack[:, 0].min()) <= tol and abs(got[j, 1] - lapack[:, 1].max()) <= tol
 
 
 @pytest.mark.skipif(not kernels.ENABLED, reason="numba is off: eigvalsh is the route")
@@ -106,7 +120,7 @@ def test_non_finite_matrices_give_nan_rows_never_skipped():
     Ms[2, 3, 3] = np.inf
     for exact in (True, False):
         got = spectrum.stack_extremes(Ms, exact=exact)
-        assert np.all(np.isnan(got[1:])) and np.array_equal(got[0], [1.0, 1.0])
+        assert np.all(np.isnan(got[1:])) and np.array_equal(got[0], [1.0, 1.0, 1.0])
 
 
 def test_bad_stacks_are_refused():

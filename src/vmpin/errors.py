@@ -110,6 +110,18 @@ class StepTooLarge(VmpinError):
         return self.q, self.v
 
 
+class ReferenceUnavailable(VmpinError):
+    """An independent reference cannot express what a run simulates (Pinocchio's ``aba`` and a
+    robot's fluid: an added mass's force depends on the acceleration).
+
+    Attributes: ``terms`` (what it cannot express, e.g. ``["added mass", "damping"]``).
+    """
+
+    def __init__(self, message: str, *, terms: Sequence[str] = ()) -> None:
+        self.terms = list(terms)
+        super().__init__(message)
+
+
 class SingularInertia(VmpinError):
     """The inertia matrix is singular: a joint has no inertia behind it.
 
@@ -138,6 +150,15 @@ class UnknownFormulation(VmpinError):
 
 class InvalidFormulation(VmpinError):
     """A user formulation does not follow the formulation protocol."""
+
+
+class NonFiniteOutput(InvalidFormulation):
+    """A formulation returned NaN or inf (``what``: which method, e.g. ``"coriolis"``).
+    ``vmpin.check`` reports it as a failed verdict with the state, not as an error."""
+
+    def __init__(self, message: str, *, what: str | None = None) -> None:
+        self.what = what
+        super().__init__(message)
 
 
 class ViewerError(VmpinError):

@@ -1,20 +1,26 @@
-"""Extreme singular values of stacks of inertia matrices, for Property 1's sampling.
+"""Extreme eigenvalues of M: the one place the checks compute them.
 
-M is symmetric, so its singular values are the absolute values of its eigenvalues:
-``sigma_min = min |lambda|``, ``sigma_max = max |lambda|``. :func:`stack_extremes` gives both
-for every matrix of a stack: with numba a compiled tridiagonal reduction and bisection
-(``vmpin/kernels/spectrum.py``), else ``numpy.linalg.eigvalsh`` (its twin and the reference
-in the tests). ``exact=False`` keeps exact values only where they decide the search: the
-rows of the smallest ``sigma_min`` and of the largest ``sigma_max`` are exact, and every other
-row holds certified bounds that rule it out (a ``sigma_min`` bound below its own and at least
-the minimum, a ``sigma_max`` bound above its own and at most the maximum), proved by a
-Cholesky factorization of a shifted M or a Gershgorin bound, with the rounding of both
-accounted for (the kernel's docstring). ``argmin`` and ``argmax`` of the columns, and the
-values there, are the exact route's.
+M is symmetric positive (semi)definite, so its singular values are the absolute values of
+its eigenvalues. :func:`stack_extremes` is the single call through which every sampled stack
+of M goes; :func:`extremes` is one M. Both also give the unit-invariant figure: the smallest
+eigenvalue of the Jacobi-scaled ``D^-1/2 M D^-1/2`` (``structure.scaled_min_eigenvalue``).
 
-:func:`sample_extremes` evaluates M at sampled configurations (in one compiled call per
-stack where the formulation has one: ``inertia_stack``) and returns those extremes: the cost
-per configuration of the boundedness check (``vmpin bench``'s "bounded").
+Two routes for ``sigma_min`` and ``sigma_max`` of a stack:
+
+- exact (``exact=True``, the default): one batched ``numpy.linalg.eigvalsh``. The shared
+  search ranks its samples to pick where its descents start, so every row must be exact.
+- certified (``exact=False``, with numba): ``kernels/spectrum.py`` reduces each M to
+  tridiagonal form and finds the extremes by Laguerre's iteration and bisection; only the
+  rows of the smallest ``sigma_min`` and the largest ``sigma_max`` are exact, every other row
+  holds bounds that rule it out (a Cholesky factorization of a shifted M or a Gershgorin
+  bound, their rounding accounted for: the kernel's docstring). argmin, argmax and the values
+  there are the exact route's. A search that keeps only the extremes (``own_search``,
+  :func:`sample_extremes`) uses it: 4-5 times faster than LAPACK from nv 12 to 60 (measured
+  on this project's 2-core machine, ``docs/performance.md``). Without numba it is the exact
+  route.
+
+The Jacobi-scaled column is always LAPACK's signed eigenvalue: a user's M that is not
+positive definite must show as a negative value there, not as its absolute value.
 """
 
 from __future__ import annotations
@@ -24,33 +30,84 @@ from collections.abc import Sequence
 import numpy as np
 
 from .. import kernels
+from ..structure import jacobi_scaled
 
 
-def extremes_numpy(Ms: np.ndarray) -> np.ndarray:
-    """``(k, 2)`` sigma_min, sigma_max of each symmetric matrix of ``Ms`` (k, n, n) from
-    ``numpy.linalg.eigvalsh`` (one batched call)."""
-    sigma = np.abs(np.linalg.eigvalsh(Ms))
+def _sigma_extremes(good: np.ndarray, exact: bool) -> np.ndarray:
+    """(k, 2) sigma_min, sigma_max of a finite stack (module docstring for ``exact``)."""
+    if not exact and kernels.ENABLED and good.shape[-1]:
+        from ..kernels.spectrum import stack_extremes as compiled
+
+        out = np.empty((len(good), 2))
+        compiled(np.ascontiguousarray(good), True, out)
+        return out
+    sigma = np.abs(np.linalg.eigvalsh(good))
     return np.stack([sigma.min(axis=1), sigma.max(axis=1)], axis=1)
 
 
-def stack_extremes(Ms: np.ndarray, *, exact: bool = True) -> np.ndarray:
-    """``(k, 2)`` sigma_min, sigma_max of each symmetric matrix of ``Ms`` (k, n, n); with
-    ``exact=False`` certified bounds in the rows that are not the extremes (module docstring).
-    A matrix with a non-finite entry gives NaN in its row."""
-    Ms = np.ascontiguousarray(Ms, dtype=float)
+def stack_extremes(Ms: np.ndarray, floors: np.ndarray | None = None, *, exact: bool = True,
+                   scaled: bool = True) -> np.ndarray:
+    """(n, 3): sigma_min, sigma_max and the Jacobi-scaled lambda_min of each M of the stack
+    ``Ms`` (n, nv, nv) (NaN in the third column with ``scaled=False``); ``exact=False``: see the
+    module docstring. NaN or inf in an M gives NaN in its row (the callers treat that as a
+    failure, never as a skipped sample)."""
+    Ms = np.asarray(Ms, dtype=float)
     if Ms.ndim != 3 or Ms.shape[1] != Ms.shape[2] or Ms.shape[1] == 0:
         raise ValueError(f"a stack of square matrices is (k, n, n), got shape {Ms.shape}")
-    if not kernels.ENABLED:
-        bad = ~np.isfinite(Ms).all(axis=(1, 2))
-        out = np.full((len(Ms), 2), np.nan)
-        if (~bad).any():
-            out[~bad] = extremes_numpy(Ms[~bad])
+    out = np.full((len(Ms), 3), np.nan)
+    finite = np.isfinite(Ms).all(axis=(1, 2))
+    if not finite.any():
         return out
-    from ..kernels.spectrum import stack_extremes as compiled
-
-    out = np.empty((len(Ms), 2))
-    compiled(Ms, not exact, out)
+    good = Ms[finite]
+    out[finite, :2] = _sigma_extremes(good, exact)
+    if scaled:
+        S, zero = jacobi_scaled(good, floors)
+        out[finite, 2] = np.where(zero.any(axis=1), 0.0, np.linalg.eigvalsh(S)[:, 0])
     return out
+
+
+def extremes(M: np.ndarray, floors: np.ndarray | None = None) -> tuple[float, float, float]:
+    """(sigma_min, sigma_max, scaled lambda_min) of one M."""
+    row = stack_extremes(np.asarray(M, dtype=float)[None], floors)[0]
+    return float(row[0]), float(row[1]), float(row[2])
+
+
+#: Inverse iteration's shift beyond the end of the spectrum, relative to its width: the other
+#: eigenvectors' components shrink by at least this over their gap per step.
+_SHIFT = 1e-10
+_STEPS = 3
+_START = np.random.default_rng(12345)
+
+
+def _extreme_eigenpair(M: np.ndarray, largest: bool) -> tuple[float, np.ndarray]:
+    """The extreme eigenvalue of symmetric M (``eigvalsh``) and a unit eigenvector by inverse
+    iteration with a shift just outside the spectrum (three ``solve`` of ``M - sigma I``).
+
+    Measured on 38 x 38 matrices with OpenBLAS on two busy cores: ``eigh`` (all eigenvectors)
+    1.6 to 16 ms per call, ``eigvalsh`` plus three solves 0.1 to 0.2 ms. Where the extreme
+    eigenvalue is (nearly) repeated the vector is one of its eigenspace, all a gradient of the
+    extreme eigenvalue can use there."""
+    M = np.asarray(M, dtype=float)
+    w = np.linalg.eigvalsh(M)
+    lam = float(w[-1] if largest else w[0])
+    width = float(w[-1] - w[0]) or abs(lam) or 1.0
+    sigma = lam + _SHIFT * width if largest else lam - _SHIFT * width
+    A = M - sigma * np.eye(len(M))
+    x = _START.standard_normal(len(M)) if len(M) else np.zeros(0)
+    for _ in range(_STEPS):
+        x = np.linalg.solve(A, x)
+        x /= np.linalg.norm(x)
+    return lam, x
+
+
+def min_eigenpair(M: np.ndarray) -> tuple[float, np.ndarray]:
+    """The smallest eigenvalue of M and its unit eigenvector (for gradients of sigma_min)."""
+    return _extreme_eigenpair(M, largest=False)
+
+
+def max_eigenpair(M: np.ndarray) -> tuple[float, np.ndarray]:
+    """The largest eigenvalue of M and its unit eigenvector (for gradients of sigma_max)."""
+    return _extreme_eigenpair(M, largest=True)
 
 
 def inertia_stack(f, qs: Sequence[np.ndarray]) -> np.ndarray:
@@ -63,6 +120,7 @@ def inertia_stack(f, qs: Sequence[np.ndarray]) -> np.ndarray:
 
 
 def sample_extremes(f, qs: Sequence[np.ndarray], *, exact: bool = False) -> np.ndarray:
-    """``(len(qs), 2)`` sigma_min, sigma_max of M at each configuration (see
-    :func:`stack_extremes` for ``exact``)."""
-    return stack_extremes(inertia_stack(f, qs), exact=exact)
+    """(len(qs), 2): sigma_min, sigma_max of ``f``'s M at each configuration, certified
+    (exact at the extremes of the stack) unless ``exact``; the benchmark's ``bounded``
+    quantity times this."""
+    return stack_extremes(inertia_stack(f, qs), exact=exact, scaled=False)[:, :2]

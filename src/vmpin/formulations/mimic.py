@@ -30,6 +30,9 @@ class MimicReduced(Formulation):
         self.G = self.reduction.G
         self.name, self.section, self.summary = inner.name, inner.section, inner.summary
         self.expected = inner.expected
+        self.exact_with_current = inner.exact_with_current
+        #: Congruent by G to the wrapped one's M: the class of M is the wrapped formulation's.
+        self.shares_inertia_with = inner.shares_inertia_with
         if hasattr(inner, "singular_configurations"):
             self.singular_configurations = self._singular_configurations
 
@@ -110,3 +113,6 @@ class MimicReduced(Formulation):
         """The wrapped formulation's ``v_c`` without the mimic entries (a current moves only the
         vehicle's coordinates, never a mimic joint's)."""
         return self.reduction.reduce_v(self.inner.current_velocity(self.full_q(q)))
+
+    def current_acceleration(self, q: np.ndarray, v: np.ndarray) -> np.ndarray:
+        return self.reduction.reduce_v(self.inner.current_acceleration(self.full_q(q), self.full_v(v)))

@@ -27,6 +27,7 @@ class PinocchioFormulation(BodyFormulation):
     section = "Pinocchio"
     summary = "pin.crba and pin.computeCoriolisMatrix"
     expected = Expected(consistent=True, bounded=True, skew=True)
+    shares_inertia_with = "body"     # pin.crba: the same M
 
     def inertia(self, q: np.ndarray) -> np.ndarray:
         return self.inertia_unchecked(self.check_q(q))
