@@ -70,14 +70,14 @@ def _configurations(model: pin.Model, count: int = 3) -> list[np.ndarray]:
 
 
 def _about_origin(lk: LinkKinematics, data: pin.Data, J: np.ndarray, dJ: np.ndarray):
-    """Pinocchio's placements, J and dJ about the origin link's position, as the kernels take them
-    (written out here: translations less the origin's, twists' linear parts less ``o x angular``)."""
-    oM = pinocchio_kinematics.element_copy(data)
-    o = oM[lk.origin + 1, 9:]
-    oM = oM[1:].copy()
-    oM[:, 9:] -= o
-    shift = lambda A: np.vstack([A[:3] - np.cross(o, A[3:].T).T, A[3:]])   # noqa: E731
-    return oM, shift(J), shift(dJ)
+    """Pinocchio's placements, J and dJ in the origin link's frame ``F``, as the compiled kinematics
+    give them (written out here with Pinocchio's SE3: ``F^-1 oM_k``, twists ``F^-1.act``)."""
+    F = data.oMi[lk.origin + 1].copy()
+    Finv = F.inverse()
+    placements = [Finv * data.oMi[i] for i in range(1, lk.model.njoints)]
+    oM = np.array([np.concatenate([np.asarray(M.rotation).ravel(order="F"), M.translation]) for M in placements])
+    act = lambda A: np.column_stack([Finv.act(pin.Motion(A[:, b])).vector for b in range(A.shape[1])])   # noqa: E731
+    return oM, act(J), act(dJ)
 
 
 @needs_numba

@@ -169,3 +169,69 @@ def test_one_pinocchio_data_per_robot_and_no_cubic_buffers():
     lk = fs[0].kinematics
     assert lk.data is r.data and lk.model is r.model
     assert lk._buf.size <= 200 * (lk.n + lk.nv) + 2 * r.nq + 4
+
+
+def far_carriage_arm(rail: float) -> vmpin.Robot:
+    """A 40 kg vehicle with a flap (so that no sum may follow the rail to the carriage) and a 2 kg
+    carriage on a rail along an oblique axis, carrying a 3-joint arm of 0.1 m, 0.05 kg links: at
+    ``q_rail = rail`` the arm is ``rail / 0.1`` link lengths from the vehicle."""
+    model = pin.Model()
+    model.name = "far_carriage_arm"
+    base = model.addJoint(0, pin.JointModelFreeFlyer(), pin.SE3.Identity(), "vehicle")
+    model.appendBodyToJoint(base, pin.Inertia(40.0, np.array([0.05, 0.0, 0.02]), np.diag([3.0, 5.6, 6.9])),
+                            pin.SE3.Identity())
+    flap = model.addJoint(base, pin.JointModelRY(), pin.SE3(np.eye(3), np.array([0.6, 0, 0])), "flap")
+    model.appendBodyToJoint(flap, pin.Inertia(1.5, np.array([0.3, 0, 0]), np.diag([6e-4, 0.045, 0.045])),
+                            pin.SE3.Identity())
+    axis = np.array([0.3, 1.0, -0.2]) / np.linalg.norm([0.3, 1.0, -0.2])
+    rail_joint = model.addJoint(base, pin.JointModelPrismaticUnaligned(axis), pin.SE3(np.eye(3), np.array([0, 0.5, 0])),
+                                "rail")
+    model.appendBodyToJoint(rail_joint, pin.Inertia(2.0, np.zeros(3), np.diag([0.02, 0.02, 0.03])), pin.SE3.Identity())
+    parent = rail_joint
+    for k, joint in enumerate((pin.JointModelRZ(), pin.JointModelRY(), pin.JointModelRX())):
+        placement = pin.SE3(pin.rpy.rpyToMatrix(0.1 * k, -0.2, 0.3), np.array([0.0, 0.0, 0.1]) if k == 0
+                            else np.array([0.1, 0.0, 0.0]))
+        parent = model.addJoint(parent, joint, placement, f"arm_{k + 1}")
+        model.appendBodyToJoint(parent, pin.Inertia(0.05, np.array([0.05, 0.0, 0.0]),
+                                                    np.diag([2e-5, 5e-5, 5e-5]) * (1 + 0.1 * k)), pin.SE3.Identity())
+    lo, hi = model.lowerPositionLimit.copy(), model.upperPositionLimit.copy()
+    lo[7:], hi[7:] = -3.0, 3.0
+    lo[8], hi[8] = 0.0, rail
+    model.lowerPositionLimit, model.upperPositionLimit = lo, hi
+    return vmpin.Robot(model, name=model.name, source="tests/test_link_sums.py")
+
+
+@pytest.mark.parametrize("given", [False, True])
+@pytest.mark.parametrize("route", ROUTES)
+def test_sums_keep_their_precision_thousands_of_link_lengths_from_the_vehicle(route, given):
+    """M and C v at an arm 30 000 link lengths from the vehicle (a 3 km rail), the vehicle itself
+    1 km from the world's origin in a random attitude, against the textbook Newton-Euler
+    recursion above (Pinocchio's LOCAL twists: every quantity in the link's own frame, no far
+    point): M column by column (``a = e_j``, ``v = 0``), then ``C v`` (``a = 0``).
+
+    Sums about one point lose ``eps (|p_link - p| / r_link)^2``: the earlier version, which took
+    them about the vehicle, was off by 5.4e-9 here (M, compiled). Taken about each column's joint
+    in the vehicle's frame they lose ``eps |p_link - p| / r_link`` at most (differences of
+    positions 3 km out, Pinocchio's world placements 1 km out on the routes that read them:
+    ~1e-11); measured 7e-14 compiled, 8e-13 on Pinocchio's kinematics. Tolerance 1e-10, entry by
+    entry in Jacobi-scaled units (``|dM_ij| / sqrt(M_ii M_jj)``, and row by row for C v against
+    ``sum_j |C_ij v_j|``): ten times that linear bound, 50 times below the old figure.
+    ``given``: the inertias passed in (the general 6x6 form; the numpy route's M is then its
+    link sums, not Pinocchio's CRBA)."""
+    r = far_carriage_arm(3000.0)
+    model = r.model
+    lk = LinkKinematics(model, route=route)
+    if given:
+        lk.set_inertias(lk.inertias)
+    rng = np.random.default_rng(5)
+    for rail in (2999.0, 1500.0, 0.4):
+        q, v = r.random_state(rng)
+        q[:3] = rng.normal(size=3) * 1000.0
+        q[8] = rail
+        M = lk.inertia(q)
+        Mref = np.column_stack([rnea_6x6(model, lk.inertias, q, np.zeros(r.nv), e) for e in np.eye(r.nv)])
+        s = 1.0 / np.sqrt(np.diag(Mref))
+        C = lk.sums(q, v, layout.BODY)
+        Cv_ref = rnea_6x6(model, lk.inertias, q, v, np.zeros(r.nv))
+        assert (np.abs(M - Mref) * s[:, None] * s[None, :]).max() <= 1e-10
+        assert (np.abs(C @ v - Cv_ref) / (np.abs(C) @ np.abs(v))).max() <= 1e-10

@@ -1,4 +1,4 @@
-"""The world-frame link sums in numpy: the readable route (``VMPIN_NO_NUMBA=1``, or numba
+"""The link sums in numpy: the readable route (``VMPIN_NO_NUMBA=1``, or numba
 missing) and the twin of ``vmpin/kernels/link_sums.py``, which computes the same sums in
 one compiled call (tests compare the two, and both with the per-link reference).
 
@@ -15,6 +15,17 @@ with ``oI_i = X_i^T I_i X_i`` and ``B_i = oI_i (nu_i x) + W(oI_i nu_i)``: no per
 move: the subtree of the deeper one, so each column needs one composite (subtree) sum,
 as in CRBA. ``I_i`` is any symmetric 6x6 in the joint frame (a rigid body's, or with the
 added mass of a fluid).
+
+Precision: the sums are the same in any fixed frame and about any point, but not their
+round-off. About one point ``o`` a link at ``d = |p_i - o|`` has ``oI_i`` entries ``m d^2`` that
+cancel back to ``m r_i^2`` (``r_i`` the link's own size): ``eps (d / r_i)^2`` lost (3.8e-9 on a
+5000 m rail, 9e-7 in the skew check of a light arm 6 m from a heavy hull, issue 14). So the
+"world" here is the frame of the origin link (the vehicle) at this instant, and every entry is
+taken about the joint of its deeper column, as CRBA does: ``oI_i``, ``nu_i``, ``J_b`` and ``dJ_b``
+are about each link's own joint origin ``p_i``; composites are built up the tree by the shift
+``X^T A X`` by ``p_child - p_parent`` (:func:`composites`), and a column's wrench is carried to
+the joint of each supporting column (:func:`paired`); no lever arm from a far point is formed
+and cancelled. What remains is ``eps d / r_i`` (differences of far positions).
 """
 
 from __future__ import annotations
@@ -56,31 +67,68 @@ def inverse_actions(oM: np.ndarray) -> np.ndarray:
     return X
 
 
-def about(oM: np.ndarray, J: np.ndarray, dJ: np.ndarray | None, origin: np.ndarray):
-    """Placements, ``J``, ``dJ`` in the world's axes about the point ``origin`` (world): the sums are
-    the same about any point, and about one on the robot free of the ``|p|^2 eps`` round-off of a
-    robot far from the world's origin (``kernels/kinematics.py``). Twists: ``linear -= o x angular``."""
-    oM = oM.copy()
-    oM[:, 9:] -= origin
-    o_hat = hat(origin)
-    shift = lambda A: np.concatenate([A[:3] - o_hat @ A[3:], A[3:]])   # noqa: E731
-    return oM, shift(J), None if dJ is None else shift(dJ)
+def at_joints(oM: np.ndarray, J: np.ndarray, dJ: np.ndarray | None, origin: int, owner: np.ndarray):
+    """Pinocchio's placements (n, 12), ``J`` and ``dJ`` (world, about the world's origin) as the sums
+    take them (``kernels/kinematics.py``): in the frame of link ``origin`` (``oF^-1 oM_k``; a fixed
+    frame, so the sums are the same), each column at its own joint's origin ``p_owner(b)``
+    (``linear -= p x angular``, ``p`` in the world, then ``R_F^T``): no lever arm from a far point
+    and no rotated far point enters a sum (module docstring)."""
+    n = len(oM)
+    R = oM[:, :9].reshape(n, 3, 3).transpose(0, 2, 1)          # column-major
+    RF, pF = R[origin], oM[origin, 9:]
+    out = np.empty_like(oM)
+    out[:, :9] = (RF.T @ R).transpose(0, 2, 1).reshape(n, 9)
+    out[:, 9:] = (oM[:, 9:] - pF) @ RF
+    out[origin] = np.eye(3).ravel().tolist() + [0.0, 0.0, 0.0]
+    p = oM[:, 9:][owner]                                       # (nv, 3) each column's joint, world
+    shift = lambda A: np.concatenate([RF.T @ (A[:3] - np.cross(p, A[3:].T).T), RF.T @ A[3:]])   # noqa: E731
+    return out, shift(J), None if dJ is None else shift(dJ)
 
 
-def world_inertias(X: np.ndarray, inertias: np.ndarray) -> np.ndarray:
-    """``oI_i = X_i^T I_i X_i`` (n, 6, 6)."""
-    oI = X.transpose(0, 2, 1) @ inertias @ X
+def world_inertias(oM: np.ndarray, inertias: np.ndarray) -> np.ndarray:
+    """``oI_i = blockdiag(R_i, R_i) I_i blockdiag(R_i, R_i)^T`` (n, 6, 6): in the world's axes about
+    the joint's own origin."""
+    n = len(oM)
+    R = np.zeros((n, 6, 6))
+    R[:, :3, :3] = R[:, 3:, 3:] = oM[:, :9].reshape(n, 3, 3).transpose(0, 2, 1)   # column-major
+    oI = R @ inertias @ R.transpose(0, 2, 1)
     return 0.5 * (oI + oI.transpose(0, 2, 1))
 
 
+def shifts(d: np.ndarray) -> np.ndarray:
+    """``X = [[I, -hat(d)], [0, I]]`` (..., 6, 6): the twist at ``p + d`` of a twist at ``p``."""
+    X = np.zeros(d.shape[:-1] + (6, 6))
+    X[..., range(6), range(6)] = 1.0
+    X[..., :3, 3:] = -hat(d)
+    return X
+
+
+def composites(A: np.ndarray, p: np.ndarray, subtree: np.ndarray) -> np.ndarray:
+    """``Ac_k = sum over the subtree of k of X_ik^T A_i X_ik`` (n, 6, 6), ``X_ik`` the shift by
+    ``p_i - p_k``: 6x6 maps from twists to wrenches (inertias, couplings ``B``) about each link's
+    own joint, made about link k's (``subtree[k, i] = 1`` when link i is in k's subtree)."""
+    X = shifts(p[None, :, :] - p[:, None, :])                 # [k, i]
+    return np.einsum("ki,kiab->kab", subtree, X.transpose(0, 1, 3, 2) @ A[None] @ X)
+
+
+def joint_twists(J: np.ndarray, v: np.ndarray, support_t: np.ndarray, p: np.ndarray, owner: np.ndarray):
+    """World twists ``nu_k`` (n, 6) at each link's joint ``p_k`` from columns ``J`` at their own
+    joints: ``nu_k = sum_b [J_b,lin + omega_b x (p_k - p_owner(b)); omega_b] v_b`` over k's support."""
+    Jv = (J * v).T                                            # (nv, 6)
+    lin = Jv[:, None, :3] + np.cross(Jv[:, None, 3:], p[None, :, :] - p[owner][:, None, :])   # [b, k]
+    return np.concatenate([np.einsum("bk,bkr->kr", support_t, lin), support_t.T @ Jv[:, 3:]], axis=1)
+
+
 def twists(J: np.ndarray, v: np.ndarray, support_t: np.ndarray) -> np.ndarray:
-    """World twists ``nu_i = J_i v`` (n, 6); ``support_t[b, i] = 1`` when column b moves link i."""
+    """World twists ``nu_i = J_i v`` (n, 6) about the one point all columns of ``J`` are about;
+    ``support_t[b, i] = 1`` when column b moves link i."""
     return (J @ (support_t * v[:, None])).T
 
 
 def jacobian_rate(J: np.ndarray, nu: np.ndarray, owner: np.ndarray) -> np.ndarray:
     """``dJ_b = nu_owner(b) x J_b`` (6, nv): the time derivative of a world Jacobian whose joints
-    have constant motion subspaces."""
+    have constant motion subspaces (``J_b`` and ``nu`` about one point: the world's origin, or
+    ``J_b`` and ``nu_owner(b)`` both at that link's joint)."""
     cross = (nu @ MOTION_CROSS_MAP).reshape(-1, 6, 6)[owner]       # (nv, 6, 6)
     return np.matmul(cross, J.T[:, :, None])[:, :, 0].T
 
@@ -98,29 +146,53 @@ def coupling(kind: int, oI: np.ndarray, nu: np.ndarray) -> np.ndarray:
     return cross
 
 
-class CompositeSums:
-    """``sum_i JL_i^T [oI_i | B_i] JR_i`` for one model's tree (the index sets, once)."""
+def paired(W: np.ndarray, m: np.ndarray, p: np.ndarray) -> np.ndarray:
+    """``out[a, b] = m_a . (W_b about p_a)`` (nv, nv) for wrenches ``W`` (nv, 6) about ``p_b`` and
+    twists ``m`` (nv, 6) about ``p_a`` (``p`` (nv, 3)): moment about ``p_a`` = moment + ``(p_b - p_a) x
+    force``, and ``omega . (d x f) = d . (f x omega)``."""
+    d = p[None, :, :] - p[:, None, :]                         # [a, b] = p_b - p_a
+    return m @ W.T + np.einsum("abr,abr->ab", d, np.cross(W[None, :, :3], m[:, None, 3:]))
 
-    def __init__(self, support_t: np.ndarray, owner: np.ndarray) -> None:
+
+class CompositeSums:
+    """``sum_i JL_i^T [oI_i | B_i] JR_i`` for one model's tree (the index sets, once), each entry
+    about the joint of its deeper column (module docstring)."""
+
+    def __init__(self, support_t: np.ndarray, owner: np.ndarray, parents: np.ndarray) -> None:
         #: support_t[b, i] = 1 when column b moves link i; subtree sums are support_t @ (n, ...)
         self.support_t = support_t
         self.owner = owner
+        n = len(parents)
+        #: subtree[k, i] = 1 when link i is in the subtree of link k (k itself included)
+        self.subtree = np.eye(n)
+        for i in range(n):
+            k = parents[i]
+            while k >= 0:
+                self.subtree[k, i] = 1.0
+                k = parents[k]
         mask = support_t.T                                  # (n, nv)
         # upper[a, b]: a moves the owner of b (b's link is the deeper one); lower: the reverse, strictly
         self.upper = mask[owner].T.astype(bool)
         self.lower = (mask[owner].astype(bool) & (owner[:, None] != owner[None, :])).astype(float)
 
-    def __call__(self, oI: np.ndarray, B: np.ndarray | None, JL: np.ndarray, JR: np.ndarray) -> np.ndarray:
-        """``JL`` (6, nv) and ``JR`` (12, nv, ``[dJ; J]``, or (6, nv) ``J`` when ``B`` is None:
-        then the sum is ``sum JL_i^T oI_i JR_i``, eq. 6)."""
-        n, nv = oI.shape[0], JL.shape[1]
-        E = oI if B is None else np.concatenate([oI, B], axis=2)
-        width = E.shape[2]
-        Ecol = (self.support_t @ E.reshape(n, 6 * width)).reshape(nv, 6, width)   # each column's subtree
-        f = np.matmul(Ecol, JR.T[:, :, None])[:, :, 0]                       # column b deeper: JL_a^T f_b
-        out = np.matmul(JL.T[:, None, :], Ecol)[:, 0, :] @ JR                # row a deeper
-        out *= self.lower
-        np.copyto(out, JL.T @ f.T, where=self.upper)
+    def __call__(self, oM: np.ndarray, oI: np.ndarray, B: np.ndarray | None, JL: np.ndarray,
+                 JR: np.ndarray) -> np.ndarray:
+        """``JL`` (6, nv) and ``JR`` (12, nv, ``[dJ; J]``, or (6, nv) ``J`` when ``B`` is None: then
+        the sum is ``sum JL_i^T oI_i JR_i``, eq. 6), every column at its own joint, ``oI``, ``B``
+        about each link's joint, ``oM`` (n, 12) the placements (the joints' positions)."""
+        p, owner = oM[:, 9:], self.owner
+        Ic = composites(oI, p, self.subtree)[owner]                          # each column's subtree
+        Bc = None if B is None else composites(B, p, self.subtree)[owner]
+        P = p[owner]
+        if Bc is None:
+            f = np.matmul(Ic, JR.T[:, :, None])[:, :, 0]                     # column b deeper: JL_a . f_b
+            low = paired(np.matmul(Ic, JL.T[:, :, None])[:, :, 0], JR.T, P)  # row b deeper
+        else:
+            f = np.matmul(Ic, JR[:6].T[:, :, None])[:, :, 0] + np.matmul(Bc, JR[6:].T[:, :, None])[:, :, 0]
+            g = np.matmul(Ic, JL.T[:, :, None])[:, :, 0], np.matmul(Bc.transpose(0, 2, 1), JL.T[:, :, None])[:, :, 0]
+            low = paired(g[0], JR[:6].T, P) + paired(g[1], JR[6:].T, P)
+        out = low.T * self.lower
+        np.copyto(out, paired(f, JL.T, P), where=self.upper)
         return out
 
 
@@ -136,20 +208,20 @@ def inertia(composite: CompositeSums, inertias: np.ndarray, armature: np.ndarray
             T: np.ndarray) -> np.ndarray:
     """``M' = sum J'^T oI J' + T^T diag(armature) T`` from placements (n, 12) and ``J`` (6, nv)."""
     JT = changed_columns(J, T)
-    return composite(world_inertias(inverse_actions(oM), inertias), None, JT, JT) + armature_term(armature, T, False)
+    return composite(oM, world_inertias(oM, inertias), None, JT, JT) + armature_term(armature, T, False)
 
 
 def sums(composite: CompositeSums, inertias: np.ndarray, armature: np.ndarray, oM: np.ndarray, J: np.ndarray,
          dJ: np.ndarray | None, v: np.ndarray, kind: int, T: np.ndarray, owner: np.ndarray) -> np.ndarray:
     """``sum J'^T (oI dJ' - B J') + T^T diag(armature) Tdot`` at Pinocchio's velocity ``v`` (``dJ`` None:
     ``nu x J``, the joints' motion subspaces being constant)."""
-    nu = twists(J, v, composite.support_t)
+    nu = joint_twists(J, v, composite.support_t, oM[:, 9:], owner)
     if dJ is None:
         dJ = jacobian_rate(J, nu, owner)
-    oI = world_inertias(inverse_actions(oM), inertias)
+    oI = world_inertias(oM, inertias)
     JL = changed_columns(J, T)
     JR = np.concatenate([changed_columns(dJ, T, J), JL])
-    return composite(oI, np.negative(coupling(kind, oI, nu)), JL, JR) + armature_term(armature, T, True)
+    return composite(oM, oI, np.negative(coupling(kind, oI, nu)), JL, JR) + armature_term(armature, T, True)
 
 
 def changed_columns(A: np.ndarray, T: np.ndarray, J: np.ndarray | None = None) -> np.ndarray:

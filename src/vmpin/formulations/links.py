@@ -81,7 +81,8 @@ class LinkKinematics:
         self._owner, self._support_t, self._armature = built.owner, built.support_t, built.armature
         self._ints, self._buf = built.ints, built.buf
         self._mask = built.support_t.T[:, None, :]
-        self._composite = link_sums.CompositeSums(built.support_t, built.owner)
+        self._composite = link_sums.CompositeSums(built.support_t, built.owner,
+                                                  np.array([model.parents[i] - 1 for i in self.links]))
         self._link_inertias = layout.table(self._ints, self._buf, layout.LINK_CONST)[:, layout.INERTIA:layout.INERTIA + 36]
         self._oM = layout.table(self._ints, self._buf, layout.LINK_STATE)[:, layout.OM:layout.OM + 12]
         self._J = layout.table(self._ints, self._buf, layout.COLUMN_STATE)[:, layout.JAC:layout.JAC + 6].T
@@ -136,12 +137,16 @@ class LinkKinematics:
         return True
 
     def _kinematics(self, q: np.ndarray, v: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
-        """Placements (n, 12) and world Jacobian (6, nv) at a checked ``q`` (copies)."""
+        """Placements (n, 12) and Jacobian (6, nv) at a checked ``q`` (copies): compiled, in the origin
+        link's frame (``kernels/kinematics.py``) and about its origin; else Pinocchio's (world).
+        Either is a fixed frame: ``compute`` gives the same per-link objects."""
         if self.route == "compiled":
             status = self._kernels.kinematics_fk(q, self._ints, self._buf)
             if status != 0:
                 raise AssertionError("a checked q was refused by the kinematics kernel")
-            return self._oM.copy(), self._J.copy()
+            J = self._J.copy()                          # each column at its joint: about the origin link's origin
+            J[:3] += np.cross(self._oM[self._owner, 9:], J[3:].T).T
+            return self._oM.copy(), J
         self._pinocchio_pass(q, v)
         return self.pinocchio.placements()[1:].copy(), np.array(self.pinocchio.J)
 
@@ -270,11 +275,11 @@ class LinkKinematics:
         return out if self._kernels.sums_fk(q, v, self._ints, self._buf, kind, change, out) == 0 else None
 
     def _pinocchio_world(self, with_dJ: bool) -> tuple[np.ndarray, np.ndarray, np.ndarray | None]:
-        """Pinocchio's placements (n, 12), ``J`` and ``dJ`` of the last pass about the origin link's
-        position (as the kernels take them: ``link_sums.about``)."""
+        """Pinocchio's placements (n, 12), ``J`` and ``dJ`` of the last pass in the origin link's frame,
+        each column at its own joint (as the kernels take them: ``link_sums.at_joints``)."""
         oM = self.pinocchio.placements()
-        return link_sums.about(oM[1:], np.array(self.pinocchio.J), np.array(self.pinocchio.dJ) if with_dJ else None,
-                               oM[self.origin + 1, 9:])
+        return link_sums.at_joints(oM[1:], np.array(self.pinocchio.J),
+                                   np.array(self.pinocchio.dJ) if with_dJ else None, self.origin, self._owner)
 
     def _numpy_sums(self, q: np.ndarray, v: np.ndarray, kind: int, T: np.ndarray) -> np.ndarray:
         """The numpy twin of ``kernels.link_sums.velocity_sum`` after Pinocchio's pass."""

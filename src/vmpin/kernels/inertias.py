@@ -2,11 +2,14 @@
 ``vmpin/formulations/link_sums.py``'s ``world_inertias`` (tests compare the routes), used by the
 link kernels once per configuration (``links.py``).
 
-``oI_k = X_k^T I_k X_k`` with ``X_k = Ad(oM_k^-1)``: the link inertia ``I_k`` (an input, any
-symmetric 6x6 in the joint frame) in the world's axes about the kernels' origin
-(``kinematics.py``); ``Ic_k`` is its sum over the subtree of link k (as in CRBA). A link whose
-inertia is the model's rigid body (``layout.RIGID``) takes the rigid form, a third of the
-flops; any other (added mass, a user's 6x6) the general one.
+``oI_k = blockdiag(R_k, R_k) I_k blockdiag(R_k, R_k)^T``: the link inertia ``I_k`` (an input, any
+symmetric 6x6 in the joint frame) in the world's axes, about link k's own joint origin ``p_k``
+(not about one point shared by all links: see ``link_sums.py`` on precision); ``Ic_k`` is the
+composite of link k's subtree about ``p_k``, built as CRBA builds it: ``Ic_k = oI_k + sum over
+children c of X_c^T Ic_c X_c`` (:func:`shift_add`, ``X_c`` the shift by ``p_c - p_k``, a
+difference of two nearby points). A link whose inertia is the model's rigid body
+(``layout.RIGID``) takes the rigid form, a third of the flops; any other (added mass, a user's
+6x6) the general one.
 """
 
 from __future__ import annotations
@@ -19,9 +22,8 @@ if ENABLED:
 
     @njit(inline="always", **_OPTIONS)
     def _general_world_inertia(k, lc, ls, sc):  # pragma: no cover - compiled
-        """``oI_k = X^T I_k X``, ``X = Ad(oM_k^-1) = blockdiag(R, R)^T Tr`` with ``Tr = [[I, -p^], [0, I]]``:
-        ``Y = blockdiag(R, R) I blockdiag(R, R)^T`` (``Z`` in the scratch, ``Y`` in place), then
-        ``oI = Tr^T Y Tr``. Any symmetric 6x6 ``I_k``."""
+        """``oI_k = blockdiag(R, R) I_k blockdiag(R, R)^T`` (``Z = I blockdiag(R, R)^T`` in the scratch,
+        ``oI`` in place): about the joint's origin, in the world's axes. Any symmetric 6x6 ``I_k``."""
         M, I0, O = L.OM, L.INERTIA, L.OI
         r00, r10, r20 = ls[k, M], ls[k, M + 1], ls[k, M + 2]          # R column-major
         r01, r11, r21 = ls[k, M + 3], ls[k, M + 4], ls[k, M + 5]
@@ -38,17 +40,6 @@ if ENABLED:
                 ls[k, O + 6 * br + c] = r00 * z0 + r01 * z1 + r02 * z2
                 ls[k, O + 6 * br + 6 + c] = r10 * z0 + r11 * z1 + r12 * z2
                 ls[k, O + 6 * br + 12 + c] = r20 * z0 + r21 * z1 + r22 * z2
-        px, py, pz = ls[k, M + 9], ls[k, M + 10], ls[k, M + 11]
-        for c in range(6):                        # Tr^T Y: bottom rows += p x (top rows)
-            y0, y1, y2 = ls[k, O + c], ls[k, O + 6 + c], ls[k, O + 12 + c]
-            ls[k, O + 18 + c] += py * y2 - pz * y1
-            ls[k, O + 24 + c] += pz * y0 - px * y2
-            ls[k, O + 30 + c] += px * y1 - py * y0
-        for r in range(6):                        # (Tr^T Y) Tr: right columns += (left columns) (-p^)
-            a0, a1, a2 = ls[k, O + 6 * r], ls[k, O + 6 * r + 1], ls[k, O + 6 * r + 2]
-            ls[k, O + 6 * r + 3] += a2 * py - a1 * pz
-            ls[k, O + 6 * r + 4] += a0 * pz - a2 * px
-            ls[k, O + 6 * r + 5] += a1 * px - a0 * py
         for r in range(6):                        # exactly symmetric (the inputs are symmetric)
             for c in range(r + 1, 6):
                 x = 0.5 * (ls[k, O + 6 * r + c] + ls[k, O + 6 * c + r])
@@ -58,14 +49,15 @@ if ENABLED:
     @njit(inline="always", **_OPTIONS)
     def _rigid_world_inertia(k, lc, ls):  # pragma: no cover - compiled
         """The same ``oI_k`` for a rigid body (mass ``m``, centre of mass ``c``, rotational inertia
-        ``I_c`` about it): ``c' = R c + p``, ``I_c' = R I_c R^T``, ``oI = [[m I, -m c'^],
-        [m c'^, I_c' - m c'^ c'^]]`` (Pinocchio's ``Inertia.matrix()`` form), a third of the flops."""
+        ``I_c`` about it): ``c' = R c`` (the centre of mass from the joint's origin), ``I_c' = R I_c R^T``,
+        ``oI = [[m I, -m c'^], [m c'^, I_c' - m c'^ c'^]]`` (Pinocchio's ``Inertia.matrix()`` form), a
+        third of the flops."""
         M, O, G = L.OM, L.OI, L.ICOM
         m = lc[k, L.MASS]
         c0, c1, c2 = lc[k, L.COM], lc[k, L.COM + 1], lc[k, L.COM + 2]
-        w0 = ls[k, M + 9] + ls[k, M] * c0 + ls[k, M + 3] * c1 + ls[k, M + 6] * c2        # c' = R c + p
-        w1 = ls[k, M + 10] + ls[k, M + 1] * c0 + ls[k, M + 4] * c1 + ls[k, M + 7] * c2
-        w2 = ls[k, M + 11] + ls[k, M + 2] * c0 + ls[k, M + 5] * c1 + ls[k, M + 8] * c2
+        w0 = ls[k, M] * c0 + ls[k, M + 3] * c1 + ls[k, M + 6] * c2        # c' = R c
+        w1 = ls[k, M + 1] * c0 + ls[k, M + 4] * c1 + ls[k, M + 7] * c2
+        w2 = ls[k, M + 2] * c0 + ls[k, M + 5] * c1 + ls[k, M + 8] * c2
         for r in range(3):                        # Z = R I_c (row r), then I_c' = Z R^T
             R0, R1, R2 = ls[k, M + r], ls[k, M + 3 + r], ls[k, M + 6 + r]
             z0 = R0 * lc[k, G] + R1 * lc[k, G + 3] + R2 * lc[k, G + 6]
@@ -106,8 +98,34 @@ if ENABLED:
                 _general_world_inertia(k, lc, ls, sc)
 
     @njit(inline="always", **_OPTIONS)
-    def composite_inertias(li, ls):  # pragma: no cover - compiled
-        """``Ic_k = sum of oI over the subtree of link k`` (children after parents)."""
+    def shift_add(ls, src, dst, o, sc):  # pragma: no cover - compiled
+        """``ls[dst, o:o+36] += X^T A X`` for ``A = ls[src, o:o+36]`` (a 6x6 that maps a twist at
+        ``p_src`` to a wrench there: an inertia, or the coupling ``B`` of ``link_sums.py``), ``X =
+        [[I, -hat(d)], [0, I]]`` the twist at ``p_src`` of a twist at ``p_dst``, ``d = p_src - p_dst``:
+        ``A`` about ``p_dst``. Right columns ``+= d x`` left ones row by row, then bottom rows ``+= d x``
+        top ones column by column (``sc[0:36]`` holds the copy)."""
+        M = L.OM
+        dx, dy, dz = ls[src, M + 9] - ls[dst, M + 9], ls[src, M + 10] - ls[dst, M + 10], \
+            ls[src, M + 11] - ls[dst, M + 11]
+        for e in range(36):
+            sc[e] = ls[src, o + e]
+        for r in range(6):                        # A X: right columns of row r += d x (its left columns)
+            a0, a1, a2 = sc[6 * r], sc[6 * r + 1], sc[6 * r + 2]
+            sc[6 * r + 3] += dy * a2 - dz * a1
+            sc[6 * r + 4] += dz * a0 - dx * a2
+            sc[6 * r + 5] += dx * a1 - dy * a0
+        for c in range(6):                        # X^T (A X): bottom rows of column c += d x (its top rows)
+            t0, t1, t2 = sc[c], sc[6 + c], sc[12 + c]
+            sc[18 + c] += dy * t2 - dz * t1
+            sc[24 + c] += dz * t0 - dx * t2
+            sc[30 + c] += dx * t1 - dy * t0
+        for e in range(36):
+            ls[dst, o + e] += sc[e]
+
+    @njit(inline="always", **_OPTIONS)
+    def composite_inertias(li, ls, sc):  # pragma: no cover - compiled
+        """``Ic_k`` = the subtree of link k about ``p_k`` (children after parents, each shifted by
+        :func:`shift_add` to its parent's joint origin)."""
         O, C = L.OI, L.IC
         n = ls.shape[0]
         for k in range(n):
@@ -116,5 +134,4 @@ if ENABLED:
         for k in range(n - 1, 0, -1):
             p = li[k, L.PARENT]
             if p >= 0:
-                for e in range(36):
-                    ls[p, C + e] += ls[k, C + e]
+                shift_add(ls, k, p, C, sc)

@@ -6,7 +6,9 @@ other joint type (``vmpin/formulations/links.py`` picks it when :func:`joint_cod
 For link ``k`` with parent ``p``: ``oM_k = oM_p * jM_k * X_J(q_k)`` (``jM_k`` Pinocchio's
 ``jointPlacements``), and each of its velocity columns ``b`` is ``J_b = Ad(oM_k) S_b`` with
 the joint's motion subspace ``S`` in the joint frame (constant for every joint here, so the
-time derivative is ``dJ_b = nu_k x J_b``, ``nu_k`` the world twist of link k).
+time derivative is ``dJ_b = nu_k x J_b``, ``nu_k`` the world twist of link k). The kernels keep
+``J_b`` at the joint's own origin (``blockdiag(R_k, R_k) S_b``) and ``nu_k`` there too: the
+link sums (``link_sums.py``) never form a lever arm from a far point.
 
 Joint transforms ``X_J`` (Pinocchio's conventions, quaternions ``x y z w``):
 
@@ -102,6 +104,7 @@ if ENABLED:
     _OPTIONS = dict(cache=True, nogil=True, error_model="numpy")
     # scratch offsets (layout.SCRATCH): X_J = (RJ, pJ), then jM * X_J = (A, a), rotations row-major
     _RJ, _PJ, _A, _AP = 0, 9, 12, 21
+    _FRAME = 112                                  # the origin link's world placement (12 floats)
 
     @njit(inline="always", **_OPTIONS)
     def _quaternion_rotation(x, y, z, w, R, o):  # pragma: no cover - compiled
@@ -171,12 +174,29 @@ if ENABLED:
                     ls[k, M + 3 * c + r] = R0 * sc[_A + c] + R1 * sc[_A + 3 + c] + R2 * sc[_A + 6 + c]
 
     @njit(inline="always", **_OPTIONS)
+    def to_frame(ls, k, sc, f, identity):  # pragma: no cover - compiled
+        """``oM_k`` (world) made ``oF^-1 oM_k`` for the frame ``oF`` at ``sc[f:f+12]`` (the SE3 layout):
+        ``R_F^T R_k``, ``R_F^T (p_k - p_F)``; the identity when ``identity`` (the frame's own link)."""
+        M = L.OM
+        dx, dy, dz = ls[k, M + 9] - sc[f + 9], ls[k, M + 10] - sc[f + 10], ls[k, M + 11] - sc[f + 11]
+        for c in range(4):                        # columns of R_k, then p_k - p_F: each one R_F^T times it
+            x, y, z = (ls[k, M + 3 * c], ls[k, M + 3 * c + 1], ls[k, M + 3 * c + 2]) if c < 3 else (dx, dy, dz)
+            for r in range(3):
+                ls[k, M + 3 * c + r] = sc[f + 3 * r] * x + sc[f + 3 * r + 1] * y + sc[f + 3 * r + 2] * z
+        if identity:
+            for e in range(12):
+                ls[k, M + e] = 1.0 if e == 0 or e == 4 or e == 8 else 0.0
+
+    @njit(inline="always", **_OPTIONS)
     def forward_kinematics(q, ints, buf, li, lc, cc, ls, cs, sc):  # pragma: no cover - compiled
         """Placements ``oM`` and Jacobian ``J`` at ``q`` into the state tables (layout.py), in the
-        world's axes about the origin link's position (``layout.ORIGIN``: the vehicle, or the
-        last of a fixed base's root slides): M, C and Mdot are the same about any point, and
-        about the robot's own they are free of the ``|p|^2 eps`` round-off that the world origin
-        gives a robot 1000 m away (the boundedness check evaluates M there).
+        frame of the origin link (``layout.ORIGIN``: the vehicle, or the last of a fixed base's root
+        slides) at this instant: a fixed frame like the world's, so M, C and Mdot are the same, and
+        one in which the robot's own geometry is computed as it is written (a link 5000 m along
+        the vehicle's y axis is at (0, 5000, 0), not at a rotated point whose rounding enters
+        ``m |d|^2``-sized sums), whatever the vehicle's pose (the boundedness check evaluates M
+        1000 m away). Each column ``J_b`` at its own joint's origin ``p_k``:
+        ``blockdiag(R_k, R_k) S_b``, as the link sums take it (``link_sums.py``).
 
         Returns 0 when done, 1 when ``q`` has a non-finite entry or the wrong length, 2 when a
         unit group (quaternion, (cos, sin) pair) is off by more than the tolerance (the caller's
@@ -192,19 +212,20 @@ if ENABLED:
             return 1 if status == -2 else 2
         M, S, J = L.OM, L.S_LOCAL, L.JAC
         origin = ints[L.ORIGIN]
-        for k in range(origin + 1):                   # first the origin link's world position
+        for k in range(origin + 1):                   # first the origin link's world placement
             _place(k, qn, li, lc, ls, sc, 0.0, 0.0, 0.0)
-        ox, oy, oz = ls[origin, M + 9], ls[origin, M + 10], ls[origin, M + 11]
+        for e in range(12):
+            sc[_FRAME + e] = ls[origin, M + e]
+        for k in range(origin + 1):                   # those links in the origin link's frame
+            to_frame(ls, k, sc, _FRAME, k == origin)
+        for k in range(origin + 1, ls.shape[0]):      # the others from their parents (a root: from the world)
+            _place(k, qn, li, lc, ls, sc, 0.0, 0.0, 0.0)
+            if li[k, L.PARENT] < 0:
+                to_frame(ls, k, sc, _FRAME, False)
         for k in range(ls.shape[0]):
-            _place(k, qn, li, lc, ls, sc, ox, oy, oz)
-            px, py, pz = ls[k, M + 9], ls[k, M + 10], ls[k, M + 11]
-            for b in range(li[k, L.IDX_V], li[k, L.IDX_V] + li[k, L.NV_J]):   # J_b = Ad(oM_k) S_b
+            for b in range(li[k, L.IDX_V], li[k, L.IDX_V] + li[k, L.NV_J]):   # J_b = blockdiag(R_k, R_k) S_b
                 for r in range(3):
                     R0, R1, R2 = ls[k, M + r], ls[k, M + 3 + r], ls[k, M + 6 + r]
                     cs[b, J + r] = R0 * cc[b, S] + R1 * cc[b, S + 1] + R2 * cc[b, S + 2]
                     cs[b, J + 3 + r] = R0 * cc[b, S + 3] + R1 * cc[b, S + 4] + R2 * cc[b, S + 5]
-                wx, wy, wz = cs[b, J + 3], cs[b, J + 4], cs[b, J + 5]
-                cs[b, J] += py * wz - pz * wy
-                cs[b, J + 1] += pz * wx - px * wz
-                cs[b, J + 2] += px * wy - py * wx
         return 0

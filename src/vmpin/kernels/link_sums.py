@@ -15,6 +15,13 @@ an input: any symmetric 6x6) and ``B_i`` of ``kind``:
 is ``T^T M T`` and ``T^T (C T + M Tdot)``. Like CRBA, a sum over links is a sum over each
 column's subtree: only ``72`` floats per link and ``nv x nv`` appear.
 
+Every quantity is in the origin link's frame (``kinematics.py``) and about a link's own joint
+origin ``p_k``: ``oI_k``, ``nu_k``, ``J_b``, ``dJ_b`` about ``p_owner``; the composites ``Ic_k`` and of
+``-B`` about ``p_k`` (``inertias.shift_add``); entry ``(a, b)`` (b the deeper column) is
+``J'_a . f_b`` with the wrench ``f_b`` carried up the tree from ``p_owner(b)`` to ``p_owner(a)``, one
+shift per link passed. About one shared point the sums lost ``eps (d / r)^2`` for a link of size
+``r`` at distance ``d`` (``vmpin/formulations/link_sums.py``); now ``eps d / r`` at most.
+
 The functions here work on the tables of ``layout.py`` (made once per call by
 ``layout.tables``) and are inlined into the entry points of ``links.py``. ``oI`` and its
 composite (subtree) sum ``Ic`` depend on q only: ``inertias.py`` forms them once per
@@ -31,7 +38,20 @@ from . import layout as L
 from .layout import BODY, MDOT_HALF, NEWTON_EULER  # noqa: F401 - the kinds, re-exported
 
 if ENABLED:
+    from .inertias import shift_add
+
     _OPTIONS = dict(cache=True, nogil=True, error_model="numpy")
+
+    @njit(inline="always", **_OPTIONS)
+    def _shift_wrench(sc, o, ls, src, dst):  # pragma: no cover - compiled
+        """The wrench ``sc[o:o+6]`` about ``p_src`` made about ``p_dst``: moment ``+= (p_src - p_dst) x force``."""
+        M = L.OM
+        dx, dy, dz = ls[src, M + 9] - ls[dst, M + 9], ls[src, M + 10] - ls[dst, M + 10], \
+            ls[src, M + 11] - ls[dst, M + 11]
+        fx, fy, fz = sc[o], sc[o + 1], sc[o + 2]
+        sc[o + 3] += dy * fz - dz * fy
+        sc[o + 4] += dz * fx - dx * fz
+        sc[o + 5] += dx * fy - dy * fx
 
     @njit(inline="always", **_OPTIONS)
     def _changed_columns(cs, T, with_rates):  # pragma: no cover - compiled
@@ -89,10 +109,11 @@ if ENABLED:
         return True
 
     @njit(inline="always", **_OPTIONS)
-    def inertia_sum(li, owner, sup, cc, ls, cs, fkey, branched, T, out):  # pragma: no cover - compiled
+    def inertia_sum(li, owner, sup, cc, ls, cs, sc, fkey, branched, T, out):  # pragma: no cover - compiled
         """``M' = sum J'^T oI J' + T^T diag(armature) T`` from ``J`` and ``Ic`` in the state; leaves
-        ``F_b = Ic J'_b`` and marks it (``fkey``) for ``velocity_sum``."""
-        C, Fc = L.IC, L.F
+        ``F_b = Ic J'_b`` (about ``p_owner(b)``) and marks it (``fkey``) for ``velocity_sum``. The
+        wrench ``F_b`` is carried up the tree to each supporting column's joint (``sc[36:42]``)."""
+        C, Fc, W = L.IC, L.F, 36
         changed = T.shape[0] != 0
         if changed:
             _changed_columns(cs, T, False)
@@ -106,14 +127,19 @@ if ENABLED:
                 for c in range(6):
                     acc += ls[lk, C + 6 * r + c] * cs[b, jb + c]
                 cs[b, Fc + r] = acc
-            for s in range(li[lk, L.SUP_START], li[lk, L.SUP_END]):
+                sc[W + r] = acc
+            at = lk                                   # the link about whose joint sc[W:W+6] is
+            for s in range(li[lk, L.SUP_END] - 1, li[lk, L.SUP_START] - 1, -1):   # up the tree
                 a = sup[s]
                 if a > b and owner[a] == lk:
                     continue                          # each pair of own columns once: exact symmetry
+                if owner[a] != at:
+                    _shift_wrench(sc, W, ls, at, owner[a])
+                    at = owner[a]
                 ja, _ = _j(a, changed)
                 acc = 0.0
                 for r in range(6):
-                    acc += cs[a, ja + r] * cs[b, Fc + r]
+                    acc += cs[a, ja + r] * sc[W + r]
                 out[a, b] = acc
                 out[b, a] = acc
         _add_armature(cc, T, False, out)
@@ -127,18 +153,25 @@ if ENABLED:
 
     @njit(inline="always", **_OPTIONS)
     def _twists(v, li, ls, cs, dj_given):  # pragma: no cover - compiled
-        """World twists ``nu_k`` (parent before child) and, unless Pinocchio's is given,
-        ``dJ_b = nu_owner(b) x J_b``. False when ``v`` has a non-finite entry or the wrong length."""
+        """World twists ``nu_k`` at each link's joint origin ``p_k`` (parent before child) and, unless
+        Pinocchio's is given, ``dJ_b = nu_owner(b) x J_b`` (both at ``p_owner(b)``). False when ``v`` has
+        a non-finite entry or the wrong length."""
         if v.shape[0] != cs.shape[0]:
             return False
         for b in range(v.shape[0]):
             if not np.isfinite(v[b]):
                 return False
-        U, J, D = L.NU, L.JAC, L.DJAC
+        U, J, D, M = L.NU, L.JAC, L.DJAC, L.OM
         for k in range(ls.shape[0]):
             p = li[k, L.PARENT]
             for r in range(6):
                 ls[k, U + r] = ls[p, U + r] if p >= 0 else 0.0
+            if p >= 0:                                # the parent's twist at p_k: linear += omega x (p_k - p_parent)
+                dx, dy, dz = ls[k, M + 9] - ls[p, M + 9], ls[k, M + 10] - ls[p, M + 10], ls[k, M + 11] - ls[p, M + 11]
+                wx, wy, wz = ls[p, U + 3], ls[p, U + 4], ls[p, U + 5]
+                ls[k, U] += wy * dz - wz * dy
+                ls[k, U + 1] += wz * dx - wx * dz
+                ls[k, U + 2] += wx * dy - wy * dx
             start, end = li[k, L.IDX_V], li[k, L.IDX_V] + li[k, L.NV_J]
             for b in range(start, end):
                 for r in range(6):
@@ -178,8 +211,9 @@ if ENABLED:
         ls[i, o + 13] -= x
 
     @njit(inline="always", **_OPTIONS)
-    def _couplings(li, ls, kind):  # pragma: no cover - compiled
-        """``-B_k`` of ``kind`` into the ``BC`` slot of every link, then their subtree sums."""
+    def _couplings(li, ls, kind, sc):  # pragma: no cover - compiled
+        """``-B_k`` of ``kind`` (about ``p_k``) into the ``BC`` slot of every link, then their subtree
+        sums about each link's ``p_k`` (``B`` maps a twist to a wrench: it is shifted as an inertia is)."""
         O, U, C = L.OI, L.NU, L.BC
         n = ls.shape[0]
         for i in range(n):
@@ -208,8 +242,7 @@ if ENABLED:
         for i in range(n - 1, 0, -1):                # subtree sums, children after parents
             p = li[i, L.PARENT]
             if p >= 0:
-                for e in range(36):
-                    ls[p, C + e] += ls[i, C + e]
+                shift_add(ls, i, p, C, sc)
 
     @njit(inline="always", **_OPTIONS)
     def velocity_sum(v, li, owner, sup, cc, ls, cs, sc, fkey, dj_given, branched, kind, T, out):  # pragma: no cover
@@ -222,14 +255,14 @@ if ENABLED:
         changed = T.shape[0] != 0
         if changed:
             _changed_columns(cs, T, True)
-        _couplings(li, ls, kind)
-        f, g = sc[0:6], sc[6:18]
+        _couplings(li, ls, kind, sc)
+        F, G = 36, 42                                 # sc[F:F+6] = f, sc[G:G+12] = g: wrenches, carried up the tree
         if branched:
             out[:, :] = 0.0                           # entries of two branches stay zero
         for b in range(cs.shape[0]):
             lk = owner[b]
             jb, db = _j(b, changed)
-            for r in range(6):                        # f = Ic dJ'_b - Bc J'_b;  g = [Ic J'_b; -Bc^T J'_b]
+            for r in range(6):                        # f = Ic dJ'_b - Bc J'_b;  g = [Ic J'_b; -Bc^T J'_b] at p_lk
                 acc = 0.0
                 gi = 0.0
                 gb = 0.0
@@ -238,20 +271,26 @@ if ENABLED:
                     gb += ls[lk, BC + 6 * c + r] * cs[b, jb + c]
                     if not reuse:
                         gi += ls[lk, IC + 6 * r + c] * cs[b, jb + c]
-                f[r] = acc
-                g[r] = cs[b, Fc + r] if reuse else gi
-                g[6 + r] = gb
-            for s in range(li[lk, L.SUP_START], li[lk, L.SUP_END]):
+                sc[F + r] = acc
+                sc[G + r] = cs[b, Fc + r] if reuse else gi
+                sc[G + 6 + r] = gb
+            at = lk                                   # the link about whose joint f, g are
+            for s in range(li[lk, L.SUP_END] - 1, li[lk, L.SUP_START] - 1, -1):   # up the tree
                 a = sup[s]
+                if owner[a] != at:
+                    _shift_wrench(sc, F, ls, at, owner[a])
+                    _shift_wrench(sc, G, ls, at, owner[a])
+                    _shift_wrench(sc, G + 6, ls, at, owner[a])
+                    at = owner[a]
                 ja, da = _j(a, changed)
                 acc = 0.0
                 for r in range(6):
-                    acc += cs[a, ja + r] * f[r]
+                    acc += cs[a, ja + r] * sc[F + r]
                 out[a, b] = acc                      # b's link is the deeper one
                 if owner[a] != lk:
                     acc = 0.0
                     for r in range(6):
-                        acc += g[r] * cs[a, da + r] + g[6 + r] * cs[a, ja + r]
+                        acc += sc[G + r] * cs[a, da + r] + sc[G + 6 + r] * cs[a, ja + r]
                     out[b, a] = acc                  # row b is the deeper one
         if T.shape[0] != 0:
             _add_armature(cc, T, True, out)

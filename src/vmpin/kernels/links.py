@@ -22,7 +22,7 @@ from . import layout as L
 
 if ENABLED:
     from .euler_zyx import euler_zyx_state
-    from .kinematics import forward_kinematics
+    from .kinematics import forward_kinematics, to_frame
     from .inertias import composite_inertias, world_inertias
     from .link_sums import inertia_sum, velocity_sum
     from .velocity_change import EULER_ZYX, GIVEN, INERTIAL, MIXED, NONE, inertial_state, mixed_state
@@ -80,7 +80,7 @@ if ENABLED:
         status = forward_kinematics(q, ints, buf, li, lc, cc, ls, cs, sc)
         if status == 0:
             world_inertias(li, lc, ls, sc)
-            composite_inertias(li, ls)
+            composite_inertias(li, ls, sc)
             for i in range(nq):
                 key[1 + i] = q[i]
             key[0] = 1.0
@@ -101,7 +101,7 @@ if ENABLED:
             return 1
         status = _ensure_kinematics(q_pin, ints, buf, li, lc, cc, ls, cs, sc)
         if status == 0:
-            inertia_sum(li, owner, sup, cc, ls, cs, _fkey(ints, buf), ints[L.BRANCHED] == 1, T, out)
+            inertia_sum(li, owner, sup, cc, ls, cs, sc, _fkey(ints, buf), ints[L.BRANCHED] == 1, T, out)
         return status
 
     @njit(**_OPTIONS)
@@ -127,38 +127,46 @@ if ENABLED:
         return status
 
     @njit(inline="always", **_OPTIONS)
-    def _shift_linear(cs, b, o, ox, oy, oz):  # pragma: no cover - compiled
-        """A twist column about the point ``o``: ``linear -= o x angular``."""
+    def _to_joint(cs, b, o, oM_k, sc, F):  # pragma: no cover - compiled
+        """A world twist column about the world's origin made the twist at the joint ``p`` (``oM_k[9:]``,
+        world: ``linear -= p x angular``) in the axes of the frame at ``sc[F:F+12]`` (``R_F^T``)."""
+        px, py, pz = oM_k[9], oM_k[10], oM_k[11]
         wx, wy, wz = cs[b, o + 3], cs[b, o + 4], cs[b, o + 5]
-        cs[b, o] -= oy * wz - oz * wy
-        cs[b, o + 1] -= oz * wx - ox * wz
-        cs[b, o + 2] -= ox * wy - oy * wx
+        lx = cs[b, o] - (py * wz - pz * wy)
+        ly = cs[b, o + 1] - (pz * wx - px * wz)
+        lz = cs[b, o + 2] - (px * wy - py * wx)
+        for r in range(3):
+            cs[b, o + r] = sc[F + 3 * r] * lx + sc[F + 3 * r + 1] * ly + sc[F + 3 * r + 2] * lz
+            cs[b, o + 3 + r] = sc[F + 3 * r] * wx + sc[F + 3 * r + 1] * wy + sc[F + 3 * r + 2] * wz
 
     @njit(inline="always", **_OPTIONS)
-    def _load_given(oM_pin, J_pin, dJ_pin, ints, buf, li, lc, ls, cs, sc):  # pragma: no cover - compiled
+    def _load_given(oM_pin, J_pin, dJ_pin, ints, buf, li, owner, lc, ls, cs, sc):  # pragma: no cover - compiled
         """Pinocchio's ``oM`` (njoints x 12 view of ``data.oMi``: link k is row k + 1), ``data.J``
-        and (when the model needs it, else an empty array) ``data.dJ`` into the state tables,
-        then the world and composite inertias. Marks the compiled kinematics' key stale."""
+        and (when the model needs it, else an empty array) ``data.dJ`` into the state tables as the
+        compiled kinematics leave them (in the origin link's frame, each column at its own joint's
+        origin), then the world and composite inertias. Marks the compiled
+        kinematics' key stale."""
         buf[ints[L.KEY]] = 0.0
         buf[ints[L.F_KEY]] = 0.0
-        o = ints[L.ORIGIN] + 1                        # about the origin link's position (kinematics.py)
-        ox, oy, oz = oM_pin[o, 9], oM_pin[o, 10], oM_pin[o, 11]
-        for k in range(ls.shape[0]):
-            for c in range(9):
-                ls[k, L.OM + c] = oM_pin[k + 1, c]
-            ls[k, L.OM + 9], ls[k, L.OM + 10], ls[k, L.OM + 11] = oM_pin[k + 1, 9] - ox, oM_pin[k + 1, 10] - oy, \
-                oM_pin[k + 1, 11] - oz
+        o, F = ints[L.ORIGIN] + 1, 100                # sc[F:F+12]: the origin link's world placement
+        for e in range(12):
+            sc[F + e] = oM_pin[o, e]
+        for k in range(ls.shape[0]):                  # in the origin link's frame (kinematics.py)
+            for e in range(12):
+                ls[k, L.OM + e] = oM_pin[k + 1, e]
+            to_frame(ls, k, sc, F, k == o - 1)
         given = dJ_pin.shape[0] == 6
         for b in range(cs.shape[0]):
+            k = owner[b] + 1                          # at its joint (lin -= p x ang, p in the world), then R_F^T
             for r in range(6):
                 cs[b, L.JAC + r] = J_pin[r, b]
                 if given:
                     cs[b, L.DJAC + r] = dJ_pin[r, b]
-            _shift_linear(cs, b, L.JAC, ox, oy, oz)   # lin -= o x ang
+            _to_joint(cs, b, L.JAC, oM_pin[k], sc, F)
             if given:
-                _shift_linear(cs, b, L.DJAC, ox, oy, oz)
+                _to_joint(cs, b, L.DJAC, oM_pin[k], sc, F)
         world_inertias(li, lc, ls, sc)
-        composite_inertias(li, ls)
+        composite_inertias(li, ls, sc)
 
     @njit(**_OPTIONS)
     def inertia_given(oM_pin, J_pin, ints, buf, change, load, out):  # pragma: no cover - compiled
@@ -167,8 +175,8 @@ if ENABLED:
         li, owner, sup, lc, cc, ls, cs, sc = L.tables(ints, buf)
         T = _given_change(change, ints, buf)
         if load:
-            _load_given(oM_pin, J_pin, J_pin[:0], ints, buf, li, lc, ls, cs, sc)
-        inertia_sum(li, owner, sup, cc, ls, cs, _fkey(ints, buf), ints[L.BRANCHED] == 1, T, out)
+            _load_given(oM_pin, J_pin, J_pin[:0], ints, buf, li, owner, lc, ls, cs, sc)
+        inertia_sum(li, owner, sup, cc, ls, cs, sc, _fkey(ints, buf), ints[L.BRANCHED] == 1, T, out)
         return 0
 
     @njit(**_OPTIONS)
@@ -178,7 +186,7 @@ if ENABLED:
         li, owner, sup, lc, cc, ls, cs, sc = L.tables(ints, buf)
         T = _given_change(change, ints, buf)
         if load:
-            _load_given(oM_pin, J_pin, dJ_pin, ints, buf, li, lc, ls, cs, sc)
+            _load_given(oM_pin, J_pin, dJ_pin, ints, buf, li, owner, lc, ls, cs, sc)
         ok = velocity_sum(v, li, owner, sup, cc, ls, cs, sc, _fkey(ints, buf), ints[L.DJ_GIVEN] == 1,
                           ints[L.BRANCHED] == 1, kind, T, out)
         return 0 if ok else 3
