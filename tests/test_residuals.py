@@ -132,3 +132,48 @@ def test_user_formulation_nan_is_reported_not_raised(heavy):
     res = check(heavy, [user], samples=5).formulations["user-nan"]
     assert not res.consistency.holds and "coriolis returned NaN or inf" in res.consistency.failure["reason"]
     assert not res.skew.holds and res.bounded.holds                 # M itself is fine
+
+
+class Edited:
+    """A built-in formulation (all of its protocol) with its M and C changed by ``edit_M``, ``edit_C``."""
+
+    def __init__(self, f, name: str, edit_M=None, edit_C=None) -> None:
+        self._f, self.name = f, name
+        self._edit_M, self._edit_C = edit_M or (lambda q, M: M), edit_C or (lambda q, v, C: C)
+
+    def __getattr__(self, attr):
+        return getattr(self._f, attr)
+
+    def inertia(self, q):
+        return self._edit_M(q, self._f.inertia(q).copy())
+
+    def coriolis(self, q, v):
+        return self._edit_C(q, v, self._f.coriolis(q, v).copy())
+
+    def bias(self, q, v):
+        return self.coriolis(q, v) @ v
+
+
+def test_round_off_on_a_massless_diagonal_is_not_a_failure_and_a_real_fault_still_is():
+    """mass_on_axis: joint j2 moves a link with no inertia about its axis, so M[7, 7] = 0 exactly in
+    Pinocchio's local-frame CRBA; sums in another frame leave ~eps times the link's inertia there,
+    of either sign (the compiled link sums: ~1e-19). Added here by hand to the body formulation,
+    with the sign that divides by its square root, it must not fail Property 2
+    (``checks/skew.py``: the diagonal floors); a C wrong by 1 % of the coupled row's largest entry
+    in that DoF's column still does."""
+    with pytest.warns(vmpin.SingularInertiaWarning):
+        r = vmpin.load(Path(__file__).parent / "data" / "bad" / "mass_on_axis.urdf")
+
+    def round_off(q, M):
+        M[7, 7] = abs(M[7, 7]) + 1e-19
+        return M
+
+    def fault(q, v, C):
+        C[6, 7] += 1e-2 * np.abs(C[6]).max()
+        return C
+
+    body = r.formulation("body")
+    rounded = check(r, [Edited(body, "round-off", edit_M=round_off)], samples=SAMPLES).formulations["round-off"]
+    assert rounded.skew.holds, rounded.skew.max_rel_residual
+    faulty = check(r, [Edited(body, "fault", edit_C=fault)], samples=SAMPLES).formulations["fault"]
+    assert not faulty.skew.holds and faulty.skew.max_rel_residual > 1e-3

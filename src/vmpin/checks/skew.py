@@ -25,6 +25,7 @@ from typing import Any
 
 import numpy as np
 
+from ..structure import added_mass_of, diagonal_floors
 from .consistency import per_equation
 from .protocol import OUTPUT_FAILURES, finite
 from .report import state_record
@@ -53,18 +54,50 @@ def inertia_dot_fd(f, q: np.ndarray, v: np.ndarray, h: float = FD_STEP) -> np.nd
             - finite(f.inertia(f.integrate(q, v, -h)), f"{f.name}: inertia")) / (2 * h)
 
 
-def scaling(M: np.ndarray) -> np.ndarray:
-    """``D^-1/2`` as a vector; a coordinate without inertia (``M_kk <= 0``) is judged in the
-    units of the heaviest one."""
+def scaling(M: np.ndarray, floors: np.ndarray | float = 0.0) -> np.ndarray:
+    """``D^-1/2`` as a vector; a coordinate without inertia (``M_kk <= floors_k``) is judged in the
+    units of the heaviest one.
+
+    Why a floor and not only ``M_kk <= 0``: a DoF that moves no inertia (``structure.py``: a link
+    without inertia about its joint's axis) has ``M_kk = 0`` exactly in Pinocchio's local-frame
+    CRBA, but any sum taken in another frame (the compiled link sums: rotated inertias and
+    Jacobian columns) leaves ``|M_kk| ~ eps`` times the link's inertia, of either sign; divided by
+    its square root, column k of every other row would be weighted ~1e8 times the others and
+    round-off there read as a failure. The floors (:func:`vmpin.structure.diagonal_floors`, 64
+    eps times the mass the DoF moves, times ``L^2`` for a rotation) are the ones the structural
+    and rank checks use to call a DoF massless. This is sound: row k's own weight cancels in its
+    ratio ``s_k`` (numerator and denominator both carry ``D_kk^-1/2``), and column k of the other
+    rows is judged in the units of the heaviest coordinate, as it is for an exact zero; a
+    coordinate whose ``M_kk`` exceeds its floor (any real inertia, however light relative to the
+    vehicle: the floor is relative to its own subtree) keeps its own units."""
     d = np.diagonal(M).copy()
-    d[~(d > 0)] = max(float(d.max(initial=0.0)), 1e-300)
+    d[~(d > floors)] = max(float(d.max(initial=0.0)), 1e-300)
     return 1.0 / np.sqrt(d)
+
+
+def _floors(f, run) -> np.ndarray | float:
+    """:func:`vmpin.structure.diagonal_floors` in ``f``'s velocity coordinates when they are
+    Pinocchio's joint columns (a velocity change only mixes the six base columns, whose floors are
+    the whole robot's mass: round-off of zero in any of them), or their reduction ``G`` (mimic);
+    else 0 (exact zeros only)."""
+    robot = getattr(run, "robot", None)
+    model = getattr(robot, "model", None)
+    nv = getattr(f, "nv", None)
+    if model is None or nv is None:
+        return 0.0
+    floors = diagonal_floors(model, run.box.length, added_mass_of(robot))
+    if nv == model.nv:
+        return floors
+    red = getattr(run.box, "reduction", None)
+    G = None if red is None else getattr(red, "G", None)
+    return np.square(G).T @ floors if G is not None and G.shape == (model.nv, nv) else 0.0
 
 
 def skew(f, run) -> Skew:
     """Row-wise ``|N~ + N~^T| / (|Mdot~| + 2|C~| + 2|C~^T|)``, Mdot from differences of M."""
     has_analytic = getattr(f, "has_inertia_dot", True)
     worst, worst_state, worst_k, mdot_err = 0.0, {}, None, 0.0
+    floors = _floors(f, run)
     for q, v in run.states:
         try:
             T = finite(f.velocity_transform(q), f"{f.name}: velocity_transform")
@@ -75,7 +108,7 @@ def skew(f, run) -> Skew:
         except OUTPUT_FAILURES as exc:
             return Skew(False, float("inf"), SKEW_TOL, state_record(q, v), None, None, coverage=run.coverage,
                         failure={"reason": f"{exc}: a failure, not a skipped sample", "what": getattr(exc, "what", None)})
-        s = scaling(M)
+        s = scaling(M, floors)
         S = s[:, None] * s[None, :]
         N, Ds, Cs = (Md - 2 * C) * S, Md * S, C * S
         terms = (np.linalg.norm(Ds, axis=1) + 2 * np.linalg.norm(Cs, axis=1) + 2 * np.linalg.norm(Cs, axis=0)
