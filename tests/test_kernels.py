@@ -107,3 +107,24 @@ def test_bad_states_through_the_compiled_paths_say_what_is_wrong(name, formulati
     Q = np.stack([q, q], axis=1)                      # a non-contiguous column
     C = f.coriolis(q, v)
     assert np.abs(f.coriolis(Q[:, 0], v) - C).max() <= 1e-14 * np.abs(C).max()
+
+
+def test_numba_cache_is_emptied_when_any_kernel_source_changes(tmp_path):
+    """numba keys a cached entry point on its own file only; the stamp covers every kernel file."""
+    from vmpin.kernels import _invalidate_stale_cache
+
+    (tmp_path / "entry.py").write_text("def f(): pass\n")
+    (tmp_path / "callee.py").write_text("def g(): return 1\n")
+    cache = tmp_path / "__pycache__"
+    cache.mkdir()
+    (cache / "entry.f-1.py311.nbi").write_bytes(b"index")
+    (cache / "entry.f-1.py311.1.nbc").write_bytes(b"code")
+    (cache / "entry.cpython-311.pyc").write_bytes(b"python's own")
+    assert _invalidate_stale_cache(tmp_path)                 # no stamp yet: emptied, stamped
+    assert sorted(p.name for p in cache.iterdir()) == ["entry.cpython-311.pyc", "vmpin-kernels.sha256"]
+    (cache / "entry.f-1.py311.nbi").write_bytes(b"index")    # numba writes its cache again
+    assert not _invalidate_stale_cache(tmp_path)             # nothing changed: kept
+    assert (cache / "entry.f-1.py311.nbi").exists()
+    (tmp_path / "callee.py").write_text("def g(): return 2\n")   # only the callee changes
+    assert _invalidate_stale_cache(tmp_path)
+    assert not (cache / "entry.f-1.py311.nbi").exists()

@@ -65,7 +65,11 @@ class PinocchioKinematics:
     def __init__(self, model: pin.Model, data: pin.Data) -> None:
         self.model, self.data = model, data
         self.view = placement_view(model, data)
-        self.J, self.dJ = data.J, data.dJ          # views of Pinocchio's buffers, updated in place
+        # views of Pinocchio's buffers, updated in place; (6, nv) also for nv = 1, where the
+        # bindings return a (6,) vector
+        self.J, self.dJ = data.J.reshape(6, model.nv), data.dJ.reshape(6, model.nv)
+        if not (np.shares_memory(self.J, data.J) and np.shares_memory(self.dJ, data.dJ)):
+            raise RuntimeError("Pinocchio's data.J is not a view of its buffer: the kinematics would go stale")
 
     @property
     def bulk(self) -> bool:

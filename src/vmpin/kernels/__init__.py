@@ -19,13 +19,19 @@ formulas and is what the kernels are tested against (``tests/test_link_sums.py``
 disk by numba (``cache=True``): the first process of an installation compiles them (tens of
 seconds), later ones load them (``benchmarks/startup.py`` measures both; docs/performance.md).
 
-This file only holds the switch: :data:`ENABLED` (numba imported and not turned off), and
-each kernel file defines its kernels only when it is set.
+This file holds the switch: :data:`ENABLED` (numba imported and not turned off), and
+each kernel file defines its kernels only when it is set. It also keeps numba's disk cache
+honest: numba keys a cached entry point on its own source file only, so editing a kernel
+that an entry point calls from another file (``inertias.py`` under ``links.py``) would keep
+the old machine code running. :func:`_invalidate_stale_cache` stamps the cache next to these
+sources with a hash of all of them and empties it when they change.
 """
 
 from __future__ import annotations
 
+import hashlib
 import os
+from pathlib import Path
 
 try:
     if os.environ.get("VMPIN_NO_NUMBA"):
@@ -35,6 +41,34 @@ except ImportError:          # numpy route only
     njit = None
 
 ENABLED = njit is not None
+_STAMP = "vmpin-kernels.sha256"
+
+
+def _invalidate_stale_cache(folder: Path = Path(__file__).resolve().parent) -> bool:
+    """Empty numba's cache in ``folder/__pycache__`` when any ``folder/*.py`` changed since it
+    was written (True if it was emptied). Best effort: an unwritable cache (an installed
+    package; numba then caches elsewhere, and an upgrade rewrites every file) is left alone."""
+    digest = hashlib.sha256()
+    for source in sorted(folder.glob("*.py")):
+        digest.update(source.name.encode() + b"\0" + source.read_bytes())
+    cache = folder / "__pycache__"
+    stamp = cache / _STAMP
+    try:
+        if stamp.is_file() and stamp.read_text() == digest.hexdigest():
+            return False
+        emptied = False
+        for entry in list(cache.glob("*.nbi")) + list(cache.glob("*.nbc")):
+            entry.unlink()
+            emptied = True
+        cache.mkdir(exist_ok=True)
+        stamp.write_text(digest.hexdigest())
+        return emptied
+    except OSError:
+        return False
+
+
+if ENABLED:
+    _invalidate_stale_cache()
 
 
 def numba_installed() -> bool:
