@@ -159,3 +159,14 @@ def test_inertia_stacks_of_programmatic_trees_and_bad_rows():
 
     with pytest.raises(vmpin.InvalidState, match=r"q\[5\] is nan"):
         f.inertia_stack(qs)
+
+
+def test_sample_extremes_give_nan_for_a_non_finite_inertia_never_skip_it():
+    class Broken:
+        nv = 3
+
+        def inertia(self, q):
+            return np.full((3, 3), np.nan) if q[0] > 0 else np.eye(3)
+
+    got = spectrum.sample_extremes(Broken(), [np.array([-1.0]), np.array([1.0]), np.array([-2.0])])
+    assert np.all(np.isnan(got[1])) and np.array_equal(got[[0, 2]], np.ones((2, 2)))

@@ -123,4 +123,11 @@ def sample_extremes(f, qs: Sequence[np.ndarray], *, exact: bool = False) -> np.n
     """(len(qs), 2): sigma_min, sigma_max of ``f``'s M at each configuration, certified
     (exact at the extremes of the stack) unless ``exact``; the benchmark's ``bounded``
     quantity times this."""
-    return stack_extremes(inertia_stack(f, qs), exact=exact, scaled=False)[:, :2]
+    Ms = inertia_stack(f, qs)
+    if exact or not kernels.ENABLED or Ms.ndim != 3 or Ms.shape[1] == 0:
+        return stack_extremes(Ms, exact=exact, scaled=False)[:, :2]
+    from ..kernels.spectrum import stack_extremes as compiled
+
+    out = np.empty((len(Ms), 2))          # the kernel itself gives NaN rows for non-finite M
+    compiled(np.ascontiguousarray(Ms, dtype=float), True, out)
+    return out
