@@ -9,6 +9,8 @@ roundings each); 1e-14 relative to |v| on the time derivatives (one product more
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import numpy as np
 import pinocchio as pin
 import pytest
@@ -20,6 +22,7 @@ from vmpin.state import StateSpace
 
 ROBOTS = ["falcon_bravo7_no_ee", "talos", "ball_wrist_rov", "planar_floating", "space_robot_arm7"]
 CHANGES = ["euler-zyx", "mixed", "inertial"]
+SOUNDNESS = str(Path(__file__).parent / "data" / "soundness") + "/"
 pytestmark = pytest.mark.skipif(not kernels.ENABLED, reason="numba is off: the numpy route is in use")
 
 
@@ -71,11 +74,14 @@ def test_compiled_state_check_equals_the_group_by_group_one(name):
         assert np.abs(space.check_q(q) - space._check_q_slow(q, "q")).max() <= 1e-15
 
 
-@pytest.mark.parametrize("formulation", ["body", *CHANGES])
+@pytest.mark.parametrize("formulation", ["body", "body on Pinocchio's kinematics", *CHANGES])
 @pytest.mark.parametrize("name", ROBOTS)
 def test_bad_states_through_the_compiled_paths_say_what_is_wrong(name, formulation):
     r = robot(name)
-    f = r.formulation(formulation)
+    if formulation == "body on Pinocchio's kinematics":       # the state check of prepare_given
+        f = type(r.formulation("body"))(r, route="pinocchio")
+    else:
+        f = r.formulation(formulation)
     q, v = f.random_state(np.random.default_rng(5))
     bad = q.copy()
     bad[0] = np.nan
@@ -107,6 +113,79 @@ def test_bad_states_through_the_compiled_paths_say_what_is_wrong(name, formulati
     Q = np.stack([q, q], axis=1)                      # a non-contiguous column
     C = f.coriolis(q, v)
     assert np.abs(f.coriolis(Q[:, 0], v) - C).max() <= 1e-14 * np.abs(C).max()
+
+
+def test_the_hot_entry_points_never_compile_another_version():
+    """inertia_fk and sums_fk are compiled for float64 C vectors only (kernels/links.py): other
+    inputs (lists, float32, non-contiguous, read-only) are refused at once and take the checked
+    path, with the same numbers, instead of compiling a new version for tens of seconds."""
+    from vmpin.kernels import links as compiled
+
+    f = robot("falcon_bravo7_no_ee").formulation("body")
+    q, v = f.random_state(np.random.default_rng(2))
+    M, C = f.inertia(q), f.coriolis(q, v)
+    frozen = q.copy()
+    frozen.flags.writeable = False
+    Q = np.stack([q, q], axis=1)
+    for q_in, v_in in ((list(q), list(v)), (frozen, v.astype(np.float32).astype(float)), (Q[:, 0], v),
+                       (q.astype(np.float32), v.astype(np.float32))):
+        scale = 1e-6 if np.asarray(q_in).dtype == np.float32 else 1e-14      # float32 rounds q itself
+        assert np.abs(f.inertia(q_in) - M).max() <= scale * np.abs(M).max()
+        assert np.abs(f.coriolis(q_in, v_in) - C).max() <= max(scale, 1e-7 if v_in is not v else 0) * np.abs(C).max()
+    assert len(compiled.inertia_fk.signatures) == 1 and len(compiled.sums_fk.signatures) == 1
+
+
+@pytest.mark.parametrize("name", ROBOTS + ["anymal_kinova", SOUNDNESS + "heavy_rov_light_arm.urdf"])
+def test_tables_fit_in_their_arrays(name):
+    """layout.view builds the kernels' tables on a raw pointer (no bounds check): every table
+    pack lays out must lie inside ints / buf and no two may overlap."""
+    from vmpin.kernels import layout as L
+
+    k = robot(name).formulation("body").kinematics
+    ints, buf = k._ints, k._buf
+    n, nv, nq = int(ints[L.N]), int(ints[L.NV]), int(ints[L.NQ])
+    spans = sorted([(int(ints[L.LINK_CONST]), n * L.LINK_CONST_WIDTH), (int(ints[L.COLUMN_CONST]), nv * L.COLUMN_CONST_WIDTH),
+                    (int(ints[L.KEY]), 1 + nq), (int(ints[L.QN]), nq), (int(ints[L.LINK_STATE]), n * L.LINK_STATE_WIDTH),
+                    (int(ints[L.COLUMN_STATE]), nv * L.COLUMN_STATE_WIDTH), (int(ints[L.SCRATCH]), L.SCRATCH_SIZE),
+                    (int(ints[L.F_KEY]), L.F_KEY_SIZE), (int(ints[L.CHANGE]), 72 + nq + nv)])
+    assert spans[0][0] >= 2 and spans[-1][0] + spans[-1][1] == len(buf)
+    for (a, la), (b, _) in zip(spans, spans[1:]):
+        assert a + la <= b
+    assert int(ints[L.LINK_INTS]) >= L.HEADER and int(ints[L.LINK_INTS]) + n * L.LINK_INTS_WIDTH <= int(ints[L.OWNER])
+
+
+@pytest.mark.parametrize("formulation, route", [("body", "compiled"), ("body", "pinocchio"),
+                                                ("newton-euler", "compiled"), ("newton-euler", "pinocchio"),
+                                                *((change, "compiled") for change in CHANGES)])
+@pytest.mark.parametrize("name", ["falcon_bravo7_no_ee", "anymal_kinova", SOUNDNESS + "heavy_rov_light_arm.urdf"])
+def test_unit_vehicle_columns_give_the_general_sums(name, formulation, route):
+    """layout.UNIT_BASE: the vehicle's Jacobian columns read as e_0..e_5 give the numbers of the
+    general products (a product with an exact 0 or 1 adds nothing): the same M, C, Mdot with the
+    flag turned off, to round-off of the summation order: 1e-13 of the size of the terms summed,
+    |M| for M and |M| |v| for C and Mdot (a 1e5 kg hull's terms cancel to an arm's 0.2 in C's
+    vehicle block: 1e-11 apart there, each 1e-16 of the terms)."""
+    from vmpin.kernels import layout as L
+
+    r = robot(name)
+    f = r.formulation(formulation)
+    body = type(r.formulation("body"))(r, route=route)
+    if formulation == "body":
+        f = body
+    elif formulation == "newton-euler":
+        f = type(r.formulation("newton-euler"))(r, route=route)
+    ints = f.body.kinematics._ints if hasattr(f, "body") else f.kinematics._ints
+    assert ints[L.UNIT_BASE] == 1
+    rng = np.random.default_rng(8)
+    for _ in range(3):
+        q, v = f.random_state(rng)
+        ints[L.UNIT_BASE] = 1
+        unit = f.inertia(q), f.coriolis(q, v), f.inertia_dot(q, v)
+        ints[L.UNIT_BASE] = 0
+        general = f.inertia(q), f.coriolis(q, v), f.inertia_dot(q, v)
+        ints[L.UNIT_BASE] = 1
+        size = np.abs(general[0]).max()
+        for a, b, scale in zip(unit, general, (size, size * np.abs(v).max(), size * np.abs(v).max())):
+            assert np.abs(a - b).max() <= 1e-13 * scale
 
 
 def test_numba_cache_is_emptied_when_any_kernel_source_changes(tmp_path):

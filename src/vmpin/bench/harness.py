@@ -13,7 +13,12 @@ type takes) beside the compiled one. Peers (adam-robotics, iDynTree, MuJoCo; ext
 
 Every figure of a model comes from one interleaved run (``timing.time_interleaved``): each
 pass times every call in turn, so a change of load on a shared machine reaches all of them,
-and a ratio compares calls timed minutes apart never. (Timed one block after another, as
+and a ratio compares calls timed minutes apart never. The peers run in a second interleaved
+run beside Pinocchio's calls again, and their ratios are to that run's Pinocchio: a peer's
+call of milliseconds (adam-robotics) between two timed calls empties the caches the next call
+finds, which distorted the figures of calls with more code behind them (measured on
+falcon_bravo7_no_ee: the bounded check 5.85x crba with the peers in the same run, 2.8x
+without them, Pinocchio's own calls by less). (Timed one block after another, as
 before, a block that met a quieter minute came out faster: "both" below "coriolis" alone on
 a hand-made ROV, issue 12.) Each sample is one call timed with ``time.perf_counter_ns``,
 the garbage collector off, after a warm-up pass; states cycle so no call sees the state of
@@ -92,21 +97,32 @@ def bench_model(source: str | Robot, *, repeat: int = 50, states: int = 8, seed:
             calls.update(_formulation_calls(name, f, pstates))
         except Exception as exc:  # noqa: BLE001 - reported, not raised: one formulation must not stop the run
             failed += [absent_result(name, qty, "error", f"{type(exc).__name__}: {exc}") for qty in QUANTITIES]
+    pin_calls = {key: value for key, value in calls.items() if key[0] == "pin"}
+    _time_group(calls, repeat, out, failed)
     if peers:
         rows, more = peer_calls(robot, pstates)
         failed += rows
-        calls.update({key: (fn, st, 1, note) for key, (fn, st, note) in more.items()})
+        group = dict(pin_calls)             # the peers beside their own Pinocchio baseline (module docstring)
+        group.update({key: (fn, st, 1, note) for key, (fn, st, note) in more.items()})
+        _time_group(group, repeat, out, failed, skip=set(pin_calls))
+    out.results.extend(failed)
+    return out
+
+
+def _time_group(calls: dict, repeat: int, out: ModelBench, failed: list[Result], skip: set = frozenset()) -> None:
+    """One interleaved run of ``calls`` (which hold Pinocchio's three); each figure as a ratio to
+    Pinocchio's of this run, appended to ``out`` (``skip``: keys not reported again)."""
     timed, errors = time_interleaved({key: (fn, st) for key, (fn, st, _, _) in calls.items()}, repeat)
     base = {q: summarize(timed[("pin", q)])[0] for q in ("inertia", "coriolis", "both")}
     base["crba"] = base["inertia"]
     for key, (_, _, per, note) in calls.items():
+        if key in skip:
+            continue
         name, qty = key
         if key in errors:
             failed.append(absent_result(name, qty, "error", errors[key]))
             continue
         out.results.append(timed_result(name, qty, timed[key] / per, base[BASELINE_OF.get(qty, qty)], note))
-    out.results.extend(failed)
-    return out
 
 
 def _formulation(robot: Robot, name: str, **options):

@@ -83,9 +83,10 @@ class BodyFormulation(Formulation):
         Pinocchio's CRBA computes for rigid links: tests compare both, and
         :meth:`inertia_from_links`), plus a fluid's ``M_A``. The state is checked in the same call."""
         M = self.kinematics.inertia(q)
-        env = self._fluid()
-        if env is not None:
-            M += env.added_inertia_at(self.check_q(q))
+        if getattr(self.robot, "hydrodynamics", False) is not None:
+            env = self._fluid()
+            if env is not None:
+                M += env.added_inertia_at(self.check_q(q))
         return M
 
     def inertia_stack(self, qs) -> np.ndarray:
@@ -106,6 +107,8 @@ class BodyFormulation(Formulation):
         return M if env is None else M + env.added_inertia(links)
 
     def coriolis(self, q: np.ndarray, v: np.ndarray) -> np.ndarray:
+        if getattr(self.robot, "hydrodynamics", False) is None:    # dry: the link sums alone (the common call)
+            return self.kinematics.sums(q, v, self.link_kind)
         return self.coriolis_in(q, v)
 
     def inertia_dot(self, q: np.ndarray, v: np.ndarray) -> np.ndarray:

@@ -87,13 +87,14 @@ class LinkKinematics:
         self._oM = layout.table(self._ints, self._buf, layout.LINK_STATE)[:, layout.OM:layout.OM + 12]
         self._J = layout.table(self._ints, self._buf, layout.COLUMN_STATE)[:, layout.JAC:layout.JAC + 6].T
         self._T = layout.change(self._ints, self._buf)
-        self._given_key: bytes | None = None           # the q whose Pinocchio kinematics the kernels' state holds
+        self._qn = layout.normalized_q(self._ints, self._buf)   # the renormalized q the kernels leave in buf
         self._square = (nv, nv)
         self._kernels = None
         if self.route in ("compiled", "pinocchio"):
             from ..kernels import links as compiled
 
             self._kernels = compiled
+            self._inertia_fk, self._sums_fk = compiled.inertia_fk, compiled.sums_fk
         self._fk = self.route == "compiled"         # the compiled forward kinematics checks q itself
         #: the numpy route's M is Pinocchio's CRBA while the link inertias are the model's rigid bodies
         self._crba_exact = np.array_equal(self._armature, np.asarray(model.armature, dtype=float))
@@ -119,21 +120,29 @@ class LinkKinematics:
         layout.link_ints(self._ints)[:, layout.RIGID] = 0    # the general 6x6 form from now on
         self._crba_exact = False
         self._buf[self._ints[layout.KEY]] = 0.0            # world inertias are stale
-        self._given_key = None
 
     # --- kinematics ---------------------------------------------------------------------------
     def _pinocchio_pass(self, q: np.ndarray, v: np.ndarray | None) -> None:
         """Pinocchio's pass at a checked state (``v`` only when its dJ is needed)."""
         self.pinocchio.update(q, v if self.dj_from_pinocchio else None)
 
-    def _given(self, q: np.ndarray, v: np.ndarray | None) -> bool:
-        """Pinocchio's pass at a checked state for the ``*_given`` kernels, unless the kernels' state
-        already holds this q's (a Pinocchio dJ depends on v: always redone then). Whether to load."""
-        key = q.tobytes()
-        if key == self._given_key and not self.dj_from_pinocchio:
+    def _given(self, q: object, v: np.ndarray | None) -> bool:
+        """Pinocchio's pass for the ``*_given`` kernels at ``q`` (checked and renormalized in compiled
+        code, ``kernels/links.py`` ``prepare_given``; a refused one goes through
+        :class:`StateSpace`'s check, which says what is wrong), unless the kernels' state already
+        holds this q's kinematics (a Pinocchio dJ depends on v: always redone then). Whether to load."""
+        try:
+            status = self._kernels.prepare_given(q, self._ints, self._buf)
+        except TypeError:                           # not a float64 C vector: checked, then as the kernel takes it
+            status = -1
+        if status not in (0, self._kernels.SAME):
+            status = self._kernels.prepare_given(_plain(self.space.check_q(q)), self._ints, self._buf)
+        if status == self._kernels.SAME and not self.dj_from_pinocchio:
             return False
-        self._pinocchio_pass(q, v)
-        self._given_key = key
+        try:
+            self.pinocchio.update(self._qn, v if self.dj_from_pinocchio else None)
+        except Exception:                           # noqa: BLE001 - Pinocchio refused v: the check says why
+            self.pinocchio.update(self._qn, self.space.check_v(v))
         return True
 
     def _kinematics(self, q: np.ndarray, v: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
@@ -195,18 +204,21 @@ class LinkKinematics:
         (in the kernel when compiled: a bad one then goes through :class:`StateSpace`'s check,
         which says what is wrong)."""
         out = np.empty(self._square)
-        change = self._give(T)
-        if self._fk and _vector(q) and self._kernels.inertia_fk(q, self._ints, self._buf, change, out) == 0:
-            return out
-        q = self.space.check_q(q)
+        change = NONE if T is None else self._give(T)
         if self._fk:
-            self._kernels.inertia_fk(q, self._ints, self._buf, change, out)
+            try:                                    # inline, not _status: this is every M's path
+                if self._inertia_fk(q, self._ints, self._buf, change, out) == 0:
+                    return out
+            except TypeError:
+                pass
+            self._inertia_fk(_plain(self.space.check_q(q)), self._ints, self._buf, change, out)
             return out
         if self.route == "pinocchio":
             load = self._given(q, None)
             self._kernels.inertia_given(self.pinocchio.placements(), self.pinocchio.J, self._ints, self._buf, change,
                                         load, out)
             return out
+        q = self.space.check_q(q)
         T = _NO_CHANGE if T is None else T
         if self._crba_exact:                        # rigid links, the model's armature: Pinocchio's CRBA
             M = pin.crba(self.model, self.data, q)
@@ -225,20 +237,27 @@ class LinkKinematics:
         if T is None and Tb is not None:
             T = np.stack([Tb, Tb_dot])
         out = np.empty(self._square)
-        change = self._give(T)
-        if self._fk and _vector(q) and _vector(v) \
-                and self._kernels.sums_fk(q, v, self._ints, self._buf, kind, change, out) == 0:
-            return out
-        q, v = self.space.check_q(q), self.space.check_v(v)
+        change = NONE if T is None else self._give(T)
         if self._fk:
-            self._kernels.sums_fk(q, v, self._ints, self._buf, kind, change, out)
+            try:                                    # inline, as in inertia
+                if self._sums_fk(q, v, self._ints, self._buf, kind, change, out) == 0:
+                    return out
+            except TypeError:
+                pass
+            q, v = _plain(self.space.check_q(q)), _plain(self.space.check_v(v))
+            self._sums_fk(q, v, self._ints, self._buf, kind, change, out)
             return out
         if self.route == "pinocchio":
+            if not _vector(v):
+                v = _plain(self.space.check_v(v))
             load = self._given(q, v)
             dJ = self.pinocchio.dJ if self.dj_from_pinocchio else self.pinocchio.J[:0]
-            self._kernels.sums_given(self.pinocchio.placements(), self.pinocchio.J, dJ, v, self._ints, self._buf,
-                                     kind, change, load, out)
+            if self._kernels.sums_given(self.pinocchio.placements(), self.pinocchio.J, dJ, v, self._ints, self._buf,
+                                        kind, change, load, out) != 0:
+                self.space.check_v(v)               # says what is wrong with v
+                raise AssertionError("a checked v was refused by the link kernel")
             return out
+        q, v = self.space.check_q(q), self.space.check_v(v)
         self._pinocchio_pass(q, v)
         return self._numpy_sums(q, v, kind, _NO_CHANGE if T is None else T)
 
@@ -261,18 +280,24 @@ class LinkKinematics:
         """``T^T M T`` for the velocity change ``change`` (``vmpin.kernels.velocity_change.CHANGES``)
         at that formulation's ``q``, in one compiled call; None when the route is not
         ``"compiled"`` or the kernel refuses the state (the formulation's own checks then say why)."""
-        if not (self._fk and _vector(q)):
+        if not self._fk:
             return None
         out = np.empty(self._square)
-        return out if self._kernels.inertia_fk(q, self._ints, self._buf, change, out) == 0 else None
+        try:                                        # inline, as in inertia
+            return out if self._inertia_fk(q, self._ints, self._buf, change, out) == 0 else None
+        except TypeError:
+            return None
 
     def changed_sums(self, q: object, v: object, kind: int, change: int) -> np.ndarray | None:
         """The sums of ``kind`` for the velocity change ``change`` at that formulation's ``(q, v)``,
         in one compiled call; None as in :meth:`changed_inertia`."""
-        if not (self._fk and _vector(q) and _vector(v)):
+        if not self._fk:
             return None
         out = np.empty(self._square)
-        return out if self._kernels.sums_fk(q, v, self._ints, self._buf, kind, change, out) == 0 else None
+        try:
+            return out if self._sums_fk(q, v, self._ints, self._buf, kind, change, out) == 0 else None
+        except TypeError:
+            return None
 
     def _pinocchio_world(self, with_dJ: bool) -> tuple[np.ndarray, np.ndarray, np.ndarray | None]:
         """Pinocchio's placements (n, 12), ``J`` and ``dJ`` of the last pass in the origin link's frame,
@@ -288,9 +313,14 @@ class LinkKinematics:
 
 
 def _vector(x: object) -> bool:
-    """A float64 C-contiguous 1-d array (what the kernels were compiled for; their length and
-    entries are checked in the kernel)."""
+    """A float64 C-contiguous 1-d array (what the lazily compiled kernels take without compiling
+    another version; length and entries are checked in the kernel)."""
     return type(x) is np.ndarray and x.dtype is _FLOAT and x.ndim == 1 and x.flags.c_contiguous
+
+
+def _plain(x: np.ndarray) -> np.ndarray:
+    """A checked vector as the kernels take it: float64, C-contiguous, writable (a copy if not)."""
+    return x if x.flags.c_contiguous and x.flags.writeable and x.dtype == _FLOAT else np.array(x, dtype=float)
 
 
 def _stack(qs) -> np.ndarray | None:

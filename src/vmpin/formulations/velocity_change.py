@@ -86,6 +86,8 @@ class VelocityChange(Formulation):
     # the state, the numpy route (whose checks say what is wrong, in this formulation's terms)
     # with the same link sums.
     def _compiled(self) -> int | None:
+        if getattr(self.robot, "hydrodynamics", False) is None:    # dry: no fluid terms (the common case)
+            return self.change_code
         return self.change_code if self.change_code is not None and self.body._fluid() is None else None
 
     def inertia(self, q: np.ndarray) -> np.ndarray:

@@ -29,7 +29,11 @@ LINK_INTS, OWNER, SUP_IDX, GROUP_PTR, GROUP_IDX = range(5, 10)        # offsets 
 LINK_CONST, COLUMN_CONST, KEY, QN, LINK_STATE, COLUMN_STATE, SCRATCH, F_KEY, CHANGE = range(10, 19)  # into buf
 BRANCHED = 19           #: 1 when some link's parent is not the link before it (a tree: M, C have zero blocks)
 ORIGIN = 20             #: the link whose position is the origin of the kernels' world frame (kinematics.py)
-HEADER = 21
+#: 1 when the origin link is a free-flyer vehicle (link 0, columns 0-5): in its own frame its placement
+#: is the identity and its Jacobian columns are the unit twists ``e_0 .. e_5`` exactly, which the link
+#: sums read as such (``link_sums.py``: an entry with a vehicle column is one component of a wrench)
+UNIT_BASE = 21
+HEADER = 22
 
 # --- link int table (n rows); RIGID: the inertia is the model's rigid body (mass, com, inertia) --
 PARENT, JTYPE, IDX_Q, IDX_V, NV_J, SUP_START, SUP_END, RIGID = range(8)
@@ -119,6 +123,8 @@ def pack(model, inertias: np.ndarray, armature: np.ndarray, joint_types: np.ndar
     ints[N], ints[NV], ints[NQ], ints[NGROUPS], ints[DJ_GIVEN] = n, nv, nq, len(unit_groups), int(dj_given)
     ints[BRANCHED] = int(any(link_ints[k, PARENT] != k - 1 for k in range(n)))
     ints[ORIGIN] = origin
+    ints[UNIT_BASE] = int(origin == 0 and n > 0 and model.joints[1].shortname() == "JointModelFreeFlyer"
+                          and model.joints[1].idx_v == 0)
     offset = HEADER
     for slot, part in zip(range(LINK_INTS, GROUP_IDX + 1), int_parts):
         ints[slot] = offset
@@ -141,6 +147,12 @@ def change(ints: np.ndarray, buf: np.ndarray) -> np.ndarray:
     return buf[start:start + 72].reshape(2, 6, 6)
 
 
+def normalized_q(ints: np.ndarray, buf: np.ndarray) -> np.ndarray:
+    """A numpy view of ``buf[QN]``: the q with its unit groups renormalized, as the kernels leave it."""
+    start = int(ints[QN])
+    return buf[start:start + int(ints[NQ])]
+
+
 def table(ints: np.ndarray, buf: np.ndarray, slot: int) -> np.ndarray:
     """A numpy view of one table of ``buf`` (``LINK_CONST``, ``COLUMN_CONST``, ``LINK_STATE``,
     ``COLUMN_STATE``): the Python side reads what the kernels leave there."""
@@ -151,18 +163,47 @@ def table(ints: np.ndarray, buf: np.ndarray, slot: int) -> np.ndarray:
 
 
 if ENABLED:
+    from numba import carray, types
+    from numba.extending import intrinsic
+
+    @intrinsic
+    def _address(typingctx, arr, offset):  # pragma: no cover - compiled
+        """The address of ``arr[offset]`` (a typed pointer; no bounds check, no reference kept)."""
+        if not isinstance(arr, types.Array) or not isinstance(offset, types.Integer):
+            return None
+
+        def codegen(context, builder, signature, args):
+            ary = context.make_array(signature.args[0])(context, builder, args[0])
+            return builder.gep(ary.data, [args[1]])
+
+        return types.CPointer(arr.dtype)(arr, offset), codegen
+
+    @njit(inline="always", cache=True, nogil=True)
+    def view(arr, start, rows, width):  # pragma: no cover - compiled
+        """``arr[start:start + rows * width]`` as a (rows, width) C array. Built on the pointer
+        (``numba.carray``): ~1 ns where ``reshape`` of a slice costs ~20 ns (measured), which was
+        0.2 us of every kernel call for the eight tables. Sound only inside one kernel call
+        on a table that fits: ``pack`` lays every table out inside ``buf``/``ints``
+        (``tests/test_kernels.py`` checks the extents) and no kernel returns a view."""
+        return carray(_address(arr, start), (rows, width))
+
+    @njit(inline="always", cache=True, nogil=True)
+    def change_view(buf, start):  # pragma: no cover - compiled
+        """The ``T = [T_b, d/dt T_b]`` slot (2, 6, 6) at ``buf[start]`` (as :func:`view`)."""
+        return carray(_address(buf, start), (2, 6, 6))
+
     @njit(inline="always", cache=True, nogil=True)
     def tables(ints, buf):  # pragma: no cover - compiled
         """The compiled twin of :func:`table`: one view per table (link ints, column owners,
         supports, link and column constants, link and column state, scratch), made once per
-        kernel call (a view costs ~0.03 us)."""
+        kernel call (:func:`view`)."""
         n, nv = ints[N], ints[NV]
-        li = ints[ints[LINK_INTS]:ints[LINK_INTS] + n * LINK_INTS_WIDTH].reshape((n, LINK_INTS_WIDTH))
+        li = view(ints, ints[LINK_INTS], n, LINK_INTS_WIDTH)
         owner = ints[ints[OWNER]:ints[OWNER] + nv]
         sup = ints[ints[SUP_IDX]:]
-        lc = buf[ints[LINK_CONST]:ints[LINK_CONST] + n * LINK_CONST_WIDTH].reshape((n, LINK_CONST_WIDTH))
-        cc = buf[ints[COLUMN_CONST]:ints[COLUMN_CONST] + nv * COLUMN_CONST_WIDTH].reshape((nv, COLUMN_CONST_WIDTH))
-        ls = buf[ints[LINK_STATE]:ints[LINK_STATE] + n * LINK_STATE_WIDTH].reshape((n, LINK_STATE_WIDTH))
-        cs = buf[ints[COLUMN_STATE]:ints[COLUMN_STATE] + nv * COLUMN_STATE_WIDTH].reshape((nv, COLUMN_STATE_WIDTH))
+        lc = view(buf, ints[LINK_CONST], n, LINK_CONST_WIDTH)
+        cc = view(buf, ints[COLUMN_CONST], nv, COLUMN_CONST_WIDTH)
+        ls = view(buf, ints[LINK_STATE], n, LINK_STATE_WIDTH)
+        cs = view(buf, ints[COLUMN_STATE], nv, COLUMN_STATE_WIDTH)
         sc = buf[ints[SCRATCH]:ints[SCRATCH] + SCRATCH_SIZE]
         return li, owner, sup, lc, cc, ls, cs, sc

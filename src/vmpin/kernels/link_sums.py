@@ -54,18 +54,26 @@ if ENABLED:
         sc[o + 5] += dx * fy - dy * fx
 
     @njit(inline="always", **_OPTIONS)
-    def _changed_columns(cs, T, with_rates):  # pragma: no cover - compiled
+    def _changed_columns(cs, T, with_rates, unit_base):  # pragma: no cover - compiled
         """``J' = J T`` and (``with_rates``) ``dJ' = dJ T + J Tdot`` of the six base columns
-        (``T = blockdiag(T[0], I)``: the other columns are unchanged and read in place)."""
+        (``T = blockdiag(T[0], I)``: the other columns are unchanged and read in place). With
+        ``unit_base`` (``J`` of the base is the identity there) ``J' = T[0]``, ``dJ' = dJ T + Tdot``."""
         J, D = L.JAC, L.DJAC
         for c in range(6):
             for r in range(6):
                 sj = 0.0
                 sd = 0.0
-                for k in range(6):
-                    sj += cs[k, J + r] * T[0, k, c]
+                if unit_base:
+                    sj = T[0, r, c]
                     if with_rates:
-                        sd += cs[k, D + r] * T[0, k, c] + cs[k, J + r] * T[1, k, c]
+                        sd = T[1, r, c]
+                        for k in range(6):
+                            sd += cs[k, D + r] * T[0, k, c]
+                else:
+                    for k in range(6):
+                        sj += cs[k, J + r] * T[0, k, c]
+                        if with_rates:
+                            sd += cs[k, D + r] * T[0, k, c] + cs[k, J + r] * T[1, k, c]
                 cs[c, L.JL + r] = sj
                 if with_rates:
                     cs[c, L.JR + r] = sd
@@ -109,18 +117,31 @@ if ENABLED:
         return True
 
     @njit(inline="always", **_OPTIONS)
-    def inertia_sum(li, owner, sup, cc, ls, cs, sc, fkey, branched, T, out):  # pragma: no cover - compiled
+    def inertia_sum(li, owner, sup, cc, ls, cs, sc, fkey, branched, unit_base, T, out):  # pragma: no cover
         """``M' = sum J'^T oI J' + T^T diag(armature) T`` from ``J`` and ``Ic`` in the state; leaves
         ``F_b = Ic J'_b`` (about ``p_owner(b)``) and marks it (``fkey``) for ``velocity_sum``. The
-        wrench ``F_b`` is carried up the tree to each supporting column's joint (``sc[36:42]``)."""
+        wrench ``F_b`` is carried up the tree to each supporting column's joint (``sc[36:42]``).
+
+        ``unit_base`` (``layout.UNIT_BASE``, no velocity change): the vehicle's columns are the unit
+        twists at the origin, so ``J_a . f = f[a]`` and the vehicle's block of M is ``Ic_0``: the
+        same numbers as the products (a product with an exact 0 or 1 adds nothing), fewer flops."""
         C, Fc, W = L.IC, L.F, 36
         changed = T.shape[0] != 0
+        unit = unit_base and not changed
         if changed:
-            _changed_columns(cs, T, False)
+            _changed_columns(cs, T, False, unit_base)
         if branched:
             out[:, :] = 0.0                           # entries of two branches stay zero
         for b in range(cs.shape[0]):
             lk = owner[b]
+            if unit and b < 6:                        # F_b = Ic_0 e_b; M[a, b] = Ic_0[a, b]
+                for r in range(6):
+                    cs[b, Fc + r] = ls[0, C + 6 * r + b]
+                for a in range(b + 1):
+                    x = ls[0, C + 6 * a + b]
+                    out[a, b] = x
+                    out[b, a] = x
+                continue
             jb, _ = _j(b, changed)
             for r in range(6):
                 acc = 0.0
@@ -136,10 +157,13 @@ if ENABLED:
                 if owner[a] != at:
                     _shift_wrench(sc, W, ls, at, owner[a])
                     at = owner[a]
-                ja, _ = _j(a, changed)
-                acc = 0.0
-                for r in range(6):
-                    acc += cs[a, ja + r] * sc[W + r]
+                if unit and a < 6:
+                    acc = sc[W + a]
+                else:
+                    ja, _ = _j(a, changed)
+                    acc = 0.0
+                    for r in range(6):
+                        acc += cs[a, ja + r] * sc[W + r]
                 out[a, b] = acc
                 out[b, a] = acc
         _add_armature(cc, T, False, out)
@@ -245,16 +269,19 @@ if ENABLED:
                 shift_add(ls, i, p, C, sc)
 
     @njit(inline="always", **_OPTIONS)
-    def velocity_sum(v, li, owner, sup, cc, ls, cs, sc, fkey, dj_given, branched, kind, T, out):  # pragma: no cover
+    def velocity_sum(v, li, owner, sup, cc, ls, cs, sc, fkey, dj_given, branched, unit_base, kind, T,
+                     out):  # pragma: no cover - compiled
         """The sums of ``kind`` (module docstring) at ``v`` (Pinocchio's velocity) from ``J``, ``oI``
-        and ``Ic`` in the state; False when ``v`` has a non-finite entry or the wrong length."""
+        and ``Ic`` in the state; False when ``v`` has a non-finite entry or the wrong length.
+        ``unit_base`` as in :func:`inertia_sum`: ``J_a = e_a`` for the vehicle's columns."""
         if not _twists(v, li, ls, cs, dj_given):
             return False
         IC, BC, Fc = L.IC, L.BC, L.F
         reuse = _same_change(fkey, T)                 # F_b = Ic J'_b from inertia_sum at this state
         changed = T.shape[0] != 0
+        unit = unit_base and not changed
         if changed:
-            _changed_columns(cs, T, True)
+            _changed_columns(cs, T, True, unit_base)
         _couplings(li, ls, kind, sc)
         F, G = 36, 42                                 # sc[F:F+6] = f, sc[G:G+12] = g: wrenches, carried up the tree
         if branched:
@@ -262,6 +289,15 @@ if ENABLED:
         for b in range(cs.shape[0]):
             lk = owner[b]
             jb, db = _j(b, changed)
+            if unit and b < 6:                        # J_b = e_b: f = Ic_0 dJ_b - Bc_0 e_b, g = [Ic_0 e_b; -Bc_0^T e_b]
+                for r in range(6):
+                    acc = ls[0, BC + 6 * r + b]
+                    for c in range(6):
+                        acc += ls[0, IC + 6 * r + c] * cs[b, db + c]
+                    sc[F + r] = acc
+                for a in range(6):                    # the vehicle's own columns: out[a, b] = f[a]
+                    out[a, b] = sc[F + a]
+                continue
             for r in range(6):                        # f = Ic dJ'_b - Bc J'_b;  g = [Ic J'_b; -Bc^T J'_b] at p_lk
                 acc = 0.0
                 gi = 0.0
@@ -283,6 +319,13 @@ if ENABLED:
                     _shift_wrench(sc, G + 6, ls, at, owner[a])
                     at = owner[a]
                 ja, da = _j(a, changed)
+                if unit and a < 6:                    # J_a = e_a
+                    out[a, b] = sc[F + a]
+                    acc = sc[G + 6 + a]
+                    for r in range(6):
+                        acc += sc[G + r] * cs[a, da + r]
+                    out[b, a] = acc
+                    continue
                 acc = 0.0
                 for r in range(6):
                     acc += cs[a, ja + r] * sc[F + r]

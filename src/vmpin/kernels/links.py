@@ -25,6 +25,7 @@ if ENABLED:
     from .kinematics import forward_kinematics, to_frame
     from .inertias import composite_inertias, world_inertias
     from .link_sums import inertia_sum, velocity_sum
+    from .states import normalize_units
     from .velocity_change import EULER_ZYX, GIVEN, INERTIAL, MIXED, NONE, inertial_state, mixed_state
 
     _OPTIONS = dict(cache=True, nogil=True, error_model="numpy")
@@ -39,7 +40,7 @@ if ENABLED:
         empty (``NONE``) or ``buf[CHANGE]``'s, the others ``q``, ``v`` or ``buf[CHANGE]``'s."""
         nq, nv = ints[L.NQ], ints[L.NV]
         o = ints[L.CHANGE]
-        T = buf[o:o + 72].reshape((2, 6, 6))
+        T = L.change_view(buf, o)
         q_pin = buf[o + 72:o + 72 + nq]
         v_body = buf[o + 72 + nq:o + 72 + nq + nv]
         if change == NONE:
@@ -58,7 +59,7 @@ if ENABLED:
     def _given_change(change, ints, buf):  # pragma: no cover - compiled
         """``T`` of ``buf[CHANGE]`` (``GIVEN``) or an empty one (``NONE``)."""
         o = ints[L.CHANGE]
-        T = buf[o:o + 72].reshape((2, 6, 6))
+        T = L.change_view(buf, o)
         return T if change == GIVEN else T[:0]
 
     @njit(inline="always", **_OPTIONS)
@@ -92,7 +93,15 @@ if ENABLED:
         li, owner, sup, lc, cc, ls, cs, sc = L.tables(ints, buf)
         return _ensure_kinematics(q, ints, buf, li, lc, cc, ls, cs, sc)
 
-    @njit(**_OPTIONS)
+    #: The two entry points every M and C of a compiled-route formulation goes through are compiled
+    #: for these types only (float64 C-contiguous, writable): anything else raises numba's
+    #: ``TypeError`` at once (no silent new compilation), and ``LinkKinematics`` then runs the
+    #: state check that says what is wrong or makes the vector the kernel takes. That spares the
+    #: Python-side type test (~0.15 us an array, measured) on every call.
+    INERTIA_SIGNATURE = "int64(float64[::1], int64[::1], float64[::1], int64, float64[:, ::1])"
+    SUMS_SIGNATURE = "int64(float64[::1], float64[::1], int64[::1], float64[::1], int64, int64, float64[:, ::1])"
+
+    @njit(INERTIA_SIGNATURE, **_OPTIONS)
     def inertia_fk(q, ints, buf, change, out):  # pragma: no cover - compiled
         """``M'`` at ``q`` into ``out`` (compiled kinematics); the status."""
         li, owner, sup, lc, cc, ls, cs, sc = L.tables(ints, buf)
@@ -101,7 +110,8 @@ if ENABLED:
             return 1
         status = _ensure_kinematics(q_pin, ints, buf, li, lc, cc, ls, cs, sc)
         if status == 0:
-            inertia_sum(li, owner, sup, cc, ls, cs, sc, _fkey(ints, buf), ints[L.BRANCHED] == 1, T, out)
+            inertia_sum(li, owner, sup, cc, ls, cs, sc, _fkey(ints, buf), ints[L.BRANCHED] == 1,
+                        ints[L.UNIT_BASE] == 1, T, out)
         return status
 
     @njit(**_OPTIONS)
@@ -113,7 +123,7 @@ if ENABLED:
                 return k
         return -1
 
-    @njit(**_OPTIONS)
+    @njit(SUMS_SIGNATURE, **_OPTIONS)
     def sums_fk(q, v, ints, buf, kind, change, out):  # pragma: no cover - compiled
         """The sums of ``kind`` at ``(q, v)`` into ``out`` (compiled kinematics); the status."""
         li, owner, sup, lc, cc, ls, cs, sc = L.tables(ints, buf)
@@ -122,9 +132,42 @@ if ENABLED:
             return 1
         status = _ensure_kinematics(q_pin, ints, buf, li, lc, cc, ls, cs, sc)
         if status == 0 and not velocity_sum(v_body, li, owner, sup, cc, ls, cs, sc, _fkey(ints, buf), False,
-                                            ints[L.BRANCHED] == 1, kind, T, out):
+                                            ints[L.BRANCHED] == 1, ints[L.UNIT_BASE] == 1, kind, T, out):
             return 3
         return status
+
+    #: :func:`prepare_given`'s status when ``q`` is the one whose Pinocchio kinematics the state holds
+    SAME = 4
+
+    @njit("int64(float64[::1], int64[::1], float64[::1])", **_OPTIONS)
+    def prepare_given(q, ints, buf):  # pragma: no cover - compiled
+        """The state check of the Pinocchio-kinematics route, compiled (``StateSpace.check_q`` costs
+        ~2 us a call in Python): :data:`SAME` when ``q`` equals, entry by entry, the q whose kinematics
+        the state holds (``buf[KEY]``, set by :func:`_load_given`); else ``q`` with its unit groups
+        renormalized into ``buf[QN]`` (what Pinocchio's pass then runs on) and 0; 1 (non-finite
+        entry, wrong length) or 2 (a unit group off) as :func:`kinematics.forward_kinematics`."""
+        nq = ints[L.NQ]
+        if q.shape[0] != nq:
+            return 1
+        key = buf[ints[L.KEY]:ints[L.KEY] + 1 + nq]
+        if key[0] == 1.0:
+            same = True
+            for i in range(nq):
+                if key[1 + i] != q[i]:
+                    same = False
+                    break
+            if same:
+                return SAME
+        key[0] = 0.0
+        qn = buf[ints[L.QN]:ints[L.QN] + nq]
+        gp = ints[ints[L.GROUP_PTR]:ints[L.GROUP_PTR] + ints[L.NGROUPS] + 1]
+        gi = ints[ints[L.GROUP_IDX]:ints[L.GROUP_IDX] + gp[-1]]
+        status = normalize_units(q, qn, gp, gi, buf[L.TOLERANCE], buf[L.ROUND_OFF])
+        if status != -1:
+            return 1 if status == -2 else 2
+        for i in range(nq):                           # pending: valid once _load_given has run on it
+            key[1 + i] = q[i]
+        return 0
 
     @njit(inline="always", **_OPTIONS)
     def _to_joint(cs, b, o, oM_k, sc, F):  # pragma: no cover - compiled
@@ -144,9 +187,9 @@ if ENABLED:
         """Pinocchio's ``oM`` (njoints x 12 view of ``data.oMi``: link k is row k + 1), ``data.J``
         and (when the model needs it, else an empty array) ``data.dJ`` into the state tables as the
         compiled kinematics leave them (in the origin link's frame, each column at its own joint's
-        origin), then the world and composite inertias. Marks the compiled
-        kinematics' key stale."""
-        buf[ints[L.KEY]] = 0.0
+        origin), then the world and composite inertias. The key (``buf[KEY]``) then says which q the
+        state holds: the one :func:`prepare_given` left there (this route never runs the compiled
+        kinematics, whose key it is on the other route)."""
         buf[ints[L.F_KEY]] = 0.0
         o, F = ints[L.ORIGIN] + 1, 100                # sc[F:F+12]: the origin link's world placement
         for e in range(12):
@@ -165,8 +208,12 @@ if ENABLED:
             _to_joint(cs, b, L.JAC, oM_pin[k], sc, F)
             if given:
                 _to_joint(cs, b, L.DJAC, oM_pin[k], sc, F)
+            if b < 6 and ints[L.UNIT_BASE] == 1:      # the vehicle's columns are e_b exactly (layout.UNIT_BASE)
+                for r in range(6):
+                    cs[b, L.JAC + r] = 1.0 if r == b else 0.0
         world_inertias(li, lc, ls, sc)
         composite_inertias(li, ls, sc)
+        buf[ints[L.KEY]] = 1.0
 
     @njit(**_OPTIONS)
     def inertia_given(oM_pin, J_pin, ints, buf, change, load, out):  # pragma: no cover - compiled
@@ -176,7 +223,8 @@ if ENABLED:
         T = _given_change(change, ints, buf)
         if load:
             _load_given(oM_pin, J_pin, J_pin[:0], ints, buf, li, owner, lc, ls, cs, sc)
-        inertia_sum(li, owner, sup, cc, ls, cs, sc, _fkey(ints, buf), ints[L.BRANCHED] == 1, T, out)
+        inertia_sum(li, owner, sup, cc, ls, cs, sc, _fkey(ints, buf), ints[L.BRANCHED] == 1, ints[L.UNIT_BASE] == 1,
+                    T, out)
         return 0
 
     @njit(**_OPTIONS)
@@ -188,5 +236,5 @@ if ENABLED:
         if load:
             _load_given(oM_pin, J_pin, dJ_pin, ints, buf, li, owner, lc, ls, cs, sc)
         ok = velocity_sum(v, li, owner, sup, cc, ls, cs, sc, _fkey(ints, buf), ints[L.DJ_GIVEN] == 1,
-                          ints[L.BRANCHED] == 1, kind, T, out)
+                          ints[L.BRANCHED] == 1, ints[L.UNIT_BASE] == 1, kind, T, out)
         return 0 if ok else 3
