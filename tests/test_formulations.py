@@ -58,6 +58,22 @@ def test_dynamics_match_rnea(robot_name, formulation_name, seed):
 
 
 @pytest.mark.parametrize("seed", SEEDS)
+def test_inertia_and_coriolis_in_one_call_match_rnea(robot_name, formulation_name, seed):
+    """The one-call M and C (one compiled call for the link-sum formulations): the equations of motion
+    against RNEA as above, and the very numbers of inertia() and coriolis() (the same kernels)."""
+    f = robot(robot_name).formulation(formulation_name)
+    model, data = gravity_free(robot_name)
+    for q, v, a in states(f, seed):
+        M, C = f.inertia_and_coriolis(q, v)
+        q_pin, v_pin = f.to_pinocchio(q, v)
+        T = f.velocity_transform(q)
+        a_pin = T @ a + f.velocity_transform_dot(q, v) @ v
+        assert rel(M @ a + C @ v, T.T @ pin.rnea(model, data, q_pin, v_pin, a_pin)) <= 1e-9
+        np.testing.assert_array_equal(M, f.inertia(q))
+        np.testing.assert_array_equal(C, f.coriolis(q, v))
+
+
+@pytest.mark.parametrize("seed", SEEDS)
 def test_kinetic_energy_is_the_same_in_every_formulation(robot_name, seed):
     r = robot(robot_name)
     q_pin, v_pin = r.random_state(seed)

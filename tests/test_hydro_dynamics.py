@@ -85,7 +85,10 @@ def test_full_equations_equal_kirchhoff_newton_euler(name, current):
             h = 1e-6
             dvc = (f.current_velocity(f.integrate(q, v, h)) - f.current_velocity(f.integrate(q, v, -h))) / (2 * h)
             v_r, a_r = f.relative_velocity(q, v), a - dvc
-            terms = [f.inertia(q) @ a_r, f.coriolis(q, v_r) @ v_r, f.damping(q, v) @ v_r, f.restoring(q)]
+            M, C = f.inertia_and_coriolis(q, v_r)            # one call, wet: the fluid's terms too
+            np.testing.assert_array_equal(M, f.inertia(q))
+            np.testing.assert_array_equal(C, f.coriolis(q, v_r))
+            terms = [M @ a_r, C @ v_r, f.damping(q, v) @ v_r, f.restoring(q)]
             gross = sum(np.linalg.norm(t) for t in terms) + np.linalg.norm(tau_ref)
             gaps.append(np.linalg.norm(sum(terms) - tau_ref) / gross)
         if f.exact_with_current or not current:

@@ -85,15 +85,17 @@ def test_bad_states_through_the_compiled_paths_say_what_is_wrong(name, formulati
     q, v = f.random_state(np.random.default_rng(5))
     bad = q.copy()
     bad[0] = np.nan
-    for call in (lambda: f.inertia(bad), lambda: f.coriolis(bad, v), lambda: f.inertia_dot(bad, v)):
+    for call in (lambda: f.inertia(bad), lambda: f.coriolis(bad, v), lambda: f.inertia_dot(bad, v),
+                 lambda: f.inertia_and_coriolis(bad, v)):
         with pytest.raises(vmpin.InvalidState, match=r"q\[0\] is nan"):
             call()
     v_bad = v.copy()
     v_bad[-1] = np.inf
-    with pytest.raises(vmpin.InvalidState, match=rf"v\[{f.nv - 1}\] is inf"):
-        f.coriolis(q, v_bad)
-    with pytest.raises(vmpin.InvalidState, match="shape"):
-        f.coriolis(q, v[:-1])
+    for call in (f.coriolis, f.inertia_and_coriolis):
+        with pytest.raises(vmpin.InvalidState, match=rf"v\[{f.nv - 1}\] is inf"):
+            call(q, v_bad)
+        with pytest.raises(vmpin.InvalidState, match="shape"):
+            call(q, v[:-1])
     if formulation != "euler-zyx":                   # a quaternion of norm 1.1 is refused, by joint
         q2 = q.copy()
         q2[3:7] *= 1.1

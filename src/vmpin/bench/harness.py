@@ -1,7 +1,8 @@
 """The harness of ``vmpin bench`` and ``benchmarks/``: every formulation and peer of a model.
 
-Every formulation's ``inertia``, ``coriolis`` and both together are timed on the
-same seeded physical states as the raw Pinocchio calls (``pin.crba``,
+Every formulation's ``inertia``, ``coriolis``, both (``both``: the two calls one after the
+other) and ``together`` (``inertia_and_coriolis``: one call) are timed on the same seeded
+physical states as the raw Pinocchio calls (``pin.crba``,
 ``pin.computeCoriolisMatrix``), and reported as per-call median, p10 and p90
 microseconds and as a ratio to the matching Pinocchio figure of the same run
 (machines differ; ratios travel better). ``bounded`` is the boundedness check's
@@ -47,9 +48,9 @@ from .peers import peer_calls
 from .targets import PINOCCHIO_KINEMATICS, evaluate_targets, scaling
 from .timing import ModelBench, Result, absent_result, summarize, time_interleaved, timed_result
 
-QUANTITIES = ("inertia", "coriolis", "both", "bounded")
+QUANTITIES = ("inertia", "coriolis", "both", "together", "bounded")
 #: Which Pinocchio figure each quantity is a ratio to.
-BASELINE_OF = {"inertia": "crba", "coriolis": "coriolis", "both": "both", "bounded": "crba"}
+BASELINE_OF = {"inertia": "crba", "coriolis": "coriolis", "both": "both", "together": "both", "bounded": "crba"}
 #: p90 / p10 above this: the run was noisy (warned on stderr).
 NOISY_SPREAD = 2.0
 
@@ -140,6 +141,8 @@ def _formulation_calls(name: str, f, pstates) -> dict[tuple[str, str], tuple[Cal
         (name, "inertia"): (lambda s: f.inertia(s[0]), fstates, 1, ""),
         (name, "coriolis"): (lambda s: f.coriolis(s[0], s[1]), fstates, 1, ""),
         (name, "both"): (lambda s: (f.inertia(s[0]), f.coriolis(s[0], s[1])), fstates, 1, ""),
+        (name, "together"): (lambda s: f.inertia_and_coriolis(s[0], s[1]), fstates, 1,
+                             "M and C from one inertia_and_coriolis call"),
         # the check samples configurations in stacks: the cost per configuration
         (name, "bounded"): (lambda _: sample_extremes(f, configurations), [None], len(configurations),
                             "M and its extremes over a stack of configurations, per configuration"),

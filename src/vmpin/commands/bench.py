@@ -55,7 +55,8 @@ def run(args: argparse.Namespace) -> int:
 
 
 def format_text(doc: dict) -> str:
-    """Per model: one line per formulation with inertia / coriolis / both / bounded medians and ratios."""
+    """Per model: one line per formulation with the medians and ratios of each quantity
+    (``bench.QUANTITIES``), in columns as wide as the longest figure."""
     lines = []
     m = doc["machine"]
     lines.append(f"machine: {m['cpu']}, {m['cores']} cores, python {m['python']}, pin {m['pin']}, "
@@ -63,21 +64,17 @@ def format_text(doc: dict) -> str:
                  f"load {m.get('load_average')}")
     for model in doc["models"]:
         lines.append(f"\n{model['name']} (nv {model['nv']}): median us (x pinocchio) [p10-p90]")
-        lines.append(f"  {'':13} " + "".join(f"{q:>26}" for q in bench.QUANTITIES))
         rows: dict[str, dict[str, dict]] = {}
         for r in model["results"]:
             rows.setdefault(r["formulation"], {})[r["quantity"]] = r
-        for name, by_quantity in rows.items():
-            cells = []
-            for q in bench.QUANTITIES:
-                r = by_quantity.get(q)
-                if r is None:
-                    cells.append(f"{'':>26}")
-                elif r["status"] != "ok":
-                    cells.append(f"{r['status']:>26}")
-                else:
-                    cells.append(f"{_fmt(r):>26}")
-            lines.append(f"  {name:13} " + "".join(cells))
+        table = {name: [("" if r is None else r["status"] if r["status"] != "ok" else _fmt(r))
+                        for r in (by_quantity.get(q) for q in bench.QUANTITIES)]
+                 for name, by_quantity in rows.items()}
+        label = max([13, *map(len, table)])
+        width = 2 + max([len(q) for q in bench.QUANTITIES] + [len(c) for cells in table.values() for c in cells])
+        lines.append(f"  {'':{label}} " + "".join(f"{q:>{width}}" for q in bench.QUANTITIES))
+        for name, cells in table.items():
+            lines.append(f"  {name:{label}} " + "".join(f"{c:>{width}}" for c in cells))
         notes = [f"  {r['formulation']} {r['quantity']}: {r['note']}" for r in model["results"]
                  if r["status"] != "ok"]
         lines.extend(notes)

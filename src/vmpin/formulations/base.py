@@ -159,6 +159,12 @@ class Formulation:
     def coriolis(self, q: np.ndarray, v: np.ndarray) -> np.ndarray:
         raise NotImplementedError
 
+    def inertia_and_coriolis(self, q: np.ndarray, v: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """``(M(q), C(q, v))`` at one state (eq. 6, 7): what a simulation step or a controller asks
+        for. The formulations on the link sums answer in one compiled call (one dispatch, the
+        kinematics once); the numbers are those of :meth:`inertia` and :meth:`coriolis`."""
+        return self.inertia(q), self.coriolis(q, v)
+
     def inertia_dot(self, q: np.ndarray, v: np.ndarray) -> np.ndarray:
         raise NotImplementedError
 

@@ -50,6 +50,10 @@ class BodyFormulation(Formulation):
         self.armature = np.array(self.model.armature, dtype=float).copy()
         self.kinematics = LinkKinematics(self.model, inertias, armature=self.armature, data=self.data,
                                          space=self.space, route=route)
+        #: M and C are this class's link sums (a subclass that replaces either, as the pinocchio row
+        #: does, answers inertia_and_coriolis with its own two calls)
+        self._own_sums = (type(self).inertia is BodyFormulation.inertia
+                          and type(self).coriolis is BodyFormulation.coriolis)
 
     # --- the paper's objects, in link order -------------------------------------------
     @property
@@ -113,6 +117,13 @@ class BodyFormulation(Formulation):
 
     def inertia_dot(self, q: np.ndarray, v: np.ndarray) -> np.ndarray:
         return self.inertia_dot_in(q, v)
+
+    def inertia_and_coriolis(self, q: np.ndarray, v: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """``(M, C)`` in one compiled call (``LinkKinematics.inertia_and_sums``) when dry and this
+        class's M and C are the link sums; else :meth:`inertia` and :meth:`coriolis`."""
+        if self._own_sums and getattr(self.robot, "hydrodynamics", False) is None:
+            return self.kinematics.inertia_and_sums(q, v, self.link_kind)
+        return self.inertia(q), self.coriolis(q, v)
 
     # Unchecked variants take Pinocchio states that were already validated.
     def inertia_unchecked(self, q: np.ndarray) -> np.ndarray:

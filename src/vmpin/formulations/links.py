@@ -94,7 +94,8 @@ class LinkKinematics:
             from ..kernels import links as compiled
 
             self._kernels = compiled
-            self._inertia_fk, self._sums_fk = compiled.inertia_fk, compiled.sums_fk
+            self._inertia_fk, self._sums_fk, self._dynamics_fk = compiled.inertia_fk, compiled.sums_fk, \
+                compiled.dynamics_fk
         self._fk = self.route == "compiled"         # the compiled forward kinematics checks q itself
         #: the numpy route's M is Pinocchio's CRBA while the link inertias are the model's rigid bodies
         self._crba_exact = np.array_equal(self._armature, np.asarray(model.armature, dtype=float))
@@ -261,6 +262,33 @@ class LinkKinematics:
         self._pinocchio_pass(q, v)
         return self._numpy_sums(q, v, kind, _NO_CHANGE if T is None else T)
 
+    def inertia_and_sums(self, q: object, v: object, kind: int, T: np.ndarray | None = None
+                         ) -> tuple[np.ndarray, np.ndarray]:
+        """``(inertia(q, T), sums(q, v, kind, T=T))`` in one compiled call on the compiled and Pinocchio
+        routes (one dispatch, one Pinocchio pass); checked as they are."""
+        M, out = np.empty(self._square), np.empty(self._square)
+        change = NONE if T is None else self._give(T)
+        if self._fk:
+            try:
+                if self._dynamics_fk(q, v, self._ints, self._buf, kind, change, M, out) == 0:
+                    return M, out
+            except TypeError:
+                pass
+            q, v = _plain(self.space.check_q(q)), _plain(self.space.check_v(v))
+            self._dynamics_fk(q, v, self._ints, self._buf, kind, change, M, out)
+            return M, out
+        if self.route == "pinocchio":
+            if not _vector(v):
+                v = _plain(self.space.check_v(v))
+            load = self._given(q, v)
+            dJ = self.pinocchio.dJ if self.dj_from_pinocchio else self.pinocchio.J[:0]
+            if self._kernels.dynamics_given(self.pinocchio.placements(), self.pinocchio.J, dJ, v, self._ints,
+                                            self._buf, kind, change, load, M, out) != 0:
+                self.space.check_v(v)
+                raise AssertionError("a checked v was refused by the link kernel")
+            return M, out
+        return self.inertia(q, T), self.sums(q, v, kind, T=T)
+
     def inertia_stack(self, qs, change: int = NONE) -> np.ndarray | None:
         """``(k, nv, nv)`` M (or with ``change`` that formulation's ``T^T M T``) at each configuration of
         ``qs``, one compiled call for the stack on the compiled route. With ``change`` None when
@@ -296,6 +324,17 @@ class LinkKinematics:
         out = np.empty(self._square)
         try:
             return out if self._sums_fk(q, v, self._ints, self._buf, kind, change, out) == 0 else None
+        except TypeError:
+            return None
+
+    def changed_dynamics(self, q: object, v: object, kind: int, change: int
+                         ) -> tuple[np.ndarray, np.ndarray] | None:
+        """:meth:`changed_inertia` and :meth:`changed_sums` in one compiled call; None as they are."""
+        if not self._fk:
+            return None
+        M, out = np.empty(self._square), np.empty(self._square)
+        try:
+            return (M, out) if self._dynamics_fk(q, v, self._ints, self._buf, kind, change, M, out) == 0 else None
         except TypeError:
             return None
 

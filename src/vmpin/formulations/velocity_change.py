@@ -119,6 +119,14 @@ class VelocityChange(Formulation):
                 return C
         return self.body.coriolis_in(*self._velocity_state(q, v))
 
+    def inertia_and_coriolis(self, q: np.ndarray, v: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """:meth:`inertia` and :meth:`coriolis` in one compiled call when they can be."""
+        if self._compiled() is not None:
+            out = self.body.kinematics.changed_dynamics(q, v, self.body.link_kind, self.change_code)
+            if out is not None:
+                return out
+        return self.inertia(q), self.coriolis(q, v)
+
     def inertia_dot(self, q: np.ndarray, v: np.ndarray) -> np.ndarray:
         """``d/dt (T^T M T)``, from the body formulation's link sums with ``J' = J T``."""
         if self._compiled() is not None:

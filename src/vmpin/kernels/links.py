@@ -169,6 +169,18 @@ if ENABLED:
             key[1 + i] = q[i]
         return 0
 
+    DYNAMICS_SIGNATURE = ("int64(float64[::1], float64[::1], int64[::1], float64[::1], int64, int64, float64[:, ::1], "
+                          "float64[:, ::1])")
+
+    @njit(DYNAMICS_SIGNATURE, **_OPTIONS)
+    def dynamics_fk(q, v, ints, buf, kind, change, M, out):  # pragma: no cover - compiled
+        """:func:`inertia_fk` into ``M`` and :func:`sums_fk` into ``out`` at one state, in one call (one
+        dispatch; the kinematics and ``F = Ic J'`` of the first reused by the second); the status."""
+        status = inertia_fk(q, ints, buf, change, M)
+        if status != 0:
+            return status
+        return sums_fk(q, v, ints, buf, kind, change, out)
+
     @njit(inline="always", **_OPTIONS)
     def _to_joint(cs, b, o, oM_k, sc, F):  # pragma: no cover - compiled
         """A world twist column about the world's origin made the twist at the joint ``p`` (``oM_k[9:]``,
@@ -226,6 +238,20 @@ if ENABLED:
         inertia_sum(li, owner, sup, cc, ls, cs, sc, _fkey(ints, buf), ints[L.BRANCHED] == 1, ints[L.UNIT_BASE] == 1,
                     T, out)
         return 0
+
+    @njit(**_OPTIONS)
+    def dynamics_given(oM_pin, J_pin, dJ_pin, v, ints, buf, kind, change, load, M, out):  # pragma: no cover
+        """:func:`inertia_given` into ``M`` and :func:`sums_given` into ``out`` (one load, one call); 3
+        when ``v`` is refused."""
+        li, owner, sup, lc, cc, ls, cs, sc = L.tables(ints, buf)
+        T = _given_change(change, ints, buf)
+        if load:
+            _load_given(oM_pin, J_pin, dJ_pin, ints, buf, li, owner, lc, ls, cs, sc)
+        inertia_sum(li, owner, sup, cc, ls, cs, sc, _fkey(ints, buf), ints[L.BRANCHED] == 1, ints[L.UNIT_BASE] == 1,
+                    T, M)
+        ok = velocity_sum(v, li, owner, sup, cc, ls, cs, sc, _fkey(ints, buf), ints[L.DJ_GIVEN] == 1,
+                          ints[L.BRANCHED] == 1, ints[L.UNIT_BASE] == 1, kind, T, out)
+        return 0 if ok else 3
 
     @njit(**_OPTIONS)
     def sums_given(oM_pin, J_pin, dJ_pin, v, ints, buf, kind, change, load, out):  # pragma: no cover - compiled
