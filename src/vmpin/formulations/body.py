@@ -15,8 +15,10 @@ Property 1 holds.
 
 With a fluid (``robot.environment``, ``vmpin.dynamics``) each link's inertia becomes
 ``I_i + A_i``: the same sums with ``A_i`` add ``M_A``, ``C_A`` (in :attr:`added_mass_factorization`)
-and ``Mdot_A`` (``dynamics/added_mass.py``), here for every formulation built on this one
-(``velocity_change.py`` passes ``T`` in, ``pinocchio_native.py`` adds ``C_A`` to Pinocchio's C).
+and ``Mdot_A`` (``dynamics/added_mass.py``). The hot paths pass ``I_i + A_i`` to the link sums
+(:meth:`BodyFormulation.link_sums`: one compiled call, for every formulation built on this one,
+``velocity_change.py`` with its ``T``); the per-link routes add the fluid's own sums, and
+``pinocchio_native.py`` adds ``C_A`` to Pinocchio's C.
 """
 
 from __future__ import annotations
@@ -28,6 +30,10 @@ from ..kernels import layout
 from ..spatial import momentum_skew
 from .base import Expected, Formulation
 from .links import LinkKinematics, LinkState
+
+
+#: The factorization of C_A that each kind of link sum gives with I_i + A_i (``added_mass.py``).
+_FACTORIZATION_OF = {layout.BODY: added_mass.SKEW, layout.NEWTON_EULER: added_mass.NEWTON_EULER}
 
 
 class BodyFormulation(Formulation):
@@ -54,6 +60,9 @@ class BodyFormulation(Formulation):
         #: does, answers inertia_and_coriolis with its own two calls)
         self._own_sums = (type(self).inertia is BodyFormulation.inertia
                           and type(self).coriolis is BodyFormulation.coriolis)
+        self._wet: tuple | None = None          # (environment, its I_i + A_i link sums): link_sums()
+        if _FACTORIZATION_OF[self.link_kind] != self.added_mass_factorization:
+            raise TypeError(f"{type(self).__name__}: link_kind and added_mass_factorization disagree")
 
     # --- the paper's objects, in link order -------------------------------------------
     @property
@@ -85,25 +94,16 @@ class BodyFormulation(Formulation):
     def inertia(self, q: np.ndarray) -> np.ndarray:
         """eq. (6), ``sum P_i^T I_i P_i + armature``, as composite sums over links (what
         Pinocchio's CRBA computes for rigid links: tests compare both, and
-        :meth:`inertia_from_links`), plus a fluid's ``M_A``. The state is checked in the same call."""
-        M = self.kinematics.inertia(q)
-        if getattr(self.robot, "hydrodynamics", False) is not None:
-            env = self._fluid()
-            if env is not None:
-                M += env.added_inertia_at(self.check_q(q))
-        return M
+        :meth:`inertia_from_links`), with a fluid's ``M_A`` (:meth:`link_sums`). The state is
+        checked in the same call."""
+        return self.link_sums().inertia(q)
 
     def inertia_stack(self, qs) -> np.ndarray:
         """:meth:`inertia` at each configuration of ``qs``, (k, nv, nv), in one compiled call."""
-        Ms = self.kinematics.inertia_stack(qs)
-        env = self._fluid()
-        if env is not None:
-            for M, q in zip(Ms, qs):
-                M += env.added_inertia_at(self.check_q(q))
-        return Ms
+        return self.link_sums().inertia_stack(qs)
 
     def inertia_from_links(self, q: np.ndarray) -> np.ndarray:
-        """eq. (6) summed explicitly over links."""
+        """eq. (6) summed explicitly over links (the fluid's ``M_A`` from its own per-link sum)."""
         links = self.kinematics.compute(self.check_q(q))
         P = links.P
         M = np.einsum("nai,nab,nbj->ij", P, self.link_inertias, P) + np.diag(self.armature)
@@ -111,18 +111,16 @@ class BodyFormulation(Formulation):
         return M if env is None else M + env.added_inertia(links)
 
     def coriolis(self, q: np.ndarray, v: np.ndarray) -> np.ndarray:
-        if getattr(self.robot, "hydrodynamics", False) is None:    # dry: the link sums alone (the common call)
-            return self.kinematics.sums(q, v, self.link_kind)
-        return self.coriolis_in(q, v)
+        return self.link_sums().sums(q, v, self.link_kind)
 
     def inertia_dot(self, q: np.ndarray, v: np.ndarray) -> np.ndarray:
         return self.inertia_dot_in(q, v)
 
     def inertia_and_coriolis(self, q: np.ndarray, v: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """``(M, C)`` in one compiled call (``LinkKinematics.inertia_and_sums``) when dry and this
-        class's M and C are the link sums; else :meth:`inertia` and :meth:`coriolis`."""
-        if self._own_sums and getattr(self.robot, "hydrodynamics", False) is None:
-            return self.kinematics.inertia_and_sums(q, v, self.link_kind)
+        """``(M, C)`` in one compiled call (``LinkKinematics.inertia_and_sums``) when this class's M
+        and C are the link sums; else :meth:`inertia` and :meth:`coriolis`."""
+        if self._own_sums:
+            return self.link_sums().inertia_and_sums(q, v, self.link_kind)
         return self.inertia(q), self.coriolis(q, v)
 
     # Unchecked variants take Pinocchio states that were already validated.
@@ -143,39 +141,39 @@ class BodyFormulation(Formulation):
 
     def coriolis_in(self, q: np.ndarray, v: np.ndarray, T: np.ndarray | None = None) -> np.ndarray:
         """C at a Pinocchio state; with ``T`` (``[T_b, d/dt T_b]``) the C of ``v_body = T v'``:
-        ``T^T (C T + M Tdot)`` (``velocity_change.py``), from the same sums with ``J' = J T``;
-        plus a fluid's ``C_A`` (mapped the same way)."""
-        C = self.kinematics.sums(q, v, self.link_kind, T=T)
-        env = self._fluid()
-        if env is not None:
-            q, v = self.check_q(q), self.check_v(v)
-            C_A = env.added_coriolis_at(q, v, self.added_mass_factorization)
-            C += C_A if T is None else base_congruence(C_A, env.added_inertia_at(q), T[0], T[1])
-        return C
+        ``T^T (C T + M Tdot)`` (``velocity_change.py``), from the same sums with ``J' = J T``
+        (a fluid's ``C_A`` in them: :meth:`link_sums`)."""
+        return self.link_sums().sums(q, v, self.link_kind, T=T)
 
     def inertia_in(self, q: np.ndarray, T: np.ndarray | None = None) -> np.ndarray:
         """M at a Pinocchio configuration; with ``T`` the ``T^T M T`` of a velocity change."""
-        M = self.kinematics.inertia(q, T)
-        env = self._fluid()
-        if env is not None:
-            M_A = env.added_inertia_at(self.check_q(q))
-            M += M_A if T is None else base_congruence(M_A, np.zeros_like(M_A), T[0], np.zeros((6, 6)))
-        return M
+        return self.link_sums().inertia(q, T)
 
     def inertia_dot_in(self, q: np.ndarray, v: np.ndarray, T: np.ndarray | None = None) -> np.ndarray:
         """Mdot ``= A + A^T`` with ``A = sum P_i^T I_i Pdot_i = sum J_i^T oI_i (dJ_i - (nu_i x) J_i)``
-        (with ``T``: the Mdot of ``T^T M T``), plus a fluid's ``Mdot_A``."""
-        A = self.kinematics.sums(q, v, layout.MDOT_HALF, T=T)
-        Mdot = A + A.T
+        (with ``T``: the Mdot of ``T^T M T``), a fluid's ``Mdot_A`` in it."""
+        A = self.link_sums().sums(q, v, layout.MDOT_HALF, T=T)
+        return A + A.T
+
+    def link_sums(self) -> LinkKinematics:
+        """The link sums of the robot as it is now: :attr:`kinematics` (its link inertias ``I_i``) in
+        vacuum; in a fluid with added mass one with ``I_i + A_i`` (made once per environment:
+        ``robot.environment`` is rebuilt after every edit), so that M, C and Mdot hold ``M_A``,
+        ``C_A``, ``Mdot_A`` in the same compiled call. M and C are linear in the link inertias, and
+        :attr:`link_kind` is the factorization :attr:`added_mass_factorization` names
+        (``added_mass.py``): ``C_A`` is the one of this formulation. The straightforward routes
+        (:meth:`inertia_from_links`, ``_coriolis``) keep the fluid's own sums, as a cross-check."""
+        if getattr(self.robot, "hydrodynamics", False) is None:
+            return self.kinematics
         env = self._fluid()
-        if env is not None:
-            q, v = self.check_q(q), self.check_v(v)
-            Mdot_A = env.added_inertia_dot_at(q, v)
-            if T is not None:        # d/dt (T^T M_A T) = T^T Mdot_A T + X + X^T, X = T^T M_A Tdot
-                X = base_congruence(np.zeros_like(Mdot_A), env.added_inertia_at(q), T[0], T[1])
-                Mdot_A = base_congruence(Mdot_A, np.zeros_like(Mdot_A), T[0], T[1]) + X + X.T
-            Mdot += Mdot_A
-        return Mdot
+        if env is None:
+            return self.kinematics
+        if self._wet is None or self._wet[0] is not env:
+            I = np.array(self.kinematics.inertias)
+            I[env.added_links] += env.added_mass
+            self._wet = (env, LinkKinematics(self.model, I, armature=self.armature, data=self.data,
+                                             space=self.space, route=self.kinematics.route))
+        return self._wet[1]
 
     def _coriolis(self, links: LinkState) -> np.ndarray:
         """eq. (7) from the per-link objects (the straightforward route)."""
@@ -196,11 +194,3 @@ class BodyFormulation(Formulation):
         env = self._fluid()
         return 0.0 if env is None else env.added_coriolis(links, self.added_mass_factorization)
 
-
-def base_congruence(C: np.ndarray, M: np.ndarray, Tb: np.ndarray, Tb_dot: np.ndarray) -> np.ndarray:
-    """``T^T (C T + M Tdot)`` for ``T = blockdiag(Tb, I)`` (a velocity change of the vehicle's six
-    velocities, ``velocity_change.py``), as a new array."""
-    out = np.array(C, dtype=float)
-    out[:, :6] = C[:, :6] @ Tb + M[:, :6] @ Tb_dot
-    out[:6, :] = Tb.T @ out[:6, :]
-    return out

@@ -82,18 +82,19 @@ class VelocityChange(Formulation):
 
     # --- dynamics ---------------------------------------------------------------------
     # Each is one compiled call from this formulation's own (q, v) when the link kernels have a
-    # twin of T_b (``change_code``) and no fluid adds its terms; else, or when that call refuses
-    # the state, the numpy route (whose checks say what is wrong, in this formulation's terms)
-    # with the same link sums.
-    def _compiled(self) -> int | None:
-        if getattr(self.robot, "hydrodynamics", False) is None:    # dry: no fluid terms (the common case)
-            return self.change_code
-        return self.change_code if self.change_code is not None and self.body._fluid() is None else None
+    # twin of T_b (``change_code``; a fluid's added mass is in the body's link sums); else, or
+    # when that call refuses the state, the numpy route (whose checks say what is wrong, in this
+    # formulation's terms) with the same link sums.
+    def _compiled(self):
+        """The body's link sums (a fluid's added mass in them: ``body.link_sums``) when the kernels
+        have a twin of ``T_b``, else None."""
+        return None if self.change_code is None else self.body.link_sums()
 
     def inertia(self, q: np.ndarray) -> np.ndarray:
         """``T^T M T``, as the body formulation's link sum with ``J' = J T``."""
-        if self._compiled() is not None:
-            M = self.body.kinematics.changed_inertia(q, self.change_code)
+        sums = self._compiled()
+        if sums is not None:
+            M = sums.changed_inertia(q, self.change_code)
             if M is not None:
                 return M
         q_pin, _, T = self._velocity_state(q, None)
@@ -101,8 +102,9 @@ class VelocityChange(Formulation):
 
     def inertia_stack(self, qs) -> np.ndarray:
         """:meth:`inertia` at each configuration of ``qs``, one compiled call when it can."""
-        if self._compiled() is not None:
-            Ms = self.body.kinematics.inertia_stack(qs, self.change_code)
+        sums = self._compiled()
+        if sums is not None:
+            Ms = sums.inertia_stack(qs, self.change_code)
             if Ms is not None:
                 return Ms
         return super().inertia_stack(qs)
@@ -113,24 +115,27 @@ class VelocityChange(Formulation):
 
     def coriolis(self, q: np.ndarray, v: np.ndarray) -> np.ndarray:
         """``T^T (C T + M Tdot)``, as the body formulation's link sums with ``J' = J T`` (body.py)."""
-        if self._compiled() is not None:
-            C = self.body.kinematics.changed_sums(q, v, self.body.link_kind, self.change_code)
+        sums = self._compiled()
+        if sums is not None:
+            C = sums.changed_sums(q, v, self.body.link_kind, self.change_code)
             if C is not None:
                 return C
         return self.body.coriolis_in(*self._velocity_state(q, v))
 
     def inertia_and_coriolis(self, q: np.ndarray, v: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """:meth:`inertia` and :meth:`coriolis` in one compiled call when they can be."""
-        if self._compiled() is not None:
-            out = self.body.kinematics.changed_dynamics(q, v, self.body.link_kind, self.change_code)
+        sums = self._compiled()
+        if sums is not None:
+            out = sums.changed_dynamics(q, v, self.body.link_kind, self.change_code)
             if out is not None:
                 return out
         return self.inertia(q), self.coriolis(q, v)
 
     def inertia_dot(self, q: np.ndarray, v: np.ndarray) -> np.ndarray:
         """``d/dt (T^T M T)``, from the body formulation's link sums with ``J' = J T``."""
-        if self._compiled() is not None:
-            A = self.body.kinematics.changed_sums(q, v, MDOT_HALF, self.change_code)
+        sums = self._compiled()
+        if sums is not None:
+            A = sums.changed_sums(q, v, MDOT_HALF, self.change_code)
             if A is not None:
                 return A + A.T
         return self.body.inertia_dot_in(*self._velocity_state(q, v))
