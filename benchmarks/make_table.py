@@ -52,17 +52,20 @@ def table(doc: dict) -> str:
         "Median microseconds per call (ratio to the matching Pinocchio call of the same interleaved run: "
         "`pin.crba`, `pin.computeCoriolisMatrix`, or both; `bounded` = M and its extreme eigenvalues per "
         "sampled configuration, against `pin.crba`; `body, pin kin.` = the body formulation on Pinocchio's "
-        "kinematics, the route of every joint type). Peers: mass matrix only (ratio to `pin.crba`).",
+        "kinematics, the route of every joint type; `M+C` = `inertia` then `coriolis`, two calls; `one call` = "
+        "`inertia_and_coriolis`). Peers: mass matrix only (ratio to `pin.crba` timed in the peers' own "
+        "interleaved run).",
         "",
-        "| model | nv | pin crba | pin C | body M+C | body M+C, pin kin. | body bounded | euler-zyx M+C | "
-        "mixed M+C | adam M | iDynTree M | MuJoCo M |",
-        "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |",
+        "| model | nv | pin crba | pin C | body M+C | body one call | body M+C, pin kin. | body one call, pin kin. | "
+        "body bounded | euler-zyx M+C | mixed M+C | adam M | iDynTree M | MuJoCo M |",
+        "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |",
     ]
     for model in sorted(doc["models"], key=lambda x: x["nv"]):
         lines.append("| " + " | ".join([
             model["name"], str(model["nv"]),
             _cell(model, "pin", "inertia", False), _cell(model, "pin", "coriolis", False),
-            _cell(model, "body", "both"), _cell(model, PINOCCHIO_KINEMATICS, "both"), _cell(model, "body", "bounded"),
+            _cell(model, "body", "both"), _cell(model, "body", "together"), _cell(model, PINOCCHIO_KINEMATICS, "both"),
+            _cell(model, PINOCCHIO_KINEMATICS, "together"), _cell(model, "body", "bounded"),
             _cell(model, "euler-zyx", "both"), _cell(model, "mixed", "both"),
             _cell(model, "adam", "inertia"), _cell(model, "idyntree", "inertia"),
             _cell(model, "mujoco", "inertia")]) + " |")

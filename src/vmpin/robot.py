@@ -159,6 +159,9 @@ class Robot:
                                        f"{type(value).__name__}")
         environment = Environment(self.model, value)            # checks the link names now
         self._hydrodynamics, self._environment = value, environment
+        #: False while ``hydrodynamics`` is None (a rigid body in vacuum): a plain attribute, set here
+        #: only, which the formulations read on every M and C (the property costs ~0.1 us a read)
+        self.in_fluid = value is not None
 
     @property
     def environment(self) -> Environment:

@@ -96,7 +96,8 @@ class BodyFormulation(Formulation):
         Pinocchio's CRBA computes for rigid links: tests compare both, and
         :meth:`inertia_from_links`), with a fluid's ``M_A`` (:meth:`link_sums`). The state is
         checked in the same call."""
-        return self.link_sums().inertia(q)
+        sums = self.kinematics if getattr(self.robot, "in_fluid", True) is False else self.link_sums()
+        return sums.inertia(q)
 
     def inertia_stack(self, qs) -> np.ndarray:
         """:meth:`inertia` at each configuration of ``qs``, (k, nv, nv), in one compiled call."""
@@ -111,7 +112,8 @@ class BodyFormulation(Formulation):
         return M if env is None else M + env.added_inertia(links)
 
     def coriolis(self, q: np.ndarray, v: np.ndarray) -> np.ndarray:
-        return self.link_sums().sums(q, v, self.link_kind)
+        sums = self.kinematics if getattr(self.robot, "in_fluid", True) is False else self.link_sums()
+        return sums.sums(q, v, self.link_kind)
 
     def inertia_dot(self, q: np.ndarray, v: np.ndarray) -> np.ndarray:
         return self.inertia_dot_in(q, v)
