@@ -79,6 +79,22 @@ if ENABLED:
                     cs[c, L.JR + r] = sd
 
     @njit(inline="always", **_OPTIONS)
+    def _block_diagonal(T):  # pragma: no cover - compiled
+        """Whether every ``T[m]`` is ``blockdiag(3x3, 3x3)`` (mixed, inertial and euler-zyx's are: a
+        rotation and a rotation or ``T_Theta^-1``), tested entry by entry (exact zeros)."""
+        for m in range(T.shape[0]):
+            for r in range(3):
+                for c in range(3, 6):
+                    if T[m, r, c] != 0.0 or T[m, c, r] != 0.0:
+                        return False
+        return True
+
+    @njit(inline="always", **_OPTIONS)
+    def _rows(a):  # pragma: no cover - compiled
+        """The three rows where a block-diagonal ``T``'s column ``a`` (< 6) can be non-zero."""
+        return 0 if a < 3 else 3
+
+    @njit(inline="always", **_OPTIONS)
     def _j(b, changed):  # pragma: no cover - compiled
         """Offsets of ``J'_b`` and ``dJ'_b`` in a column-state row."""
         return (L.JL, L.JR) if changed and b < 6 else (L.JAC, L.DJAC)
@@ -128,6 +144,7 @@ if ENABLED:
         C, Fc, W = L.IC, L.F, 36
         changed = T.shape[0] != 0
         unit = unit_base and not changed
+        blocks = unit_base and changed and _block_diagonal(T)   # J'_a = T_b[:, a]: three rows of it
         if changed:
             _changed_columns(cs, T, False, unit_base)
         if branched:
@@ -139,6 +156,19 @@ if ENABLED:
                     cs[b, Fc + r] = ls[0, C + 6 * r + b]
                 for a in range(b + 1):
                     x = ls[0, C + 6 * a + b]
+                    out[a, b] = x
+                    out[b, a] = x
+                continue
+            if blocks and b < 6:                      # F_b = Ic_0 T_b[:, b]; M'[a, b] = T_b[:, a] . F_b
+                rb = _rows(b)
+                for r in range(6):
+                    cs[b, Fc + r] = ls[0, C + 6 * r + rb] * cs[b, L.JL + rb] \
+                        + ls[0, C + 6 * r + rb + 1] * cs[b, L.JL + rb + 1] \
+                        + ls[0, C + 6 * r + rb + 2] * cs[b, L.JL + rb + 2]
+                for a in range(b + 1):
+                    ra = _rows(a)
+                    x = cs[a, L.JL + ra] * cs[b, Fc + ra] + cs[a, L.JL + ra + 1] * cs[b, Fc + ra + 1] \
+                        + cs[a, L.JL + ra + 2] * cs[b, Fc + ra + 2]
                     out[a, b] = x
                     out[b, a] = x
                 continue
@@ -159,6 +189,10 @@ if ENABLED:
                     at = owner[a]
                 if unit and a < 6:
                     acc = sc[W + a]
+                elif blocks and a < 6:
+                    ra = _rows(a)
+                    acc = cs[a, L.JL + ra] * sc[W + ra] + cs[a, L.JL + ra + 1] * sc[W + ra + 1] \
+                        + cs[a, L.JL + ra + 2] * sc[W + ra + 2]
                 else:
                     ja, _ = _j(a, changed)
                     acc = 0.0
@@ -280,6 +314,7 @@ if ENABLED:
         reuse = _same_change(fkey, T)                 # F_b = Ic J'_b from inertia_sum at this state
         changed = T.shape[0] != 0
         unit = unit_base and not changed
+        blocks = unit_base and changed and _block_diagonal(T)   # as in inertia_sum
         if changed:
             _changed_columns(cs, T, True, unit_base)
         _couplings(li, ls, kind, sc)
@@ -297,6 +332,19 @@ if ENABLED:
                     sc[F + r] = acc
                 for a in range(6):                    # the vehicle's own columns: out[a, b] = f[a]
                     out[a, b] = sc[F + a]
+                continue
+            if blocks and b < 6:                      # f = Ic_0 dJ'_b - Bc_0 J'_b, J'_b in three rows
+                rb = _rows(b)
+                for r in range(6):
+                    acc = ls[0, BC + 6 * r + rb] * cs[b, jb + rb] + ls[0, BC + 6 * r + rb + 1] * cs[b, jb + rb + 1] \
+                        + ls[0, BC + 6 * r + rb + 2] * cs[b, jb + rb + 2]
+                    for c in range(6):
+                        acc += ls[0, IC + 6 * r + c] * cs[b, db + c]
+                    sc[F + r] = acc
+                for a in range(6):                    # the vehicle's own columns: out[a, b] = J'_a . f
+                    ra = _rows(a)
+                    out[a, b] = cs[a, L.JL + ra] * sc[F + ra] + cs[a, L.JL + ra + 1] * sc[F + ra + 1] \
+                        + cs[a, L.JL + ra + 2] * sc[F + ra + 2]
                 continue
             for r in range(6):                        # f = Ic dJ'_b - Bc J'_b;  g = [Ic J'_b; -Bc^T J'_b] at p_lk
                 acc = 0.0
@@ -325,6 +373,18 @@ if ENABLED:
                     for r in range(6):
                         acc += sc[G + r] * cs[a, da + r]
                     out[b, a] = acc
+                    continue
+                if blocks and a < 6:                  # J'_a = T_b[:, a]: three rows
+                    ra = _rows(a)
+                    acc = 0.0
+                    acc2 = 0.0
+                    for r in range(ra, ra + 3):
+                        acc += cs[a, ja + r] * sc[F + r]
+                        acc2 += sc[G + 6 + r] * cs[a, ja + r]
+                    out[a, b] = acc
+                    for r in range(6):
+                        acc2 += sc[G + r] * cs[a, da + r]
+                    out[b, a] = acc2
                     continue
                 acc = 0.0
                 for r in range(6):
