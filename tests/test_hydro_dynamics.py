@@ -237,3 +237,29 @@ def test_without_a_fluid_restoring_is_pinocchio_gravity_and_damping_is_zero(name
     user = vmpin.UserFormulation(robot, inertia=robot.formulation("body").inertia,
                                  coriolis=robot.formulation("body").coriolis)
     assert isinstance(user, vmpin.FormulationProtocol)
+
+
+def test_the_link_sums_follow_edits_of_the_fluid():
+    """The formulations hold a second set of link sums with I_i + A_i (body.link_sums): assigning
+    other hydrodynamics, or none, after they were built must reach M and C at once. References:
+    Pinocchio's CRBA in vacuum, and CRBA plus the fluid's own per-link sum in water."""
+    robot = vmpin.load("uvms_rov_arm6")
+    fs = [robot.formulation(name) for name in ("body", "newton-euler", "mixed", "euler-zyx")]
+    states = [f.random_state(np.random.default_rng(3)) for f in fs]
+    spec = robot.hydrodynamics
+    for _ in range(2):
+        robot.hydrodynamics = None
+        for f, (q, v) in zip(fs, states):
+            q_pin, _ = f.to_pinocchio(q, v)
+            T = f.velocity_transform(q)
+            M_rigid = T.T @ pin.crba(robot.model, robot.model.createData(), q_pin) @ T
+            assert np.abs(f.inertia(q) - M_rigid).max() <= 1e-12 * np.abs(M_rigid).max()
+        robot.hydrodynamics = spec
+        for f, (q, v) in zip(fs, states):
+            q_pin, _ = f.to_pinocchio(q, v)
+            T = f.velocity_transform(q)
+            links = robot.formulation("body").kinematics.compute(robot.state_space.check_q(q_pin))
+            M_rigid = T.T @ pin.crba(robot.model, robot.model.createData(), q_pin) @ T
+            M_ref = M_rigid + T.T @ robot.environment.added_inertia(links) @ T
+            assert np.abs(f.inertia(q) - M_ref).max() <= 1e-12 * np.abs(M_ref).max()
+            assert np.abs(f.inertia(q) - M_rigid).max() > 1e-3 * np.abs(M_rigid).max()   # the fluid is there

@@ -165,7 +165,7 @@ class BodyFormulation(Formulation):
         :attr:`link_kind` is the factorization :attr:`added_mass_factorization` names
         (``added_mass.py``): ``C_A`` is the one of this formulation. The straightforward routes
         (:meth:`inertia_from_links`, ``_coriolis``) keep the fluid's own sums, as a cross-check."""
-        if getattr(self.robot, "hydrodynamics", False) is None:
+        if getattr(self.robot, "in_fluid", True) is False:
             return self.kinematics
         env = self._fluid()
         if env is None:
