@@ -6,8 +6,9 @@ that load (or, with a cold cache, compile) numba's functions.
 
 Every figure is a fresh ``python`` process. ``import``: ``import vmpin`` alone (numba route
 and ``VMPIN_NO_NUMBA=1``), beside ``import numpy, pinocchio``. ``first call``: load
-falcon_bravo7_no_ee, then the first ``inertia`` and ``coriolis`` of every formulation and the
-extremes of a stack (``checks.spectrum``), timed one by one, then the same again (the second
+falcon_bravo7_no_ee, then building every formulation (the entry points compiled for fixed
+types load, or compile, when the first one is built) and its first ``inertia`` and ``coriolis``,
+and the extremes of a stack (``checks.spectrum``), timed one by one, then the same again (the second
 calls are the warm figure); with a cold cache (an empty ``NUMBA_CACHE_DIR``: numba compiles)
 and a warm one (the same directory again: numba loads what it wrote). Medians over
 ``--repeat`` processes.
@@ -45,9 +46,9 @@ def child() -> dict:
     for attempt in ("first", "second"):
         times = {}
         for name in robot.formulations():
-            f = robot.formulation(name)
-            q, v = f.random_state(rng)
             t = time.perf_counter()
+            f = robot.formulation(name)      # built here: the compiled entry points load (or compile) then
+            q, v = f.random_state(rng)
             f.inertia(q)
             f.coriolis(q, v)
             times[name] = time.perf_counter() - t

@@ -36,6 +36,8 @@ class VelocityChange(Formulation):
         self._prepared: tuple[np.ndarray, np.ndarray, np.ndarray] = ()  # type: ignore[assignment]
         #: code of the compiled twin of T_b, d/dt T_b (vmpin.kernels.velocity_change.CHANGES), or None
         self.change_code = CHANGES.get(self.name) if self.body.kinematics.route == "compiled" else None
+        #: the body's own link sums while the robot is dry (the common case: read without a call)
+        self._dry_sums = self.body.kinematics if self.change_code is not None else None
 
     # --- what a subclass defines ------------------------------------------------------
     def base_transform(self, q: np.ndarray) -> np.ndarray:
@@ -88,11 +90,13 @@ class VelocityChange(Formulation):
     def _compiled(self):
         """The body's link sums (a fluid's added mass in them: ``body.link_sums``) when the kernels
         have a twin of ``T_b``, else None."""
+        if getattr(self.robot, "in_fluid", True) is False:
+            return self._dry_sums
         return None if self.change_code is None else self.body.link_sums()
 
     def inertia(self, q: np.ndarray) -> np.ndarray:
         """``T^T M T``, as the body formulation's link sum with ``J' = J T``."""
-        sums = self._compiled()
+        sums = self._dry_sums if getattr(self.robot, "in_fluid", True) is False else self._compiled()
         if sums is not None:
             M = sums.changed_inertia(q, self.change_code)
             if M is not None:
@@ -115,7 +119,7 @@ class VelocityChange(Formulation):
 
     def coriolis(self, q: np.ndarray, v: np.ndarray) -> np.ndarray:
         """``T^T (C T + M Tdot)``, as the body formulation's link sums with ``J' = J T`` (body.py)."""
-        sums = self._compiled()
+        sums = self._dry_sums if getattr(self.robot, "in_fluid", True) is False else self._compiled()
         if sums is not None:
             C = sums.changed_sums(q, v, self.body.link_kind, self.change_code)
             if C is not None:
