@@ -260,3 +260,12 @@ def test_cli_bad_input_is_one_line_exit_2(args, fragment):
     assert out.returncode == 2
     assert fragment in out.stderr and len(out.stderr.strip().splitlines()) == 1
     assert "Traceback" not in out.stderr
+
+
+def test_a_user_formulation_answers_inertia_and_coriolis_with_its_own_callables():
+    r = robot("falcon_bravo7_no_ee")
+    user = composite_user_formulation(r)
+    q, v = user.random_state(np.random.default_rng(1))
+    M, C = user.inertia_and_coriolis(q, v)
+    np.testing.assert_array_equal(M, user.inertia(q))
+    np.testing.assert_array_equal(C, user.coriolis(q, v))

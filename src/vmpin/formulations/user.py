@@ -101,6 +101,10 @@ class UserFormulation:
     def coriolis(self, q: Array, v: Array) -> Array:
         return self._matrix(self._coriolis(self._q(q), self._v(v)), "coriolis")
 
+    def inertia_and_coriolis(self, q: Array, v: Array) -> tuple[Array, Array]:
+        """``(inertia(q), coriolis(q, v))``, as the built-in formulations give them."""
+        return self.inertia(q), self.coriolis(q, v)
+
     def inertia_dot(self, q: Array, v: Array) -> Array:
         if self._inertia_dot is None:
             raise NotImplementedError(f"{self.name}: no analytic inertia_dot")
