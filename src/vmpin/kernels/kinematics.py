@@ -188,6 +188,22 @@ if ENABLED:
                 ls[k, M + e] = 1.0 if e == 0 or e == 4 or e == 8 else 0.0
 
     @njit(inline="always", **_OPTIONS)
+    def normalized_q(q, ints, buf):  # pragma: no cover - compiled
+        """``q`` with its unit groups renormalized into ``buf[QN]`` (as ``vmpin.state`` does): 0; 1 when
+        ``q`` has a non-finite entry or the wrong length, 2 when a unit group (quaternion, (cos, sin)
+        pair) is off by more than the tolerance (the caller's check then says which)."""
+        nq = ints[L.NQ]
+        if q.shape[0] != nq:
+            return 1
+        qn = buf[ints[L.QN]:ints[L.QN] + nq]
+        gp = ints[ints[L.GROUP_PTR]:ints[L.GROUP_PTR] + ints[L.NGROUPS] + 1]
+        gi = ints[ints[L.GROUP_IDX]:ints[L.GROUP_IDX] + gp[-1]]
+        status = normalize_units(q, qn, gp, gi, buf[L.TOLERANCE], buf[L.ROUND_OFF])
+        if status != -1:
+            return 1 if status == -2 else 2
+        return 0
+
+    @njit(inline="always", **_OPTIONS)
     def forward_kinematics(q, ints, buf, li, lc, cc, ls, cs, sc):  # pragma: no cover - compiled
         """Placements ``oM`` and Jacobian ``J`` at ``q`` into the state tables (layout.py), in the
         frame of the origin link (``layout.ORIGIN``: the vehicle, or the last of a fixed base's root
@@ -201,15 +217,10 @@ if ENABLED:
         Returns 0 when done, 1 when ``q`` has a non-finite entry or the wrong length, 2 when a
         unit group (quaternion, (cos, sin) pair) is off by more than the tolerance (the caller's
         check then says which); the normalized ``q`` is left at ``buf[QN]``."""
-        nq = ints[L.NQ]
-        if q.shape[0] != nq:
-            return 1
-        qn = buf[ints[L.QN]:ints[L.QN] + nq]
-        gp = ints[ints[L.GROUP_PTR]:ints[L.GROUP_PTR] + ints[L.NGROUPS] + 1]
-        gi = ints[ints[L.GROUP_IDX]:ints[L.GROUP_IDX] + gp[-1]]
-        status = normalize_units(q, qn, gp, gi, buf[L.TOLERANCE], buf[L.ROUND_OFF])
-        if status != -1:
-            return 1 if status == -2 else 2
+        status = normalized_q(q, ints, buf)
+        if status != 0:
+            return status
+        qn = buf[ints[L.QN]:ints[L.QN] + ints[L.NQ]]
         M, S, J = L.OM, L.S_LOCAL, L.JAC
         origin = ints[L.ORIGIN]
         for k in range(origin + 1):                   # first the origin link's world placement

@@ -22,10 +22,9 @@ from . import layout as L
 
 if ENABLED:
     from .euler_zyx import euler_zyx_state
-    from .kinematics import forward_kinematics, to_frame
+    from .kinematics import forward_kinematics, normalized_q, to_frame
     from .inertias import composite_inertias, world_inertias
     from .link_sums import inertia_sum, velocity_sum
-    from .states import normalize_units
     from .velocity_change import EULER_ZYX, GIVEN, INERTIAL, MIXED, NONE, inertial_state, mixed_state
 
     _OPTIONS = dict(cache=True, nogil=True, error_model="numpy")
@@ -63,19 +62,24 @@ if ENABLED:
         return T if change == GIVEN else T[:0]
 
     @njit(inline="always", **_OPTIONS)
+    def _holds(key, q):  # pragma: no cover - compiled
+        """Whether the state's key (``buf[KEY]``: 1, then the raw q) says it holds this very ``q``
+        (compared entry by entry)."""
+        if key[0] != 1.0 or q.shape[0] != key.shape[0] - 1:
+            return False
+        for i in range(q.shape[0]):
+            if key[1 + i] != q[i]:
+                return False
+        return True
+
+    @njit(inline="always", **_OPTIONS)
     def _ensure_kinematics(q, ints, buf, li, lc, cc, ls, cs, sc):  # pragma: no cover - compiled
         """Forward kinematics, world and composite inertias at ``q``, unless ``buf`` holds them for
         this very ``q`` (``buf[KEY]`` is 1 and the raw q after it is equal, entry by entry)."""
         nq = ints[L.NQ]
         key = buf[ints[L.KEY]:ints[L.KEY] + 1 + nq]
-        if key[0] == 1.0 and q.shape[0] == nq:
-            same = True
-            for i in range(nq):
-                if key[1 + i] != q[i]:
-                    same = False
-                    break
-            if same:
-                return 0
+        if _holds(key, q):
+            return 0
         key[0] = 0.0
         buf[ints[L.F_KEY]] = 0.0
         status = forward_kinematics(q, ints, buf, li, lc, cc, ls, cs, sc)
@@ -147,24 +151,13 @@ if ENABLED:
         renormalized into ``buf[QN]`` (what Pinocchio's pass then runs on) and 0; 1 (non-finite
         entry, wrong length) or 2 (a unit group off) as :func:`kinematics.forward_kinematics`."""
         nq = ints[L.NQ]
-        if q.shape[0] != nq:
-            return 1
         key = buf[ints[L.KEY]:ints[L.KEY] + 1 + nq]
-        if key[0] == 1.0:
-            same = True
-            for i in range(nq):
-                if key[1 + i] != q[i]:
-                    same = False
-                    break
-            if same:
-                return SAME
+        if _holds(key, q):
+            return SAME
         key[0] = 0.0
-        qn = buf[ints[L.QN]:ints[L.QN] + nq]
-        gp = ints[ints[L.GROUP_PTR]:ints[L.GROUP_PTR] + ints[L.NGROUPS] + 1]
-        gi = ints[ints[L.GROUP_IDX]:ints[L.GROUP_IDX] + gp[-1]]
-        status = normalize_units(q, qn, gp, gi, buf[L.TOLERANCE], buf[L.ROUND_OFF])
-        if status != -1:
-            return 1 if status == -2 else 2
+        status = normalized_q(q, ints, buf)
+        if status != 0:
+            return status
         for i in range(nq):                           # pending: valid once _load_given has run on it
             key[1 + i] = q[i]
         return 0
