@@ -138,6 +138,8 @@ class LinkKinematics:
             status = -1
         if status not in (0, self._kernels.SAME):
             status = self._kernels.prepare_given(_plain(self.space.check_q(q)), self._ints, self._buf)
+            if status not in (0, self._kernels.SAME):
+                raise AssertionError("a checked q was refused by the state kernel")
         if status == self._kernels.SAME and not self.dj_from_pinocchio:
             return False
         try:
@@ -212,7 +214,8 @@ class LinkKinematics:
                     return out
             except TypeError:
                 pass
-            self._inertia_fk(_plain(self.space.check_q(q)), self._ints, self._buf, change, out)
+            if self._inertia_fk(_plain(self.space.check_q(q)), self._ints, self._buf, change, out) != 0:
+                raise AssertionError("a checked q was refused by the link kernel")
             return out
         if self.route == "pinocchio":
             load = self._given(q, None)
@@ -246,7 +249,8 @@ class LinkKinematics:
             except TypeError:
                 pass
             q, v = _plain(self.space.check_q(q)), _plain(self.space.check_v(v))
-            self._sums_fk(q, v, self._ints, self._buf, kind, change, out)
+            if self._sums_fk(q, v, self._ints, self._buf, kind, change, out) != 0:
+                raise AssertionError("a checked state was refused by the link kernel")
             return out
         if self.route == "pinocchio":
             if not _vector(v):
@@ -275,7 +279,8 @@ class LinkKinematics:
             except TypeError:
                 pass
             q, v = _plain(self.space.check_q(q)), _plain(self.space.check_v(v))
-            self._dynamics_fk(q, v, self._ints, self._buf, kind, change, M, out)
+            if self._dynamics_fk(q, v, self._ints, self._buf, kind, change, M, out) != 0:
+                raise AssertionError("a checked state was refused by the link kernel")
             return M, out
         if self.route == "pinocchio":
             if not _vector(v):
