@@ -9,6 +9,8 @@ roundings each); 1e-14 relative to |v| on the time derivatives (one product more
 
 from __future__ import annotations
 
+import copy
+import pickle
 from pathlib import Path
 
 import numpy as np
@@ -135,6 +137,120 @@ def test_the_hot_entry_points_never_compile_another_version():
         assert np.abs(f.inertia(q_in) - M).max() <= scale * np.abs(M).max()
         assert np.abs(f.coriolis(q_in, v_in) - C).max() <= max(scale, 1e-7 if v_in is not v else 0) * np.abs(C).max()
     assert len(compiled.inertia_fk.signatures) == 1 and len(compiled.sums_fk.signatures) == 1
+
+
+def test_the_pinocchio_route_entry_points_never_compile_another_version():
+    """inertia_given, sums_given and dynamics_given are compiled for float64 C vectors only, as the
+    compiled route's: other inputs take the checked path (the same numbers) instead."""
+    from vmpin.kernels import links as compiled
+
+    r = robot("falcon_bravo7_no_ee")
+    f, ref = type(r.formulation("body"))(r, route="pinocchio"), r.formulation("body")
+    q, v = f.random_state(np.random.default_rng(2))
+    M, C = ref.inertia(q), ref.coriolis(q, v)
+    frozen = q.copy()
+    frozen.flags.writeable = False
+    Q = np.stack([q, q], axis=1)
+    for q_in, v_in in ((list(q), list(v)), (frozen, v), (Q[:, 0], v), (q.astype(np.float32), v)):
+        scale = 1e-6 if np.asarray(q_in).dtype == np.float32 else 1e-14
+        assert np.abs(f.inertia(q_in) - M).max() <= scale * np.abs(M).max()
+        assert np.abs(f.coriolis(q_in, v_in) - C).max() <= scale * np.abs(C).max()
+        both = f.inertia_and_coriolis(q_in, v_in)
+        assert np.abs(both[0] - M).max() <= scale * np.abs(M).max()
+        assert np.abs(both[1] - C).max() <= scale * np.abs(C).max()
+    for kernel in (compiled.inertia_given, compiled.sums_given, compiled.dynamics_given):
+        assert len(kernel.signatures) == 1
+
+
+class _CountingPasses:
+    """Counts Pinocchio's passes of one (model, data) while letting them run."""
+
+    def __init__(self, monkeypatch, data):
+        self.count, self.data = 0, data
+        for name in ("computeJointJacobians", "computeJointJacobiansTimeVariation"):
+            original = getattr(pin, name)
+
+            def counted(model, d, *args, _original=original):
+                if d is self.data:
+                    self.count += 1
+                return _original(model, d, *args)
+
+            monkeypatch.setattr(pin, name, counted)
+
+
+@pytest.mark.parametrize("name", ["falcon_bravo7_no_ee", "anymal_kinova", "space_robot_arm7"])
+def test_the_pinocchio_route_runs_a_pass_only_when_its_tables_cannot_hold_q(name, monkeypatch):
+    """The Pinocchio-kinematics route runs its pass on a new q object before the kernel, and skips it
+    when q is the object of the call before, whose kinematics the tables may hold: the kernel
+    compares q with its key entry by entry and asks for the pass when they differ. So M then C at
+    one q run one pass, and every way of changing q gives that q's numbers: the same object
+    changed in place, a copy, a quaternion off by 1e-9 (renormalized: the pass then runs on the
+    renormalized q, as the compiled route uses it), another pass on the robot's pin.Data in
+    between, new link inertias. Reference: the compiled route, to round-off (1e-14 of |M|, of
+    |M| |v| for C: a few roundings of the same sums in another frame)."""
+    r = robot(name)
+    ref = r.formulation("body")
+    f = type(ref)(r, route="pinocchio")
+    k = f.kinematics
+    assert k.route == "pinocchio" and k.pinocchio.bulk and not k.dj_from_pinocchio
+    passes = _CountingPasses(monkeypatch, k.data)
+    rng = np.random.default_rng(11)
+    states = [f.random_state(rng) for _ in range(3)]
+
+    def same(q, v, M, C):
+        M_ref, C_ref = ref.inertia(np.array(q)), ref.coriolis(np.array(q), v)
+        scale = np.abs(M_ref).max()
+        assert np.abs(M - M_ref).max() <= 1e-14 * scale
+        assert np.abs(C - C_ref).max() <= 1e-14 * scale * (1 + np.abs(v).max())
+
+    q, v = states[0][0].copy(), states[0][1]
+    same(q, v, f.inertia(q), f.coriolis(q, v))
+    assert passes.count == 1                          # one pass for M and C at one q
+    same(q, v, *f.inertia_and_coriolis(q, v))
+    assert passes.count == 1
+    q[:] = states[1][0]                               # the same object, changed in place
+    same(q, v, f.inertia(q), f.coriolis(q, v))
+    assert passes.count == 2
+    q2 = q.copy()                                     # equal values, another object: a pass, the same numbers
+    same(q2, v, f.inertia(q2), f.coriolis(q2, v))
+    pin.computeJointJacobians(r.model, k.data, states[2][0])   # someone else's pass on the shared Data
+    same(q2, v, f.inertia(q2), f.coriolis(q2, v))     # the tables still hold q2's kinematics
+    off = states[2][0].copy()
+    off[3:7] *= 1 + 1e-9                              # within the tolerance: renormalized
+    before = passes.count
+    M, C = f.inertia_and_coriolis(off, v)
+    assert passes.count == before + 2                 # on q as given, then on the renormalized q
+    same(off, v, M, C)
+    f.coriolis(off, v)
+    assert passes.count == before + 2                 # held: the key is the q as given
+    for copy_or_pickle in (copy.deepcopy, pickle.dumps):   # a copy would read this Data's addresses
+        with pytest.raises(TypeError, match="cannot be copied or pickled"):
+            copy_or_pickle(k)
+    ref = type(ref)(r, route="compiled")              # (not the shared robot's own formulation)
+    k.set_inertias(k.inertias * 2.0)                  # the tables' world inertias are stale now
+    ref.kinematics.set_inertias(ref.kinematics.inertias * 2.0)
+    same(off, v, f.inertia(off), f.coriolis(off, v))
+
+
+def test_a_pinocchio_dj_is_never_held_across_velocities():
+    """Joints whose motion subspace varies (helical, universal) take dJ from Pinocchio's pass with
+    v: at the same q object with another v the pass runs again (the numpy route's numbers)."""
+    from test_kinematics import unknown_joints
+    from vmpin.formulations.links import LinkKinematics
+    from vmpin.kernels import layout as L
+
+    model = unknown_joints()
+    given, plain = LinkKinematics(model, route="pinocchio"), LinkKinematics(model, route="numpy")
+    assert given.dj_from_pinocchio
+    rng = np.random.default_rng(5)
+    q = pin.randomConfiguration(model, -np.ones(model.nq), np.ones(model.nq))
+    for _ in range(3):
+        v = rng.normal(size=model.nv)
+        C, C_ref = given.sums(q, v, L.BODY), plain.sums(q, v, L.BODY)
+        assert np.abs(C - C_ref).max() <= 1e-13 * np.abs(C_ref).max()
+        M, C = given.inertia_and_sums(q, v, L.BODY)
+        assert np.abs(C - C_ref).max() <= 1e-13 * np.abs(C_ref).max()
+        assert np.abs(M - plain.inertia(q)).max() <= 1e-13 * np.abs(M).max()
 
 
 @pytest.mark.parametrize("name", ROBOTS + ["anymal_kinova", SOUNDNESS + "heavy_rov_light_arm.urdf"])

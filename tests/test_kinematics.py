@@ -109,17 +109,21 @@ def test_bulk_view_of_pinocchio_placements_is_pinocchio_element_by_element(name)
         np.testing.assert_array_equal(view, pinocchio_kinematics.element_copy(data))
 
 
-def test_placements_element_by_element_when_the_layout_check_fails(monkeypatch):
-    """Another Pinocchio build may lay data.oMi out differently: then the copy route, same numbers."""
+@pytest.mark.parametrize("route", ["numpy", "pinocchio"] if kernels.ENABLED else ["numpy"])
+def test_placements_element_by_element_when_the_layout_check_fails(monkeypatch, route):
+    """Another Pinocchio build may lay data.oMi out differently: then the copy route, same numbers
+    (on the Pinocchio-kinematics route the kernels read the copy, refreshed after every pass)."""
     model = MODELS["rov_odd_axes"]
-    q = _configurations(model)[0]
     v = np.random.default_rng(3).normal(size=model.nv)
-    bulk = LinkKinematics(model, route="numpy")
+    bulk = LinkKinematics(model, route=route)
     monkeypatch.setattr(pinocchio_kinematics, "placement_view", lambda model, data: None)
-    copied = LinkKinematics(model, route="numpy")
+    copied = LinkKinematics(model, route=route)
     assert bulk.pinocchio.bulk and not copied.pinocchio.bulk
-    np.testing.assert_array_equal(copied.inertia(q), bulk.inertia(q))
-    np.testing.assert_array_equal(copied.sums(q, v, layout.BODY), bulk.sums(q, v, layout.BODY))
+    for q in _configurations(model)[:3]:
+        np.testing.assert_array_equal(copied.inertia(q), bulk.inertia(q))
+        np.testing.assert_array_equal(copied.sums(q, v, layout.BODY), bulk.sums(q, v, layout.BODY))
+        for a, b in zip(copied.inertia_and_sums(q, v, layout.BODY), bulk.inertia_and_sums(q, v, layout.BODY)):
+            np.testing.assert_array_equal(a, b)
 
 
 def unknown_joints() -> pin.Model:

@@ -34,6 +34,7 @@ import pinocchio as pin
 
 from .. import kernels
 from ..kernels import layout
+from ..kernels.layout import HELD, PASS_NEEDED, PASSED, PASSED_NORMALIZED, RENORMALIZE
 from ..kernels.velocity_change import GIVEN, NONE
 from ..spatial import motion_cross
 from ..state import StateSpace
@@ -78,6 +79,14 @@ class LinkKinematics:
         built = link_model.build(model, self.data, self.space, armature, route)
         self.route, self.origin, self.dj_from_pinocchio = built.route, built.origin, built.dj_from_pinocchio
         self.pinocchio = PinocchioKinematics(model, self.data)
+        if built.route == "pinocchio":              # its kernels read Pinocchio's buffers at their addresses
+            layout.bind_pinocchio(built.ints, self.pinocchio.rows, self.pinocchio.J, self.pinocchio.dJ)
+        #: the Pinocchio route's one-try path (the pass, then one kernel call) reads the placements
+        #: in place; with a copy of them (another layout) every call takes :meth:`_given_rest`
+        self._given_fast = built.route == "pinocchio" and self.pinocchio.bulk
+        #: the q object of the last Pinocchio-route call: a hint that the kernel's tables may hold it
+        #: (the kernel compares the values), so that a call at the same q runs no pass
+        self._held: object = None
         self._owner, self._support_t, self._armature = built.owner, built.support_t, built.armature
         self._ints, self._buf = built.ints, built.buf
         self._mask = built.support_t.T[:, None, :]
@@ -96,11 +105,18 @@ class LinkKinematics:
             self._kernels = compiled
             self._inertia_fk, self._sums_fk, self._dynamics_fk = compiled.inertia_fk, compiled.sums_fk, \
                 compiled.dynamics_fk
+            self._inertia_given, self._sums_given, self._dynamics_given = compiled.inertia_given, \
+                compiled.sums_given, compiled.dynamics_given
         self._fk = self.route == "compiled"         # the compiled forward kinematics checks q itself
         #: the numpy route's M is Pinocchio's CRBA while the link inertias are the model's rigid bodies
         self._crba_exact = np.array_equal(self._armature, np.asarray(model.armature, dtype=float))
         if inertias is not None:
             self.set_inertias(inertias)
+
+    def __reduce_ex__(self, protocol):
+        """Not copied or pickled: the Pinocchio route's kernels read this object's ``pin.Data`` at
+        addresses kept in its tables (``layout.OMI_ADDRESS``), which a copy would still point at."""
+        raise TypeError(f"{type(self).__name__} cannot be copied or pickled: build another from the model")
 
     # --- the link inertias (the seam for added mass) ------------------------------------------
     @property
@@ -127,26 +143,31 @@ class LinkKinematics:
         """Pinocchio's pass at a checked state (``v`` only when its dJ is needed)."""
         self.pinocchio.update(q, v if self.dj_from_pinocchio else None)
 
-    def _given(self, q: object, v: np.ndarray | None) -> bool:
-        """Pinocchio's pass for the ``*_given`` kernels at ``q`` (checked and renormalized in compiled
-        code, ``kernels/links.py`` ``prepare_given``; a refused one goes through
-        :class:`StateSpace`'s check, which says what is wrong), unless the kernels' state already
-        holds this q's kinematics (a Pinocchio dJ depends on v: always redone then). Whether to load."""
+    def _given_rest(self, status: int, call, q: object, v: object) -> None:
+        """The rest of a Pinocchio-route call whose first try ended in ``status`` (not 0; -1 when
+        Pinocchio or the kernel's types refused the input): the pass the kernel asks for, or the
+        checked path, which says what is wrong with the state (``vmpin.InvalidState``).
+        ``call(q, v, mode)`` runs the kernel (``kernels/links.py`` ``_given_state``)."""
+        if status == PASS_NEEDED:
+            status = self._given_try(call, q, v)
+        if status not in (0, RENORMALIZE):    # refused: checked, then as the kernel takes it
+            q = _plain(self.space.check_q(q))
+            v = None if v is None else _plain(self.space.check_v(v))
+            status = self._given_try(call, q, v)
+        if status == RENORMALIZE:          # a unit group off by more than round-off
+            self._pinocchio_pass(self._qn, v)
+            status = call(q, v, PASSED_NORMALIZED)
+        if status != 0:
+            raise AssertionError("a checked state was refused by the link kernel")
+        self._held = q
+
+    def _given_try(self, call, q: object, v: object) -> int:
+        """Pinocchio's pass on ``q`` as given, then the kernel; -1 when either refuses the input."""
         try:
-            status = self._kernels.prepare_given(q, self._ints, self._buf)
-        except TypeError:                           # not a float64 C vector: checked, then as the kernel takes it
-            status = -1
-        if status not in (0, self._kernels.SAME):
-            status = self._kernels.prepare_given(_plain(self.space.check_q(q)), self._ints, self._buf)
-            if status not in (0, self._kernels.SAME):
-                raise AssertionError("a checked q was refused by the state kernel")
-        if status == self._kernels.SAME and not self.dj_from_pinocchio:
-            return False
-        try:
-            self.pinocchio.update(self._qn, v if self.dj_from_pinocchio else None)
-        except Exception:                           # noqa: BLE001 - Pinocchio refused v: the check says why
-            self.pinocchio.update(self._qn, self.space.check_v(v))
-        return True
+            self._pinocchio_pass(q, v)
+            return call(q, v, PASSED)
+        except Exception:                           # noqa: BLE001 - the checked path says what is wrong
+            return -1
 
     def _kinematics(self, q: np.ndarray, v: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
         """Placements (n, 12) and Jacobian (6, nv) at a checked ``q`` (copies): compiled, in the origin
@@ -218,9 +239,21 @@ class LinkKinematics:
                 raise AssertionError("a checked q was refused by the link kernel")
             return out
         if self.route == "pinocchio":
-            load = self._given(q, None)
-            self._kernels.inertia_given(self.pinocchio.placements(), self.pinocchio.J, self._ints, self._buf, change,
-                                        load, out)
+            status = -1
+            if self._given_fast:
+                try:                                # a new q: the pass, then one kernel call
+                    if q is self._held:
+                        status = self._inertia_given(q, self._ints, self._buf, change, HELD, out)
+                    else:
+                        pin.computeJointJacobians(self.model, self.data, q)
+                        status = self._inertia_given(q, self._ints, self._buf, change, PASSED, out)
+                except Exception:                   # noqa: BLE001 - refused: _given_rest checks why
+                    status = -1
+                if status == 0:
+                    self._held = q
+                    return out
+            self._given_rest(status, lambda q, v, mode: self._inertia_given(q, self._ints, self._buf, change, mode,
+                                                                            out), q, None)
             return out
         q = self.space.check_q(q)
         T = _NO_CHANGE if T is None else T
@@ -253,14 +286,24 @@ class LinkKinematics:
                 raise AssertionError("a checked state was refused by the link kernel")
             return out
         if self.route == "pinocchio":
-            if not _vector(v):
-                v = _plain(self.space.check_v(v))
-            load = self._given(q, v)
-            dJ = self.pinocchio.dJ if self.dj_from_pinocchio else self.pinocchio.J[:0]
-            if self._kernels.sums_given(self.pinocchio.placements(), self.pinocchio.J, dJ, v, self._ints, self._buf,
-                                        kind, change, load, out) != 0:
-                self.space.check_v(v)               # says what is wrong with v
-                raise AssertionError("a checked v was refused by the link kernel")
+            status = -1
+            if self._given_fast:                    # as in inertia
+                try:
+                    if q is self._held and not self.dj_from_pinocchio:
+                        status = self._sums_given(q, v, self._ints, self._buf, kind, change, HELD, out)
+                    else:                           # as _pinocchio_pass, inline
+                        if self.dj_from_pinocchio:
+                            pin.computeJointJacobiansTimeVariation(self.model, self.data, q, v)
+                        else:
+                            pin.computeJointJacobians(self.model, self.data, q)
+                        status = self._sums_given(q, v, self._ints, self._buf, kind, change, PASSED, out)
+                except Exception:                   # noqa: BLE001 - refused: _given_rest checks why
+                    status = -1
+                if status == 0:
+                    self._held = q
+                    return out
+            self._given_rest(status, lambda q, v, mode: self._sums_given(q, v, self._ints, self._buf, kind, change,
+                                                                         mode, out), q, v)
             return out
         q, v = self.space.check_q(q), self.space.check_v(v)
         self._pinocchio_pass(q, v)
@@ -283,14 +326,24 @@ class LinkKinematics:
                 raise AssertionError("a checked state was refused by the link kernel")
             return M, out
         if self.route == "pinocchio":
-            if not _vector(v):
-                v = _plain(self.space.check_v(v))
-            load = self._given(q, v)
-            dJ = self.pinocchio.dJ if self.dj_from_pinocchio else self.pinocchio.J[:0]
-            if self._kernels.dynamics_given(self.pinocchio.placements(), self.pinocchio.J, dJ, v, self._ints,
-                                            self._buf, kind, change, load, M, out) != 0:
-                self.space.check_v(v)
-                raise AssertionError("a checked v was refused by the link kernel")
+            status = -1
+            if self._given_fast:                    # as in inertia
+                try:
+                    if q is self._held and not self.dj_from_pinocchio:
+                        status = self._dynamics_given(q, v, self._ints, self._buf, kind, change, HELD, M, out)
+                    else:                           # as _pinocchio_pass, inline
+                        if self.dj_from_pinocchio:
+                            pin.computeJointJacobiansTimeVariation(self.model, self.data, q, v)
+                        else:
+                            pin.computeJointJacobians(self.model, self.data, q)
+                        status = self._dynamics_given(q, v, self._ints, self._buf, kind, change, PASSED, M, out)
+                except Exception:                   # noqa: BLE001 - refused: _given_rest checks why
+                    status = -1
+                if status == 0:
+                    self._held = q
+                    return M, out
+            self._given_rest(status, lambda q, v, mode: self._dynamics_given(q, v, self._ints, self._buf, kind, change,
+                                                                             mode, M, out), q, v)
             return M, out
         return self.inertia(q, T), self.sums(q, v, kind, T=T)
 
@@ -354,12 +407,6 @@ class LinkKinematics:
         """The numpy twin of ``kernels.link_sums.velocity_sum`` after Pinocchio's pass."""
         oM, J, dJ = self._pinocchio_world(self.dj_from_pinocchio)
         return link_sums.sums(self._composite, self._inertias, self._armature, oM, J, dJ, v, kind, T, self._owner)
-
-
-def _vector(x: object) -> bool:
-    """A float64 C-contiguous 1-d array (what the lazily compiled kernels take without compiling
-    another version; length and entries are checked in the kernel)."""
-    return type(x) is np.ndarray and x.dtype is _FLOAT and x.ndim == 1 and x.flags.c_contiguous
 
 
 def _plain(x: np.ndarray) -> np.ndarray:

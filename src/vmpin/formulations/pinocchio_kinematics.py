@@ -65,6 +65,9 @@ class PinocchioKinematics:
     def __init__(self, model: pin.Model, data: pin.Data) -> None:
         self.model, self.data = model, data
         self.view = placement_view(model, data)
+        #: (njoints, 12) placements of the last pass at a fixed address: the view, or (another layout)
+        #: a copy that :meth:`update` refreshes
+        self.rows = self.view if self.view is not None else element_copy(data)
         # views of Pinocchio's buffers, updated in place; (6, nv) also for nv = 1, where the
         # bindings return a (6,) vector
         self.J, self.dJ = data.J.reshape(6, model.nv), data.dJ.reshape(6, model.nv)
@@ -83,7 +86,9 @@ class PinocchioKinematics:
             pin.computeJointJacobians(self.model, self.data, q)
         else:
             pin.computeJointJacobiansTimeVariation(self.model, self.data, q, v)
+        if self.view is None:
+            self.rows[:] = element_copy(self.data)
 
     def placements(self) -> np.ndarray:
         """``(njoints, 12)`` placements of the last pass (the view, or a copy)."""
-        return self.view if self.view is not None else element_copy(self.data)
+        return self.rows

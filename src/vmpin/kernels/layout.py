@@ -33,7 +33,24 @@ ORIGIN = 20             #: the link whose position is the origin of the kernels'
 #: is the identity and its Jacobian columns are the unit twists ``e_0 .. e_5`` exactly, which the link
 #: sums read as such (``link_sums.py``: an entry with a vehicle column is one component of a wrench)
 UNIT_BASE = 21
-HEADER = 22
+#: The Pinocchio-kinematics route (``links.py`` ``*_given``): addresses of the robot's ``pin.Data``
+#: buffers its kernels read, so that they are not three more arguments of every call (~0.09 us
+#: each, measured): ``data.oMi`` as (njoints, 12) rows (rotation column-major, translation),
+#: ``data.J`` and ``data.dJ`` (6 x nv, column-major: (nv, 6) rows). 0 on the compiled route.
+#: ``vmpin.formulations.links.LinkKinematics`` writes them (:func:`bind_pinocchio`).
+OMI_ADDRESS, J_ADDRESS, DJ_ADDRESS = 22, 23, 24
+HEADER = 25
+
+#: ``mode`` of the ``*_given`` kernels (``links.py`` ``_given_state``): whether Pinocchio's pass was
+#: run just before the call (``PASSED``: on ``q`` as given; ``PASSED_NORMALIZED``: on ``buf[QN]``,
+#: which the kernel left there from this ``q``) or not (``HELD``: the tables may hold ``q``'s
+#: kinematics already).
+HELD, PASSED, PASSED_NORMALIZED = 0, 1, 2
+#: Statuses of the ``*_given`` kernels beside 0..3: ``PASS_NEEDED`` (``HELD``, and the tables do not
+#: hold this ``q``: run the pass on ``q``, call with ``PASSED``); ``RENORMALIZE`` (``PASSED``, and a
+#: unit group of ``q`` is off by more than round-off: ``buf[QN]`` holds it renormalized; run the
+#: pass on that, call with ``PASSED_NORMALIZED``). Nothing is written to the outputs then.
+PASS_NEEDED, RENORMALIZE = 4, 5
 
 # --- link int table (n rows); RIGID: the inertia is the model's rigid body (mass, com, inertia) --
 PARENT, JTYPE, IDX_Q, IDX_V, NV_J, SUP_START, SUP_END, RIGID = range(8)
@@ -153,6 +170,20 @@ def normalized_q(ints: np.ndarray, buf: np.ndarray) -> np.ndarray:
     return buf[start:start + int(ints[NQ])]
 
 
+def bind_pinocchio(ints: np.ndarray, placements: np.ndarray, J: np.ndarray, dJ: np.ndarray) -> None:
+    """Write the addresses of Pinocchio's ``placements`` ((njoints, 12), C-contiguous), ``J`` and
+    ``dJ`` ((6, nv), Fortran-contiguous) into ``ints`` (:data:`OMI_ADDRESS`). The arrays must live
+    as long as ``ints`` is used, at the same address: the kernels read them there."""
+    n, nv = int(ints[N]), int(ints[NV])
+    if placements.shape != (n + 1, 12) or not placements.flags.c_contiguous or placements.dtype != np.float64:
+        raise ValueError("placements must be a C-contiguous float64 (njoints, 12) array")
+    for M in (J, dJ):
+        if M.shape != (6, nv) or not M.flags.f_contiguous or M.dtype != np.float64:
+            raise ValueError("J and dJ must be Fortran-contiguous float64 (6, nv) arrays")
+    ints[OMI_ADDRESS] = placements.__array_interface__["data"][0]
+    ints[J_ADDRESS], ints[DJ_ADDRESS] = J.__array_interface__["data"][0], dJ.__array_interface__["data"][0]
+
+
 def table(ints: np.ndarray, buf: np.ndarray, slot: int) -> np.ndarray:
     """A numpy view of one table of ``buf`` (``LINK_CONST``, ``COLUMN_CONST``, ``LINK_STATE``,
     ``COLUMN_STATE``): the Python side reads what the kernels leave there."""
@@ -186,6 +217,23 @@ if ENABLED:
         on a table that fits: ``pack`` lays every table out inside ``buf``/``ints``
         (``tests/test_kernels.py`` checks the extents) and no kernel returns a view."""
         return carray(_address(arr, start), (rows, width))
+
+    @intrinsic
+    def _float_pointer(typingctx, address):  # pragma: no cover - compiled
+        """An int64 address as a typed float64 pointer."""
+        if not isinstance(address, types.Integer):
+            return None
+
+        def codegen(context, builder, signature, args):
+            return builder.inttoptr(args[0], context.get_value_type(types.CPointer(types.float64)))
+
+        return types.CPointer(types.float64)(address), codegen
+
+    @njit(inline="always", cache=True, nogil=True)
+    def address_view(address, rows, width):  # pragma: no cover - compiled
+        """The (rows, width) float64 C array at ``address`` (:data:`OMI_ADDRESS`: Pinocchio's buffers,
+        read inside one kernel call; :func:`bind_pinocchio` checked their shapes and layout)."""
+        return carray(_float_pointer(address), (rows, width))
 
     @njit(inline="always", cache=True, nogil=True)
     def change_view(buf, start):  # pragma: no cover - compiled

@@ -12,7 +12,9 @@ numba's dispatch (~0.1 us an argument) and numpy's per-call costs are paid once.
 
 Status codes: 0 done; 1 a non-finite entry or a wrong length of ``q``; 2 a unit group of ``q``
 off by more than the tolerance; 3 a non-finite entry or a wrong length of ``v``. The caller
-then runs the state check that says what is wrong.
+then runs the state check that says what is wrong. The ``*_given`` kernels also ask for
+Pinocchio's pass (``PASS_NEEDED``, ``RENORMALIZE``, see :func:`_given_state`): the caller runs
+the pass before the call on a new ``q``, and skips it when the tables may hold ``q`` already.
 """
 
 from __future__ import annotations
@@ -21,11 +23,14 @@ from . import ENABLED, njit
 from . import layout as L
 
 if ENABLED:
+    from numba import types as _types
+
     from .euler_zyx import euler_zyx_state
     from .kinematics import forward_kinematics, normalized_q, to_frame
     from .inertias import composite_inertias, world_inertias
     from .link_sums import inertia_sum, velocity_sum
     from .velocity_change import EULER_ZYX, GIVEN, INERTIAL, MIXED, NONE, inertial_state, mixed_state
+    from .layout import HELD, PASS_NEEDED, PASSED, RENORMALIZE
 
     _OPTIONS = dict(cache=True, nogil=True, error_model="numpy")
 
@@ -140,28 +145,6 @@ if ENABLED:
             return 3
         return status
 
-    #: :func:`prepare_given`'s status when ``q`` is the one whose Pinocchio kinematics the state holds
-    SAME = 4
-
-    @njit("int64(float64[::1], int64[::1], float64[::1])", **_OPTIONS)
-    def prepare_given(q, ints, buf):  # pragma: no cover - compiled
-        """The state check of the Pinocchio-kinematics route, compiled (``StateSpace.check_q`` costs
-        ~2 us a call in Python): :data:`SAME` when ``q`` equals, entry by entry, the q whose kinematics
-        the state holds (``buf[KEY]``, set by :func:`_load_given`); else ``q`` with its unit groups
-        renormalized into ``buf[QN]`` (what Pinocchio's pass then runs on) and 0; 1 (non-finite
-        entry, wrong length) or 2 (a unit group off) as :func:`kinematics.forward_kinematics`."""
-        nq = ints[L.NQ]
-        key = buf[ints[L.KEY]:ints[L.KEY] + 1 + nq]
-        if _holds(key, q):
-            return SAME
-        key[0] = 0.0
-        status = normalized_q(q, ints, buf)
-        if status != 0:
-            return status
-        for i in range(nq):                           # pending: valid once _load_given has run on it
-            key[1 + i] = q[i]
-        return 0
-
     DYNAMICS_SIGNATURE = ("int64(float64[::1], float64[::1], int64[::1], float64[::1], int64, int64, float64[:, ::1], "
                           "float64[:, ::1])")
 
@@ -188,13 +171,17 @@ if ENABLED:
             cs[b, o + 3 + r] = sc[F + 3 * r] * wx + sc[F + 3 * r + 1] * wy + sc[F + 3 * r + 2] * wz
 
     @njit(inline="always", **_OPTIONS)
-    def _load_given(oM_pin, J_pin, dJ_pin, ints, buf, li, owner, lc, ls, cs, sc):  # pragma: no cover - compiled
-        """Pinocchio's ``oM`` (njoints x 12 view of ``data.oMi``: link k is row k + 1), ``data.J``
-        and (when the model needs it, else an empty array) ``data.dJ`` into the state tables as the
-        compiled kinematics leave them (in the origin link's frame, each column at its own joint's
-        origin), then the world and composite inertias. The key (``buf[KEY]``) then says which q the
-        state holds: the one :func:`prepare_given` left there (this route never runs the compiled
-        kinematics, whose key it is on the other route)."""
+    def _load_given(ints, buf, with_dJ, li, owner, lc, ls, cs, sc):  # pragma: no cover - compiled
+        """Pinocchio's ``oM`` (``data.oMi`` as (njoints, 12) rows: link k is row k + 1), ``data.J`` and
+        (``with_dJ``) ``data.dJ``, read at their addresses (``layout.OMI_ADDRESS``), into the state
+        tables as the compiled kinematics leave them (in the origin link's frame, each column at its
+        own joint's origin), then the world and composite inertias. The key (``buf[KEY]``) then says
+        which q the state holds: the one :func:`_given_state` wrote there (this route never runs the
+        compiled kinematics, whose key it is on the other route)."""
+        nv = ints[L.NV]
+        oM_pin = L.address_view(ints[L.OMI_ADDRESS], ls.shape[0] + 1, 12)
+        J_cols = L.address_view(ints[L.J_ADDRESS], nv, 6)          # column-major 6 x nv: column b is row b
+        dJ_cols = L.address_view(ints[L.DJ_ADDRESS], nv, 6)
         buf[ints[L.F_KEY]] = 0.0
         o, F = ints[L.ORIGIN] + 1, 100                # sc[F:F+12]: the origin link's world placement
         for e in range(12):
@@ -203,15 +190,14 @@ if ENABLED:
             for e in range(12):
                 ls[k, L.OM + e] = oM_pin[k + 1, e]
             to_frame(ls, k, sc, F, k == o - 1)
-        given = dJ_pin.shape[0] == 6
         for b in range(cs.shape[0]):
             k = owner[b] + 1                          # at its joint (lin -= p x ang, p in the world), then R_F^T
             for r in range(6):
-                cs[b, L.JAC + r] = J_pin[r, b]
-                if given:
-                    cs[b, L.DJAC + r] = dJ_pin[r, b]
+                cs[b, L.JAC + r] = J_cols[b, r]
+                if with_dJ:
+                    cs[b, L.DJAC + r] = dJ_cols[b, r]
             _to_joint(cs, b, L.JAC, oM_pin[k], sc, F)
-            if given:
+            if with_dJ:
                 _to_joint(cs, b, L.DJAC, oM_pin[k], sc, F)
             if b < 6 and ints[L.UNIT_BASE] == 1:      # the vehicle's columns are e_b exactly (layout.UNIT_BASE)
                 for r in range(6):
@@ -220,40 +206,74 @@ if ENABLED:
         composite_inertias(li, ls, sc)
         buf[ints[L.KEY]] = 1.0
 
-    @njit(**_OPTIONS)
-    def inertia_given(oM_pin, J_pin, ints, buf, change, load, out):  # pragma: no cover - compiled
-        """``M'`` from Pinocchio's kinematics (``change`` ``NONE`` or ``GIVEN``), loaded first unless
-        ``load`` is False (the state already holds them: the same q as the call before)."""
-        li, owner, sup, lc, cc, ls, cs, sc = L.tables(ints, buf)
-        T = _given_change(change, ints, buf)
-        if load:
-            _load_given(oM_pin, J_pin, J_pin[:0], ints, buf, li, owner, lc, ls, cs, sc)
-        inertia_sum(li, owner, sup, cc, ls, cs, sc, _fkey(ints, buf), ints[L.BRANCHED] == 1, ints[L.UNIT_BASE] == 1,
-                    T, out)
+    @njit(inline="always", **_OPTIONS)
+    def _given_state(q, ints, buf, mode, with_dJ, li, owner, lc, ls, cs, sc):  # pragma: no cover - compiled
+        """The state check of the Pinocchio-kinematics route and its tables at ``q``: 0 when they hold
+        ``q``'s kinematics (loaded from Pinocchio's pass here when ``mode`` says one was run on it),
+        else a status. ``q`` is checked as the compiled kinematics check it (``normalized_q``: 1, 2);
+        the pass may have run on ``q`` as given only when renormalizing leaves it as it is (every unit
+        group within round-off of 1, left untouched: the same numbers as a pass on ``buf[QN]``).
+        The key (``buf[KEY]``: 1, then the raw q) is set once the tables are loaded."""
+        nq = ints[L.NQ]
+        key = buf[ints[L.KEY]:ints[L.KEY] + 1 + nq]
+        if mode == HELD:                              # a Pinocchio dJ depends on v: never held
+            return 0 if not with_dJ and _holds(key, q) else PASS_NEEDED
+        key[0] = 0.0
+        status = normalized_q(q, ints, buf)
+        if status != 0:
+            return status
+        if mode == PASSED:
+            qn = buf[ints[L.QN]:ints[L.QN] + nq]
+            for i in range(nq):
+                if qn[i] != q[i]:
+                    return RENORMALIZE
+        for i in range(nq):
+            key[1 + i] = q[i]
+        _load_given(ints, buf, with_dJ, li, owner, lc, ls, cs, sc)
         return 0
 
-    @njit(**_OPTIONS)
-    def dynamics_given(oM_pin, J_pin, dJ_pin, v, ints, buf, kind, change, load, M, out):  # pragma: no cover
-        """:func:`inertia_given` into ``M`` and :func:`sums_given` into ``out`` (one load, one call); 3
-        when ``v`` is refused."""
+    #: the ``*_given`` kernels take the ``*_fk`` kernels' arguments and ``mode`` before the outputs
+    INERTIA_GIVEN_SIGNATURE = "int64(float64[::1], int64[::1], float64[::1], int64, int64, float64[:, ::1])"
+    SUMS_GIVEN_SIGNATURE = ("int64(float64[::1], float64[::1], int64[::1], float64[::1], int64, int64, int64, "
+                            "float64[:, ::1])")
+    DYNAMICS_GIVEN_SIGNATURE = ("int64(float64[::1], float64[::1], int64[::1], float64[::1], int64, int64, int64, "
+                                "float64[:, ::1], float64[:, ::1])")
+
+    @njit(INERTIA_GIVEN_SIGNATURE, **_OPTIONS)
+    def inertia_given(q, ints, buf, change, mode, out):  # pragma: no cover - compiled
+        """``M'`` at ``q`` from Pinocchio's kinematics (``change`` ``NONE`` or ``GIVEN``; ``mode`` and the
+        status as in :func:`_given_state`)."""
         li, owner, sup, lc, cc, ls, cs, sc = L.tables(ints, buf)
+        status = _given_state(q, ints, buf, mode, False, li, owner, lc, ls, cs, sc)
+        if status != 0:
+            return status
+        inertia_sum(li, owner, sup, cc, ls, cs, sc, _fkey(ints, buf), ints[L.BRANCHED] == 1, ints[L.UNIT_BASE] == 1,
+                    _given_change(change, ints, buf), out)
+        return 0
+
+    @njit(DYNAMICS_GIVEN_SIGNATURE, **_OPTIONS)
+    def dynamics_given(q, v, ints, buf, kind, change, mode, M, out):  # pragma: no cover - compiled
+        """:func:`inertia_given` into ``M`` and :func:`sums_given` into ``out`` (one check, one load, one
+        call); 3 when ``v`` is refused."""
+        li, owner, sup, lc, cc, ls, cs, sc = L.tables(ints, buf)
+        status = _given_state(q, ints, buf, mode, ints[L.DJ_GIVEN] == 1, li, owner, lc, ls, cs, sc)
+        if status != 0:
+            return status
         T = _given_change(change, ints, buf)
-        if load:
-            _load_given(oM_pin, J_pin, dJ_pin, ints, buf, li, owner, lc, ls, cs, sc)
         inertia_sum(li, owner, sup, cc, ls, cs, sc, _fkey(ints, buf), ints[L.BRANCHED] == 1, ints[L.UNIT_BASE] == 1,
                     T, M)
         ok = velocity_sum(v, li, owner, sup, cc, ls, cs, sc, _fkey(ints, buf), ints[L.DJ_GIVEN] == 1,
                           ints[L.BRANCHED] == 1, ints[L.UNIT_BASE] == 1, kind, T, out)
         return 0 if ok else 3
 
-    @njit(**_OPTIONS)
-    def sums_given(oM_pin, J_pin, dJ_pin, v, ints, buf, kind, change, load, out):  # pragma: no cover - compiled
-        """The sums of ``kind`` from Pinocchio's kinematics (``change`` ``NONE`` or ``GIVEN``; ``load`` as
-        in :func:`inertia_given`); 3 when ``v`` is refused."""
+    @njit(SUMS_GIVEN_SIGNATURE, **_OPTIONS)
+    def sums_given(q, v, ints, buf, kind, change, mode, out):  # pragma: no cover - compiled
+        """The sums of ``kind`` at ``(q, v)`` from Pinocchio's kinematics (``change``, ``mode`` and the
+        status as in :func:`inertia_given`); 3 when ``v`` is refused."""
         li, owner, sup, lc, cc, ls, cs, sc = L.tables(ints, buf)
-        T = _given_change(change, ints, buf)
-        if load:
-            _load_given(oM_pin, J_pin, dJ_pin, ints, buf, li, owner, lc, ls, cs, sc)
+        status = _given_state(q, ints, buf, mode, ints[L.DJ_GIVEN] == 1, li, owner, lc, ls, cs, sc)
+        if status != 0:
+            return status
         ok = velocity_sum(v, li, owner, sup, cc, ls, cs, sc, _fkey(ints, buf), ints[L.DJ_GIVEN] == 1,
-                          ints[L.BRANCHED] == 1, ints[L.UNIT_BASE] == 1, kind, T, out)
+                          ints[L.BRANCHED] == 1, ints[L.UNIT_BASE] == 1, kind, _given_change(change, ints, buf), out)
         return 0 if ok else 3
