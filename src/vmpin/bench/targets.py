@@ -23,11 +23,16 @@ from .timing import ModelBench
 #: The body formulation on Pinocchio's kinematics (the route of every joint type): harness row name.
 PINOCCHIO_KINEMATICS = "body (pinocchio kinematics)"
 #: (formulation, quantity, max ratio to Pinocchio, smallest nv, largest nv) it applies to (issue 14).
+#: "both" is ``inertia`` then ``coriolis`` (two calls), "together" ``inertia_and_coriolis`` (one
+#: call: one Pinocchio pass and one kernel, the design of the issue's 1.22x / 0.81x prototype);
+#: each is judged against Pinocchio's ``crba`` + ``computeCoriolisMatrix``.
 RATIO_TARGETS = (
     ("body", "both", 1.25, 12, 12),
     ("body", "both", 1.0, 24, None),
     (PINOCCHIO_KINEMATICS, "both", 1.25, 12, 12),
     (PINOCCHIO_KINEMATICS, "both", 1.0, 24, None),
+    (PINOCCHIO_KINEMATICS, "together", 1.25, 12, 12),
+    (PINOCCHIO_KINEMATICS, "together", 1.0, 24, None),
     ("body", "bounded", 4.0, 12, 12),
     ("body", "bounded", 8.0, 38, 38),
 )
