@@ -12,7 +12,8 @@ coordinates. With them (``vmpin/mimic.py``) the representative formulation's M i
 
 ``w^T (dM/dq_k) w`` of the rigid body is ``w^T d(M w)/dq_k``: one
 ``pin.computeRNEADerivatives`` with ``v = 0``, ``a = w`` and gravity off (the RNEA at rest is
-``M a``). The fluid's ``w^T M_A w = sum_i |P_i w|^2_{A_i}`` is not in Pinocchio's recursion:
+``M a``), on the robot's own model (gravity switched off for that call and restored) and
+``pin.Data``. The fluid's ``w^T M_A w = sum_i |P_i w|^2_{A_i}`` is not in Pinocchio's recursion:
 its gradient is taken by central differences on the manifold. Joints whose motion subspace
 varies with ``q`` (composite, SphericalZYX, Pinocchio's own mimic; Pinocchio #2053) get
 central differences of the eigenvalue itself.
@@ -42,9 +43,9 @@ class SearchSpace:
     def __init__(self, rep: Any, robot: Any, box: SearchBox) -> None:
         self.rep, self.box = rep, box
         model = robot.model
-        self.model = model.copy()
-        self.model.gravity.setZero()
-        self.data = self.model.createData()
+        # the robot's own model and pin.Data (no copy: a second Data doubles the check's memory,
+        # 861 MB at nv 240); gravity is switched off around each RNEA-derivative call (:meth:`gradient`)
+        self.model, self.data = model, robot.data
         red = box.reduction
         self.G = None if red is None else red.G
         self.keep_v = np.arange(model.nv) if red is None else np.asarray(red.keep_v)
@@ -107,7 +108,12 @@ class SearchSpace:
         if not self.exact:
             return self._differences(lambda x: self.eigenvalue(x, sign), q, steps)
         w = self.full(u)
-        pin.computeRNEADerivatives(self.model, self.data, q, np.zeros(self.model.nv), w)
+        gravity = pin.Motion(self.model.gravity)
+        self.model.gravity.setZero()              # the RNEA at rest with gravity off is M a
+        try:
+            pin.computeRNEADerivatives(self.model, self.data, q, np.zeros(self.model.nv), w)
+        finally:
+            self.model.gravity = gravity
         g = w @ self.data.dtau_dq
         g = g if self.G is None else self.G.T @ g
         if self.fluid is not None:
