@@ -133,6 +133,16 @@ if ENABLED:
         return True
 
     @njit(inline="always", **_OPTIONS)
+    def _wrench_row(ls, lk, cs, b, jb, r):  # pragma: no cover - compiled
+        """Row ``r`` of ``F_b = Ic_lk J'_b`` (``J'_b`` at ``cs[b, jb:jb+6]``): :func:`inertia_sum` leaves
+        it in the state, :func:`velocity_sum` forms it when that is stale (the same products in the
+        same order: the same numbers)."""
+        acc = 0.0
+        for c in range(6):
+            acc += ls[lk, L.IC + 6 * r + c] * cs[b, jb + c]
+        return acc
+
+    @njit(inline="always", **_OPTIONS)
     def inertia_sum(li, owner, sup, cc, ls, cs, sc, fkey, branched, unit_base, T, out):  # pragma: no cover
         """``M' = sum J'^T oI J' + T^T diag(armature) T`` from ``J`` and ``Ic`` in the state; leaves
         ``F_b = Ic J'_b`` (about ``p_owner(b)``) and marks it (``fkey``) for ``velocity_sum``. The
@@ -174,9 +184,7 @@ if ENABLED:
                 continue
             jb, _ = _j(b, changed)
             for r in range(6):
-                acc = 0.0
-                for c in range(6):
-                    acc += ls[lk, C + 6 * r + c] * cs[b, jb + c]
+                acc = _wrench_row(ls, lk, cs, b, jb, r)
                 cs[b, Fc + r] = acc
                 sc[W + r] = acc
             at = lk                                   # the link about whose joint sc[W:W+6] is
@@ -348,15 +356,12 @@ if ENABLED:
                 continue
             for r in range(6):                        # f = Ic dJ'_b - Bc J'_b;  g = [Ic J'_b; -Bc^T J'_b] at p_lk
                 acc = 0.0
-                gi = 0.0
                 gb = 0.0
                 for c in range(6):
                     acc += ls[lk, IC + 6 * r + c] * cs[b, db + c] + ls[lk, BC + 6 * r + c] * cs[b, jb + c]
                     gb += ls[lk, BC + 6 * c + r] * cs[b, jb + c]
-                    if not reuse:
-                        gi += ls[lk, IC + 6 * r + c] * cs[b, jb + c]
                 sc[F + r] = acc
-                sc[G + r] = cs[b, Fc + r] if reuse else gi
+                sc[G + r] = cs[b, Fc + r] if reuse else _wrench_row(ls, lk, cs, b, jb, r)
                 sc[G + 6 + r] = gb
             at = lk                                   # the link about whose joint f, g are
             for s in range(li[lk, L.SUP_END] - 1, li[lk, L.SUP_START] - 1, -1):   # up the tree
