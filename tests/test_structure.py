@@ -26,6 +26,30 @@ def test_one_threshold_for_the_loader_and_the_checker():
     assert limits.SINGULAR_REL_TOL is structure.SINGULAR_TOL is tolerances.SINGULAR_TOL
 
 
+@pytest.mark.parametrize("name", ["talos", "anymal_kinova", "mimic_gimbal.urdf", "mimic_gimbal_geared_down.urdf",
+                                  "gimbal_wrist.urdf", "mjcf_hip_limited.xml", "heavy_rov_slider.urdf", "composite"])
+def test_neutral_placements_are_pinocchio_forward_kinematics(name):
+    """structure.neutral_placements composes each joint's own transform (no pin.Data): the
+    placements of pin.forwardKinematics at the neutral configuration, to round-off of the same
+    products (mimic and composite joints included)."""
+    if name == "composite":                         # a composite joint (two revolutes) and a spherical ZYX
+        model = pin.Model()
+        composite = pin.JointModelComposite(pin.JointModelRX())
+        composite.addJoint(pin.JointModelRY(), pin.SE3(np.eye(3), np.array([0.1, 0.2, 0.3])))
+        j = model.addJoint(0, pin.JointModelFreeFlyer(), pin.SE3.Random(), "base")
+        j = model.addJoint(j, composite, pin.SE3.Random(), "wrist")
+        model.addJoint(j, pin.JointModelSphericalZYX(), pin.SE3.Random(), "ball")
+    elif name.endswith((".urdf", ".xml")):
+        model = load(name).model
+    else:
+        model = vmpin.load(name, hydrodynamics=False).model
+    data = model.createData()
+    pin.forwardKinematics(model, data, pin.neutral(model))
+    for mine, theirs in zip(structure.neutral_placements(model), data.oMi):
+        scale = 1.0 + np.abs(theirs.translation).max()
+        assert np.abs(mine.homogeneous - theirs.homogeneous).max() <= 1e-14 * scale
+
+
 def test_length_scale_is_a_length_of_the_robot():
     """In metres and millimetres the same robot: L scales by exactly 1000 (the mm file is
     the SI file with every length x1000 and inertia x1e6)."""

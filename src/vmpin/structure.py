@@ -58,15 +58,28 @@ _SPAN_INVARIANT = {"JointModelRX", "JointModelRY", "JointModelRZ", "JointModelRe
                    "JointModelSpherical", "JointModelFreeFlyer", "JointModelTranslation", "JointModelPlanar"}
 
 
+def neutral_placements(model: pin.Model) -> list[pin.SE3]:
+    """The joints' world placements at the neutral configuration (``data.oMi`` after
+    ``pin.forwardKinematics``), joint by joint from each joint's own data: no ``pin.Data``,
+    whose size is cubic in nv (861 MB at nv 240), for a few placements."""
+    q = pin.neutral(model)
+    placements = [pin.SE3.Identity()]
+    for i in range(1, model.njoints):
+        joint = model.joints[i]
+        joint_data = joint.createData()
+        joint.calc(joint_data, q)
+        placements.append(placements[model.parents[i]] * model.jointPlacements[i] * joint_data.M)
+    return placements
+
+
 def length_scale(model: pin.Model) -> float:
     """L: the largest of the joint origins' and centres of mass' distances from the root
     at the neutral configuration and of the links' radii of gyration (model units).
     1.0 for a robot with no extent at all (every body a point at the origin)."""
-    data = model.createData()
-    pin.forwardKinematics(model, data, pin.neutral(model))
+    oM = neutral_placements(model)
     L = 0.0
     for i in range(1, model.njoints):
-        inertia, placement = model.inertias[i], data.oMi[i]
+        inertia, placement = model.inertias[i], oM[i]
         L = max(L, float(np.linalg.norm(placement.translation)), float(np.linalg.norm(placement.act(inertia.lever))))
         if inertia.mass > 0:
             L = max(L, float(np.sqrt(max(np.linalg.eigvalsh(inertia.inertia)[-1], 0.0) / inertia.mass)))
@@ -165,7 +178,7 @@ def pinocchio_inertia(robot) -> Callable[[np.ndarray], np.ndarray]:
     ``robot.model``'s, mimic joints included), ``crba`` (with armature) plus the fluid's
     ``M_A = sum_i P_i^T A_i P_i`` when ``robot.environment`` has added mass."""
     model = robot.model
-    data = model.createData()
+    data = robot.data                      # the robot's own (crba returns a copy of data.M)
     env = getattr(robot, "environment", None)
     if env is None or not env.has_added_mass:
         return lambda q: pin.crba(model, data, q)
