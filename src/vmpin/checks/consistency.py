@@ -53,7 +53,7 @@ def per_equation(residual: np.ndarray, terms: np.ndarray) -> np.ndarray:
 
 def consistency(f, run) -> Consistency:
     """Per-equation ``|M a + C v - tau_ref|`` with ``tau_ref = T^T rnea(q_pin, T v, T a + Tdot v, fext)``."""
-    reference = Reference(run.robot.environment)
+    reference = Reference(run.robot.environment, run.robot.data)
     analytic = isinstance(f, Formulation)
     tol = CONSISTENCY_TOL if analytic else CONSISTENCY_TOL_FD
     method = ("per equation; analytic T, Tdot" if analytic else

@@ -25,10 +25,13 @@ from .environment import Environment
 class Reference:
     """``tau`` of the full equations by Pinocchio's RNEA with the fluid's wrenches as ``fext``."""
 
-    def __init__(self, environment: Environment) -> None:
+    def __init__(self, environment: Environment, data: pin.Data | None = None) -> None:
+        """``data``: a ``pin.Data`` of the environment's model to run in (the robot's own, so that
+        a check holds one Data, whose size is cubic in nv; every call recomputes what it reads);
+        default a new one. The model is this reference's own copy (it sets its gravity per call)."""
         self.env = environment
         self.model = pin.Model(environment.model)
-        self.data = self.model.createData()
+        self.data = self.model.createData() if data is None else data
 
     def torque(self, q: np.ndarray, v: np.ndarray, a: np.ndarray, *, restoring: bool = False,
                damping: bool = False, current: bool = False) -> np.ndarray:
