@@ -157,7 +157,7 @@ class Robot:
         if value is not None and not isinstance(value, Hydrodynamics):
             raise InvalidHydrodynamics(f"hydrodynamics must be a Hydrodynamics, a dict or None, got "
                                        f"{type(value).__name__}")
-        environment = Environment(self.model, value)            # checks the link names now
+        environment = Environment(self.model, value, self.data)            # checks the link names now
         self._hydrodynamics, self._environment = value, environment
         #: False while ``hydrodynamics`` is None (a rigid body in vacuum): a plain attribute, set here
         #: only, which the formulations read on every M and C (the property costs ~0.1 us a read)
@@ -167,7 +167,7 @@ class Robot:
     def environment(self) -> Environment:
         """Gravity and hydrodynamics bound to the model (rebuilt after every edit)."""
         if not self._environment.is_current(self.model, self._hydrodynamics):
-            self._environment = Environment(self.model, self._hydrodynamics)
+            self._environment = Environment(self.model, self._hydrodynamics, self.data)
         return self._environment
 
     # --- geometry (lazy) --------------------------------------------------------------

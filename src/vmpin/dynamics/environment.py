@@ -48,12 +48,16 @@ def link_frame(model: pin.Model, link: str) -> tuple[int, pin.SE3]:
 class Environment:
     """Gravity and (optionally) hydrodynamics of one model, in Pinocchio's coordinates."""
 
-    def __init__(self, model: pin.Model, hydrodynamics: Hydrodynamics | None = None) -> None:
+    def __init__(self, model: pin.Model, hydrodynamics: Hydrodynamics | None = None,
+                 data: pin.Data | None = None) -> None:
+        """``data``: the ``pin.Data`` of ``model`` to compute in (a robot passes its own, which its
+        formulations share: a Data is cubic in nv, 861 MB at nv 240; every method here runs its
+        Pinocchio pass and reads the results before returning); default a new one."""
         self.model = model
         self.hydrodynamics = hydrodynamics
         self.revision = None if hydrodynamics is None else hydrodynamics.revision
         self.free_flyer = has_free_flyer_root(model)
-        self.data = model.createData()
+        self.data = model.createData() if data is None else data
         self._key: tuple[bytes, bytes | None] | None = None
         self._state: tuple[np.ndarray, np.ndarray | None] = (np.zeros(0), None)
         n = model.njoints - 1
@@ -82,7 +86,7 @@ class Environment:
         self.damped = damped
         self.damped_joints = sorted({b.joint for b in damped})
         rho = hydrodynamics.fluid_density if hydrodynamics is not None else 1.0
-        self.restoring_terms = Restoring(model, buoyant, rho)
+        self.restoring_terms = Restoring(model, buoyant, rho, self.data)
         self.current = np.zeros(3) if hydrodynamics is None else np.array(hydrodynamics.current)
         if np.any(self.current) and not self.free_flyer:
             raise InvalidHydrodynamics("a current needs the vehicle's free-flyer root (joint 1): with a fixed "

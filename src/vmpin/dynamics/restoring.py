@@ -40,9 +40,12 @@ class BuoyantBody:
 class Restoring:
     """``g(q)`` and ``U(q)`` of one model and its buoyant bodies (fluid density ``rho``)."""
 
-    def __init__(self, model: pin.Model, bodies: list[BuoyantBody], rho: float) -> None:
+    def __init__(self, model: pin.Model, bodies: list[BuoyantBody], rho: float, data: pin.Data | None = None) -> None:
+        """``data``: the ``pin.Data`` to compute in, for ``model`` and for the buoyancy model (the same
+        joints, so one Data serves both: each method computes and reads before the next pass);
+        default a new one."""
         self.model = model
-        self.data = model.createData()
+        self.data = model.createData() if data is None else data
         self.bodies = [b for b in bodies if b.volume > 0]
         self.rho = rho
         self.buoyancy_model = pin.Model(model)
@@ -53,7 +56,7 @@ class Restoring:
             volume = sum(b.volume for b in on)
             centre = sum(b.volume * b.center for b in on) / volume
             self.buoyancy_model.inertias[j] = pin.Inertia(rho * volume, centre, np.zeros((3, 3)))
-        self.buoyancy_data = self.buoyancy_model.createData()
+        self.buoyancy_data = self.data
 
     def vector(self, q: np.ndarray) -> np.ndarray:
         """``g(q)`` (nv): gravity minus buoyancy, generalized, on the left-hand side."""
