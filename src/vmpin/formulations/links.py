@@ -105,8 +105,8 @@ class LinkKinematics:
             self._kernels = compiled
             self._inertia_fk, self._sums_fk, self._dynamics_fk = compiled.inertia_fk, compiled.sums_fk, \
                 compiled.dynamics_fk
-            self._inertia_given, self._sums_given, self._dynamics_given = compiled.inertia_given, \
-                compiled.sums_given, compiled.dynamics_given
+            if self.route == "pinocchio":
+                self._inertia_given, self._sums_given, self._dynamics_given = compiled.given_entry_points()
         self._fk = self.route == "compiled"         # the compiled forward kinematics checks q itself
         #: the numpy route's M is Pinocchio's CRBA while the link inertias are the model's rigid bodies
         self._crba_exact = np.array_equal(self._armature, np.asarray(model.armature, dtype=float))

@@ -232,14 +232,17 @@ if ENABLED:
         _load_given(ints, buf, with_dJ, li, owner, lc, ls, cs, sc)
         return 0
 
-    #: the ``*_given`` kernels take the ``*_fk`` kernels' arguments and ``mode`` before the outputs
+    #: the ``*_given`` kernels take the ``*_fk`` kernels' arguments and ``mode`` before the outputs;
+    #: they are compiled for these types only, on first use (:func:`given_entry_points`), not at
+    #: import: the Pinocchio route is for the joints the compiled kinematics do not know, and three
+    #: more eager entry points cost every ``import vmpin`` 0.3 s and a cold cache 80 s (measured)
     INERTIA_GIVEN_SIGNATURE = "int64(float64[::1], int64[::1], float64[::1], int64, int64, float64[:, ::1])"
     SUMS_GIVEN_SIGNATURE = ("int64(float64[::1], float64[::1], int64[::1], float64[::1], int64, int64, int64, "
                             "float64[:, ::1])")
     DYNAMICS_GIVEN_SIGNATURE = ("int64(float64[::1], float64[::1], int64[::1], float64[::1], int64, int64, int64, "
                                 "float64[:, ::1], float64[:, ::1])")
 
-    @njit(INERTIA_GIVEN_SIGNATURE, **_OPTIONS)
+    @njit(**_OPTIONS)
     def inertia_given(q, ints, buf, change, mode, out):  # pragma: no cover - compiled
         """``M'`` at ``q`` from Pinocchio's kinematics (``change`` ``NONE`` or ``GIVEN``; ``mode`` and the
         status as in :func:`_given_state`)."""
@@ -251,7 +254,7 @@ if ENABLED:
                     _given_change(change, ints, buf), out)
         return 0
 
-    @njit(DYNAMICS_GIVEN_SIGNATURE, **_OPTIONS)
+    @njit(**_OPTIONS)
     def dynamics_given(q, v, ints, buf, kind, change, mode, M, out):  # pragma: no cover - compiled
         """:func:`inertia_given` into ``M`` and :func:`sums_given` into ``out`` (one check, one load, one
         call); 3 when ``v`` is refused."""
@@ -266,7 +269,7 @@ if ENABLED:
                           ints[L.BRANCHED] == 1, ints[L.UNIT_BASE] == 1, kind, T, out)
         return 0 if ok else 3
 
-    @njit(SUMS_GIVEN_SIGNATURE, **_OPTIONS)
+    @njit(**_OPTIONS)
     def sums_given(q, v, ints, buf, kind, change, mode, out):  # pragma: no cover - compiled
         """The sums of ``kind`` at ``(q, v)`` from Pinocchio's kinematics (``change``, ``mode`` and the
         status as in :func:`inertia_given`); 3 when ``v`` is refused."""
@@ -277,3 +280,15 @@ if ENABLED:
         ok = velocity_sum(v, li, owner, sup, cc, ls, cs, sc, _fkey(ints, buf), ints[L.DJ_GIVEN] == 1,
                           ints[L.BRANCHED] == 1, ints[L.UNIT_BASE] == 1, kind, _given_change(change, ints, buf), out)
         return 0 if ok else 3
+
+    def given_entry_points():
+        """``(inertia_given, sums_given, dynamics_given)``, compiled for their signatures only (loaded
+        from numba's cache when it holds them) the first time a Pinocchio-route ``LinkKinematics`` is
+        built; then no input compiles another version (anything else raises ``TypeError``, and the
+        caller takes the checked path), as for the ``*_fk`` entry points."""
+        for kernel, signature in ((inertia_given, INERTIA_GIVEN_SIGNATURE), (sums_given, SUMS_GIVEN_SIGNATURE),
+                                  (dynamics_given, DYNAMICS_GIVEN_SIGNATURE)):
+            if not kernel.signatures:
+                kernel.compile(signature)
+                kernel.disable_compile()
+        return inertia_given, sums_given, dynamics_given
