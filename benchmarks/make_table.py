@@ -114,7 +114,8 @@ def memory_line(doc: dict) -> str:
         rows = [r for r in doc["rows"] if r["kind"] == kind and "peak_rss_mb" in r["vmpin"]]
         if rows:
             r = max(rows, key=lambda x: x["nv"])
-            cells.append(f"{kind} nv {r['nv']}: {r['vmpin']['peak_rss_mb']:.0f} MB to evaluate every "
+            loaded = f"{r['load']['peak_rss_mb']:.0f} MB to load the robot, " if "peak_rss_mb" in r.get("load", {}) else ""
+            cells.append(f"{kind} nv {r['nv']}: {loaded}{r['vmpin']['peak_rss_mb']:.0f} MB to evaluate every "
                          f"formulation, {r['check']['peak_rss_mb']:.0f} MB for `vmpin.check` (body), beside "
                          f"{r['pinocchio']['peak_rss_mb']:.0f} MB for Pinocchio's own `pin.Data`")
     before = [r for r in doc["rows"] if "peak_rss_mb" in r.get("before", {})]

@@ -11,6 +11,8 @@ peak (Python and numpy allocations only):
 
 - ``pinocchio``: ``model.createData()``, the reference (its size is cubic in nv: Pinocchio
   allocates nv^3 tensors);
+- ``load``: building the robot itself (``vmpin.bench.models``: the model, the robot, its
+  environment), counted from before it is built;
 - ``vmpin``: every formulation's M, C and Mdot at two states and the extremes of M over ten
   (``checks.spectrum.sample_extremes``), what ``vmpin check`` evaluates;
 - ``check``: ``vmpin.check`` of the body formulation (20 samples, no line searches).
@@ -37,7 +39,7 @@ SIZES = (12, 24, 48, 96, 144, 192, 240)
 BEFORE_SIZES = (12, 24, 48)
 #: address-space limit of every child (bytes): an allocation beyond fails in the child, the machine is spared
 LIMIT = 8 * 2 ** 30
-STEPS = ("pinocchio", "vmpin", "check")
+STEPS = ("pinocchio", "load", "vmpin", "check")
 
 
 def _status(field: str) -> float:
@@ -91,12 +93,16 @@ def child(kind: str, nv: int, step: str) -> dict:
     import tracemalloc
 
     models = _models()
-    _run(models.chain(8), step)
-    robot = models.chain(nv) if kind == "chain" else models.tree((nv - 6) // 6)
+
+    def build():
+        return models.chain(nv) if kind == "chain" else models.tree((nv - 6) // 6)
+
+    _run(models.chain(8), "vmpin" if step == "load" else step)
+    robot = None if step == "load" else build()
     Path("/proc/self/clear_refs").write_text("5")                 # VmHWM := VmRSS
     start = _status("VmRSS")
     tracemalloc.start()
-    kept = _run(robot, step)
+    kept = build() if step == "load" else _run(robot, step)
     traced = tracemalloc.get_traced_memory()[1] / 2 ** 20
     peak = _status("VmHWM")
     del kept
@@ -134,7 +140,7 @@ def main(argv: list[str] | None = None) -> int:
     from vmpin import bench
 
     doc = {"machine": bench.machine(), "command": "python benchmarks/memory.py " + " ".join(argv or sys.argv[1:]),
-           "steps": {"pinocchio": "model.createData()", "vmpin": "every formulation's M, C, Mdot at 2 states and "
+           "steps": {"pinocchio": "model.createData()", "load": "building the robot (vmpin.bench.models)", "vmpin": "every formulation's M, C, Mdot at 2 states and "
                      "sample_extremes over 10", "check": "vmpin.check(robot, ['body'], samples=20, refine=False)"},
            "rows": []}
     with tempfile.TemporaryDirectory() as cache:
