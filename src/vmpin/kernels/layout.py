@@ -34,8 +34,8 @@ ORIGIN = 20             #: the link whose position is the origin of the kernels'
 #: sums read as such (``link_sums.py``: an entry with a vehicle column is one component of a wrench)
 UNIT_BASE = 21
 #: The Pinocchio-kinematics route (``links.py`` ``*_given``): addresses of the robot's ``pin.Data``
-#: buffers its kernels read, so that they are not three more arguments of every call (~0.09 us
-#: each, measured): ``data.oMi`` as (njoints, 12) rows (rotation column-major, translation),
+#: buffers its kernels read, so that they are not three more arguments of every call (~0.05-0.1 us
+#: each in numba's dispatch, measured): ``data.oMi`` as (njoints, 12) rows (rotation column-major, translation),
 #: ``data.J`` and ``data.dJ`` (6 x nv, column-major: (nv, 6) rows). 0 on the compiled route.
 #: ``vmpin.formulations.links.LinkKinematics`` writes them (:func:`bind_pinocchio`).
 OMI_ADDRESS, J_ADDRESS, DJ_ADDRESS = 22, 23, 24

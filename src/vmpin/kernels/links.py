@@ -23,8 +23,6 @@ from . import ENABLED, njit
 from . import layout as L
 
 if ENABLED:
-    from numba import types as _types
-
     from .euler_zyx import euler_zyx_state
     from .kinematics import forward_kinematics, normalized_q, to_frame
     from .inertias import composite_inertias, world_inertias
