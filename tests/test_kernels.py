@@ -190,10 +190,10 @@ def test_the_pinocchio_route_runs_a_pass_only_when_its_tables_cannot_hold_q(name
     |M| |v| for C: a few roundings of the same sums in another frame)."""
     r = robot(name)
     ref = r.formulation("body")
+    passes = _CountingPasses(monkeypatch, r.data)     # before the route is built: its paths hold the functions
     f = type(ref)(r, route="pinocchio")
     k = f.kinematics
-    assert k.route == "pinocchio" and k.pinocchio.bulk and not k.dj_from_pinocchio
-    passes = _CountingPasses(monkeypatch, k.data)
+    assert k.route == "pinocchio" and k.pinocchio.bulk and not k.dj_from_pinocchio and k.data is r.data
     rng = np.random.default_rng(11)
     states = [f.random_state(rng) for _ in range(3)]
 

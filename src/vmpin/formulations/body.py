@@ -56,6 +56,8 @@ class BodyFormulation(Formulation):
         self.armature = np.array(self.model.armature, dtype=float).copy()
         self.kinematics = LinkKinematics(self.model, inertias, armature=self.armature, data=self.data,
                                          space=self.space, route=route)
+        #: the dry robot's M, C and both (``kinematics.fast``: fast_paths.py), read without an attribute lookup
+        self._fast_inertia, self._fast_sums, self._fast_dynamics = self.kinematics.fast
         #: M and C are this class's link sums (a subclass that replaces either, as the pinocchio row
         #: does, answers inertia_and_coriolis with its own two calls)
         self._own_sums = (type(self).inertia is BodyFormulation.inertia
@@ -96,8 +98,10 @@ class BodyFormulation(Formulation):
         Pinocchio's CRBA computes for rigid links: tests compare both, and
         :meth:`inertia_from_links`), with a fluid's ``M_A`` (:meth:`link_sums`). The state is
         checked in the same call."""
-        sums = self.kinematics if getattr(self.robot, "in_fluid", True) is False else self.link_sums()
-        return sums.inertia(q)
+        if getattr(self.robot, "in_fluid", True) is False:      # dry: the shortest path (fast_paths.py)
+            M = self._fast_inertia(q)
+            return M if M is not None else self.kinematics.inertia(q)   # refused: checked there
+        return self.link_sums().inertia(q)
 
     def inertia_stack(self, qs) -> np.ndarray:
         """:meth:`inertia` at each configuration of ``qs``, (k, nv, nv), in one compiled call."""
@@ -112,8 +116,10 @@ class BodyFormulation(Formulation):
         return M if env is None else M + env.added_inertia(links)
 
     def coriolis(self, q: np.ndarray, v: np.ndarray) -> np.ndarray:
-        sums = self.kinematics if getattr(self.robot, "in_fluid", True) is False else self.link_sums()
-        return sums.sums(q, v, self.link_kind)
+        if getattr(self.robot, "in_fluid", True) is False:      # as in inertia
+            C = self._fast_sums(q, v, self.link_kind)
+            return C if C is not None else self.kinematics.sums(q, v, self.link_kind)
+        return self.link_sums().sums(q, v, self.link_kind)
 
     def inertia_dot(self, q: np.ndarray, v: np.ndarray) -> np.ndarray:
         return self.inertia_dot_in(q, v)
@@ -122,6 +128,9 @@ class BodyFormulation(Formulation):
         """``(M, C)`` in one compiled call (``LinkKinematics.inertia_and_sums``) when this class's M
         and C are the link sums; else :meth:`inertia` and :meth:`coriolis`."""
         if self._own_sums:
+            if getattr(self.robot, "in_fluid", True) is False:  # as in inertia
+                both = self._fast_dynamics(q, v, self.link_kind)
+                return both if both is not None else self.kinematics.inertia_and_sums(q, v, self.link_kind)
             return self.link_sums().inertia_and_sums(q, v, self.link_kind)
         return self.inertia(q), self.coriolis(q, v)
 

@@ -38,7 +38,7 @@ from ..kernels.layout import HELD, PASS_NEEDED, PASSED, PASSED_NORMALIZED, RENOR
 from ..kernels.velocity_change import GIVEN, NONE
 from ..spatial import motion_cross
 from ..state import StateSpace
-from . import link_model, link_sums
+from . import fast_paths, link_model, link_sums
 from .link_model import ROUTES, rigid_inertias  # noqa: F401 - part of this module's API
 from .pinocchio_kinematics import PinocchioKinematics
 
@@ -81,12 +81,9 @@ class LinkKinematics:
         self.pinocchio = PinocchioKinematics(model, self.data)
         if built.route == "pinocchio":              # its kernels read Pinocchio's buffers at their addresses
             layout.bind_pinocchio(built.ints, self.pinocchio.rows, self.pinocchio.J, self.pinocchio.dJ)
-        #: the Pinocchio route's one-try path (the pass, then one kernel call) reads the placements
-        #: in place; with a copy of them (another layout) every call takes :meth:`_given_rest`
-        self._given_fast = built.route == "pinocchio" and self.pinocchio.bulk
-        #: the q object of the last Pinocchio-route call: a hint that the kernel's tables may hold it
-        #: (the kernel compares the values), so that a call at the same q runs no pass
-        self._held: object = None
+        #: ``[q]``, the q object of the last Pinocchio-route call: a hint that the kernel's tables may
+        #: hold it (the kernel compares the values), so that a call at the same q runs no pass
+        self._last_q: list = [None]
         self._owner, self._support_t, self._armature = built.owner, built.support_t, built.armature
         self._ints, self._buf = built.ints, built.buf
         self._mask = built.support_t.T[:, None, :]
@@ -99,14 +96,21 @@ class LinkKinematics:
         self._qn = layout.normalized_q(self._ints, self._buf)   # the renormalized q the kernels leave in buf
         self._square = (nv, nv)
         self._kernels = None
+        #: the shortest path to M, the sums, or both (``fast_paths.py``): what the methods below call
+        self.fast: fast_paths.FastPaths = fast_paths.numpy(self)
         if self.route in ("compiled", "pinocchio"):
             from ..kernels import links as compiled
 
             self._kernels = compiled
             self._inertia_fk, self._sums_fk, self._dynamics_fk = compiled.inertia_fk, compiled.sums_fk, \
                 compiled.dynamics_fk
-            if self.route == "pinocchio":
-                self._inertia_given, self._sums_given, self._dynamics_given = compiled.given_entry_points()
+            if self.route == "compiled":
+                self.fast = fast_paths.compiled(compiled, self._ints, self._buf, self._square)
+            else:                                   # the placements read in place, or a copy (rest only)
+                self.fast = fast_paths.pinocchio(compiled.given_entry_points(), model, self.data, self._ints,
+                                                 self._buf, self._square, self._last_q, self._given_rest,
+                                                 in_place=self.pinocchio.bulk,
+                                                 dj_from_pinocchio=self.dj_from_pinocchio)
         self._fk = self.route == "compiled"         # the compiled forward kinematics checks q itself
         #: the numpy route's M is Pinocchio's CRBA while the link inertias are the model's rigid bodies
         self._crba_exact = np.array_equal(self._armature, np.asarray(model.armature, dtype=float))
@@ -159,7 +163,7 @@ class LinkKinematics:
             status = call(q, v, PASSED_NORMALIZED)
         if status != 0:
             raise AssertionError("a checked state was refused by the link kernel")
-        self._held = q
+        self._last_q[0] = q
 
     def _given_try(self, call, q: object, v: object) -> int:
         """Pinocchio's pass on ``q`` as given, then the kernel; -1 when either refuses the input."""
@@ -227,34 +231,14 @@ class LinkKinematics:
         velocity change ``v_body = blockdiag(T_b, I) v'``) ``T^T M T``. ``q`` is checked here
         (in the kernel when compiled: a bad one then goes through :class:`StateSpace`'s check,
         which says what is wrong)."""
-        out = np.empty(self._square)
         change = NONE if T is None else self._give(T)
-        if self._fk:
-            try:                                    # inline, not _status: this is every M's path
-                if self._inertia_fk(q, self._ints, self._buf, change, out) == 0:
-                    return out
-            except TypeError:
-                pass
-            if self._inertia_fk(_plain(self.space.check_q(q)), self._ints, self._buf, change, out) != 0:
-                raise AssertionError("a checked q was refused by the link kernel")
-            return out
-        if self.route == "pinocchio":
-            status = -1
-            if self._given_fast:
-                try:                                # a new q: the pass, then one kernel call
-                    if q is self._held:
-                        status = self._inertia_given(q, self._ints, self._buf, change, HELD, out)
-                    else:
-                        pin.computeJointJacobians(self.model, self.data, q)
-                        status = self._inertia_given(q, self._ints, self._buf, change, PASSED, out)
-                except Exception:                   # noqa: BLE001 - refused: _given_rest checks why
-                    status = -1
-                if status == 0:
-                    self._held = q
-                    return out
-            self._given_rest(status, lambda q, v, mode: self._inertia_given(q, self._ints, self._buf, change, mode,
-                                                                            out), q, None)
-            return out
+        if self._kernels is not None:               # compiled or Pinocchio route: fast_paths.py
+            M = self.fast.inertia(q, change)
+            if M is None:                           # refused by the compiled kernel: checked, then as it takes it
+                M = np.empty(self._square)
+                if self._inertia_fk(_plain(self.space.check_q(q)), self._ints, self._buf, change, M) != 0:
+                    raise AssertionError("a checked q was refused by the link kernel")
+            return M
         q = self.space.check_q(q)
         T = _NO_CHANGE if T is None else T
         if self._crba_exact:                        # rigid links, the model's armature: Pinocchio's CRBA
@@ -273,37 +257,14 @@ class LinkKinematics:
         Pinocchio's (body) velocity; ``q``, ``v`` are checked here, as in :meth:`inertia`."""
         if T is None and Tb is not None:
             T = np.stack([Tb, Tb_dot])
-        out = np.empty(self._square)
         change = NONE if T is None else self._give(T)
-        if self._fk:
-            try:                                    # inline, as in inertia
-                if self._sums_fk(q, v, self._ints, self._buf, kind, change, out) == 0:
-                    return out
-            except TypeError:
-                pass
-            q, v = _plain(self.space.check_q(q)), _plain(self.space.check_v(v))
-            if self._sums_fk(q, v, self._ints, self._buf, kind, change, out) != 0:
-                raise AssertionError("a checked state was refused by the link kernel")
-            return out
-        if self.route == "pinocchio":
-            status = -1
-            if self._given_fast:                    # as in inertia
-                try:
-                    if q is self._held and not self.dj_from_pinocchio:
-                        status = self._sums_given(q, v, self._ints, self._buf, kind, change, HELD, out)
-                    else:                           # as _pinocchio_pass, inline
-                        if self.dj_from_pinocchio:
-                            pin.computeJointJacobiansTimeVariation(self.model, self.data, q, v)
-                        else:
-                            pin.computeJointJacobians(self.model, self.data, q)
-                        status = self._sums_given(q, v, self._ints, self._buf, kind, change, PASSED, out)
-                except Exception:                   # noqa: BLE001 - refused: _given_rest checks why
-                    status = -1
-                if status == 0:
-                    self._held = q
-                    return out
-            self._given_rest(status, lambda q, v, mode: self._sums_given(q, v, self._ints, self._buf, kind, change,
-                                                                         mode, out), q, v)
+        if self._kernels is not None:               # as in inertia
+            out = self.fast.sums(q, v, kind, change)
+            if out is None:
+                out = np.empty(self._square)
+                q, v = _plain(self.space.check_q(q)), _plain(self.space.check_v(v))
+                if self._sums_fk(q, v, self._ints, self._buf, kind, change, out) != 0:
+                    raise AssertionError("a checked state was refused by the link kernel")
             return out
         q, v = self.space.check_q(q), self.space.check_v(v)
         self._pinocchio_pass(q, v)
@@ -313,38 +274,16 @@ class LinkKinematics:
                          ) -> tuple[np.ndarray, np.ndarray]:
         """``(inertia(q, T), sums(q, v, kind, T=T))`` in one compiled call on the compiled and Pinocchio
         routes (one dispatch, one Pinocchio pass); checked as they are."""
-        M, out = np.empty(self._square), np.empty(self._square)
         change = NONE if T is None else self._give(T)
-        if self._fk:
-            try:
-                if self._dynamics_fk(q, v, self._ints, self._buf, kind, change, M, out) == 0:
-                    return M, out
-            except TypeError:
-                pass
-            q, v = _plain(self.space.check_q(q)), _plain(self.space.check_v(v))
-            if self._dynamics_fk(q, v, self._ints, self._buf, kind, change, M, out) != 0:
-                raise AssertionError("a checked state was refused by the link kernel")
-            return M, out
-        if self.route == "pinocchio":
-            status = -1
-            if self._given_fast:                    # as in inertia
-                try:
-                    if q is self._held and not self.dj_from_pinocchio:
-                        status = self._dynamics_given(q, v, self._ints, self._buf, kind, change, HELD, M, out)
-                    else:                           # as _pinocchio_pass, inline
-                        if self.dj_from_pinocchio:
-                            pin.computeJointJacobiansTimeVariation(self.model, self.data, q, v)
-                        else:
-                            pin.computeJointJacobians(self.model, self.data, q)
-                        status = self._dynamics_given(q, v, self._ints, self._buf, kind, change, PASSED, M, out)
-                except Exception:                   # noqa: BLE001 - refused: _given_rest checks why
-                    status = -1
-                if status == 0:
-                    self._held = q
-                    return M, out
-            self._given_rest(status, lambda q, v, mode: self._dynamics_given(q, v, self._ints, self._buf, kind, change,
-                                                                             mode, M, out), q, v)
-            return M, out
+        if self._kernels is not None:               # as in inertia
+            both = self.fast.dynamics(q, v, kind, change)
+            if both is None:
+                M, out = np.empty(self._square), np.empty(self._square)
+                q, v = _plain(self.space.check_q(q)), _plain(self.space.check_v(v))
+                if self._dynamics_fk(q, v, self._ints, self._buf, kind, change, M, out) != 0:
+                    raise AssertionError("a checked state was refused by the link kernel")
+                both = M, out
+            return both
         return self.inertia(q, T), self.sums(q, v, kind, T=T)
 
     def inertia_stack(self, qs, change: int = NONE) -> np.ndarray | None:
@@ -366,35 +305,17 @@ class LinkKinematics:
         """``T^T M T`` for the velocity change ``change`` (``vmpin.kernels.velocity_change.CHANGES``)
         at that formulation's ``q``, in one compiled call; None when the route is not
         ``"compiled"`` or the kernel refuses the state (the formulation's own checks then say why)."""
-        if not self._fk:
-            return None
-        out = np.empty(self._square)
-        try:                                        # inline, as in inertia
-            return out if self._inertia_fk(q, self._ints, self._buf, change, out) == 0 else None
-        except TypeError:
-            return None
+        return self.fast.inertia(q, change) if self._fk else None
 
     def changed_sums(self, q: object, v: object, kind: int, change: int) -> np.ndarray | None:
         """The sums of ``kind`` for the velocity change ``change`` at that formulation's ``(q, v)``,
         in one compiled call; None as in :meth:`changed_inertia`."""
-        if not self._fk:
-            return None
-        out = np.empty(self._square)
-        try:
-            return out if self._sums_fk(q, v, self._ints, self._buf, kind, change, out) == 0 else None
-        except TypeError:
-            return None
+        return self.fast.sums(q, v, kind, change) if self._fk else None
 
     def changed_dynamics(self, q: object, v: object, kind: int, change: int
                          ) -> tuple[np.ndarray, np.ndarray] | None:
         """:meth:`changed_inertia` and :meth:`changed_sums` in one compiled call; None as they are."""
-        if not self._fk:
-            return None
-        M, out = np.empty(self._square), np.empty(self._square)
-        try:
-            return (M, out) if self._dynamics_fk(q, v, self._ints, self._buf, kind, change, M, out) == 0 else None
-        except TypeError:
-            return None
+        return self.fast.dynamics(q, v, kind, change) if self._fk else None
 
     def _pinocchio_world(self, with_dJ: bool) -> tuple[np.ndarray, np.ndarray, np.ndarray | None]:
         """Pinocchio's placements (n, 12), ``J`` and ``dJ`` of the last pass in the origin link's frame,

@@ -36,8 +36,10 @@ class VelocityChange(Formulation):
         self._prepared: tuple[np.ndarray, np.ndarray, np.ndarray] = ()  # type: ignore[assignment]
         #: code of the compiled twin of T_b, d/dt T_b (vmpin.kernels.velocity_change.CHANGES), or None
         self.change_code = CHANGES.get(self.name) if self.body.kinematics.route == "compiled" else None
-        #: the body's own link sums while the robot is dry (the common case: read without a call)
+        #: the body's own link sums while the robot is dry (the common case: read without a call), and
+        #: their shortest paths (``fast_paths.py``: the compiled route's, as ``change_code`` is)
         self._dry_sums = self.body.kinematics if self.change_code is not None else None
+        self._dry_fast = None if self._dry_sums is None else self._dry_sums.fast
 
     # --- what a subclass defines ------------------------------------------------------
     def base_transform(self, q: np.ndarray) -> np.ndarray:
@@ -96,9 +98,14 @@ class VelocityChange(Formulation):
 
     def inertia(self, q: np.ndarray) -> np.ndarray:
         """``T^T M T``, as the body formulation's link sum with ``J' = J T``."""
-        sums = self._dry_sums if getattr(self.robot, "in_fluid", True) is False else self._compiled()
-        if sums is not None:
-            M = sums.changed_inertia(q, self.change_code)
+        if getattr(self.robot, "in_fluid", True) is False:
+            if self._dry_fast is not None:
+                M = self._dry_fast.inertia(q, self.change_code)
+                if M is not None:
+                    return M
+        else:
+            sums = self._compiled()
+            M = None if sums is None else sums.changed_inertia(q, self.change_code)
             if M is not None:
                 return M
         q_pin, _, T = self._velocity_state(q, None)
@@ -119,9 +126,14 @@ class VelocityChange(Formulation):
 
     def coriolis(self, q: np.ndarray, v: np.ndarray) -> np.ndarray:
         """``T^T (C T + M Tdot)``, as the body formulation's link sums with ``J' = J T`` (body.py)."""
-        sums = self._dry_sums if getattr(self.robot, "in_fluid", True) is False else self._compiled()
-        if sums is not None:
-            C = sums.changed_sums(q, v, self.body.link_kind, self.change_code)
+        if getattr(self.robot, "in_fluid", True) is False:      # as in inertia
+            if self._dry_fast is not None:
+                C = self._dry_fast.sums(q, v, self.body.link_kind, self.change_code)
+                if C is not None:
+                    return C
+        else:
+            sums = self._compiled()
+            C = None if sums is None else sums.changed_sums(q, v, self.body.link_kind, self.change_code)
             if C is not None:
                 return C
         return self.body.coriolis_in(*self._velocity_state(q, v))
