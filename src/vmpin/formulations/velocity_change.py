@@ -39,7 +39,11 @@ class VelocityChange(Formulation):
         #: the body's own link sums while the robot is dry (the common case: read without a call), and
         #: their shortest paths (``fast_paths.py``: the compiled route's, as ``change_code`` is)
         self._dry_sums = self.body.kinematics if self.change_code is not None else None
-        self._dry_fast = None if self._dry_sums is None else self._dry_sums.fast
+        #: (``None`` when the kernels have no twin of ``T_b``); the sums' kind read once
+        self._dry_inertia = self._dry_coriolis = None
+        if self._dry_sums is not None:
+            self._dry_inertia, self._dry_coriolis = self._dry_sums.fast.inertia, self._dry_sums.fast.sums
+        self._kind = self.body.link_kind
 
     # --- what a subclass defines ------------------------------------------------------
     def base_transform(self, q: np.ndarray) -> np.ndarray:
@@ -99,8 +103,8 @@ class VelocityChange(Formulation):
     def inertia(self, q: np.ndarray) -> np.ndarray:
         """``T^T M T``, as the body formulation's link sum with ``J' = J T``."""
         if getattr(self.robot, "in_fluid", True) is False:
-            if self._dry_fast is not None:
-                M = self._dry_fast.inertia(q, self.change_code)
+            if self._dry_inertia is not None:
+                M = self._dry_inertia(q, self.change_code)
                 if M is not None:
                     return M
         else:
@@ -127,8 +131,8 @@ class VelocityChange(Formulation):
     def coriolis(self, q: np.ndarray, v: np.ndarray) -> np.ndarray:
         """``T^T (C T + M Tdot)``, as the body formulation's link sums with ``J' = J T`` (body.py)."""
         if getattr(self.robot, "in_fluid", True) is False:      # as in inertia
-            if self._dry_fast is not None:
-                C = self._dry_fast.sums(q, v, self.body.link_kind, self.change_code)
+            if self._dry_coriolis is not None:
+                C = self._dry_coriolis(q, v, self._kind, self.change_code)
                 if C is not None:
                     return C
         else:

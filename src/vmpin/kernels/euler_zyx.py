@@ -18,12 +18,17 @@ from . import ENABLED, njit
 
 if ENABLED:
     @njit(inline="always", cache=True, nogil=True)
-    def euler_zyx_base(roll, pitch, yaw, v, with_dot, Tb, Tb_dot):  # pragma: no cover - compiled
+    def _angles(q):  # pragma: no cover - compiled
+        """``sin, cos`` of roll, pitch, yaw (``q[3:6]``), computed once for the quaternion's sign and
+        ``T_b`` (six of the trigonometric calls; the quaternion's half angles are the other six)."""
+        return np.sin(q[3]), np.cos(q[3]), np.sin(q[4]), np.cos(q[4]), np.sin(q[5]), np.cos(q[5])
+
+    @njit(inline="always", cache=True, nogil=True)
+    def euler_zyx_base(angles, v, with_dot, Tb, Tb_dot):  # pragma: no cover - compiled
         """euler_zyx.py's ``T_b = blockdiag(R^T, T_Theta^-1)`` (R = Rz Ry Rx) and, when
-        ``with_dot``, ``d/dt T_b = blockdiag(-hat(omega_b) R^T, d/dt T_Theta^-1)`` along ``v``."""
-        sf, cf = np.sin(roll), np.cos(roll)
-        st, ct = np.sin(pitch), np.cos(pitch)
-        sy, cy = np.sin(yaw), np.cos(yaw)
+        ``with_dot``, ``d/dt T_b = blockdiag(-hat(omega_b) R^T, d/dt T_Theta^-1)`` along ``v``
+        (``angles``: :func:`_angles`)."""
+        sf, cf, st, ct, sy, cy = angles
         for r in range(6):
             for c in range(6):
                 Tb[r, c] = 0.0
@@ -64,12 +69,9 @@ if ENABLED:
         Tb_dot[5, 5] = -sf * ct * dr - cf * st * dp
 
     @njit(inline="always", cache=True, nogil=True)
-    def euler_zyx_configuration(q, q_pin):  # pragma: no cover - compiled
+    def euler_zyx_configuration(q, angles, q_pin):  # pragma: no cover - compiled
         """euler_zyx.py's Pinocchio q: ``[x y z, quaternion (x y z w) of Rz Ry Rx, joints]``
-        with the sign ``pin.Quaternion(R)`` gives it. False when an entry is not finite."""
-        for i in range(q.shape[0]):
-            if not np.isfinite(q[i]):
-                return False
+        with the sign ``pin.Quaternion(R)`` gives it (``angles``: :func:`_angles`, of a finite ``q``)."""
         hr, hp, hy = 0.5 * q[3], 0.5 * q[4], 0.5 * q[5]
         sr, cr, sp, cp, sy, cy = np.sin(hr), np.cos(hr), np.sin(hp), np.cos(hp), np.sin(hy), np.cos(hy)
         q_pin[0], q_pin[1], q_pin[2] = q[0], q[1], q[2]
@@ -79,9 +81,10 @@ if ENABLED:
         q_pin[6] = cr * cp * cy + sr * sp * sy
         # the sign Eigen's matrix-to-quaternion picks: w > 0 if trace > 0, else the component
         # of the largest diagonal entry of R > 0
-        d0 = np.cos(q[5]) * np.cos(q[4])
-        d1 = np.sin(q[5]) * np.sin(q[4]) * np.sin(q[3]) + np.cos(q[5]) * np.cos(q[3])
-        d2 = np.cos(q[4]) * np.cos(q[3])
+        s_roll, c_roll, s_pitch, c_pitch, s_yaw, c_yaw = angles
+        d0 = c_yaw * c_pitch
+        d1 = s_yaw * s_pitch * s_roll + c_yaw * c_roll
+        d2 = c_pitch * c_roll
         if d0 + d1 + d2 > 0:
             k = 6
         elif d0 >= d1 and d0 >= d2:
@@ -95,7 +98,6 @@ if ENABLED:
                 q_pin[i] = -q_pin[i]
         for i in range(6, q.shape[0]):
             q_pin[i + 1] = q[i]
-        return True
 
     @njit(cache=True, nogil=True)
     def euler_zyx_state(q, v, q_pin, T, v_body, with_rates):  # pragma: no cover - compiled
@@ -104,15 +106,18 @@ if ENABLED:
         (:func:`euler_zyx_base`), in one call (the signature of ``kernels/velocity_change.py``,
         whose ``base_state`` picks it for ``EULER_ZYX``).
         False when an entry of ``q`` or ``v`` is not finite."""
-        if not euler_zyx_configuration(q, q_pin):
-            return False
+        for i in range(q.shape[0]):
+            if not np.isfinite(q[i]):
+                return False
+        angles = _angles(q)
+        euler_zyx_configuration(q, angles, q_pin)
         if not with_rates:
-            euler_zyx_base(q[3], q[4], q[5], q[:6], False, T[0], T[0])
+            euler_zyx_base(angles, q[:6], False, T[0], T[0])
             return True
         for i in range(v.shape[0]):
             if not np.isfinite(v[i]):
                 return False
-        euler_zyx_base(q[3], q[4], q[5], v, True, T[0], T[1])
+        euler_zyx_base(angles, v, True, T[0], T[1])
         for i in range(v.shape[0]):
             v_body[i] = v[i]
         for r in range(6):

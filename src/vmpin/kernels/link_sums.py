@@ -54,12 +54,15 @@ if ENABLED:
         sc[o + 5] += dx * fy - dy * fx
 
     @njit(inline="always", **_OPTIONS)
-    def _changed_columns(cs, T, with_rates, unit_base):  # pragma: no cover - compiled
+    def _changed_columns(cs, T, with_rates, unit_base, blocks):  # pragma: no cover - compiled
         """``J' = J T`` and (``with_rates``) ``dJ' = dJ T + J Tdot`` of the six base columns
         (``T = blockdiag(T[0], I)``: the other columns are unchanged and read in place). With
-        ``unit_base`` (``J`` of the base is the identity there) ``J' = T[0]``, ``dJ' = dJ T + Tdot``."""
+        ``unit_base`` (``J`` of the base is the identity there) ``J' = T[0]``, ``dJ' = dJ T + Tdot``;
+        with ``blocks`` too (``T[0]`` block-diagonal: :func:`_block_diagonal`) the products with its
+        exact zeros are left out (they add nothing)."""
         J, D = L.JAC, L.DJAC
         for c in range(6):
+            k0, k1 = (_rows(c), _rows(c) + 3) if blocks else (0, 6)
             for r in range(6):
                 sj = 0.0
                 sd = 0.0
@@ -67,7 +70,7 @@ if ENABLED:
                     sj = T[0, r, c]
                     if with_rates:
                         sd = T[1, r, c]
-                        for k in range(6):
+                        for k in range(k0, k1):
                             sd += cs[k, D + r] * T[0, k, c]
                 else:
                     for k in range(6):
@@ -111,6 +114,9 @@ if ENABLED:
         if not rates:
             for b in range(6, cc.shape[0]):
                 out[b, b] += cc[b, A]
+        if cc[0, A] == 0.0 and cc[1, A] == 0.0 and cc[2, A] == 0.0 and cc[3, A] == 0.0 and cc[4, A] == 0.0 \
+                and cc[5, A] == 0.0:
+            return                                    # no armature on the base columns (a free-flyer's): + 0
         right = 1 if rates else 0
         for r in range(6):
             for c in range(6):
@@ -156,7 +162,7 @@ if ENABLED:
         unit = unit_base and not changed
         blocks = unit_base and changed and _block_diagonal(T)   # J'_a = T_b[:, a]: three rows of it
         if changed:
-            _changed_columns(cs, T, False, unit_base)
+            _changed_columns(cs, T, False, unit_base, blocks)
         if branched:
             out[:, :] = 0.0                           # entries of two branches stay zero
         for b in range(cs.shape[0]):
@@ -324,7 +330,7 @@ if ENABLED:
         unit = unit_base and not changed
         blocks = unit_base and changed and _block_diagonal(T)   # as in inertia_sum
         if changed:
-            _changed_columns(cs, T, True, unit_base)
+            _changed_columns(cs, T, True, unit_base, blocks)
         _couplings(li, ls, kind, sc)
         F, G = 36, 42                                 # sc[F:F+6] = f, sc[G:G+12] = g: wrenches, carried up the tree
         if branched:
