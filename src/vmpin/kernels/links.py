@@ -188,18 +188,20 @@ if ENABLED:
             for e in range(12):
                 ls[k, L.OM + e] = oM_pin[k + 1, e]
             to_frame(ls, k, sc, F, k == o - 1)
+        unit_base = ints[L.UNIT_BASE] == 1
         for b in range(cs.shape[0]):
             k = owner[b] + 1                          # at its joint (lin -= p x ang, p in the world), then R_F^T
-            for r in range(6):
-                cs[b, L.JAC + r] = J_cols[b, r]
-                if with_dJ:
-                    cs[b, L.DJAC + r] = dJ_cols[b, r]
-            _to_joint(cs, b, L.JAC, oM_pin[k], sc, F)
-            if with_dJ:
-                _to_joint(cs, b, L.DJAC, oM_pin[k], sc, F)
-            if b < 6 and ints[L.UNIT_BASE] == 1:      # the vehicle's columns are e_b exactly (layout.UNIT_BASE)
+            if b < 6 and unit_base:                   # the vehicle's columns are e_b exactly (layout.UNIT_BASE)
                 for r in range(6):
                     cs[b, L.JAC + r] = 1.0 if r == b else 0.0
+            else:
+                for r in range(6):
+                    cs[b, L.JAC + r] = J_cols[b, r]
+                _to_joint(cs, b, L.JAC, oM_pin[k], sc, F)
+            if with_dJ:
+                for r in range(6):
+                    cs[b, L.DJAC + r] = dJ_cols[b, r]
+                _to_joint(cs, b, L.DJAC, oM_pin[k], sc, F)
         world_inertias(li, lc, ls, sc)
         composite_inertias(li, ls, sc)
         buf[ints[L.KEY]] = 1.0
