@@ -167,7 +167,7 @@ class _CountingPasses:
 
     def __init__(self, monkeypatch, data):
         self.count, self.data = 0, data
-        for name in ("computeJointJacobians", "computeJointJacobiansTimeVariation"):
+        for name in ("forwardKinematics", "computeJointJacobians", "computeJointJacobiansTimeVariation"):
             original = getattr(pin, name)
 
             def counted(model, d, *args, _original=original):
@@ -194,6 +194,8 @@ def test_the_pinocchio_route_runs_a_pass_only_when_its_tables_cannot_hold_q(name
     f = type(ref)(r, route="pinocchio")
     k = f.kinematics
     assert k.route == "pinocchio" and k.pinocchio.bulk and not k.dj_from_pinocchio and k.data is r.data
+    assert k.j_from_subspaces                         # every joint's S is constant: forwardKinematics passes
+    passes.count = 0                                  # (building it ran three, reading joint axes and the layout)
     rng = np.random.default_rng(11)
     states = [f.random_state(rng) for _ in range(3)]
 
@@ -230,6 +232,59 @@ def test_the_pinocchio_route_runs_a_pass_only_when_its_tables_cannot_hold_q(name
     k.set_inertias(k.inertias * 2.0)                  # the tables' world inertias are stale now
     ref.kinematics.set_inertias(ref.kinematics.inertias * 2.0)
     same(off, v, f.inertia(off), f.coriolis(off, v))
+
+
+def _helical_chain() -> pin.Model:
+    """A vehicle with helical joints (unknown to the compiled kinematics, constant motion subspace
+    ``[pitch * axis; axis]``), a revolute and a prismatic one, off-axis links."""
+    model = pin.Model()
+    parent = model.addJoint(0, pin.JointModelFreeFlyer(), pin.SE3.Identity(), "vehicle")
+    model.appendBodyToJoint(parent, pin.Inertia.Random(), pin.SE3.Identity())
+    joints = [pin.JointModelHX(0.05), pin.JointModelHelicalUnaligned(np.array([0.0, 0.6, 0.8]), -0.1),
+              pin.JointModelRZ(), pin.JointModelPY()]
+    for k, joint in enumerate(joints):
+        placement = pin.SE3(pin.rpy.rpyToMatrix(0.3 * k, -0.2, 0.1), np.array([0.2, 0.05 * k, 0.1]))
+        parent = model.addJoint(parent, joint, placement, f"j{k}")
+        model.appendBodyToJoint(parent, pin.Inertia.Random(), pin.SE3(np.eye(3), np.array([0.0, 0.1, 0.0])))
+    return model
+
+
+@pytest.mark.skipif(not kernels.ENABLED, reason="the Pinocchio-kinematics route is compiled")
+def test_helical_joints_take_placements_only_and_their_own_motion_subspaces(monkeypatch):
+    """Joints whose motion subspace is constant but unknown to the compiled kinematics (helical) take
+    the Pinocchio route with ``forwardKinematics`` as its pass: the kernel forms J from Pinocchio's
+    placements and each joint's ``data.joints[i].S``, and dJ = nu x J. References independent of both:
+    Pinocchio's CRBA for M, ``rnea(q, v, 0) - g(q)`` for C v, and central differences of M along v
+    (on the manifold) for Mdot = A + A^T (MDOT_HALF), which tests dJ. Tolerances: 1e-12 of |M| (a few
+    roundings of the same sums in other frames), 1e-6 relative for the differences (h = 1e-5:
+    truncation h^2 |d3M| and round-off eps |M| / h, both below it here)."""
+    from vmpin.formulations.links import LinkKinematics
+    from vmpin.kernels import layout as L
+
+    model = _helical_chain()
+    data = model.createData()
+    passes = _CountingPasses(monkeypatch, data)
+    k = LinkKinematics(model, armature=np.array(model.armature), data=data)
+    assert k.route == "pinocchio" and k.j_from_subspaces and not k.dj_from_pinocchio
+    passes.count = 0
+    ref = model.createData()
+    rng = np.random.default_rng(21)
+    for _ in range(4):
+        q = pin.randomConfiguration(model, -np.ones(model.nq), np.ones(model.nq))
+        v = rng.normal(size=model.nv)
+        before = passes.count
+        M, C = k.inertia(q), k.sums(q, v, L.BODY)
+        assert passes.count == before + 1               # one forwardKinematics for M then C at one q
+        M_ref = pin.crba(model, ref, q)
+        M_ref = np.triu(M_ref) + np.triu(M_ref, 1).T
+        scale = np.abs(M_ref).max()
+        assert np.abs(M - M_ref).max() <= 1e-12 * scale
+        Cv_ref = pin.rnea(model, ref, q, v, np.zeros(model.nv)) - pin.computeGeneralizedGravity(model, ref, q)
+        assert np.abs(C @ v - Cv_ref).max() <= 1e-12 * scale * (1 + np.abs(v).max()) ** 2
+        h = 1e-5
+        dM = (k.inertia(pin.integrate(model, q, h * v)) - k.inertia(pin.integrate(model, q, -h * v))) / (2 * h)
+        A = k.sums(q, v, L.MDOT_HALF)
+        assert np.abs(A + A.T - dM).max() <= 1e-6 * scale * (1 + np.abs(v).max())
 
 
 def test_a_pinocchio_dj_is_never_held_across_velocities():

@@ -15,6 +15,10 @@ from ..kernels.kinematics import joint_code, motion_subspace, origin_link
 from ..state import ROUND_OFF, UNIT_TOLERANCE, StateSpace
 
 ROUTES = ("auto", "compiled", "pinocchio", "numpy")
+#: Joints the compiled kinematics do not know whose motion subspace is constant in their own frame
+#: (``S = [pitch * axis; axis]``): ``J = Ad(oM) S`` and ``dJ = nu x J`` hold as for the known ones.
+#: Universal, spherical ZYX, composite and mimic joints are not (their ``S`` varies with q).
+CONSTANT_SUBSPACE_JOINTS = ("JointModelHX", "JointModelHY", "JointModelHZ", "JointModelHelicalUnaligned")
 
 
 @dataclass
@@ -22,6 +26,7 @@ class LinkModel:
     route: str                  #: "compiled", "pinocchio" or "numpy"
     origin: int                 #: the link whose position is the origin of the sums' world frame
     dj_from_pinocchio: bool     #: a joint's motion subspace is not constant: Pinocchio's dJ, not nu x J
+    j_from_subspaces: bool      #: the Pinocchio route's pass is forwardKinematics (layout.J_FROM_SUBSPACES)
     owner: np.ndarray           #: (nv,) link (0-based) whose joint has velocity column b
     support_t: np.ndarray       #: (nv, n) 1 when column b moves link k
     armature: np.ndarray        #: (nv,)
@@ -46,17 +51,22 @@ def build(model: pin.Model, data: pin.Data, space: StateSpace, armature: np.ndar
     route = _route(route, known, {model.joints[i].shortname() for i, (c, _) in zip(links, codes) if c < 0})
     origin = origin_link([model.parents[i] - 1 for i in links], [c for c, _ in codes])
     owner, support_t = _tree(model, links)
+    constant = all(c >= 0 or model.joints[i].shortname() in CONSTANT_SUBSPACE_JOINTS for i, (c, _) in zip(links, codes))
+    j_from_subspaces = route == "pinocchio" and constant
     subspaces = np.zeros((nv, 6))
     for k, (code, axis) in enumerate(codes):
-        if code >= 0:
-            joint = model.joints[links[k]]
+        joint = model.joints[links[k]]
+        if j_from_subspaces:                    # Pinocchio's own S of every joint (constant: read once)
+            S = np.asarray(data.joints[links[k]].S, dtype=float).reshape(6, joint.nv)
+            subspaces[joint.idx_v:joint.idx_v + joint.nv] = S.T
+        elif code >= 0:
             subspaces[joint.idx_v:joint.idx_v + joint.nv] = motion_subspace(code, axis).T
     armature = np.zeros(nv) if armature is None else np.array(armature, dtype=float).reshape(nv)
     groups = [list(range(s[0], s[0] + len(s))) for s in (*space._quat_slices, *space._circle_slices)]
     ints, buf = layout.pack(model, rigid_inertias(model), armature, np.array([c for c, _ in codes]),
                             np.array([a for _, a in codes]).reshape(n, 3), subspaces, groups, UNIT_TOLERANCE, ROUND_OFF,
-                            not known, rigid=True, origin=origin)
-    return LinkModel(route, origin, not known, owner, support_t, armature, ints, buf)
+                            not constant, rigid=True, origin=origin, j_from_subspaces=j_from_subspaces)
+    return LinkModel(route, origin, not constant, j_from_subspaces, owner, support_t, armature, ints, buf)
 
 
 def _route(route: str, known: bool, unknown: set[str]) -> str:

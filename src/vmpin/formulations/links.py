@@ -78,6 +78,9 @@ class LinkKinematics:
         self.n, self.nv = n, nv
         built = link_model.build(model, self.data, self.space, armature, route)
         self.route, self.origin, self.dj_from_pinocchio = built.route, built.origin, built.dj_from_pinocchio
+        #: the Pinocchio route's pass is ``pin.forwardKinematics``: every joint's S is constant, and the
+        #: kernel forms J from the placements (``layout.J_FROM_SUBSPACES``); else ``computeJointJacobians``
+        self.j_from_subspaces = built.j_from_subspaces
         self.pinocchio = PinocchioKinematics(model, self.data)
         if built.route == "pinocchio":              # its kernels read Pinocchio's buffers at their addresses
             layout.bind_pinocchio(built.ints, self.pinocchio.rows, self.pinocchio.J, self.pinocchio.dJ)
@@ -110,7 +113,8 @@ class LinkKinematics:
                 self.fast = fast_paths.pinocchio(compiled.given_entry_points(), model, self.data, self._ints,
                                                  self._buf, self._square, self._last_q, self._given_rest,
                                                  in_place=self.pinocchio.bulk,
-                                                 dj_from_pinocchio=self.dj_from_pinocchio)
+                                                 dj_from_pinocchio=self.dj_from_pinocchio,
+                                                 placements_only=self.j_from_subspaces)
         self._fk = self.route == "compiled"         # the compiled forward kinematics checks q itself
         #: the numpy route's M is Pinocchio's CRBA while the link inertias are the model's rigid bodies
         self._crba_exact = np.array_equal(self._armature, np.asarray(model.armature, dtype=float))

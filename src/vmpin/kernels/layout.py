@@ -39,7 +39,12 @@ UNIT_BASE = 21
 #: ``data.J`` and ``data.dJ`` (6 x nv, column-major: (nv, 6) rows). 0 on the compiled route.
 #: ``vmpin.formulations.links.LinkKinematics`` writes them (:func:`bind_pinocchio`).
 OMI_ADDRESS, J_ADDRESS, DJ_ADDRESS = 22, 23, 24
-HEADER = 25
+#: 1 on the Pinocchio-kinematics route when every joint's motion subspace is constant in its own
+#: frame (``link_model.py``): its pass is ``pin.forwardKinematics`` (placements only) and the kernel
+#: forms each Jacobian column from the placement and the joint's ``S`` (Pinocchio's ``data.joints[i].S``,
+#: in ``S_LOCAL``), as ``computeJointJacobians`` does; 0 otherwise (``data.J`` is read)
+J_FROM_SUBSPACES = 25
+HEADER = 26
 
 #: ``mode`` of the ``*_given`` kernels (``links.py`` ``_given_state``): whether Pinocchio's pass was
 #: run just before the call (``PASSED``: on ``q`` as given; ``PASSED_NORMALIZED``: on ``buf[QN]``,
@@ -84,7 +89,8 @@ F_KEY_SIZE = 37
 
 def pack(model, inertias: np.ndarray, armature: np.ndarray, joint_types: np.ndarray, axes: np.ndarray,
          motion_subspaces: np.ndarray, unit_groups: list[list[int]], tolerance: float, round_off: float,
-         dj_given: bool, rigid: bool, origin: int = 0) -> tuple[np.ndarray, np.ndarray]:
+         dj_given: bool, rigid: bool, origin: int = 0, j_from_subspaces: bool = False
+         ) -> tuple[np.ndarray, np.ndarray]:
     """``(ints, buf)`` for ``model`` (a ``pin.Model``).
 
     ``inertias`` (n, 6, 6) link inertias in the joint frames; ``armature`` (nv,);
@@ -96,7 +102,8 @@ def pack(model, inertias: np.ndarray, armature: np.ndarray, joint_types: np.ndar
     (joints whose motion subspace is not constant) instead of ``nu x J``; ``rigid``: the
     inertias are the model's rigid bodies (``model.inertias``), so their mass, centre of mass
     and rotational inertia are stored too; ``origin``: the link whose position is the origin
-    of the kernels' world frame (``kinematics.origin_link``).
+    of the kernels' world frame (``kinematics.origin_link``); ``j_from_subspaces``: see
+    :data:`J_FROM_SUBSPACES`.
     """
     n, nv, nq = model.njoints - 1, model.nv, model.nq
     links = range(1, model.njoints)
@@ -140,6 +147,7 @@ def pack(model, inertias: np.ndarray, armature: np.ndarray, joint_types: np.ndar
     ints[N], ints[NV], ints[NQ], ints[NGROUPS], ints[DJ_GIVEN] = n, nv, nq, len(unit_groups), int(dj_given)
     ints[BRANCHED] = int(any(link_ints[k, PARENT] != k - 1 for k in range(n)))
     ints[ORIGIN] = origin
+    ints[J_FROM_SUBSPACES] = int(j_from_subspaces)
     ints[UNIT_BASE] = int(origin == 0 and n > 0 and model.joints[1].shortname() == "JointModelFreeFlyer"
                           and model.joints[1].idx_v == 0)
     offset = HEADER

@@ -1,7 +1,8 @@
 """Compiled entry points of the link sums (numba); twin of ``vmpin/formulations/links.py``
 (``LinkKinematics.inertia``, ``sums``, ``compute``), which calls them when its route is
 ``"compiled"`` (``*_fk``: the forward kinematics of ``kinematics.py`` first) or ``"pinocchio"``
-(``*_given``: Pinocchio's placements and Jacobians, every joint type). Each makes the tables
+(``*_given``: Pinocchio's placements, and its Jacobians or, when every joint's motion
+subspace is constant, columns formed here from each joint's ``S``; every joint type). Each makes the tables
 of ``layout.py`` once and runs the inlined sums of ``link_sums.py``.
 
 ``change`` (``velocity_change.CHANGES``): ``NONE``; ``GIVEN`` (``T`` already in
@@ -169,9 +170,22 @@ if ENABLED:
             cs[b, o + 3 + r] = sc[F + 3 * r] * wx + sc[F + 3 * r + 1] * wy + sc[F + 3 * r + 2] * wz
 
     @njit(inline="always", **_OPTIONS)
-    def _load_given(ints, buf, with_dJ, li, owner, lc, ls, cs, sc):  # pragma: no cover - compiled
-        """Pinocchio's ``oM`` (``data.oMi`` as (njoints, 12) rows: link k is row k + 1), ``data.J`` and
-        (``with_dJ``) ``data.dJ``, read at their addresses (``layout.OMI_ADDRESS``), into the state
+    def _subspace_column(cs, b, ls, k, cc):  # pragma: no cover - compiled
+        """Jacobian column ``b`` (about its joint's origin, in the origin link's axes) from the joint's
+        constant motion subspace column ``S_b`` (``cc[b, S_LOCAL:]``, in the joint frame) and link k's
+        rotation ``ls[k, OM:OM+9]`` (column-major, already in the origin link's frame): ``[R s_lin; R s_ang]``."""
+        M, S = L.OM, L.S_LOCAL
+        for h in range(0, 6, 3):
+            x, y, z = cc[b, S + h], cc[b, S + h + 1], cc[b, S + h + 2]
+            for r in range(3):
+                cs[b, L.JAC + h + r] = ls[k, M + r] * x + ls[k, M + 3 + r] * y + ls[k, M + 6 + r] * z
+
+    @njit(inline="always", **_OPTIONS)
+    def _load_given(ints, buf, with_dJ, li, owner, lc, cc, ls, cs, sc):  # pragma: no cover - compiled
+        """Pinocchio's ``oM`` (``data.oMi`` as (njoints, 12) rows: link k is row k + 1), ``data.J`` (or, with
+        ``layout.J_FROM_SUBSPACES``, the columns formed from the placements and each joint's constant
+        ``S``: :func:`_subspace_column`) and (``with_dJ``) ``data.dJ``, read at their addresses
+        (``layout.OMI_ADDRESS``), into the state
         tables as the compiled kinematics leave them (in the origin link's frame, each column at its
         own joint's origin), then the world and composite inertias. The key (``buf[KEY]``) then says
         which q the state holds: the one :func:`_given_state` wrote there (this route never runs the
@@ -188,12 +202,14 @@ if ENABLED:
             for e in range(12):
                 ls[k, L.OM + e] = oM_pin[k + 1, e]
             to_frame(ls, k, sc, F, k == o - 1)
-        unit_base = ints[L.UNIT_BASE] == 1
+        unit_base, from_subspaces = ints[L.UNIT_BASE] == 1, ints[L.J_FROM_SUBSPACES] == 1
         for b in range(cs.shape[0]):
             k = owner[b] + 1                          # at its joint (lin -= p x ang, p in the world), then R_F^T
             if b < 6 and unit_base:                   # the vehicle's columns are e_b exactly (layout.UNIT_BASE)
                 for r in range(6):
                     cs[b, L.JAC + r] = 1.0 if r == b else 0.0
+            elif from_subspaces:                      # J_b = R S_b at the joint, R = R_F^T R_k (ls, just made)
+                _subspace_column(cs, b, ls, k - 1, cc)
             else:
                 for r in range(6):
                     cs[b, L.JAC + r] = J_cols[b, r]
@@ -207,7 +223,7 @@ if ENABLED:
         buf[ints[L.KEY]] = 1.0
 
     @njit(inline="always", **_OPTIONS)
-    def _given_state(q, ints, buf, mode, with_dJ, li, owner, lc, ls, cs, sc):  # pragma: no cover - compiled
+    def _given_state(q, ints, buf, mode, with_dJ, li, owner, lc, cc, ls, cs, sc):  # pragma: no cover - compiled
         """The state check of the Pinocchio-kinematics route and its tables at ``q``: 0 when they hold
         ``q``'s kinematics (loaded from Pinocchio's pass here when ``mode`` says one was run on it),
         else a status. ``q`` is checked as the compiled kinematics check it (``normalized_q``: 1, 2);
@@ -229,7 +245,7 @@ if ENABLED:
                     return RENORMALIZE
         for i in range(nq):
             key[1 + i] = q[i]
-        _load_given(ints, buf, with_dJ, li, owner, lc, ls, cs, sc)
+        _load_given(ints, buf, with_dJ, li, owner, lc, cc, ls, cs, sc)
         return 0
 
     #: the ``*_given`` kernels take the ``*_fk`` kernels' arguments and ``mode`` before the outputs;
@@ -247,7 +263,7 @@ if ENABLED:
         """``M'`` at ``q`` from Pinocchio's kinematics (``change`` ``NONE`` or ``GIVEN``; ``mode`` and the
         status as in :func:`_given_state`)."""
         li, owner, sup, lc, cc, ls, cs, sc = L.tables(ints, buf)
-        status = _given_state(q, ints, buf, mode, False, li, owner, lc, ls, cs, sc)
+        status = _given_state(q, ints, buf, mode, False, li, owner, lc, cc, ls, cs, sc)
         if status != 0:
             return status
         inertia_sum(li, owner, sup, cc, ls, cs, sc, _fkey(ints, buf), ints[L.BRANCHED] == 1, ints[L.UNIT_BASE] == 1,
@@ -259,7 +275,7 @@ if ENABLED:
         """:func:`inertia_given` into ``M`` and :func:`sums_given` into ``out`` (one check, one load, one
         call); 3 when ``v`` is refused."""
         li, owner, sup, lc, cc, ls, cs, sc = L.tables(ints, buf)
-        status = _given_state(q, ints, buf, mode, ints[L.DJ_GIVEN] == 1, li, owner, lc, ls, cs, sc)
+        status = _given_state(q, ints, buf, mode, ints[L.DJ_GIVEN] == 1, li, owner, lc, cc, ls, cs, sc)
         if status != 0:
             return status
         T = _given_change(change, ints, buf)
@@ -274,7 +290,7 @@ if ENABLED:
         """The sums of ``kind`` at ``(q, v)`` from Pinocchio's kinematics (``change``, ``mode`` and the
         status as in :func:`inertia_given`); 3 when ``v`` is refused."""
         li, owner, sup, lc, cc, ls, cs, sc = L.tables(ints, buf)
-        status = _given_state(q, ints, buf, mode, ints[L.DJ_GIVEN] == 1, li, owner, lc, ls, cs, sc)
+        status = _given_state(q, ints, buf, mode, ints[L.DJ_GIVEN] == 1, li, owner, lc, cc, ls, cs, sc)
         if status != 0:
             return status
         ok = velocity_sum(v, li, owner, sup, cc, ls, cs, sc, _fkey(ints, buf), ints[L.DJ_GIVEN] == 1,
