@@ -15,9 +15,11 @@ Three routes compute the same numbers (``docs/performance.md``):
 - ``"compiled"``: forward kinematics and the sums in compiled code (``kernels/kinematics.py``,
   ``kernels/link_sums.py``), for models whose joints the kernel knows (free-flyer, revolute,
   continuous, prismatic, spherical, planar, translation);
-- ``"pinocchio"``: Pinocchio's kinematics (one ``computeJointJacobians`` pass on the robot's
-  own ``pin.Data``, placements read in bulk: ``pinocchio_kinematics.py``), then the compiled
-  sums: every joint type;
+- ``"pinocchio"``: Pinocchio's kinematics (one pass on the robot's own ``pin.Data``, placements
+  read in bulk: ``pinocchio_kinematics.py``; ``forwardKinematics`` when every joint's motion
+  subspace is constant, the kernel then forming J from each joint's ``S``, else
+  ``computeJointJacobians``, ``...TimeVariation`` for the sums), then the compiled sums
+  (``fast_paths.py``): every joint type;
 - ``"numpy"``: Pinocchio's kinematics, then the sums in numpy (``link_sums.py``): the readable
   twin, and what runs without numba.
 
