@@ -41,6 +41,15 @@ def _run(model: str, env: dict[str, str]) -> float:
     return elapsed
 
 
+def _default_samples(env: dict[str, str]) -> int | None:
+    """The default sample count of the tree on ``env``'s ``PYTHONPATH`` (None where it has none)."""
+    probe = ("try:\n from vmpin.checks import DEFAULT_SAMPLES\nexcept ImportError:\n"
+             " from vmpin.check import DEFAULT_SAMPLES\nprint(DEFAULT_SAMPLES)")    # vmpin.check, before the checks package
+    out = subprocess.run([sys.executable, "-c", probe],
+                         capture_output=True, text=True, env={**os.environ, **env})
+    return int(out.stdout) if out.returncode == 0 and out.stdout.strip().isdigit() else None
+
+
 def _summary(times: list[float]) -> dict[str, float]:
     return {"median_s": round(statistics.median(times), 3), "min_s": round(min(times), 3),
             "max_s": round(max(times), 3)}
@@ -52,6 +61,7 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--models", nargs="*", default=list(MODELS))
     parser.add_argument("--out", type=Path, default=RESULTS)
     parser.add_argument("--before", type=Path, default=None, help="an older source tree, timed interleaved")
+    parser.add_argument("--before-label", default=None, help="what --before is (a commit), for the README line")
     args = parser.parse_args(argv)
     from vmpin.checks import DEFAULT_SAMPLES
 
@@ -83,7 +93,8 @@ def main(argv: list[str] | None = None) -> int:
                        "load_average_end": [round(x, 2) for x in os.getloadavg()]},
            "models": runs}
     if old is not None:
-        doc["before"] = {"src": str(args.before), "models": before}
+        doc["before"] = {"src": str(args.before), "label": args.before_label or args.before.name,
+                         "default_samples": _default_samples(old), "models": before}
     args.out.parent.mkdir(parents=True, exist_ok=True)
     args.out.write_text(json.dumps(doc, indent=1) + "\n")
     print(json.dumps(doc, indent=1))

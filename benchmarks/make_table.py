@@ -140,8 +140,15 @@ def check_time_line(doc: dict) -> str:
     """One sentence on ``check_time.json``: the default ``vmpin check`` wall time."""
     cells = [f"{model} {routes['numba']['median_s']:.2f} s ({routes['numpy']['median_s']:.2f} s numpy route)"
              for model, routes in doc["models"].items()]
-    return (f"`vmpin check MODEL` ({doc['default_samples']} samples, a fresh process, `benchmarks/check_time.py`): "
-            + ", ".join(cells) + ".")
+    line = (f"`vmpin check MODEL` ({doc['default_samples']} samples, a fresh process, `benchmarks/check_time.py`): "
+            + ", ".join(cells))
+    before = doc.get("before")
+    if before and before.get("label"):
+        samples = before.get("default_samples")
+        old = [f"{model} {routes['numba']['median_s']:.2f} s" for model, routes in before["models"].items()]
+        line += (f"; interleaved in the same run, vmpin at {before['label']}"
+                 + (f" ({samples} samples)" if samples else " (its own default sample count)") + ": " + ", ".join(old))
+    return line + "."
 
 
 def fallback_line(doc: dict) -> str:
