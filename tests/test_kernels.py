@@ -249,11 +249,12 @@ def _helical_chain() -> pin.Model:
     return model
 
 
-@pytest.mark.skipif(not kernels.ENABLED, reason="the Pinocchio-kinematics route is compiled")
-def test_helical_joints_take_placements_only_and_their_own_motion_subspaces(monkeypatch):
+@pytest.mark.parametrize("route", ["pinocchio", "numpy"])
+def test_helical_joints_take_placements_only_and_their_own_motion_subspaces(route, monkeypatch):
     """Joints whose motion subspace is constant but unknown to the compiled kinematics (helical) take
     the Pinocchio route with ``forwardKinematics`` as its pass: the kernel forms J from Pinocchio's
-    placements and each joint's ``data.joints[i].S``, and dJ = nu x J. References independent of both:
+    placements and each joint's ``data.joints[i].S``, and dJ = nu x J (on the numpy route too, from
+    Pinocchio's J). References independent of both:
     Pinocchio's CRBA for M, ``rnea(q, v, 0) - g(q)`` for C v, and central differences of M along v
     (on the manifold) for Mdot = A + A^T (MDOT_HALF), which tests dJ. Tolerances: 1e-12 of |M| (a few
     roundings of the same sums in other frames), 1e-6 relative for the differences (h = 1e-5:
@@ -261,11 +262,13 @@ def test_helical_joints_take_placements_only_and_their_own_motion_subspaces(monk
     from vmpin.formulations.links import LinkKinematics
     from vmpin.kernels import layout as L
 
+    if route == "pinocchio" and not kernels.ENABLED:
+        pytest.skip("the Pinocchio-kinematics route is compiled")
     model = _helical_chain()
     data = model.createData()
     passes = _CountingPasses(monkeypatch, data)
-    k = LinkKinematics(model, armature=np.array(model.armature), data=data)
-    assert k.route == "pinocchio" and k.j_from_subspaces and not k.dj_from_pinocchio
+    k = LinkKinematics(model, armature=np.array(model.armature), data=data, route=route)
+    assert k.route == route and k.j_from_subspaces == (route == "pinocchio") and not k.dj_from_pinocchio
     passes.count = 0
     ref = model.createData()
     rng = np.random.default_rng(21)
@@ -274,7 +277,8 @@ def test_helical_joints_take_placements_only_and_their_own_motion_subspaces(monk
         v = rng.normal(size=model.nv)
         before = passes.count
         M, C = k.inertia(q), k.sums(q, v, L.BODY)
-        assert passes.count == before + 1               # one forwardKinematics for M then C at one q
+        if route == "pinocchio":
+            assert passes.count == before + 1           # one forwardKinematics for M then C at one q
         M_ref = pin.crba(model, ref, q)
         M_ref = np.triu(M_ref) + np.triu(M_ref, 1).T
         scale = np.abs(M_ref).max()

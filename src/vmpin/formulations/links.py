@@ -36,7 +36,7 @@ import pinocchio as pin
 
 from .. import kernels
 from ..kernels import layout
-from ..kernels.layout import HELD, PASS_NEEDED, PASSED, PASSED_NORMALIZED, RENORMALIZE
+from ..kernels.layout import PASS_NEEDED, PASSED, PASSED_NORMALIZED, RENORMALIZE
 from ..kernels.velocity_change import GIVEN, NONE
 from ..spatial import motion_cross
 from ..state import StateSpace
