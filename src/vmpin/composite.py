@@ -28,6 +28,8 @@ from dataclasses import dataclass
 import numpy as np
 import pinocchio as pin
 
+from .joints import is_composite
+
 #: Largest placement or relative M difference between a split model and its original.
 SPLIT_TOLERANCE = 1e-10
 
@@ -52,7 +54,7 @@ def split_note(splits: list[Split]) -> str:
 
 def composite_joints(model: pin.Model) -> list[int]:
     """Ids of the composite joints of ``model``."""
-    return [j for j in range(1, model.njoints) if model.joints[j].shortname() == "JointModelComposite"]
+    return [j for j in range(1, model.njoints) if is_composite(model, j)]
 
 
 def carried_body(model: pin.Model, joint: int) -> str:
@@ -80,7 +82,7 @@ def split_composite_joints(model: pin.Model,
     splits: list[Split] = []
     for j in range(1, model.njoints):
         joint, parent = model.joints[j], chain[model.parents[j]][-1]
-        if joint.shortname() != "JointModelComposite":
+        if not is_composite(model, j):
             chain[j] = [_add_joint(out, model, parent, joint, model.jointPlacements[j], model.names[j],
                                    joint.idx_q, joint.idx_v)]
         else:

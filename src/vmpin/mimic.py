@@ -36,10 +36,10 @@ import numpy as np
 import pinocchio as pin
 
 from .errors import InvalidModel, InvalidState
+from .joints import kind_of
 
 #: Largest constraint violation |q_m - (k q_a + c)| accepted in a Pinocchio state (round-off).
 MIMIC_TOLERANCE = 1e-9
-_LINEAR_JOINTS = ("JointModelR", "JointModelP")   # revolute and prismatic, aligned or not
 
 
 @dataclass(frozen=True)
@@ -146,7 +146,7 @@ class MimicMap:
             if not model.existJointName(name):
                 raise InvalidModel(f"mimic joint '{m.joint}': joint '{name}' is not in the model", file=source)
             joint = model.joints[model.getJointId(name)]
-            if not (joint.nq == 1 and joint.nv == 1 and joint.shortname().startswith(_LINEAR_JOINTS)):
+            if not (joint.nq == 1 and joint.nv == 1 and kind_of(joint).mimicable):
                 raise InvalidModel(f"mimic joint '{m.joint}': joint '{name}' is a {joint.shortname()}; only "
                                    "revolute and prismatic joints (one coordinate) can mimic or be mimicked",
                                    file=source)

@@ -23,23 +23,15 @@ import numpy as np
 import pinocchio as pin
 
 from .errors import InvalidState
+from .joints import is_free_flyer, kind_of
 
 #: Largest | |quaternion| - 1 | that is silently renormalized.
 UNIT_TOLERANCE = 1e-6
 #: Norms within this of 1 are left as they are (renormalizing changes them by round-off only).
 ROUND_OFF = 4.0 * np.finfo(float).eps
 
-_QUATERNION_JOINTS = {"JointModelFreeFlyer": 3, "JointModelSpherical": 0}  # offset in idx_q
-_CIRCLE_JOINTS = {"JointModelRUBX": 0, "JointModelRUBY": 0, "JointModelRUBZ": 0,
-                  "JointModelRevoluteUnboundedUnaligned": 0, "JointModelPlanar": 2}
-
 
 # --- model facts and the vehicle's pose ----------------------------------------------------
-def is_free_flyer(model: pin.Model, joint: int) -> bool:
-    """Whether joint ``joint`` of ``model`` is a ``JointModelFreeFlyer``."""
-    return model.joints[joint].shortname() == "JointModelFreeFlyer"
-
-
 def has_free_flyer_root(model: pin.Model) -> bool:
     """Whether joint 1 is a free-flyer: the vehicle (the paper's ``i = b``)."""
     return model.njoints > 1 and is_free_flyer(model, 1)
@@ -122,11 +114,11 @@ class StateSpace:
         lo, hi = model.lowerPositionLimit, model.upperPositionLimit
         for jid in range(1, model.njoints):
             joint = model.joints[jid]
-            kind, iq, nv = joint.shortname(), joint.idx_q, joint.nv
-            if kind in _QUATERNION_JOINTS:
-                quats.append((model.names[jid], iq + _QUATERNION_JOINTS[kind]))
-            if kind in _CIRCLE_JOINTS:
-                circles.append((model.names[jid], iq + _CIRCLE_JOINTS[kind]))
+            kind, iq, nv = kind_of(joint), joint.idx_q, joint.nv
+            if kind.quaternion is not None:
+                quats.append((model.names[jid], iq + kind.quaternion))
+            if kind.circle is not None:
+                circles.append((model.names[jid], iq + kind.circle))
             # Tangent-space sampling ranges: finite 1-DoF limits where Pinocchio has them.
             for k in range(nv):
                 if nv == 1 and joint.nq == 1 and np.isfinite(lo[iq]) and np.isfinite(hi[iq]) \
@@ -142,8 +134,8 @@ class StateSpace:
         self._neutral = pin.neutral(model)
         self._free_flyers = [(model.joints[j].idx_q, model.joints[j].idx_v) for j in range(1, model.njoints)
                              if is_free_flyer(model, j)]
-        self._spherical = [model.joints[j].idx_q for j in range(1, model.njoints)
-                           if model.joints[j].shortname() == "JointModelSpherical"]
+        self._spherical = [model.joints[j].idx_q + kind_of(model.joints[j]).quaternion for j in range(1, model.njoints)
+                           if kind_of(model.joints[j]).quaternion is not None and not is_free_flyer(model, j)]
         # Fast check: every unit group's squared norm is one product with a 0/1 matrix.
         groups = [row for slices in (self._quat_slices, self._circle_slices) for row in slices]
         self._unit_groups = np.zeros((len(groups) + 1, model.nq))

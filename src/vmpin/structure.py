@@ -38,6 +38,8 @@ from dataclasses import dataclass
 import numpy as np
 import pinocchio as pin
 
+from .joints import kind_of
+
 #: A Jacobi-scaled matrix whose smallest eigenvalue is at most this is singular (the
 #: scaled matrix has unit diagonal, so this is 1/cond up to a factor nv); a link whose
 #: rotational inertia has an eigenvalue at most this times ``m L^2`` is a point or a line.
@@ -49,13 +51,6 @@ SINGULAR_TOL = 1e-10
 #: A prismatic range beyond this many robot lengths is a placeholder for "no limits"
 #: (``formulations.base.limitless``): M is then judged unbounded along it.
 LIMITLESS_RANGE = 1e6
-
-#: Joints whose own angle leaves the span of their motion subspace unchanged (see the
-#: module docstring); any other joint type inside a group is searched over as well.
-_SPAN_INVARIANT = {"JointModelRX", "JointModelRY", "JointModelRZ", "JointModelRevoluteUnaligned",
-                   "JointModelRUBX", "JointModelRUBY", "JointModelRUBZ", "JointModelRevoluteUnboundedUnaligned",
-                   "JointModelPX", "JointModelPY", "JointModelPZ", "JointModelPrismaticUnaligned",
-                   "JointModelSpherical", "JointModelFreeFlyer", "JointModelTranslation", "JointModelPlanar"}
 
 
 def neutral_placements(model: pin.Model) -> list[pin.SE3]:
@@ -165,7 +160,8 @@ def joint_groups(model: pin.Model, deficient: list[DeficientLink]) -> list[Joint
         members = set(links)
         terminals = [k for k in range(1, model.njoints) if k not in bad and model.parents[k] in members]
         internal = [j for j in links if model.parents[j] in members]
-        internal += [k for k in terminals if model.joints[k].shortname() not in _SPAN_INVARIANT]
+        # a joint whose own angle may change the span of its motion subspace is searched over too
+        internal += [k for k in terminals if not kind_of(model.joints[k]).span_invariant]
         dofs = [iv for j in links + terminals
                 for iv in range(model.joints[j].idx_v, model.joints[j].idx_v + model.joints[j].nv)
                 if armature[iv] <= 0]
@@ -198,14 +194,9 @@ def angular_dofs(model: pin.Model) -> np.ndarray:
     out = np.ones(model.nv, dtype=bool)
     for j in range(1, model.njoints):
         joint = model.joints[j]
-        kind = joint.shortname()
-        for k in _LINEAR_DOFS.get(kind, range(1 if kind in _PRISMATIC else 0)):
+        for k in kind_of(joint).lengths:
             out[joint.idx_v + k] = False
     return out
-
-
-_LINEAR_DOFS = {"JointModelFreeFlyer": range(3), "JointModelTranslation": range(3), "JointModelPlanar": range(2)}
-_PRISMATIC = {"JointModelPX", "JointModelPY", "JointModelPZ", "JointModelPrismaticUnaligned"}
 
 
 def diagonal_floors(model: pin.Model, L: float | None = None, added: AddedMass | None = None) -> np.ndarray:

@@ -29,6 +29,7 @@ import numpy as np
 import pinocchio as pin
 
 from ..formulations.base import limitless, pinocchio_unbounded_coordinates
+from ..joints import kind_of
 from ..state import has_free_flyer_root
 from ..structure import angular_dofs, length_scale, pinocchio_inertia
 
@@ -76,8 +77,7 @@ class SearchBox:
             if joint.nv == 1 and joint.nq == 1:
                 a, b = model.lowerPositionLimit[joint.idx_q], model.upperPositionLimit[joint.idx_q]
                 if np.isfinite(a) and np.isfinite(b) and b > a and not limitless(model, j, L):
-                    if joint.shortname() in ("JointModelRX", "JointModelRY", "JointModelRZ",
-                                             "JointModelRevoluteUnaligned"):
+                    if kind_of(joint).revolute:
                         b = min(b, a + 2 * np.pi)               # one turn covers every angle
                     lo[joint.idx_v], hi[joint.idx_v] = a, b
                     limited[joint.idx_v], iq[joint.idx_v] = True, joint.idx_q

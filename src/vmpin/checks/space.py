@@ -26,13 +26,11 @@ from typing import Any
 import numpy as np
 import pinocchio as pin
 
+from ..joints import kind_of
 from ..structure import added_mass_of, diagonal_floors
 from .sampling import SearchBox
 from .spectrum import max_eigenpair, min_eigenpair
 
-#: Joints whose motion subspace varies with q: Pinocchio's RNEA derivatives are wrong for
-#: them (issue #2053), so the gradient falls back to finite differences.
-_VARYING_SUBSPACE = ("JointModelComposite", "JointModelSphericalZYX", "JointModelMimic")
 FD_GRADIENT_STEP = 1e-6
 
 
@@ -54,8 +52,9 @@ class SearchSpace:
         self.limited, self.iq = box.limited[self.keep_v], box.iq[self.keep_v]
         env = robot.environment
         self.fluid = env if env.has_added_mass else None
-        self.exact = not any(model.joints[j].shortname().startswith(_VARYING_SUBSPACE)
-                             for j in range(1, model.njoints))
+        # Pinocchio's RNEA derivatives are wrong for joints whose motion subspace varies with q
+        # (upstream #2053): the gradient then falls back to finite differences
+        self.exact = all(kind_of(model.joints[j]).constant_subspace for j in range(1, model.njoints))
         floors = diagonal_floors(model, box.length, added_mass_of(robot))
         self.floors = floors if self.G is None else np.square(self.G).T @ floors
         self.evaluations = 0

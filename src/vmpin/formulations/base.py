@@ -32,6 +32,7 @@ from typing import ClassVar, Protocol, runtime_checkable
 import numpy as np
 import pinocchio as pin
 
+from ..joints import kind_of
 from ..state import has_free_flyer_root
 from ..structure import LIMITLESS_RANGE, length_scale
 
@@ -237,14 +238,12 @@ def pinocchio_unbounded_coordinates(model: pin.Model, length: float | None = Non
     L = length_scale(model) if length is None else length
     for j in range(2 if found else 1, model.njoints):
         joint, name = model.joints[j], model.names[j]
-        kind, iv = joint.shortname(), joint.idx_v
-        if kind in ("JointModelFreeFlyer", "JointModelTranslation"):
-            found.update({iv + k: f"joint '{name}' translation {'xyz'[k]}" for k in range(3)})
-        elif kind == "JointModelPlanar":
-            found.update({iv + k: f"joint '{name}' translation {'xy'[k]}" for k in range(2)})
-        elif kind in ("JointModelPX", "JointModelPY", "JointModelPZ", "JointModelPrismaticUnaligned") \
-                and limitless(model, j, L):
-            found[iv] = f"joint '{name}' (prismatic, no limits)"
+        kind, iv = kind_of(joint), joint.idx_v
+        if kind.unbounded_translations:
+            found.update({iv + k: f"joint '{name}' translation {'xyz'[k]}" for k in kind.unbounded_translations})
+        elif kind.translations and limitless(model, j, L):
+            what = "prismatic" if kind.pure_translation else "helical: its travel is a translation"
+            found.update({iv + k: f"joint '{name}' ({what}, no limits)" for k in kind.translations})
     return found
 
 
@@ -287,12 +286,6 @@ def _q_index(model: pin.Model, v_index: int) -> int:
     raise IndexError(v_index)
 
 
-_TRANSLATIONS = ("JointModelPX", "JointModelPY", "JointModelPZ", "JointModelPrismaticUnaligned",
-                 "JointModelTranslation")
-#: Joints whose first coordinates translate their subtree before any rotation: count of them.
-_LEADING_TRANSLATIONS = {"JointModelFreeFlyer": 3, "JointModelPlanar": 2}
-
-
 def pinocchio_rigid_translations(model: pin.Model) -> set[int]:
     """Velocity indices, among Pinocchio's coordinates, of positions that move everything after
     them by a pure translation of the world frame: the translations of joints reached from the
@@ -304,10 +297,10 @@ def pinocchio_rigid_translations(model: pin.Model) -> set[int]:
         if model.parents[j] not in pure:
             continue
         joint = model.joints[j]
-        kind = joint.shortname()
-        if kind in _TRANSLATIONS:
+        kind = kind_of(joint)
+        if kind.pure_translation:
             found.update(range(joint.idx_v, joint.idx_v + joint.nv))
             pure.add(j)
-        elif kind in _LEADING_TRANSLATIONS:
-            found.update(range(joint.idx_v, joint.idx_v + _LEADING_TRANSLATIONS[kind]))
+        elif kind.leading_translations:
+            found.update(range(joint.idx_v, joint.idx_v + kind.leading_translations))
     return found

@@ -10,15 +10,12 @@ import numpy as np
 import pinocchio as pin
 
 from .. import kernels
+from ..joints import kind_of
 from ..kernels import layout
 from ..kernels.kinematics import joint_code, motion_subspace, origin_link
 from ..state import ROUND_OFF, UNIT_TOLERANCE, StateSpace
 
 ROUTES = ("auto", "compiled", "pinocchio", "numpy")
-#: Joints the compiled kinematics do not know whose motion subspace is constant in their own frame
-#: (``S = [pitch * axis; axis]``): ``J = Ad(oM) S`` and ``dJ = nu x J`` hold as for the known ones.
-#: Universal, spherical ZYX, composite and mimic joints are not (their ``S`` varies with q).
-CONSTANT_SUBSPACE_JOINTS = ("JointModelHX", "JointModelHY", "JointModelHZ", "JointModelHelicalUnaligned")
 
 
 @dataclass
@@ -51,7 +48,9 @@ def build(model: pin.Model, data: pin.Data, space: StateSpace, armature: np.ndar
     route = _route(route, known, {model.joints[i].shortname() for i, (c, _) in zip(links, codes) if c < 0})
     origin = origin_link([model.parents[i] - 1 for i in links], [c for c, _ in codes])
     owner, support_t = _tree(model, links)
-    constant = all(c >= 0 or model.joints[i].shortname() in CONSTANT_SUBSPACE_JOINTS for i, (c, _) in zip(links, codes))
+    # joints the compiled kinematics do not know whose S is constant in their own frame (helical:
+    # ``S = [pitch * axis; axis]``) have ``J = Ad(oM) S`` and ``dJ = nu x J`` as the known ones do
+    constant = all(kind_of(model.joints[i]).constant_subspace for i in links)
     j_from_subspaces = route == "pinocchio" and constant
     subspaces = np.zeros((nv, 6))
     for k, (code, axis) in enumerate(codes):

@@ -32,21 +32,7 @@ import numpy as np
 from . import ENABLED, njit
 from . import layout as L
 
-FREE_FLYER, REVOLUTE, REVOLUTE_UNBOUNDED, PRISMATIC, SPHERICAL, PLANAR, TRANSLATION = range(7)
-#: Pinocchio joint shortname -> (code, fixed axis or None: the joint model's own ``axis``)
-_CODES = {
-    "JointModelFreeFlyer": (FREE_FLYER, None),
-    "JointModelRX": (REVOLUTE, (1.0, 0.0, 0.0)), "JointModelRY": (REVOLUTE, (0.0, 1.0, 0.0)),
-    "JointModelRZ": (REVOLUTE, (0.0, 0.0, 1.0)), "JointModelRevoluteUnaligned": (REVOLUTE, None),
-    "JointModelRUBX": (REVOLUTE_UNBOUNDED, (1.0, 0.0, 0.0)), "JointModelRUBY": (REVOLUTE_UNBOUNDED, (0.0, 1.0, 0.0)),
-    "JointModelRUBZ": (REVOLUTE_UNBOUNDED, (0.0, 0.0, 1.0)),
-    "JointModelRevoluteUnboundedUnaligned": (REVOLUTE_UNBOUNDED, None),
-    "JointModelPX": (PRISMATIC, (1.0, 0.0, 0.0)), "JointModelPY": (PRISMATIC, (0.0, 1.0, 0.0)),
-    "JointModelPZ": (PRISMATIC, (0.0, 0.0, 1.0)), "JointModelPrismaticUnaligned": (PRISMATIC, None),
-    "JointModelSpherical": (SPHERICAL, None),
-    "JointModelPlanar": (PLANAR, None),
-    "JointModelTranslation": (TRANSLATION, None),
-}
+from ..joints import FREE_FLYER, PLANAR, PRISMATIC, REVOLUTE, REVOLUTE_UNBOUNDED, SPHERICAL, TRANSLATION, kind_of
 
 
 def origin_link(parents, codes) -> int:
@@ -69,7 +55,10 @@ def joint_code(joint, motion=None) -> tuple[int, np.ndarray]:
     The axis of an unaligned joint is its model's ``axis`` or, where the bindings do not
     expose it (unbounded unaligned), read from ``motion()``: the joint's motion subspace
     (``data.joints[i].S`` after a Pinocchio pass)."""
-    code, axis = _CODES.get(joint.shortname(), (-1, None))
+    kind = kind_of(joint)
+    code, axis = kind.code, kind.axis
+    if code < 0:
+        return code, np.zeros(3)
     if code in (REVOLUTE, REVOLUTE_UNBOUNDED, PRISMATIC) and axis is None:
         axis = getattr(joint.extract(), "axis", None)
         if axis is None:

@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..joints import is_free_flyer
 from . import ENABLED, njit
 
 #: What a link sum computes (``link_sums.py``; ``vmpin/formulations/link_sums.py``): ``B_i`` of
@@ -148,7 +149,7 @@ def pack(model, inertias: np.ndarray, armature: np.ndarray, joint_types: np.ndar
     ints[BRANCHED] = int(any(link_ints[k, PARENT] != k - 1 for k in range(n)))
     ints[ORIGIN] = origin
     ints[J_FROM_SUBSPACES] = int(j_from_subspaces)
-    ints[UNIT_BASE] = int(origin == 0 and n > 0 and model.joints[1].shortname() == "JointModelFreeFlyer"
+    ints[UNIT_BASE] = int(origin == 0 and n > 0 and is_free_flyer(model, 1)
                           and model.joints[1].idx_v == 0)
     offset = HEADER
     for slot, part in zip(range(LINK_INTS, GROUP_IDX + 1), int_parts):

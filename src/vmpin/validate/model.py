@@ -11,7 +11,7 @@ from __future__ import annotations
 import numpy as np
 
 from vmpin.errors import InvalidModel, SingularInertia
-from vmpin.state import is_free_flyer
+from vmpin.joints import is_free_flyer
 from vmpin.structure import diagonal_floors, jacobi_scaled
 
 from .limits import SINGULAR_REL_TOL
