@@ -4,14 +4,14 @@
     python benchmarks/memory.py --sizes 12 48 --before /path/to/an/older/src   # also an older vmpin
 
 Each figure comes from a fresh process (peak RSS is per process): it builds the model
-(``vmpin.bench.models``), resets the kernel's peak-RSS counter (``/proc/self/clear_refs``)
+(``vmpin.bench.robot_set``), resets the kernel's peak-RSS counter (``/proc/self/clear_refs``)
 and starts ``tracemalloc``, then does one thing and reports the peak RSS above the RSS it
 started from (``VmHWM - VmRSS``, everything: Pinocchio's C++, numpy, numba) and tracemalloc's
 peak (Python and numpy allocations only):
 
 - ``pinocchio``: ``model.createData()``, the reference (its size is cubic in nv: Pinocchio
   allocates nv^3 tensors);
-- ``load``: building the robot itself (``vmpin.bench.models``: the model, the robot, its
+- ``load``: building the robot itself (``vmpin.bench.robot_set``: the model, the robot, its
   environment), counted from before it is built;
 - ``vmpin``: every formulation's M, C and Mdot at two states and the extremes of M over ten
   (``checks.spectrum.sample_extremes``), what ``vmpin check`` evaluates;
@@ -50,14 +50,14 @@ def _status(field: str) -> float:
 
 
 def _models():
-    """``vmpin.bench.models`` of this tree, bound to whichever vmpin is imported (an older one
+    """``vmpin.bench.robot_set`` of this tree, bound to whichever vmpin is imported (an older one
     with ``--before`` has no such module)."""
     import importlib.util
 
     import vmpin.bench
 
     path = Path(__file__).resolve().parent.parent / "src" / "vmpin" / "bench" / "models.py"
-    spec = importlib.util.spec_from_file_location("vmpin.bench.models", path)
+    spec = importlib.util.spec_from_file_location("vmpin.bench.robot_set", path)
     module = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(module)
     return module
@@ -73,7 +73,7 @@ def _run(robot, step: str):
     if step == "check":
         return vmpin.check(robot, ["body"], samples=20, seed=0, refine=False)
     try:
-        from vmpin.checks.spectrum import sample_extremes
+        from vmpin.checks.search.spectrum import sample_extremes
     except ImportError:                                            # an older vmpin
         from vmpin.checks.boundedness import sample_extremes
     rng = np.random.default_rng(0)
@@ -140,7 +140,7 @@ def main(argv: list[str] | None = None) -> int:
     from vmpin import bench
 
     doc = {"machine": bench.machine(), "command": "python benchmarks/memory.py " + " ".join(argv or sys.argv[1:]),
-           "steps": {"pinocchio": "model.createData()", "load": "building the robot (vmpin.bench.models)", "vmpin": "every formulation's M, C, Mdot at 2 states and "
+           "steps": {"pinocchio": "model.createData()", "load": "building the robot (vmpin.bench.robot_set)", "vmpin": "every formulation's M, C, Mdot at 2 states and "
                      "sample_extremes over 10", "check": "vmpin.check(robot, ['body'], samples=20, refine=False)"},
            "rows": []}
     with tempfile.TemporaryDirectory() as cache:

@@ -4,7 +4,7 @@
     python benchmarks/scaling.py --repeat 5 --sizes 12 24 48 --out /tmp/s   # a quick look elsewhere
 
 A vehicle with one serial arm (``chain_<nv>``) and a vehicle with several 6-joint arms
-(``tree_<nv>``), ``vmpin.bench.models``. For each model one interleaved run
+(``tree_<nv>``), ``vmpin.bench.robot_set``. For each model one interleaved run
 (``vmpin.bench.timing.time_interleaved``) times Pinocchio's ``crba``, ``computeCoriolisMatrix``
 and both, and the body formulation's M, C and both, on the compiled route and on Pinocchio's
 kinematics; then ``t = a + c nv^p`` is fitted to each series (``vmpin.bench.fit_power``:
@@ -25,7 +25,7 @@ from pathlib import Path
 import pinocchio as pin
 
 from vmpin import bench
-from vmpin.bench.models import chain, tree
+from vmpin.bench.robot_set import chain, tree
 from vmpin.bench.targets import PINOCCHIO_KINEMATICS, SCALING_TARGET
 from vmpin.bench.timing import summarize, time_interleaved
 from vmpin.formulations import BodyFormulation

@@ -35,7 +35,7 @@ def child() -> dict:
     import numpy as np
 
     import vmpin
-    from vmpin.checks.spectrum import sample_extremes
+    from vmpin.checks.search.spectrum import sample_extremes
 
     out = {"import_s": time.perf_counter() - t0}
     t1 = time.perf_counter()

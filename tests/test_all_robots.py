@@ -11,7 +11,7 @@ import warnings
 import pytest
 
 import vmpin
-from vmpin.sources import bundled_models, example_robot_data_models
+from vmpin.models.sources import bundled_models, example_robot_data_models
 
 SAMPLES = int(os.environ.get("VMPIN_ROBOT_SAMPLES", "8"))
 FREE_FLYERS = sorted(name for name, loader in example_robot_data_models().items() if getattr(loader, "free_flyer", False))

@@ -17,7 +17,7 @@ import vmpin
 from conftest import rel
 from mujoco_reference import MujocoReference, compile_mjcf
 from test_mjcf import MUJOCO_TOL, agreement
-from vmpin.composite import split_composite_joints
+from vmpin.models.composite import split_composite_joints
 
 MODELS = Path(__file__).parent / "data" / "models"
 HUMANOID = MODELS / "mjcf_humanoid_hinges.xml"

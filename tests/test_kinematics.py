@@ -18,7 +18,7 @@ import pytest
 import vmpin
 from conftest import robot
 from vmpin import kernels
-from vmpin.bench.models import chain, tree
+from vmpin.bench.robot_set import chain, tree
 from vmpin.formulations import links, pinocchio_kinematics
 from vmpin.formulations.links import LinkKinematics
 from vmpin.kernels import layout

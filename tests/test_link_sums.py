@@ -23,7 +23,7 @@ import pytest
 import vmpin
 from conftest import rel, robot
 from vmpin import kernels
-from vmpin.bench.models import chain, tree
+from vmpin.bench.robot_set import chain, tree
 from vmpin.formulations.body import BodyFormulation
 from vmpin.formulations.links import LinkKinematics
 from vmpin.kernels import layout

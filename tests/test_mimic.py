@@ -16,7 +16,7 @@ import pytest
 
 import vmpin
 from conftest import FORMULATIONS, rel
-from vmpin.mimic import MimicJoint, MimicMap
+from vmpin.models.mimic import MimicJoint, MimicMap
 
 MODELS = Path(__file__).parent / "data" / "models"
 ELBOW = MODELS / "urdf_mimic_elbow.urdf"

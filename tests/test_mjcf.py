@@ -15,7 +15,7 @@ import pytest
 import vmpin
 from conftest import rel
 from mujoco_reference import MujocoReference, compile_mjcf
-from vmpin.loading import parser_reason
+from vmpin.models.loading import parser_reason
 
 MODELS = Path(__file__).parent / "data" / "models"
 ARM = MODELS / "mjcf_arm_no_freejoint.xml"

@@ -11,7 +11,7 @@ import pytest
 
 import vmpin
 from conftest import rel
-from vmpin.sources import ERD_NAME_FIXES, example_robot_data_models, overrides_init
+from vmpin.models.sources import ERD_NAME_FIXES, example_robot_data_models, overrides_init
 
 
 def upstream(name: str):

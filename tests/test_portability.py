@@ -58,7 +58,7 @@ def test_a_clone_named_vmpin_does_not_shadow_the_package(clone):
     assert out.returncode == 0, out.stderr
     init = Path(out.stdout.splitlines()[0])
     assert init.name == "__init__.py" and clone not in init.parents, init
-    assert out.stdout.splitlines()[1] == "vmpin.mount"
+    assert out.stdout.splitlines()[1] == "vmpin.models.mounting"
 
 
 def test_the_clone_imports_its_own_src_when_installed(clone):

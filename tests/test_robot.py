@@ -8,7 +8,7 @@ import pytest
 
 import vmpin
 from conftest import rel, robot
-from vmpin.sources import bundled_models
+from vmpin.models.sources import bundled_models
 
 
 @pytest.mark.filterwarnings("ignore::vmpin.SingularInertiaWarning")

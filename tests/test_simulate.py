@@ -1,5 +1,5 @@
 """``vmpin.simulate`` against references it does not share code with: Pinocchio's ``aba``
-integrated by Runge-Kutta-Munthe-Kaas on the manifold (``vmpin.simulation.reference``), a
+integrated by Runge-Kutta-Munthe-Kaas on the manifold (``vmpin.simulation.aba_reference``), a
 fine run of the same, the energy of a free system (``test_simulate_forces.py``: the energy
 under gravity, the balance of a damped run, the fluid).
 

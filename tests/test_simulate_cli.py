@@ -14,7 +14,7 @@ import pytest
 
 from test_simulate_singularity import LOOP_ROV, crossing_time, loop_start
 from vmpin.cli import ExitCode, main
-from vmpin.loading import load
+from vmpin.models.loading import load
 from vmpin.simulation import Trajectory
 
 FALCON = "falcon_bravo7_no_ee"

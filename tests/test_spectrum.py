@@ -15,8 +15,8 @@ import pytest
 
 from conftest import robot
 from vmpin import kernels
-from vmpin.bench.models import chain, tree
-from vmpin.checks import spectrum
+from vmpin.bench.robot_set import chain, tree
+from vmpin.checks.search import spectrum
 
 EPS = np.finfo(float).eps
 

@@ -13,7 +13,7 @@ import pytest
 import vmpin
 from vmpin import structure
 from vmpin.checks import tolerances
-from vmpin.validate import limits
+from vmpin.models.validate import limits
 
 DATA = Path(__file__).parent / "data" / "soundness"
 

@@ -1,4 +1,4 @@
-"""vmpin.validate: bad models get one clear error; good models pass.
+"""vmpin.models.validate: bad models get one clear error; good models pass.
 
 The bad corpus lives in tests/data/bad/, described by manifest.json (error
 class, message fragment, and for some entries the stage or strict mode).
@@ -18,7 +18,7 @@ import pinocchio as pin
 import pytest
 
 from vmpin import errors
-from vmpin.validate import (
+from vmpin.models.validate import (
     MAX_FILE_BYTES,
     MissingMeshWarning,
     NonPhysicalInertiaWarning,

@@ -26,9 +26,9 @@ from .errors import (
     ViewerError,
 )
 from .formulations import FORMULATIONS, Expected, Formulation, FormulationProtocol, UserFormulation
-from .robot import Robot
-from .loading import load
-from .mount import mount
+from .models.robot import Robot
+from .models.loading import load
+from .models.mounting import mount
 from .checks import Report, check
 from .simulation import Trajectory, simulate
 

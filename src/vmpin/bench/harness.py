@@ -39,10 +39,10 @@ import numpy as np
 import pinocchio as pin
 
 from .. import kernels
-from ..checks.spectrum import sample_extremes
-from ..loading import load
+from ..checks.search.spectrum import sample_extremes
+from ..models.loading import load
 from ..options import positive_int, seed as valid_seed
-from ..robot import Robot
+from ..models.robot import Robot
 from .machine import machine
 from .peers import peer_calls
 from .targets import PINOCCHIO_KINEMATICS, evaluate_targets, scaling

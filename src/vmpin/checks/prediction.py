@@ -16,8 +16,8 @@ unbounded whatever the parameterization:
 from __future__ import annotations
 
 from ..formulations.base import Expected, Formulation
-from ..robot import Robot
-from .rank_loss import rank_loss
+from ..models.robot import Robot
+from .search.rank_loss import rank_loss
 
 
 def expected_for(f, robot: Robot) -> tuple[Expected, str]:

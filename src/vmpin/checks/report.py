@@ -12,7 +12,7 @@ from typing import Any
 import numpy as np
 
 from ..formulations.base import Expected
-from ..robot import Robot
+from ..models.robot import Robot
 from .text import format_report
 
 #: The checks whose verdicts the paper's table predicts (:attr:`FormulationReport.measured`).

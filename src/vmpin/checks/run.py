@@ -17,17 +17,17 @@ import numpy as np
 
 from ..errors import UnknownFormulation
 from ..formulations.base import Formulation
-from ..loading import load
+from ..models.loading import load
 from ..options import positive_int, seed as valid_seed
-from ..robot import Robot
+from ..models.robot import Robot
 from .boundedness import boundedness
 from .consistency import consistency
 from .dissipativity import dissipativity
 from .prediction import expected_for
 from .protocol import adapt
 from .report import FormulationReport, Report
-from .restoring import restoring
-from .sampling import SearchBox, sample_states
+from .potential import restoring
+from .search.sampling import SearchBox, sample_states
 from .skew import skew
 
 #: States per check (consistency, skew; the boundedness search's samples): with Latin

@@ -7,7 +7,7 @@ import json
 import sys
 
 from ..checks import DEFAULT_SAMPLES, check
-from ..loading import load
+from ..models.loading import load
 from . import ExitCode
 from .arguments import plot_file, seed
 from .progress import progress_printer

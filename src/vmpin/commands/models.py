@@ -5,7 +5,7 @@ from __future__ import annotations
 import argparse
 import json
 
-from ..sources import bundled_models, example_robot_data_models
+from ..models.sources import bundled_models, example_robot_data_models
 from . import ExitCode
 
 

@@ -28,9 +28,9 @@ import pinocchio as pin
 
 from ..checks.report import _finite as strict_json
 from ..errors import InvalidState, SingularConfiguration, StepTooLarge, VmpinError
-from ..loading import load
+from ..models.loading import load
 from ..simulation import INTEGRATORS, MAX_CONDITION, STEP_TOLERANCE, simulate
-from ..simulation.reference import fluid_terms
+from ..simulation.aba_reference import fluid_terms
 from . import ExitCode
 from .progress import progress_printer
 

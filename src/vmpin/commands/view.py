@@ -46,7 +46,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    from ..loading import load
+    from ..models.loading import load
     from ..viewer import view
 
     if args.frames is not None and args.frames < 1:

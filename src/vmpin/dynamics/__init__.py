@@ -14,6 +14,6 @@ from __future__ import annotations
 
 from .environment import Environment
 from .parameters import FOSSEN_FLIP, Hydrodynamics, LinkHydrodynamics
-from .reference import Reference
+from .fluid_rnea import Reference
 
 __all__ = ["FOSSEN_FLIP", "Environment", "Hydrodynamics", "LinkHydrodynamics", "Reference"]

@@ -81,7 +81,7 @@ class Formulation:
     #: Whether the relative-velocity form ``M v_r_dot + C(q, v_r) v_r + ...`` is exact with a current.
     exact_with_current: ClassVar[bool] = True
 
-    def __init__(self, robot: "Robot") -> None:   # noqa: F821 - vmpin.robot.Robot, not imported (it imports us)
+    def __init__(self, robot: "Robot") -> None:   # noqa: F821 - vmpin.models.robot.Robot, not imported (it imports us)
         self.robot = robot
         self.model = robot.model
         # one pin.Data per robot (its size is cubic in nv), shared by its formulations

@@ -16,7 +16,7 @@ from __future__ import annotations
 from .coordinates import Coordinates
 from .forward import MAX_CONDITION, ForwardDynamics
 from .integrators import INTEGRATORS
-from .reference import ReferenceRun, reference_run
+from .aba_reference import ReferenceRun, reference_run
 from .run import STEP_TOLERANCE, simulate
 from .trajectory import Trajectory
 

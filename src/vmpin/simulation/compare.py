@@ -20,7 +20,7 @@ from typing import Any
 import numpy as np
 import pinocchio as pin
 
-from .reference import reference_run
+from .aba_reference import reference_run
 from .run import simulate
 from .trajectory import Trajectory
 

@@ -64,7 +64,7 @@ def simulate(robot: Any, formulation: Any, q0: Any, v0: Any, duration: float, dt
     Raises:
         SingularConfiguration, StepTooLarge: the run stopped (``.trajectory`` has the steps before).
     """
-    from ..loading import load
+    from ..models.loading import load
 
     robot = load(robot)
     f = robot.formulation(formulation) if isinstance(formulation, str) else formulation

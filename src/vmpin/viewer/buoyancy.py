@@ -19,7 +19,7 @@ from ..errors import ViewerError
 from .objects import translation
 
 if TYPE_CHECKING:
-    from ..robot import Robot
+    from ..models.robot import Robot
 
 NODE = "buoyancy"                 # under scene.ROOT
 COLOUR = 0x7CFC00                 # lawn green: not in the link palette, the sky or the momentum arrows

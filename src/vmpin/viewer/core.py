@@ -21,7 +21,7 @@ from .server import MeshcatServer
 from .trajectories import Trajectory, trajectory as _trajectory
 
 if TYPE_CHECKING:
-    from ..robot import Robot
+    from ..models.robot import Robot
 
 #: Formulations on the panel when none are chosen: the singular one and the one that is not.
 DEFAULT_FORMULATIONS = ("euler-zyx", "body")
@@ -46,7 +46,7 @@ class Viewer:
                  formulations: Sequence[str] | str | None = None, port: int | None = None,
                  geometry: str = "auto", momenta: bool | str = False, v: np.ndarray | None = None,
                  seed: int = 0, buoyancy: bool | None = None) -> None:
-        from ..loading import load
+        from ..models.loading import load
 
         self.robot = load(robot)
         if isinstance(formulations, str):

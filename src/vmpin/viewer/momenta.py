@@ -29,7 +29,7 @@ from ..state import base_rpy
 from .objects import translation
 
 if TYPE_CHECKING:
-    from ..robot import Robot
+    from ..models.robot import Robot
     from .trajectories import Trajectory
 
 NODE = "momenta"                 # under scene.ROOT

@@ -13,7 +13,7 @@ from .objects import material, plane, text, translation
 from .trajectories import Trajectory
 
 if TYPE_CHECKING:
-    from ..robot import Robot
+    from ..models.robot import Robot
 
 HUD = "/Cameras/default/rotated/<object>/vmpin_hud"   # children of the camera stay on screen
 

@@ -15,7 +15,7 @@ from ..errors import ViewerError
 from .objects import translation
 
 if TYPE_CHECKING:
-    from ..robot import Robot
+    from ..models.robot import Robot
     from .server import MeshcatServer
 
 GEOMETRIES = ("auto", "meshes", "inertia")

@@ -18,7 +18,7 @@ from ..simulation.trajectory import Trajectory as Run, read_json
 from ..state import with_base_rpy
 
 if TYPE_CHECKING:
-    from ..robot import Robot
+    from ..models.robot import Robot
 
 ANIMATIONS = ("pitch-sweep", "random")
 #: Frames shown of a simulated run (evenly in time, the last one kept): the panel draws a text

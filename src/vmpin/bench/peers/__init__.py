@@ -16,7 +16,7 @@ from __future__ import annotations
 
 import importlib.util
 
-from ...robot import Robot
+from ...models.robot import Robot
 from ..timing import absent_result, time_calls, timed_result
 from . import adam, idyntree, mujoco
 

@@ -3,7 +3,7 @@ no Coriolis matrix, docs/conventions.md). adam also gets the default ``<origin/>
 
 from __future__ import annotations
 
-from ...robot import Robot
+from ...models.robot import Robot
 from .common import joint_coordinates, mixed_states, urdf_text, with_default_origins
 
 MODULE = "adam.numpy"

@@ -9,7 +9,7 @@ from collections.abc import Callable
 
 import numpy as np
 
-from ...robot import Robot
+from ...models.robot import Robot
 from ...state import base_placement
 
 

@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ...robot import Robot
+from ...models.robot import Robot
 from .common import joint_coordinates, mixed_states, urdf_text
 
 MODULE = "idyntree.bindings"

@@ -35,8 +35,8 @@ from dataclasses import dataclass
 import numpy as np
 import pinocchio as pin
 
-from .errors import InvalidModel, InvalidState
-from .joints import kind_of
+from ..errors import InvalidModel, InvalidState
+from ..joints import kind_of
 
 #: Largest constraint violation |q_m - (k q_a + c)| accepted in a Pinocchio state (round-off).
 MIMIC_TOLERANCE = 1e-9

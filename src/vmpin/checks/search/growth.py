@@ -16,7 +16,7 @@ from typing import Any
 
 import numpy as np
 
-from .tolerances import GROWTH_EXPONENT
+from ..tolerances import GROWTH_EXPONENT
 
 DECADES = tuple(range(9))           #: distances L * 10^k
 _FIT = 3                            #: points of the fit: the last two decades

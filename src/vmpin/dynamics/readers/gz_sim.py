@@ -29,8 +29,8 @@ import xml.etree.ElementTree as ET
 
 import numpy as np
 
-from ..errors import HydrodynamicsWarning, InvalidHydrodynamics
-from .xmltext import flag, number, numbers
+from ...errors import HydrodynamicsWarning, InvalidHydrodynamics
+from .xml_values import flag, number, numbers
 
 MOMENTS, VELOCITIES = "xyzkmn", "UVWPQR"
 #: gz-sim's Buoyancy default density (fresh water).

@@ -26,15 +26,15 @@ import numpy as np
 import pinocchio as pin
 
 from .composite import Split, composite_joints, split_composite_joints, split_note
-from .dynamics import Environment, Hydrodynamics
-from .dynamics.dicts import from_dict
-from .dynamics.gazebo import link_masses
-from .errors import InvalidHydrodynamics, UnknownFormulation
-from .formulations import FORMULATIONS, Formulation
-from .formulations.mimic import MimicReduced
+from ..dynamics import Environment, Hydrodynamics
+from ..dynamics.readers.python_dict import from_dict
+from ..dynamics.readers.urdf_gazebo import link_masses
+from ..errors import InvalidHydrodynamics, UnknownFormulation
+from ..formulations import FORMULATIONS, Formulation
+from ..formulations.reduced import MimicReduced
 from .mimic import MimicJoint, MimicMap
-from .options import generator, keyword_options
-from .state import StateSpace, has_free_flyer_root
+from ..options import generator, keyword_options
+from ..state import StateSpace, has_free_flyer_root
 
 
 class Robot:

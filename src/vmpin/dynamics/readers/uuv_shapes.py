@@ -33,8 +33,8 @@ import xml.etree.ElementTree as ET
 
 import numpy as np
 
-from ..errors import HydrodynamicsWarning, InvalidHydrodynamics
-from .xmltext import number
+from ...errors import HydrodynamicsWarning, InvalidHydrodynamics
+from .xml_values import number
 
 SHAPES = ("sphere", "cylinder", "spheroid", "box")
 

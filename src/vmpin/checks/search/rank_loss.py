@@ -31,7 +31,7 @@ from typing import Any
 import numpy as np
 import pinocchio as pin
 
-from ..structure import (SINGULAR_TOL, DeficientLink, JointGroup, added_mass_of, deficient_links, diagonal_floors,
+from ...structure import (SINGULAR_TOL, DeficientLink, JointGroup, added_mass_of, deficient_links, diagonal_floors,
                          joint_groups, pinocchio_inertia, scaled_min_eigenvalue)
 from .minimize import compass_search
 from .sampling import SearchBox

@@ -28,10 +28,10 @@ from typing import Any
 import numpy as np
 import pinocchio as pin
 
-from ..formulations.base import limitless, pinocchio_unbounded_coordinates
-from ..joints import kind_of
-from ..state import has_free_flyer_root
-from ..structure import angular_dofs, length_scale, pinocchio_inertia
+from ...formulations.base import limitless, pinocchio_unbounded_coordinates
+from ...joints import kind_of
+from ...state import has_free_flyer_root
+from ...structure import angular_dofs, length_scale, pinocchio_inertia
 
 
 def latin_hypercube(rng: np.random.Generator, n: int, dims: int) -> np.ndarray:

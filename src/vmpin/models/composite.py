@@ -28,7 +28,7 @@ from dataclasses import dataclass
 import numpy as np
 import pinocchio as pin
 
-from .joints import is_composite
+from ..joints import is_composite
 
 #: Largest placement or relative M difference between a split model and its original.
 SPLIT_TOLERANCE = 1e-10

@@ -13,7 +13,7 @@ from __future__ import annotations
 import numpy as np
 import pinocchio as pin
 
-from ..robot import Robot
+from ..models.robot import Robot
 
 _AXES = (pin.JointModelRZ, pin.JointModelRY, pin.JointModelRY, pin.JointModelRZ, pin.JointModelRY,
          pin.JointModelRZ)
@@ -61,7 +61,7 @@ def chain(nv: int, seed: int = 0) -> Robot:
         raise ValueError(f"a chain needs nv >= 7, got {nv}")
     model, base = _vehicle(f"chain_{nv}")
     _arm(model, base, nv - 6, pin.SE3(np.eye(3), np.array([0.6, 0.0, -0.2])), np.random.default_rng(seed), "arm")
-    return _robot(model, "vmpin.bench.models.chain")
+    return _robot(model, "vmpin.bench.robot_set.chain")
 
 
 def tree(arms: int, seed: int = 0) -> Robot:
@@ -74,7 +74,7 @@ def tree(arms: int, seed: int = 0) -> Robot:
         yaw = 2.0 * np.pi * k / arms
         mount = pin.SE3(pin.rpy.rpyToMatrix(0.0, 0.0, yaw), np.array([0.6 * np.cos(yaw), 0.6 * np.sin(yaw), -0.2]))
         _arm(model, base, ARM_JOINTS, mount, rng, f"arm{k + 1}")
-    return _robot(model, "vmpin.bench.models.tree")
+    return _robot(model, "vmpin.bench.robot_set.tree")
 
 
 def by_name(name: str) -> Robot:

@@ -18,10 +18,10 @@ from pathlib import Path
 import numpy as np
 import pinocchio as pin
 
-from ..errors import HydrodynamicsWarning, InvalidHydrodynamics
-from .gz import is_gz_buoyancy, is_gz_hydrodynamics, read_buoyancy, read_hydrodynamics
-from .parameters import SEA_WATER, Hydrodynamics, LinkHydrodynamics
-from .uuv import is_uuv_plugin, read_plugin
+from ...errors import HydrodynamicsWarning, InvalidHydrodynamics
+from .gz_sim import is_gz_buoyancy, is_gz_hydrodynamics, read_buoyancy, read_hydrodynamics
+from ..parameters import SEA_WATER, Hydrodynamics, LinkHydrodynamics
+from .uuv_simulator import is_uuv_plugin, read_plugin
 
 
 def principal_links(model: pin.Model) -> dict[str, int]:

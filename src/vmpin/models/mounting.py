@@ -18,11 +18,11 @@ from typing import Any
 import numpy as np
 import pinocchio as pin
 
-from .errors import InvalidModel, NameConflictWarning, VmpinError
+from ..errors import InvalidModel, NameConflictWarning, VmpinError
 from .loading import _check_inertia, load
 from .rebuild import append, frame_names, joint_names, lock_joints, rename
 from .robot import Robot
-from .state import has_free_flyer_root
+from ..state import has_free_flyer_root
 
 
 def mount(arm: str | os.PathLike | Robot, vehicle: str | os.PathLike | Robot | Mapping[str, Any] | pin.Inertia,

@@ -36,10 +36,10 @@ from collections.abc import Callable
 
 import numpy as np
 
-from ..errors import HydrodynamicsWarning, InvalidHydrodynamics
-from .parameters import FOSSEN_FLIP, SEA_WATER, LinkHydrodynamics
+from ...errors import HydrodynamicsWarning, InvalidHydrodynamics
+from ..parameters import FOSSEN_FLIP, SEA_WATER, LinkHydrodynamics
 from .uuv_shapes import SHAPES, apply_shape
-from .xmltext import flag, number, numbers
+from .xml_values import flag, number, numbers
 
 TYPES = ("fossen",) + SHAPES
 SCALING_TAGS = ("scaling_added_mass", "offset_added_mass", "scaling_damping", "offset_linear_damping",

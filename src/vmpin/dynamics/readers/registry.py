@@ -7,10 +7,10 @@ from pathlib import Path
 
 import pinocchio as pin
 
-from ..errors import VmpinError
-from .dicts import from_dict
-from .gazebo import link_masses, read_urdf
-from .parameters import Hydrodynamics
+from ...errors import VmpinError
+from .python_dict import from_dict
+from .urdf_gazebo import link_masses, read_urdf
+from ..parameters import Hydrodynamics
 
 
 def hydrodynamics_for(option: object, path: Path, fmt: str, model: pin.Model) -> Hydrodynamics | None:

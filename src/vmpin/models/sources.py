@@ -6,7 +6,7 @@ without parsing the model itself.
 
 An example-robot-data name means the robot its loader builds: a loader whose ``__init__``
 changes the model after parsing (``talos_legs`` keeps only the legs of the talos URDF)
-is named in ``loader`` for :mod:`vmpin.loading` to run, and a name that
+is named in ``loader`` for :mod:`vmpin.models.loading` to run, and a name that
 ``example_robot_data.ROBOTS`` maps to another robot's loader (``ur3`` to the UR5's) is
 resolved to the loader of the robot named (:data:`ERD_NAME_FIXES`), with a note.
 """
@@ -18,10 +18,10 @@ import os
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from .errors import InvalidModel, ModelNotFound
+from ..errors import InvalidModel, ModelNotFound
 
 #: Bundled models live in the package's ``urdf/`` folder (``VMPIN_MODELS`` overrides).
-BUNDLED_DIR = Path(os.environ.get("VMPIN_MODELS", Path(__file__).resolve().parent / "urdf"))
+BUNDLED_DIR = Path(os.environ.get("VMPIN_MODELS", Path(__file__).resolve().parent.parent / "urdf"))
 _MODEL_SUFFIXES = {".urdf": "urdf", ".xml": "mjcf", ".mjcf": "mjcf"}
 
 

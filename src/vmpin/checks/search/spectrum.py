@@ -29,14 +29,14 @@ from collections.abc import Sequence
 
 import numpy as np
 
-from .. import kernels
-from ..structure import jacobi_scaled
+from ... import kernels
+from ...structure import jacobi_scaled
 
 
 def _sigma_extremes(good: np.ndarray, exact: bool) -> np.ndarray:
     """(k, 2) sigma_min, sigma_max of a finite stack (module docstring for ``exact``)."""
     if not exact and kernels.ENABLED and good.shape[-1]:
-        from ..kernels.spectrum import stack_extremes as compiled
+        from ...kernels.spectrum import stack_extremes as compiled
 
         out = np.empty((len(good), 2))
         compiled(np.ascontiguousarray(good), True, out)
@@ -126,7 +126,7 @@ def sample_extremes(f, qs: Sequence[np.ndarray], *, exact: bool = False) -> np.n
     Ms = inertia_stack(f, qs)
     if exact or not kernels.ENABLED or Ms.ndim != 3 or Ms.shape[1] == 0:
         return stack_extremes(Ms, exact=exact, scaled=False)[:, :2]
-    from ..kernels.spectrum import stack_extremes as compiled
+    from ...kernels.spectrum import stack_extremes as compiled
 
     out = np.empty((len(Ms), 2))          # the kernel itself gives NaN rows for non-finite M
     compiled(np.ascontiguousarray(Ms, dtype=float), True, out)

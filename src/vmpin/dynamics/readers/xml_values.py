@@ -6,7 +6,7 @@ import xml.etree.ElementTree as ET
 
 import numpy as np
 
-from ..errors import InvalidHydrodynamics
+from ...errors import InvalidHydrodynamics
 
 
 def _element(tag: str, link: str | None) -> str:

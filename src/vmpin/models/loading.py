@@ -1,4 +1,4 @@
-"""Loading a model: source -> validated file -> Pinocchio model -> :class:`~vmpin.robot.Robot`.
+"""Loading a model: source -> validated file -> Pinocchio model -> :class:`~vmpin.models.robot.Robot`.
 
 ``load`` accepts a URDF or MJCF path, a bundled model name (``urdf/``) or an
 example-robot-data robot name; whatever the source's own root, joint 1 is a
@@ -32,14 +32,14 @@ import pinocchio as pin
 
 from . import validate
 from .composite import Split, split_composite_joints, split_note
-from .dynamics.options import hydrodynamics_for
-from .errors import InvalidModel, SingularInertia, SingularInertiaWarning, VmpinError
+from ..dynamics.readers.registry import hydrodynamics_for
+from ..errors import InvalidModel, SingularInertia, SingularInertiaWarning, VmpinError
 from .mimic import MimicJoint, MimicMap, urdf_mimic_joints
 from .rebuild import lock_joints, with_free_flyer_root
 from .robot import Robot
 from .sources import ModelSource, resolve
-from .state import has_free_flyer_root
-from .structure import SINGULAR_TOL, diagonal_floors, scaled_min_eigenvalue
+from ..state import has_free_flyer_root
+from ..structure import SINGULAR_TOL, diagonal_floors, scaled_min_eigenvalue
 
 ROOTS = ("free-flyer", "fixed")
 MASSLESS = ("warn", "error", "lock")
@@ -72,7 +72,7 @@ def load(source: str | os.PathLike | Robot, *, root: str = "free-flyer", massles
     ``hydrodynamics=True`` (default) reads the fluid's parameters when the file carries them
     (uuv_simulator or gz-sim ``<gazebo>`` blocks of a URDF; ``robot.hydrodynamics.sources`` says
     which were read), ``False`` loads a rigid body in vacuum, a dict gives them
-    (``vmpin.dynamics.dicts``). A robot passed in is returned as it is.
+    (``vmpin.dynamics.readers.python_dict``). A robot passed in is returned as it is.
     """
     if isinstance(source, Robot):
         return source

@@ -24,9 +24,9 @@ from typing import Any
 
 import numpy as np
 
-from ..errors import InvalidHydrodynamics
-from .parameters import FOSSEN_FLIP, SEA_WATER, Hydrodynamics, LinkHydrodynamics
-from .validation import as_array
+from ...errors import InvalidHydrodynamics
+from ..parameters import FOSSEN_FLIP, SEA_WATER, Hydrodynamics, LinkHydrodynamics
+from ..validation import as_array
 
 TOP_KEYS = ("fluid_density", "current", "frame", "links")
 LINK_KEYS = ("added_mass", "linear_damping", "quadratic_damping", "signed_damping", "volume", "center_of_buoyancy",

@@ -27,7 +27,7 @@ LIMITS: dict[str, float] = {
 INERTIA_REL_TOL = 1e-6
 INERTIA_ABS_TOL = 1e-12
 
-#: Singularity threshold of :func:`~vmpin.validate.check_model`: the one of the checker
+#: Singularity threshold of :func:`~vmpin.models.validate.check_model`: the one of the checker
 #: (``vmpin.structure.SINGULAR_TOL``, also in ``checks/tolerances.py``), applied to the
 #: Jacobi-scaled M and to each joint's Jacobi-scaled diagonal block, so that neither the
 #: units nor a light link next to a heavy vehicle makes M "singular".

@@ -1,6 +1,6 @@
 """Input checks for model files and built models, with one-line messages.
 
-Two entry points, called by the loader (:mod:`vmpin.loading`):
+Two entry points, called by the loader (:mod:`vmpin.models.loading`):
 
 * :func:`validate_file` runs on every URDF or MJCF path *before* Pinocchio's
   C++ parser sees it. It reads at most :data:`MAX_FILE_BYTES`, refuses

@@ -5,7 +5,7 @@ inequality, with a small relative tolerance. Several example-robot-data
 robots ship inertias that break the triangle inequality (pr2, anymal, hyq,
 ...), so that one check warns by default and raises only with ``strict=True``.
 Zero masses and zero rotational inertias are allowed: they are common and
-harmless unless they make M singular, which :func:`~vmpin.validate.check_model`
+harmless unless they make M singular, which :func:`~vmpin.models.validate.check_model`
 detects.
 """
 

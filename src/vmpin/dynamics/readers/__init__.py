@@ -1,0 +1,1 @@
+"""Readers of hydrodynamic parameters: one file per format (placeholder, see registry.py)."""
