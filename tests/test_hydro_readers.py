@@ -258,3 +258,11 @@ def test_records_are_read_only_and_checked():
         LinkHydrodynamics("hull", added_mass=np.full((6, 6), np.nan))
     with pytest.raises(InvalidHydrodynamics, match="expected LinkHydrodynamics"):
         Hydrodynamics([{"link": "hull"}])
+
+
+def test_formats_are_declared_by_their_own_files():
+    """The registry finds each format in the file that reads it (a new format is one file)."""
+    from vmpin.dynamics.readers import registry
+
+    assert sorted(f.name for f in registry.plugin_formats()) == ["gz-sim", "uuv_simulator"]
+    assert sorted(registry.model_file_formats()) == ["urdf"]

@@ -165,6 +165,11 @@ class ViewerError(VmpinError):
     """The meshcat viewer could not start or render."""
 
 
+class MissingDependency(VmpinError):
+    """An optional package a feature needs is not installed (``--plot`` needs matplotlib); the
+    message names the package and the install command."""
+
+
 class InvalidOption(VmpinError, ValueError):
     """An option of a call or a command is out of range or of the wrong type (``samples``,
     ``seed``, a formulation's options, ``--plot``): a usage error, not a fault of the model.
@@ -179,24 +184,40 @@ class InvalidOption(VmpinError, ValueError):
 
 
 # --- warnings ---------------------------------------------------------------------------
-class SingularInertiaWarning(UserWarning):
+class VmpinWarning(UserWarning):
+    """The root of every warning vmpin gives (``warnings.filterwarnings("error", category=vmpin.VmpinWarning)``
+    turns them all into errors)."""
+
+
+class SingularInertiaWarning(VmpinWarning):
     """A loaded model's M is singular (massless bodies behind a joint); see ``load(massless=...)``."""
 
 
-class MissingMeshWarning(UserWarning):
-    """A mesh file named by the model does not exist (dynamics still load)."""
+class MissingMeshWarning(VmpinWarning):
+    """A mesh file named by the model does not exist, or the model's geometry could not be
+    loaded (dynamics still load)."""
 
 
-class NonPhysicalInertiaWarning(UserWarning):
+class NonPhysicalInertiaWarning(VmpinWarning):
     """An inertia breaks the triangle inequality (refused with ``strict=True``)."""
 
 
-class NameConflictWarning(UserWarning):
+class NameConflictWarning(VmpinWarning):
     """:func:`vmpin.mount` renamed an arm's joints or frames that the vehicle also uses
     (``Robot.renamed`` maps the new names back)."""
 
 
-class HydrodynamicsWarning(UserWarning):
+class HydrodynamicsWarning(VmpinWarning):
     """Hydrodynamic parameters were read, but something about them deserves a look: an added
     mass that was not symmetric (symmetrized), damping that creates energy at some speeds (the
     state is in the message), a formula of the source that looks wrong, values the source ignores."""
+
+
+class ModelWarning(VmpinWarning):
+    """Part of a model file was not used (an SRDF's rotor parameters that could not be read, a
+    joint locked at a value): the model loads without it, as the message says."""
+
+
+class ViewerWarning(VmpinWarning):
+    """The viewer showed less than asked (geometries meshcat could not draw, a run shown on
+    another robot)."""

@@ -32,8 +32,8 @@ import pinocchio as pin
 
 from . import validate
 from .composite import Split, split_composite_joints, split_note
-from ..dynamics.readers.registry import hydrodynamics_for
-from ..errors import InvalidModel, SingularInertia, SingularInertiaWarning, VmpinError
+from ..dynamics.readers import read as read_hydrodynamics
+from ..errors import InvalidModel, InvalidOption, ModelWarning, SingularInertia, SingularInertiaWarning
 from .mimic import MimicJoint, MimicMap, urdf_mimic_joints
 from .rebuild import lock_joints, with_free_flyer_root
 from .robot import Robot
@@ -77,9 +77,9 @@ def load(source: str | os.PathLike | Robot, *, root: str = "free-flyer", massles
     if isinstance(source, Robot):
         return source
     if root not in ROOTS:
-        raise VmpinError(f"root must be one of {ROOTS}, got {root!r}")
+        raise InvalidOption(f"root must be one of {ROOTS}, got {root!r}")
     if massless not in MASSLESS:
-        raise VmpinError(f"massless must be one of {MASSLESS}, got {massless!r}")
+        raise InvalidOption(f"massless must be one of {MASSLESS}, got {massless!r}")
     src = resolve(source)
     validate.validate_file(src.path, package_dirs=src.package_dirs)
     free_flyer = root == "free-flyer"
@@ -95,7 +95,7 @@ def load(source: str | os.PathLike | Robot, *, root: str = "free-flyer", massles
     robot = Robot(model, name=src.name, source=src.label, path=src.path, package_dirs=src.package_dirs,
                   geometry=geometry, notes=list(src.notes) + built.notes, mimic_joints=mimics,
                   split_joints=built.splits,
-                  hydrodynamics=hydrodynamics_for(hydrodynamics, src.path, src.format, model))
+                  hydrodynamics=read_hydrodynamics(hydrodynamics, src.path, src.format, model))
     robot.massless_joints, robot.locked_joints = found, locked
     return robot
 
@@ -279,7 +279,7 @@ def _load_armature(model: pin.Model, src: ModelSource) -> None:
     try:
         pin.loadRotorParameters(model, str(src.srdf), False)
     except (RuntimeError, ValueError) as exc:
-        warnings.warn(f"{src.srdf}: rotor parameters not loaded ({exc})", stacklevel=3)
+        warnings.warn(f"{src.srdf}: rotor parameters not loaded ({exc})", ModelWarning, stacklevel=3)
         return
     model.armature = np.multiply(model.rotorInertia.flat, np.square(model.rotorGearRatio.flat))
 

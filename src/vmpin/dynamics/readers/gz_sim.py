@@ -1,4 +1,4 @@
-"""Reader of gz-sim's Hydrodynamics and Buoyancy systems in a URDF ``<gazebo>`` block.
+"""Reader of gz-sim's Hydrodynamics and Buoyancy systems (plugin format ``gz-sim``).
 
 Hydrodynamics (gz-sim ``src/systems/hydrodynamics/``): one ``<plugin>`` per link,
 ``<link_name>``, SNAME-named derivatives (force/moment letter ``x y z k m n``, velocity
@@ -18,18 +18,20 @@ full (symmetrized) ``A`` (a warning says when off-diagonal added mass is given).
 
 Buoyancy (gz-sim ``src/systems/buoyancy/``, a world system): ``<uniform_fluid_density>``
 (default 1000); each link's volume and centre of volume come from its collision shapes
-(boxes, cylinders, spheres here; meshes are skipped with a warning).
+(boxes, cylinders, spheres, measured by the model-file reader; meshes are skipped with a
+warning).
 """
 
 from __future__ import annotations
 
-import math
 import warnings
 import xml.etree.ElementTree as ET
 
 import numpy as np
 
 from ...errors import HydrodynamicsWarning, InvalidHydrodynamics
+from ..parameters import LinkHydrodynamics
+from .registry import CollisionShape, Found, ModelFacts, PluginFormat
 from .xml_values import flag, number, numbers
 
 MOMENTS, VELOCITIES = "xyzkmn", "UVWPQR"
@@ -89,7 +91,8 @@ def read_hydrodynamics(plugin: ET.Element, where: str) -> tuple[str, dict[str, n
     return link, {"added_mass": -Ma, "linear_damping": -L, "quadratic_damping": -QA, "signed_damping": -QS}, current
 
 
-def read_buoyancy(plugin: ET.Element, robot: ET.Element, where: str) -> tuple[float, dict[str, tuple[float, np.ndarray]]]:
+def read_buoyancy(plugin: ET.Element, collisions: dict[str, list[CollisionShape]],
+                  where: str) -> tuple[float, dict[str, tuple[float, np.ndarray]]]:
     """The Buoyancy system's density and each link's ``(volume, centre of volume)`` from its collisions."""
     if plugin.find("graded_buoyancy") is not None:
         raise InvalidHydrodynamics("gz-sim <graded_buoyancy> (buoyancy that depends on depth) is not supported; "
@@ -99,35 +102,42 @@ def read_buoyancy(plugin: ET.Element, robot: ET.Element, where: str) -> tuple[fl
         raise InvalidHydrodynamics(f"<uniform_fluid_density> must be positive, got {rho:g}", file=where,
                                    element="<uniform_fluid_density>", value=rho)
     out, skipped = {}, []
-    for link in robot.findall("link"):
-        name = link.get("name", "")
-        volumes, centres = [], []
-        for collision in link.findall("collision"):
-            volume = _volume(collision.find("geometry"))
-            if volume is None:
-                skipped.append(name)
-                continue
-            origin = collision.find("origin")
-            xyz = np.array([float(x) for x in (origin.get("xyz", "0 0 0") if origin is not None else "0 0 0").split()])
-            volumes.append(volume)
-            centres.append(xyz)
-        if volumes and sum(volumes) > 0:
-            total = float(sum(volumes))
-            out[name] = (total, sum(v * c for v, c in zip(volumes, centres)) / total)
+    for name, shapes in collisions.items():
+        measured = [shape for shape in shapes if shape.volume is not None]
+        if len(measured) < len(shapes):
+            skipped.append(name)
+        total = float(sum(shape.volume for shape in measured))
+        if total > 0:
+            out[name] = (total, sum(shape.volume * shape.centre for shape in measured) / total)
     if skipped:
         warnings.warn(f"{where}: gz-sim Buoyancy: collision shapes of links {', '.join(sorted(set(skipped)))} are not "
                       "boxes, cylinders or spheres; vmpin gives them no volume", HydrodynamicsWarning, stacklevel=4)
     return rho, out
 
 
-def _volume(geometry: ET.Element | None) -> float | None:
-    if geometry is None:
-        return None
-    box, cylinder, sphere = geometry.find("box"), geometry.find("cylinder"), geometry.find("sphere")
-    if box is not None:
-        return float(np.prod([float(x) for x in box.get("size", "0 0 0").split()]))
-    if cylinder is not None:
-        return math.pi * float(cylinder.get("radius", 0)) ** 2 * float(cylinder.get("length", 0))
-    if sphere is not None:
-        return 4.0 / 3.0 * math.pi * float(sphere.get("radius", 0)) ** 3
-    return None
+def read_plugins(plugins: list[ET.Element], facts: ModelFacts) -> Found:
+    """Every gz-sim Hydrodynamics and Buoyancy plugin of a model file, one record per link
+    (the link's Hydrodynamics parameters with the volume Buoyancy gives it)."""
+    found = Found()
+    parts: dict[str, dict[str, np.ndarray]] = {}
+    for plugin in filter(is_gz_hydrodynamics, plugins):
+        link, values, current = read_hydrodynamics(plugin, facts.where)
+        if link in parts:
+            raise InvalidHydrodynamics(f"two gz-sim Hydrodynamics plugins act on link '{link}'", file=facts.where,
+                                       link=link)
+        parts[link] = values
+        found.currents.append(("default_current", current))
+        found.sources.append(f"gz-sim Hydrodynamics: {link}")
+    volumes: dict[str, tuple[float, np.ndarray]] = {}
+    for plugin in filter(is_gz_buoyancy, plugins):
+        rho, volumes = read_buoyancy(plugin, facts.collisions(), facts.where)
+        found.densities.append(("gz-sim <uniform_fluid_density>", rho))
+        found.sources.append(f"gz-sim Buoyancy (collision volumes): {', '.join(volumes) or 'no link'}")
+    for link in sorted(set(parts) | set(volumes)):
+        volume, centre = volumes.get(link, (0.0, np.zeros(3)))
+        found.records.append(LinkHydrodynamics(link, **parts.get(link, {}), volume=volume, center_of_buoyancy=centre,
+                                               source=f"{facts.where}: gz-sim, link '{link}'"))
+    return found
+
+
+PLUGIN_FORMAT = PluginFormat("gz-sim", lambda plugin: _kind(plugin) != "", read_plugins)

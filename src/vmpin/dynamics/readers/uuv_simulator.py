@@ -38,6 +38,7 @@ import numpy as np
 
 from ...errors import HydrodynamicsWarning, InvalidHydrodynamics
 from ..parameters import FOSSEN_FLIP, SEA_WATER, LinkHydrodynamics
+from .registry import Found, ModelFacts, PluginFormat
 from .uuv_shapes import SHAPES, apply_shape
 from .xml_values import flag, number, numbers
 
@@ -76,6 +77,21 @@ def read_plugin(plugin: ET.Element, where: str, mass_of: Callable[[str], float])
                       "ROS services (set_* of UnderwaterObjectROSPlugin), not from the file", HydrodynamicsWarning,
                       stacklevel=4)
     return records, rho
+
+
+def read_plugins(plugins: list[ET.Element], facts: ModelFacts) -> Found:
+    """Every uuv_simulator plugin of a model file: its links' records and fluid densities."""
+    found = Found()
+    for plugin in plugins:
+        records, rho = read_plugin(plugin, facts.where, facts.mass_of)
+        found.records += records
+        found.densities.append(("uuv_simulator <fluid_density>", rho))
+        found.sources.append(f"uuv_simulator plugin '{plugin.get('name', '')}': {', '.join(r.link for r in records)}")
+        found.looked_up_by_name += [r.link for r in records]
+    return found
+
+
+PLUGIN_FORMAT = PluginFormat("uuv_simulator", is_uuv_plugin, read_plugins)
 
 
 def _matrix(values: np.ndarray, tag: str, where: str, link: str, sizes: tuple[int, ...] = (6, 36)) -> np.ndarray:
