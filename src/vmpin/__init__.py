@@ -9,21 +9,29 @@ vehicle-manipulator systems", ASME J. Dyn. Sys., Meas., Control 134(4), 044501,
 from __future__ import annotations
 
 from .errors import (
+    HydrodynamicsWarning,
     InvalidFormulation,
+    InvalidHydrodynamics,
     InvalidModel,
     InvalidOption,
     InvalidState,
+    MissingDependency,
     MissingMeshWarning,
     ModelNotFound,
+    ModelWarning,
     NameConflictWarning,
+    NonFiniteOutput,
     NonPhysicalInertiaWarning,
+    ReferenceUnavailable,
     SingularConfiguration,
     SingularInertia,
     SingularInertiaWarning,
     StepTooLarge,
     UnknownFormulation,
-    VmpinError,
     ViewerError,
+    ViewerWarning,
+    VmpinError,
+    VmpinWarning,
 )
 from .formulations import FORMULATIONS, Expected, Formulation, FormulationProtocol, UserFormulation
 from .models.robot import Robot
@@ -35,6 +43,13 @@ from .simulation import Trajectory, simulate
 __version__ = "0.1.0"
 
 __all__ = sorted([
+    "ViewerWarning",
+    "ModelWarning",
+    "VmpinWarning",
+    "NonFiniteOutput",
+    "ReferenceUnavailable",
+    "InvalidHydrodynamics",
+    "HydrodynamicsWarning",
     "FORMULATIONS",
     "Expected",
     "Formulation",
@@ -43,6 +58,7 @@ __all__ = sorted([
     "InvalidModel",
     "InvalidOption",
     "InvalidState",
+    "MissingDependency",
     "MissingMeshWarning",
     "ModelNotFound",
     "NameConflictWarning",

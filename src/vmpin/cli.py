@@ -72,7 +72,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         return ExitCode.BAD_INPUT
     debug = getattr(args, "debug", False)
     with warnings.catch_warnings():
-        warnings.simplefilter("always", UserWarning)   # every run reports vmpin's warnings
+        warnings.simplefilter("always", UserWarning)   # every run reports its warnings (VmpinWarning too)
         if not debug:
             warnings.showwarning = _one_line_warning   # restored by catch_warnings
         return _run(args, debug)

@@ -8,7 +8,7 @@ from typing import Any
 
 import numpy as np
 
-from ..errors import VmpinError
+from ..errors import InvalidOption, MissingDependency
 from ..state import with_pitch
 
 
@@ -21,7 +21,7 @@ def plot_report(report: Any, path: str, pitches: np.ndarray | None = None) -> No
         matplotlib.use("Agg")
         import matplotlib.pyplot as plt
     except ImportError:
-        raise VmpinError("--plot needs matplotlib: pip install 'vmpin[plot]'") from None
+        raise MissingDependency("--plot needs matplotlib: pip install 'vmpin[plot]'") from None
     from .search.spectrum import extremes
 
     robot = report.robot
@@ -54,6 +54,6 @@ def plot_report(report: Any, path: str, pitches: np.ndarray | None = None) -> No
     try:
         fig.savefig(path, dpi=100)
     except OSError as exc:
-        raise VmpinError(f"--plot {path}: cannot write ({exc.strerror})") from None
+        raise InvalidOption(f"--plot {path}: cannot write ({exc.strerror})") from None
     finally:
         plt.close(fig)

@@ -13,7 +13,7 @@ import json
 import sys
 
 from .. import bench
-from ..errors import VmpinError
+from ..errors import InvalidOption
 from . import ExitCode
 from .arguments import plot_file, seed
 
@@ -35,7 +35,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 def run(args: argparse.Namespace) -> int:
     if args.repeat < 1 or args.states < 1:
-        raise VmpinError(f"--repeat and --states must be positive, got {args.repeat} and {args.states}")
+        raise InvalidOption(f"--repeat and --states must be positive, got {args.repeat} and {args.states}")
     seed(args.seed)
     plot_file(args.plot)                     # before the run, not after it
     show = args.progress or sys.stderr.isatty()

@@ -27,7 +27,7 @@ import numpy as np
 import pinocchio as pin
 
 from ..checks.report import _finite as strict_json
-from ..errors import InvalidState, SingularConfiguration, StepTooLarge, VmpinError
+from ..errors import InvalidOption, InvalidState, ReferenceUnavailable, SingularConfiguration, StepTooLarge
 from ..models.loading import load
 from ..simulation import INTEGRATORS, MAX_CONDITION, STEP_TOLERANCE, simulate
 from ..simulation.aba_reference import fluid_terms
@@ -79,9 +79,10 @@ def run(args: argparse.Namespace) -> int:
     if args.no_gravity:
         robot.model.gravity.setZero()            # the environment reads it at every call
     if args.reference == "aba" and fluid_terms(robot):
-        raise VmpinError(f"--reference aba: {robot.name} has hydrodynamics ({', '.join(fluid_terms(robot))}), which "
-                         "Pinocchio's aba cannot take (an added mass's force depends on the acceleration); add "
-                         "--no-hydrodynamics to simulate and compare the rigid body")
+        raise ReferenceUnavailable(f"--reference aba: {robot.name} has hydrodynamics ({', '.join(fluid_terms(robot))}), which "
+                                   "Pinocchio's aba cannot take (an added mass's force depends on the acceleration); add "
+                                   "--no-hydrodynamics to simulate and compare the rigid body",
+                                   terms=fluid_terms(robot))
     f = robot.formulation(args.formulation)
     q_pin, v_pin = initial_state(robot, args.initial, args.seed, args.pitch_rate)
     q0, v0 = f.from_pinocchio(q_pin, v_pin)
@@ -137,7 +138,7 @@ def initial_state(robot: Any, initial: str, seed: int, pitch_rate: float | None)
         q, v = _state_file(robot, initial)
     if pitch_rate is not None:
         if not robot.has_free_flyer:
-            raise VmpinError(f"--pitch-rate needs a free-flyer base; {robot.name} has none")
+            raise InvalidOption(f"--pitch-rate needs a free-flyer base; {robot.name} has none")
         v = v.copy()
         v[3:6] = (0.0, pitch_rate, 0.0)
     return q, v
@@ -158,7 +159,7 @@ def build_controller(robot: Any, f: Any, args: argparse.Namespace, q_pin: np.nda
     if args.controller == "none":
         return None
     if args.rate is not None and not args.rate > 0:
-        raise VmpinError(f"--rate must be positive, got {args.rate}")
+        raise InvalidOption(f"--rate must be positive, got {args.rate}")
     if args.controller == "pd":
         from ..control import PDGravity
 
@@ -166,7 +167,7 @@ def build_controller(robot: Any, f: Any, args: argparse.Namespace, q_pin: np.nda
     from ..control import SlotineLi, screw_motion
 
     if not robot.has_free_flyer:
-        raise VmpinError(f"--controller slotine-li tracks a vehicle motion; {robot.name} has no free-flyer base")
+        raise InvalidOption(f"--controller slotine-li tracks a vehicle motion; {robot.name} has no free-flyer base")
     desired = screw_motion(robot, q_pin, omega=args.omega, joint_omega=1.5 * args.omega, seed=args.seed)
     return SlotineLi(robot, f, desired, Lambda=args.Lambda, rate=args.rate or 5.0)
 

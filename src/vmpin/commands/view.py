@@ -11,7 +11,7 @@ import threading
 from collections.abc import Iterator
 from types import FrameType
 
-from ..errors import VmpinError
+from ..errors import InvalidOption
 from . import ExitCode
 from .arguments import output_file, seed
 
@@ -50,7 +50,7 @@ def run(args: argparse.Namespace) -> int:
     from ..viewer import view
 
     if args.frames is not None and args.frames < 1:
-        raise VmpinError(f"--frames must be positive, got {args.frames}")
+        raise InvalidOption(f"--frames must be positive, got {args.frames}")
     seed(args.seed)
     output_file(args.static, "--static")
     serve = not args.no_wait and not (args.static and args.port is None)

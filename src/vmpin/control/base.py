@@ -14,7 +14,7 @@ from typing import Any, Protocol, runtime_checkable
 
 import numpy as np
 
-from ..errors import VmpinError
+from ..errors import InvalidOption, VmpinError
 from ..simulation.coordinates import Coordinates
 from ..simulation.forward import ForwardDynamics
 
@@ -39,10 +39,10 @@ def gain(value: Any, n: int, what: str) -> np.ndarray:
     elif arr.ndim == 1 and arr.shape == (n,):
         arr = np.diag(arr)
     if arr.shape != (n, n) or not np.all(np.isfinite(arr)):
-        raise VmpinError(f"gain {what} must be a number, {n} numbers or an {n} x {n} matrix of finite "
-                         f"numbers, got shape {np.shape(value)}")
+        raise InvalidOption(f"gain {what} must be a number, {n} numbers or an {n} x {n} matrix of finite "
+                            f"numbers, got shape {np.shape(value)}")
     if not np.allclose(arr, arr.T, rtol=1e-12, atol=0) or np.linalg.eigvalsh(0.5 * (arr + arr.T))[0] <= 0:
-        raise VmpinError(f"gain {what} must be symmetric positive definite")
+        raise InvalidOption(f"gain {what} must be symmetric positive definite")
     return 0.5 * (arr + arr.T)
 
 

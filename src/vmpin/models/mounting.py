@@ -18,7 +18,7 @@ from typing import Any
 import numpy as np
 import pinocchio as pin
 
-from ..errors import InvalidModel, NameConflictWarning, VmpinError
+from ..errors import InvalidModel, InvalidOption, NameConflictWarning
 from .loading import _check_inertia, load
 from .rebuild import append, frame_names, joint_names, lock_joints, rename
 from .robot import Robot
@@ -93,7 +93,7 @@ def _mount_frame(vehicle: Robot, frame: str | None) -> int:
         if model.existFrame(frame, kind):
             return model.getFrameId(frame, kind)
     names = sorted({f.name for f in model.frames})
-    raise VmpinError(f"vehicle {vehicle.name} has no frame '{frame}'; its frames: {', '.join(names)}")
+    raise InvalidOption(f"vehicle {vehicle.name} has no frame '{frame}'; its frames: {', '.join(names)}")
 
 
 def _as_se3(placement: pin.SE3 | np.ndarray | None) -> pin.SE3:
@@ -103,10 +103,10 @@ def _as_se3(placement: pin.SE3 | np.ndarray | None) -> pin.SE3:
         return placement
     arr = np.asarray(placement, dtype=float)
     if arr.shape != (4, 4) or not np.all(np.isfinite(arr)):
-        raise VmpinError(f"placement must be a pin.SE3 or a finite 4x4 homogeneous matrix, got shape {arr.shape}")
+        raise InvalidOption(f"placement must be a pin.SE3 or a finite 4x4 homogeneous matrix, got shape {arr.shape}")
     R = arr[:3, :3]
     if not np.allclose(R.T @ R, np.eye(3), atol=1e-9) or np.linalg.det(R) < 0:
-        raise VmpinError("placement rotation is not a rotation matrix")
+        raise InvalidOption("placement rotation is not a rotation matrix")
     return pin.SE3(R, arr[:3, 3])
 
 
@@ -122,13 +122,13 @@ def _vehicle_robot(vehicle) -> Robot:
             inertia = np.asarray(vehicle["inertia"], dtype=float).reshape(3, 3)
             com = np.asarray(vehicle.get("com", np.zeros(3)), dtype=float).reshape(3)
         except (KeyError, TypeError, ValueError) as exc:
-            raise VmpinError(f"vehicle mapping needs 'mass' and a 3x3 'inertia' ({exc})") from None
+            raise InvalidModel(f"vehicle mapping needs 'mass' and a 3x3 'inertia' ({exc})") from None
         body = _body_inertia(mass, com, inertia, name)
     elif isinstance(vehicle, pin.Inertia):
         name, body = "vehicle", vehicle
     else:
-        raise VmpinError(f"vehicle must be a model source, a Robot, a pin.Inertia or a mapping, "
-                         f"got {type(vehicle).__name__}")
+        raise InvalidOption(f"vehicle must be a model source, a Robot, a pin.Inertia or a mapping, "
+                            f"got {type(vehicle).__name__}")
     model = pin.Model()
     jid = model.addJoint(0, pin.JointModelFreeFlyer(), pin.SE3.Identity(), "root_joint")
     model.appendBodyToJoint(jid, body, pin.SE3.Identity())
@@ -140,10 +140,10 @@ def _body_inertia(mass: float, com: np.ndarray, inertia: np.ndarray, name: str) 
     """A rigid body's spatial inertia from mass, CoM and rotational inertia at the CoM."""
     values = np.concatenate([[mass], com, inertia.ravel()])
     if not np.all(np.isfinite(values)):
-        raise VmpinError(f"vehicle '{name}': mass, com and inertia must be finite")
+        raise InvalidModel(f"vehicle '{name}': mass, com and inertia must be finite")
     if mass <= 0:
-        raise VmpinError(f"vehicle '{name}': mass must be positive, got {mass}")
+        raise InvalidModel(f"vehicle '{name}': mass must be positive, got {mass}")
     if not np.allclose(inertia, inertia.T, rtol=1e-9, atol=0) or np.linalg.eigvalsh(inertia).min() <= 0:
-        raise VmpinError(f"vehicle '{name}': inertia must be symmetric positive definite, "
-                         f"got eigenvalues {np.linalg.eigvalsh((inertia + inertia.T) / 2).round(6).tolist()}")
+        raise InvalidModel(f"vehicle '{name}': inertia must be symmetric positive definite, "
+                           f"got eigenvalues {np.linalg.eigvalsh((inertia + inertia.T) / 2).round(6).tolist()}")
     return pin.Inertia(mass, com, inertia)

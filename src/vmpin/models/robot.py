@@ -2,7 +2,7 @@
 
 Joint 1 is a ``JointModelFreeFlyer``, the vehicle (the paper's ``i = b``), unless the robot
 was loaded with ``root="fixed"``. :func:`vmpin.load` (``loading.py``) and :func:`vmpin.mount`
-(``mount.py``) make one; geometry (meshes) is loaded only when asked for. The viewer shows
+(``mounting.py``) make one; geometry (meshes) is loaded only when asked for. The viewer shows
 one with ``vmpin.viewer.view(robot)``.
 
 Besides the model a Robot keeps what loading did to it: ``notes`` (one line each: composite
@@ -10,7 +10,7 @@ joints split, mimic joints coupled, an example-robot-data name resolved), ``spli
 (``composite.py``), ``renamed`` (names that :func:`vmpin.mount` prefixed, new -> original) and
 ``mimic`` (``mimic.py``): with mimic joints, ``nq``/``nv`` count the independent coordinates,
 ``model.nq``/``model.nv`` Pinocchio's, and every formulation is reduced by ``G``
-(``formulations/mimic.py``). ``robot.hydrodynamics`` holds the fluid's parameters
+(``formulations/reduced.py``). ``robot.hydrodynamics`` holds the fluid's parameters
 (or None); ``robot.environment`` binds them, with gravity, to the model for the formulations.
 """
 
@@ -29,7 +29,7 @@ from .composite import Split, composite_joints, split_composite_joints, split_no
 from ..dynamics import Environment, Hydrodynamics
 from ..dynamics.readers.python_dict import from_dict
 from ..dynamics.readers.urdf_gazebo import link_masses
-from ..errors import InvalidHydrodynamics, UnknownFormulation
+from ..errors import InvalidHydrodynamics, MissingMeshWarning, UnknownFormulation
 from ..formulations import FORMULATIONS, Formulation
 from ..formulations.reduced import MimicReduced
 from .mimic import MimicJoint, MimicMap
@@ -147,7 +147,7 @@ class Robot:
     def hydrodynamics(self) -> Hydrodynamics | None:
         """The fluid's per-link parameters, density and current (None: a rigid body in vacuum).
         Edit it in place (``set_link``, ``update``, ``current``, ``fluid_density``) or assign a
-        :class:`~vmpin.dynamics.Hydrodynamics`, a dict (``dynamics/dicts.py``) or None."""
+        :class:`~vmpin.dynamics.Hydrodynamics`, a dict (``dynamics/readers/python_dict.py``) or None."""
         return self._hydrodynamics
 
     @hydrodynamics.setter
@@ -185,7 +185,7 @@ class Robot:
         try:
             geom = self._geometry(kind)
         except (RuntimeError, ValueError, OSError) as exc:
-            warnings.warn(f"{self.source}: no {kind.name.lower()} geometry ({exc})", stacklevel=3)
+            warnings.warn(f"{self.source}: no {kind.name.lower()} geometry ({exc})", MissingMeshWarning, stacklevel=3)
             return None
         return geom if geom is not None and geom.ngeoms > 0 else None
 

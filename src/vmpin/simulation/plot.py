@@ -10,7 +10,7 @@ from typing import Any
 
 import numpy as np
 
-from ..errors import VmpinError
+from ..errors import MissingDependency
 
 
 def plot_trajectory(trajectories: Any, path: str) -> None:
@@ -21,7 +21,7 @@ def plot_trajectory(trajectories: Any, path: str) -> None:
         matplotlib.use("Agg")
         import matplotlib.pyplot as plt
     except ImportError:
-        raise VmpinError("--plot needs matplotlib: pip install 'vmpin[plot]'") from None
+        raise MissingDependency("--plot needs matplotlib: pip install 'vmpin[plot]'") from None
     runs = trajectories if isinstance(trajectories, (list, tuple)) else [trajectories]
     controlled = all(run.V is not None for run in runs)
     rows = ([("V", "V = 1/2 s^T M s", "log"), ("skew_term", "|1/2 s^T (Mdot - 2C) s|", "log"),

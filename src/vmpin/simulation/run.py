@@ -23,7 +23,7 @@ from typing import Any
 
 import numpy as np
 
-from ..errors import InvalidFormulation, InvalidState, SingularConfiguration, StepTooLarge, VmpinError
+from ..errors import InvalidFormulation, InvalidOption, InvalidState, SingularConfiguration, StepTooLarge
 from ..state import as_vector
 from .coordinates import Coordinates
 from .forward import MAX_CONDITION, Diverged, ForwardDynamics
@@ -69,10 +69,10 @@ def simulate(robot: Any, formulation: Any, q0: Any, v0: Any, duration: float, dt
     robot = load(robot)
     f = robot.formulation(formulation) if isinstance(formulation, str) else formulation
     if integrator not in INTEGRATORS:
-        raise VmpinError(f"unknown integrator '{integrator}'; known: {', '.join(INTEGRATORS)}")
+        raise InvalidOption(f"unknown integrator '{integrator}'; known: {', '.join(INTEGRATORS)}")
     steps = _step_count(duration, dt)
     if not step_tolerance > 0:
-        raise VmpinError(f"step_tolerance must be positive, got {step_tolerance}")
+        raise InvalidOption(f"step_tolerance must be positive, got {step_tolerance}")
     space = Coordinates(f, robot.model)
     q = as_vector(q0, f.nq, "q0")
     v = as_vector(v0, f.nv, "v0").copy()
@@ -183,10 +183,10 @@ def _relative_error(delta: np.ndarray, w: np.ndarray, v0: np.ndarray, v1: np.nda
 def _step_count(duration: float, dt: float) -> int:
     for name, value in (("duration", duration), ("dt", dt)):
         if isinstance(value, bool) or not (isinstance(value, (int, float)) and np.isfinite(value) and value > 0):
-            raise VmpinError(f"{name} must be a positive number of seconds, got {value!r}")
+            raise InvalidOption(f"{name} must be a positive number of seconds, got {value!r}")
     steps = int(round(duration / dt))
     if steps < 1 or abs(steps * dt - duration) > 1e-9 * duration:
-        raise VmpinError(f"duration {duration:g} s must be a whole number of steps dt = {dt:g} s")
+        raise InvalidOption(f"duration {duration:g} s must be a whole number of steps dt = {dt:g} s")
     return steps
 
 
@@ -196,8 +196,8 @@ def _torque(tau: Any, f: Any) -> tuple[Torque, Any]:
     if controller is not None:
         owner = getattr(controller, "formulation", None)
         if owner is not None and (getattr(owner, "name", None) != f.name or owner.nv != f.nv):
-            raise VmpinError(f"the controller is built on formulation '{getattr(owner, 'name', owner)}', "
-                             f"the simulation runs '{f.name}': build it on the same one")
+            raise InvalidOption(f"the controller is built on formulation '{getattr(owner, 'name', owner)}', "
+                                f"the simulation runs '{f.name}': build it on the same one")
         fn: Callable = controller.torque
     elif tau is None:
         zero = np.zeros(f.nv)

@@ -14,7 +14,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 import pinocchio as pin
 
-from ..errors import ViewerError
+from ..errors import ViewerError, ViewerWarning
 from . import buoyancy as _buoyancy, momenta as _momenta, scene
 from .panel import draw_panel, inertia_numbers
 from .server import MeshcatServer
@@ -108,7 +108,7 @@ class Viewer:
         total = self.geometry_model.ngeoms
         if failed and len(failed) >= total and self.geometry_kind == "meshes":
             warnings.warn(f"{self.robot.name}: meshcat drew none of its {total} visual geometries "
-                          f"({failed[0]}); showing inertia ellipsoids instead", stacklevel=3)
+                          f"({failed[0]}); showing inertia ellipsoids instead", ViewerWarning, stacklevel=3)
             with self.server.request("load the robot"):
                 self.vis[f"{scene.ROOT}/robot"].delete()
             self.geometry_model, self.geometry_kind = scene.inertia_geometry(self.robot.model), "inertia"
@@ -116,7 +116,7 @@ class Viewer:
                                                    self.geometry_model)
         if failed:
             warnings.warn(f"{self.robot.name}: {len(failed)} of {total} visual geometries not drawn "
-                          f"({failed[0]})", stacklevel=3)
+                          f"({failed[0]})", ViewerWarning, stacklevel=3)
         with self.server.request("frame the robot"):
             scene.frame(self.vis, self.viz, self.robot.model, [self.q])
 

@@ -13,7 +13,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 import pinocchio as pin
 
-from ..errors import InvalidState, ViewerError
+from ..errors import InvalidState, ViewerError, ViewerWarning
 from ..simulation.trajectory import Trajectory as Run, read_json
 from ..state import with_base_rpy
 
@@ -115,7 +115,7 @@ def simulated_run(robot: Robot, raw: dict, where: str) -> Trajectory:
     error when a controller ran); the panel adds sigma_min and cond of each formulation."""
     run = Run.from_dict(raw, where)
     if run.model != robot.name:
-        warnings.warn(f"{where}: a run of '{run.model}' shown on '{robot.name}'", stacklevel=3)
+        warnings.warn(f"{where}: a run of '{run.model}' shown on '{robot.name}'", ViewerWarning, stacklevel=3)
     n = len(run)
     keep = np.unique(np.round(np.linspace(0, n - 1, min(n, MAX_FRAMES))).astype(int))
     qs, vs, labels = [], [], []
