@@ -76,15 +76,3 @@ def tree(arms: int, seed: int = 0) -> Robot:
         _arm(model, base, ARM_JOINTS, mount, rng, f"arm{k + 1}")
     return _robot(model, "vmpin.bench.robot_set.tree")
 
-
-def by_name(name: str) -> Robot:
-    """``chain_<nv>`` or ``tree_<nv>`` (nv = 6 + 6 arms) as a robot."""
-    kind, _, size = name.partition("_")
-    if kind not in ("chain", "tree") or not size.isdigit():
-        raise ValueError(f"not a programmatic model name: {name!r} (chain_<nv> or tree_<nv>)")
-    nv = int(size)
-    if kind == "chain":
-        return chain(nv)
-    if (nv - 6) % ARM_JOINTS or nv < 12:
-        raise ValueError(f"tree_<nv> needs nv = 6 + 6 k, k >= 1; got {nv}")
-    return tree((nv - 6) // ARM_JOINTS)

@@ -61,7 +61,3 @@ def inertia_dot(A: np.ndarray, P: np.ndarray, Pdot: np.ndarray) -> np.ndarray:
     X = _flat(P).T @ _flat(A @ Pdot)
     return X + X.T
 
-
-def kirchhoff_force(A: np.ndarray, nu: np.ndarray, nu_dot: np.ndarray) -> np.ndarray:
-    """``A nu_dot + nu x* A nu`` (6,): the force one body spends on the fluid (Kirchhoff), body frame."""
-    return A @ nu_dot + force_cross(nu) @ (A @ nu)

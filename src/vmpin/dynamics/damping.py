@@ -39,12 +39,3 @@ def damping_matrix(bodies: list[DampedBody], jacobians: list[np.ndarray], v_r: n
     for body, Pb in zip(bodies, jacobians):
         D += Pb.T @ body.record.damping(Pb @ v_r) @ Pb
     return D
-
-
-def power(bodies: list[DampedBody], jacobians: list[np.ndarray], v_r: np.ndarray) -> np.ndarray:
-    """``nu_b^T D_b(nu_b) nu_b`` of each body (W), the terms of ``v_r^T D v_r``."""
-    out = []
-    for body, Pb in zip(bodies, jacobians):
-        nu = Pb @ v_r
-        out.append(float(nu @ body.record.damping(nu) @ nu))
-    return np.array(out)

@@ -30,7 +30,7 @@ import pinocchio as pin
 from ..errors import InvalidHydrodynamics
 from ..state import base_rotation, has_free_flyer_root
 from . import added_mass
-from .damping import DampedBody, damping_matrix, link_jacobians, power
+from .damping import DampedBody, damping_matrix, link_jacobians
 from .parameters import Hydrodynamics
 from .restoring import BuoyantBody, Restoring
 
@@ -134,11 +134,6 @@ class Environment:
         P, Pdot = self._jacobians(q, v)
         return added_mass.coriolis(self.added_mass, P, Pdot, P @ v, kind)
 
-    def added_inertia_dot_at(self, q: np.ndarray, v: np.ndarray) -> np.ndarray:
-        """``d/dt M_A`` along ``v``."""
-        P, Pdot = self._jacobians(q, v)
-        return added_mass.inertia_dot(self.added_mass, P, Pdot)
-
     def added_inertia(self, links) -> np.ndarray:
         """``M_A`` from a per-link state."""
         return added_mass.inertia(self.added_mass, links.P[self.added_links])
@@ -189,7 +184,3 @@ class Environment:
         """``D(q, v_r)`` (nv x nv) at the velocity ``v``, ``v_r = v - v_c``; ``D v_r`` is the force on the left."""
         v_r = v - self.current_velocity(q)
         return damping_matrix(self.damped, self.damped_jacobians(q), v_r)
-
-    def link_power(self, q: np.ndarray, v_r: np.ndarray) -> np.ndarray:
-        """``nu_b^T D_b nu_b`` of each damped link at the relative velocity ``v_r``."""
-        return power(self.damped, self.damped_jacobians(q), v_r)

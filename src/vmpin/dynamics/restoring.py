@@ -11,7 +11,7 @@ of link b. Gravity is Pinocchio's ``computeGeneralizedGravity``. Buoyancy is a f
 at the centre of buoyancy, the same as the weight of a body of mass ``rho V`` there turned
 upside down: it is ``computeGeneralizedGravity`` of a copy of the model whose joints carry those
 masses (the buoyancy model), subtracted. The potential takes the other route, the placements
-of ``forwardKinematics`` summed in Python, so ``g = dU/dq`` (``checks/restoring.py``) compares
+of ``forwardKinematics`` summed in Python, so ``g = dU/dq`` (``checks/potential.py``) compares
 two computations.
 
 For one neutrally buoyant body with its centre of buoyancy ``r_b`` above its centre of
@@ -65,10 +65,6 @@ class Restoring:
             self.buoyancy_model.gravity = self.model.gravity
             g -= pin.computeGeneralizedGravity(self.buoyancy_model, self.buoyancy_data, q)
         return g
-
-    def gravity_vector(self, q: np.ndarray) -> np.ndarray:
-        """The gravity part alone."""
-        return pin.computeGeneralizedGravity(self.model, self.data, q).copy()
 
     def heights(self, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Weights ``w`` (N, signed: gravity positive, buoyancy negative) and the positions
