@@ -100,3 +100,40 @@ def test_a_plain_object_missing_part_of_the_protocol_is_refused_by_name():
     del w.from_pinocchio
     with pytest.raises(vmpin.InvalidFormulation, match="lacks from_pinocchio"):
         check(r, [w], samples=2)
+
+
+class ArraysOnly(Wrapped):
+    """The published protocol as the README describes it: ``from_pinocchio(q, v)`` takes arrays
+    and uses v (a None would fail in ``np.asarray(v, float)`` with a TypeError)."""
+
+    def __init__(self, f) -> None:
+        super().__init__(f)
+        self.calls_with_none = 0
+
+        def from_pinocchio(q, v):
+            if v is None:
+                self.calls_with_none += 1
+            v = np.asarray(v, dtype=float)
+            assert v.shape == (len(v),)
+            return f.from_pinocchio(q, v)
+
+        self.from_pinocchio = from_pinocchio
+
+
+def test_a_users_from_pinocchio_never_gets_none():
+    """The checks' derived integrate, the pose-dependence test and the sampling ask for q only:
+    the user's method still gets an array v (zeros), and the verdicts equal the built-in ones."""
+    r = robot("falcon_bravo7_no_ee")
+    plain = ArraysOnly(r.formulation("euler-zyx"))
+    report = check(r, formulations=[plain], samples=SAMPLES, seed=3)
+    assert plain.calls_with_none == 0
+    built_in = check(r, formulations=["euler-zyx"], samples=SAMPLES, seed=3)
+    mine, theirs = report.formulations[plain.name], built_in.formulations["euler-zyx"]
+    assert mine.skew.holds == theirs.skew.holds and mine.bounded.holds == theirs.bounded.holds
+    user = vmpin.UserFormulation(r, name="user-zyx", nq=plain.nq, nv=plain.nv, inertia=plain.inertia,
+                                 coriolis=plain.coriolis, to_pinocchio=plain.to_pinocchio,
+                                 from_pinocchio=plain.from_pinocchio)
+    q, v = plain.random_state(np.random.default_rng(0))
+    user.integrate(q, v, 1e-3)
+    user.random_state(np.random.default_rng(1))
+    assert plain.calls_with_none == 0

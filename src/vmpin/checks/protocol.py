@@ -55,6 +55,13 @@ class Derived:
     def __repr__(self) -> str:
         return f"<{type(self._f).__name__} '{self._f.name}' (integrate, velocity_transform derived)>"
 
+    def from_pinocchio(self, q: np.ndarray, v: np.ndarray | None) -> tuple[np.ndarray, np.ndarray | None]:
+        """The object's own ``from_pinocchio(q, v)``; asked for q alone (``v`` None), it gets zeros
+        of size nv, as the protocol names only arrays."""
+        if v is not None:
+            return self._f.from_pinocchio(q, v)
+        return self._f.from_pinocchio(q, np.zeros(self.robot.nv))[0], None
+
     def velocity_transform(self, q: np.ndarray) -> np.ndarray:
         if hasattr(self._f, "velocity_transform"):
             return self._f.velocity_transform(q)
@@ -69,7 +76,7 @@ class Derived:
         q_pin = self.robot.state_space.check_q(finite(q_pin, f"{self._f.name}: to_pinocchio q"))
         v_pin = finite(v_pin, f"{self._f.name}: to_pinocchio v", (self.robot.nv,))
         moved = pin.integrate(self.robot.model, q_pin, dt * v_pin)
-        return finite(self._f.from_pinocchio(moved, None)[0], f"{self._f.name}: from_pinocchio q")
+        return finite(self.from_pinocchio(moved, None)[0], f"{self._f.name}: from_pinocchio q")
 
     def unbounded_coordinates(self) -> dict[int, str]:
         declared = getattr(self._f, "unbounded_coordinates", None)

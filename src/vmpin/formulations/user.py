@@ -148,7 +148,9 @@ class UserFormulation:
             self.robot.state_space.check_v(v_pin, f"{self.name}: to_pinocchio v")
 
     def from_pinocchio(self, q: Array, v: Array | None) -> tuple[Array, Array | None]:
-        if self._from_pinocchio is not None:
+        if self._from_pinocchio is not None:          # the user's function gets arrays only
+            if v is None:
+                return self._from_pinocchio(q, np.zeros(self.robot.nv))[0], None
             return self._from_pinocchio(q, v)
         if self.pinocchio_coordinates:
             return q, v
@@ -162,7 +164,7 @@ class UserFormulation:
             return pin.integrate(self.robot.model, q, dt * v)
         if self._to_pinocchio is not None and self._from_pinocchio is not None:
             q_pin, v_pin = self.to_pinocchio(q, v)
-            return self._q(self._from_pinocchio(pin.integrate(self.robot.model, q_pin, dt * v_pin), None)[0])
+            return self._q(self.from_pinocchio(pin.integrate(self.robot.model, q_pin, dt * v_pin), None)[0])
         return q + dt * v
 
     def random_state(self, rng: np.random.Generator) -> tuple[Array, Array]:
