@@ -37,8 +37,11 @@ def _joint_box(model: pin.Model) -> tuple[list, np.ndarray, np.ndarray]:
 
 def reference_infimum(model: pin.Model, samples: int = 20_000, seed: int = 12345) -> float:
     """An exhaustive reference for inf sigma_min(M) over the joint angles (M does not depend on the
-    vehicle pose): uniform samples within the limits, then coordinate descent (41-point grid and
-    golden section per coordinate, sweeps until no gain) from the 20 best."""
+    vehicle pose): uniform samples within the limits, then SciPy's bounded Powell method (Brent
+    line searches along conjugate directions: not the code under test, which uses compass steps
+    and golden sections) from the 20 best."""
+    from scipy.optimize import minimize
+
     data = model.createData()
     joints, lo, hi = _joint_box(model)
 
@@ -51,37 +54,11 @@ def reference_infimum(model: pin.Model, samples: int = 20_000, seed: int = 12345
     rng = np.random.default_rng(seed)
     thetas = lo + (hi - lo) * rng.random((samples, len(joints)))
     values = np.array([sigma_min(t) for t in thetas])
-    gr = (np.sqrt(5) - 1) / 2
     best = values.min()
     for i in np.argsort(values)[:20]:
-        th, f = thetas[i].copy(), values[i]
-        for _ in range(30):
-            before = f
-            for k in range(len(th)):
-                def along(t, k=k):
-                    x = th.copy()
-                    x[k] = t
-                    return sigma_min(x)
-                grid = np.linspace(lo[k], hi[k], 41)
-                m = int(np.argmin([along(t) for t in grid]))
-                a, b = grid[max(m - 1, 0)], grid[min(m + 1, 40)]
-                c, d = b - gr * (b - a), a + gr * (b - a)
-                fc, fd = along(c), along(d)
-                for _ in range(60):
-                    if fc < fd:
-                        b, d, fd = d, c, fc
-                        c = b - gr * (b - a)
-                        fc = along(c)
-                    else:
-                        a, c, fc = c, d, fd
-                        d = a + gr * (b - a)
-                        fd = along(d)
-                t, ft = (c, fc) if fc < fd else (d, fd)
-                if ft < f:
-                    th[k], f = t, ft
-            if before - f <= 1e-12 * before:
-                break
-        best = min(best, f)
+        result = minimize(sigma_min, thetas[i], method="Powell", bounds=list(zip(lo, hi)),
+                          options={"xtol": 1e-10, "ftol": 1e-14, "maxfev": 20_000})
+        best = min(best, float(result.fun))
     return float(best)
 
 
