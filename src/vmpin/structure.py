@@ -27,7 +27,7 @@ Everything here is invariant to the units (m or mm) and to mass ratios:
   (``D = diag M``), invariant to any diagonal change of units and to the overall mass.
 
 :data:`SINGULAR_TOL` is the one threshold of singularity: the loader's warning
-(``validate/model.py``) and the checker (``checks/``) both use it.
+(``models/validate/model.py``) and the checker (``checks/``) both use it.
 """
 
 from __future__ import annotations

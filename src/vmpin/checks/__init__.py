@@ -1,13 +1,12 @@
 """The check layer behind ``vmpin.check``, one concept per file.
 
 - ``run.py``: :func:`check` (the checks of :data:`run.CHECKS` on each formulation);
-- ``consistency.py``, ``skew.py`` (Property 2), ``boundedness.py`` (Property 1): the checks;
-  for Property 1 also ``rank_loss.py`` (joint groups of links that are not positive
-  definite), ``search.py`` (d1, d2), ``growth.py`` (unbounded coordinates), ``why.py``
-  (the reason's words), ``spectrum.py`` (the one place eigenvalues of M are computed),
-  ``minimize.py`` (box-constrained searches);
-- ``sampling.py``: the stratified states; ``protocol.py``: what a plain protocol object
-  gets derived, and the guard against NaN/inf;
+- ``consistency.py``, ``skew.py`` (Property 2), ``boundedness.py`` (Property 1),
+  ``dissipativity.py`` and ``potential.py`` (the fluid's terms, gravity and buoyancy): the
+  checks; ``why.py``: the reason's words;
+- ``search/``: the numerical search the verdicts use (stratified states, eigenvalues of M,
+  descent and box searches, rank loss, growth along unbounded coordinates);
+- ``protocol.py``: what a plain protocol object gets derived, and the guard against NaN/inf;
 - ``tolerances.py``: what they are judged with, and why (docs/verdicts.md);
 - ``prediction.py``: what the theory predicts for a formulation on a robot;
 - ``report.py``: :class:`Report` and its JSON document; ``text.py``: its table;

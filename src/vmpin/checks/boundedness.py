@@ -8,11 +8,11 @@ Samples alone prove nothing about an infimum, so a "holds" rests on an argument:
    on the joint coordinates; where those are angles or limited joints (compact), inf
    sigma_min > 0 and sup sigma_max < inf by continuity: a proof (``structure.py``). Links
    that are not positive definite are reduced to joint groups searched for rank loss
-   (``rank_loss.py``). These formulations share one search (:func:`shared_search`).
+   (``search/rank_loss.py``). These formulations share one search (:func:`shared_search`).
 2. **Search** (any other formulation): stratified samples, line searches inside the joint
    limits, the formulation's declared singular set, and the configurations where the
    model's M loses rank; the coverage is the reason.
-3. **Growth** along the unbounded coordinates (``growth.py``), in the robot's own length.
+3. **Growth** along the unbounded coordinates (``search/growth.py``), in the robot's own length.
 
 d1 and d2 are estimates (from above of the infimum, from below of the supremum) in model
 units; the verdict is judged on unit-invariant figures: the Jacobi-scaled smallest
@@ -102,7 +102,7 @@ def boundedness(f, run) -> Boundedness:
 
 def shared_search(rep, robot, box: SearchBox, rng: np.random.Generator, samples: int, refine: bool) -> Boundedness:
     """The search of the M that body, pinocchio, newton-euler and mixed share (Pinocchio's, with
-    the fluid's added mass; with mimic joints ``G^T M G``: ``space.py``). It moves through
+    the fluid's added mass; with mimic joints ``G^T M G``: ``search/space.py``). It moves through
     Pinocchio configurations; the extremes are reported in ``rep``'s coordinates."""
     structure = rank_loss(robot)
     space = SearchSpace(rep, robot, box)

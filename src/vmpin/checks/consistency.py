@@ -1,10 +1,10 @@
 """Consistency: ``M a + C v`` against Pinocchio's RNEA (with the fluid's added-mass wrenches when
-the robot has them, ``dynamics/reference.py``), mapped into the formulation's coordinates (the
+the robot has them, ``dynamics/fluid_rnea.py``), mapped into the formulation's coordinates (the
 check that catches a wrong C whose skew test passes), judged per equation.
 
 The reference is ``tau = T^T rnea(q_pin, T v, T a + Tdot v, fext)`` with gravity off and
 ``fext`` Kirchhoff's added-mass wrench of each link in a fluid (damping, buoyancy and current
-off: ``M`` and ``C`` hold the added mass, ``dissipativity.py`` and ``restoring.py`` judge the
+off: ``M`` and ``C`` hold the added mass, ``dissipativity.py`` and ``potential.py`` judge the
 rest). Each equation k is judged against its own terms,
 
     e_k = |M a + C v - tau|_k / (sum_j |M_kj a_j| + sum_j |C_kj v_j| + |tau_k|),

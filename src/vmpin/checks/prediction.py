@@ -8,7 +8,7 @@ unbounded whatever the parameterization:
   singular at every configuration; ``--massless lock`` removes them); in a fluid, whose added
   mass can give such a link inertia, the structural search below decides instead;
 - a joint group of links that are not positive definite losing rank inside the joint
-  limits (``rank_loss.py``: a fact of the model, found by the structural search that the
+  limits (``search/rank_loss.py``: a fact of the model, found by the structural search that the
   measured verdict also reports, so prediction and measurement share that evidence);
 - a translation joint inside the chain without limits (M grows along it).
 """

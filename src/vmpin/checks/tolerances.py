@@ -25,7 +25,7 @@ SKEW_TOL = 1e-6
 #: exponent tends to 0 (constant) or to 1-2 (unbounded) once the distance is large.
 GROWTH_EXPONENT = 0.5
 #: Step of the central differences along the motion; the sampled motion moves the
-#: configuration at unit speed (rad/s and robot lengths/s, ``sampling.py``).
+#: configuration at unit speed (rad/s and robot lengths/s, ``search/sampling.py``).
 FD_STEP = 1e-5
 #: Round-off of a central difference of M, relative to |M| and times the step, with a
 #: margin: measured up to ~600 eps on a 1e-9 kg link (each entry of M sums the round-off of

@@ -1,11 +1,11 @@
 """Terms beside M and C: gravity, buoyancy and the fluid's added mass, damping and current.
 
 - ``parameters.py``: the per-link records in vmpin's one convention (``Hydrodynamics``);
-- readers, each converting its format once: ``uuv.py`` (+ ``uuv_shapes.py``), ``gz.py``,
-  ``dicts.py``; ``gazebo.py`` finds the blocks in a URDF; ``options.py`` is ``load``'s hook;
+- ``readers/``: one file per hydrodynamic format (uuv_simulator, gz-sim, a dict), behind
+  ``readers.read``, ``load``'s one hook (``readers/registry.py``);
 - ``validation.py``: added mass symmetric PSD, damping dissipative (refuse or warn, with the state);
 - the terms: ``added_mass.py``, ``damping.py``, ``restoring.py``, gathered per model by
-  ``environment.py`` (what the formulations take); ``reference.py``: RNEA with the fluid's wrenches.
+  ``environment.py`` (what the formulations take); ``fluid_rnea.py``: RNEA with the fluid's wrenches.
 
 The convention and each format's conversion: ``docs/hydrodynamics.md``.
 """

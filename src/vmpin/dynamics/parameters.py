@@ -16,7 +16,7 @@ The convention (``docs/hydrodynamics.md``):
 - the fluid density ``rho`` and a constant, irrotational ``current`` (a world-frame velocity,
   m/s) belong to the whole robot (:class:`Hydrodynamics`).
 
-The readers (``uuv.py``, ``gz.py``, ``dicts.py``) convert each format's signs and frames into
+The readers (``readers/uuv_simulator.py``, ``readers/gz_sim.py``, ``readers/python_dict.py``) convert each format's signs and frames into
 this once; :class:`LinkHydrodynamics` checks every record it is given (``validation.py``).
 """
 
@@ -117,7 +117,7 @@ class LinkHydrodynamics:
         return out
 
     def to_dict(self) -> dict[str, Any]:
-        """The record as plain lists (``dicts.py`` reads it back)."""
+        """The record as plain lists (``readers/python_dict.py`` reads it back)."""
         return {"added_mass": self.added_mass.tolist(), "linear_damping": self.linear_damping.tolist(),
                 "quadratic_damping": self.quadratic_damping.tolist(), "signed_damping": self.signed_damping.tolist(),
                 "volume": self.volume, "center_of_buoyancy": self.center_of_buoyancy.tolist()}

@@ -1,5 +1,5 @@
 """A formulation of a robot with mimic joints: any formulation, reduced to the independent
-coordinates by the constant map ``G`` (``vmpin/mimic.py``).
+coordinates by the constant map ``G`` (``models/mimic.py``).
 
 With ``q = expand(q_red)`` (the mimic coordinates set from the joints they mimic) and
 ``v = G v_red``:

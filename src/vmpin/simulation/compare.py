@@ -1,4 +1,4 @@
-"""A run checked against the independent ``aba`` reference (``reference.py``), with a
+"""A run checked against the independent ``aba`` reference (``aba_reference.py``), with a
 tolerance that the two runs' own accuracy sets.
 
 Both integrators are of order 4, so halving the step estimates each one's error,

@@ -7,7 +7,7 @@ interval of width ``2 * range / N`` of every coordinate holds a sample, whatever
 seed. Ranges are the joint limits (:class:`SearchBox`); the vehicle's position is drawn
 in a box of half-width ``2 L`` (L the robot's length, ``structure.length_scale``) and
 its orientation uniformly on SO(3) (Shoemake's map of three stratified uniforms).
-With mimic joints (``vmpin/mimic.py``) every configuration keeps their constraints: the
+With mimic joints (``models/mimic.py``) every configuration keeps their constraints: the
 mimic joint's coordinate follows the one it mimics, whose range is narrowed so that both
 stay inside their limits (:meth:`SearchBox.of`).
 
@@ -62,7 +62,7 @@ class SearchBox:
     iq: np.ndarray                      #: (nv,) its q index there, else -1
     free_flyer_root: bool
     angular: np.ndarray = field(repr=False, default=None)  # type: ignore[assignment]
-    reduction: Any = None               #: the mimic joints' ``Reduction`` (``mimic.py``), or None
+    reduction: Any = None               #: the mimic joints' ``Reduction`` (``models/mimic.py``), or None
 
     @classmethod
     def of(cls, model: pin.Model, reduction: Any = None) -> "SearchBox":

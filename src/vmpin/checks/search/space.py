@@ -3,7 +3,7 @@
 The M that body, pinocchio, newton-euler and mixed share is a function of Pinocchio's
 configuration ``q`` (all of ``robot.model``'s coordinates, kept on the mimic constraints by
 :meth:`SearchBox.constrained`). Without mimic joints the search moves in Pinocchio's tangent
-coordinates. With them (``vmpin/mimic.py``) the representative formulation's M is
+coordinates. With them (``models/mimic.py``) the representative formulation's M is
 ``G^T M_pin(q) G`` on the independent coordinates: a step ``d`` moves ``q`` along ``G d``
 (which keeps the linear constraints), and since the tangent map of ``q = expand(q_red)`` is
 ``G``, the gradient of an eigenvalue of ``G^T M_pin G`` with unit eigenvector ``u`` is

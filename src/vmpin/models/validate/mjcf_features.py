@@ -2,7 +2,8 @@
 from MuJoCo: refused before parsing, each with its reason.
 
 Each was measured against MuJoCo's own compiler (``mj_fullM`` and ``qfrc_bias`` of the
-same file, ``tests/test_mjcf_features.py``); the parser gives no word for any of them:
+same file, ``tests/test_mjcf.py::test_refused_features_do_differ_in_pinocchio``); the
+parser gives no word for any of them:
 
 * ``<include>``: not read ("no body found"); ``<replicate>``: not read;
 * ``<frame>``: the bodies inside it are dropped;
