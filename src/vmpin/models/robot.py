@@ -28,7 +28,7 @@ import pinocchio as pin
 from .composite import Split, composite_joints, split_composite_joints, split_note
 from ..dynamics import Environment, Hydrodynamics
 from ..dynamics.readers.python_dict import from_dict
-from ..dynamics.readers.urdf_gazebo import link_masses
+from ..dynamics.readers.lumped_masses import link_masses
 from ..errors import InvalidHydrodynamics, MissingMeshWarning, UnknownFormulation
 from ..formulations import FORMULATIONS, Formulation
 from ..formulations.reduced import MimicReduced

@@ -31,6 +31,8 @@ import pinocchio as pin
 
 from ...errors import InvalidHydrodynamics, InvalidOption
 from ..parameters import SEA_WATER, Hydrodynamics, LinkHydrodynamics
+from .lumped_masses import link_masses
+from .python_dict import from_dict
 
 
 @dataclass(frozen=True)
@@ -155,9 +157,6 @@ def read(option: object, path: Path, fmt: str, model: pin.Model) -> Hydrodynamic
     """``True``: the file's own parameters (the plugin blocks of its format), None when it has
     none or its format carries none; ``False``/None: none; a dict (``python_dict.py``) or a
     :class:`Hydrodynamics`: those, whatever the file says."""
-    from .python_dict import from_dict
-    from .urdf_gazebo import link_masses
-
     if option is True:
         file_format = model_file_formats().get(fmt)
         return file_format.read(path, model) if file_format is not None else None

@@ -16,7 +16,6 @@ from __future__ import annotations
 import math
 import warnings
 import xml.etree.ElementTree as ET
-from collections.abc import Callable
 from pathlib import Path
 
 import numpy as np
@@ -24,34 +23,8 @@ import pinocchio as pin
 
 from ...errors import HydrodynamicsWarning
 from ..parameters import Hydrodynamics
+from .lumped_masses import link_masses, principal_links
 from .registry import CollisionShape, ModelFacts, ModelFileFormat, read_plugins
-
-
-def principal_links(model: pin.Model) -> dict[str, int]:
-    """Each joint's own link (its first body frame) -> the joint."""
-    out: dict[str, int] = {}
-    for frame in model.frames:
-        if frame.type == pin.FrameType.BODY and frame.parentJoint not in out.values():
-            out[frame.name] = int(frame.parentJoint)
-    return out
-
-
-def link_masses(model: pin.Model, root: ET.Element | None = None) -> Callable[[str], float]:
-    """``mass_of(link)``: the lumped mass of a joint's own link, a merged link's URDF mass, NaN if unknown."""
-    principal = principal_links(model)
-    own: dict[str, float] = {}
-    if root is not None:
-        for link in root.findall("link"):
-            mass = link.find("inertial/mass")
-            if mass is not None:
-                own[link.get("name", "")] = float(mass.get("value", "nan"))
-
-    def mass_of(link: str) -> float:
-        if link in principal:
-            return float(model.inertias[principal[link]].mass)
-        return own.get(link, float("nan"))
-
-    return mass_of
 
 
 def collision_shapes(root: ET.Element) -> dict[str, list[CollisionShape]]:
