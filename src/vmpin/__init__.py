@@ -39,10 +39,15 @@ from .models.loading import load
 from .models.mounting import mount
 from .checks import Report, check
 from .simulation import Trajectory, simulate
+from .allocation import Allocation, allocate
+from . import conventions
 
 __version__ = "0.1.0"
 
 __all__ = sorted([
+    "Allocation",
+    "allocate",
+    "conventions",
     "ViewerWarning",
     "ModelWarning",
     "VmpinWarning",

@@ -32,6 +32,7 @@ from typing import ClassVar, Protocol, runtime_checkable
 import numpy as np
 import pinocchio as pin
 
+from ..dynamics.thrusters import generalized_matrix
 from ..joints import kind_of
 from ..state import has_free_flyer_root
 from ..structure import LIMITLESS_RANGE, length_scale
@@ -191,6 +192,14 @@ class Formulation:
         q_pin, v_pin = self.to_pinocchio(q, v)
         T = self.velocity_transform(q)
         return T.T @ self.robot.environment.damping(q_pin, v_pin) @ T
+
+    def thruster_matrix(self, q: np.ndarray) -> np.ndarray:
+        """``B_f(q) = T^T B(q)`` (nv x n): the generalized force of each unit thrust of
+        ``robot.thrusters`` in these coordinates (thrusters on arm links through their link
+        Jacobians; ``dynamics/thrusters.py``)."""
+        q_pin, _ = self.to_pinocchio(q, np.zeros(self.nv))
+        B = generalized_matrix(self.model, self.robot.data, self.robot.thrusters, q_pin)
+        return self.velocity_transform(q).T @ B
 
     def current_velocity(self, q: np.ndarray) -> np.ndarray:
         """``v_c``: the current as a velocity in these coordinates (``T v_c = [R_b^T v_current; 0]``)."""

@@ -25,7 +25,7 @@ from __future__ import annotations
 import os
 import warnings
 import xml.etree.ElementTree as ET
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 import pinocchio as pin
@@ -33,6 +33,8 @@ import pinocchio as pin
 from . import validate
 from .composite import Split, split_composite_joints, split_note
 from ..dynamics.readers import read as read_hydrodynamics
+from ..dynamics.readers.registry import read_thrusters
+from ..dynamics.thrusters import bind as bind_thrusters
 from ..errors import InvalidModel, InvalidOption, ModelWarning, SingularInertia, SingularInertiaWarning
 from .mimic import MimicJoint, MimicMap, urdf_mimic_joints
 from .rebuild import lock_joints, with_free_flyer_root
@@ -59,7 +61,7 @@ class Built:
 
 
 def load(source: str | os.PathLike | Robot, *, root: str = "free-flyer", massless: str = "warn",
-         hydrodynamics: object = True) -> Robot:
+         hydrodynamics: object = True, thrusters: object = True) -> Robot:
     """Load ``source`` (URDF/MJCF path, bundled name, example-robot-data name).
 
     ``root="free-flyer"`` makes joint 1 a ``JointModelFreeFlyer`` (the vehicle);
@@ -72,7 +74,10 @@ def load(source: str | os.PathLike | Robot, *, root: str = "free-flyer", massles
     ``hydrodynamics=True`` (default) reads the fluid's parameters when the file carries them
     (uuv_simulator or gz-sim ``<gazebo>`` blocks of a URDF; ``robot.hydrodynamics.sources`` says
     which were read), ``False`` loads a rigid body in vacuum, a dict gives them
-    (``vmpin.dynamics.readers.python_dict``). A robot passed in is returned as it is.
+    (``vmpin.dynamics.readers.python_dict``). ``thrusters=True`` (default) reads the file's
+    thruster plugins (uuv_simulator, gz-sim): their joints are actuators, locked (a note says
+    so), and ``robot.thrusters`` lists them; a list of dicts gives them
+    (``vmpin.dynamics.readers.thruster_dict``). A robot passed in is returned as it is.
     """
     if isinstance(source, Robot):
         return source
@@ -89,15 +94,31 @@ def load(source: str | os.PathLike | Robot, *, root: str = "free-flyer", massles
         built = _urdf_model(src, free_flyer)
     else:
         built = _mjcf_model(src, free_flyer)
+    specs, axes = read_thrusters(thrusters, src.path, src.format)
+    built, thruster_note = _lock_thruster_joints(built, specs, src.label)
     model, mimics, found, locked = _inertia_findings(built.model, src.label, massless, built.mimics)
     geometry = built.geometry if built.geometry is not None and model is built.model else \
         (lambda kind: _build_geometry(model, src, kind))
     robot = Robot(model, name=src.name, source=src.label, path=src.path, package_dirs=src.package_dirs,
-                  geometry=geometry, notes=list(src.notes) + built.notes, mimic_joints=mimics,
+                  geometry=geometry, notes=list(src.notes) + built.notes + thruster_note, mimic_joints=mimics,
                   split_joints=built.splits,
                   hydrodynamics=read_hydrodynamics(hydrodynamics, src.path, src.format, model))
     robot.massless_joints, robot.locked_joints = found, locked
+    robot.thrusters = bind_thrusters(model, specs, axes, src.label)
     return robot
+
+
+def _lock_thruster_joints(built: Built, specs: list, label: str) -> tuple[Built, list[str]]:
+    """Lock the thrusters' joints (a propeller's spin is an actuator, not a degree of freedom)."""
+    names = [s.joint for s in specs if s.joint is not None and built.model.existJointName(s.joint)]
+    if not names:
+        return built, []
+    if built.mimics and any(m.joint in names or m.mimicked in names for m in built.mimics):
+        raise InvalidModel("a thruster joint is coupled to another by a mimic constraint", file=label)
+    model = lock_joints(built.model, [built.model.getJointId(n) for n in names])
+    note = (f"thruster joint{'s' if len(names) > 1 else ''} {', '.join(names)} locked: "
+            f"{'they are actuators' if len(names) > 1 else 'an actuator'}, not degrees of freedom (robot.thrusters)")
+    return replace(built, model=model, geometry=None), [note]
 
 
 # --- one function per source format ---------------------------------------------------------

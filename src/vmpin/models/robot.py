@@ -29,7 +29,8 @@ from .composite import Split, composite_joints, split_composite_joints, split_no
 from ..dynamics import Environment, Hydrodynamics
 from ..dynamics.readers.python_dict import from_dict
 from ..dynamics.readers.lumped_masses import link_masses
-from ..errors import InvalidHydrodynamics, MissingMeshWarning, UnknownFormulation
+from ..dynamics.thrusters import Thruster, vehicle_matrix
+from ..errors import InvalidHydrodynamics, InvalidOption, MissingMeshWarning, UnknownFormulation
 from ..formulations import FORMULATIONS, Formulation
 from ..formulations.reduced import MimicReduced
 from .mimic import MimicJoint, MimicMap
@@ -72,6 +73,8 @@ class Robot:
         self.massless_joints: list[str] = []
         #: Joints ``load(massless="lock")`` removed (locked at their neutral position).
         self.locked_joints: list[str] = []
+        #: The thrusters (``dynamics/thrusters.py``): actuators whose joints the loader locked.
+        self.thrusters: list[Thruster] = []
 
     def __repr__(self) -> str:
         return f"<Robot '{self.name}' nq={self.nq} nv={self.nv} links={len(self.links)} mass={self.mass:.4g} kg>"
@@ -99,6 +102,16 @@ class Robot:
             if frame.type == pin.FrameType.BODY and frame.parentJoint not in first_body:
                 first_body[frame.parentJoint] = frame.name
         return [first_body.get(j, self.model.names[j]) for j in range(1, self.model.njoints)]
+
+    def thruster_matrix(self, q: np.ndarray | None = None) -> np.ndarray:
+        """The 6 x n thrust configuration matrix: the wrench (force then moment, Pinocchio's
+        order) of each unit thrust on the vehicle, in its body frame, at Pinocchio's ``q``
+        (the neutral configuration by default: thrusters on the vehicle do not depend on it)."""
+        if not self.has_free_flyer:
+            raise InvalidOption(f"{self.name}: a thruster matrix on the vehicle needs a free-flyer base",
+                                option="thrusters")
+        q = self.neutral() if q is None else self.state_space.check_q(q)
+        return vehicle_matrix(self.model, self.data, self.thrusters, q)
 
     @property
     def mass(self) -> float:

@@ -7,9 +7,12 @@ this package, so a new format is one new file):
   a vehicle's fluid parameters (uuv_simulator's underwater-object plugin, gz-sim's
   Hydrodynamics and Buoyancy systems). Its ``read`` gets the plugins that match it and the
   :class:`ModelFacts` of the file they sit in, and returns what it :class:`Found`;
+- a **thruster format** (``THRUSTER_FORMAT = ThrusterFormat(...)``): a simulator's thruster
+  plugin (uuv_simulator's, gz-sim's Thruster system), read into a
+  :class:`~vmpin.dynamics.thrusters.ThrusterSpec`;
 - a **model-file format** (``MODEL_FILE_FORMAT = ModelFileFormat(...)``): how to find those
   plugins in one kind of model file (a URDF's ``<gazebo>`` blocks), and the facts (link masses
-  as Gazebo lumps them, collision volumes) the plugin formats need.
+  as Gazebo lumps them, collision volumes, joint axes) the plugin formats need.
 
 :func:`read_plugins` merges what the plugin formats found into one
 :class:`~vmpin.dynamics.parameters.Hydrodynamics`: a link given parameters twice, or two
@@ -31,8 +34,10 @@ import pinocchio as pin
 
 from ...errors import InvalidHydrodynamics, InvalidOption
 from ..parameters import SEA_WATER, Hydrodynamics, LinkHydrodynamics
+from ..thrusters import ThrusterSpec
 from .lumped_masses import link_masses
 from .python_dict import from_dict
+from .thruster_dict import from_dicts
 
 
 @dataclass(frozen=True)
@@ -82,23 +87,37 @@ class PluginFormat:
 
 
 @dataclass(frozen=True)
+class ThrusterFormat:
+    """A simulator's thruster plugin: which ``<plugin>`` elements are its, and their reader."""
+
+    name: str
+    matches: Callable[[ET.Element], bool]
+    read: Callable[[ET.Element, str], ThrusterSpec]
+
+
+@dataclass(frozen=True)
 class ModelFileFormat:
-    """A model file kind (``vmpin.load``'s format name) and its reader of the plugins in it."""
+    """A model file kind (``vmpin.load``'s format name) and its readers of the plugins in it:
+    ``read`` the hydrodynamics; ``thrusters`` (optional) the thruster specs and the axes of the
+    file's joints (in their own frames; a thruster joint's axis is lost once it is locked)."""
 
     name: str
     read: Callable[[Path, pin.Model], Hydrodynamics | None]
+    thrusters: Callable[[Path], tuple[list[ThrusterSpec], dict[str, tuple[np.ndarray, str]]]] | None = None
 
 
 @cache
-def _declared() -> tuple[tuple[PluginFormat, ...], dict[str, ModelFileFormat]]:
-    plugins, files = [], {}
+def _declared() -> tuple[tuple[PluginFormat, ...], dict[str, ModelFileFormat], tuple[ThrusterFormat, ...]]:
+    plugins, files, thrusters = [], {}, []
     for info in sorted(pkgutil.iter_modules(_package_path()), key=lambda m: m.name):
         module = importlib.import_module(f"{__package__}.{info.name}")
         if isinstance(getattr(module, "PLUGIN_FORMAT", None), PluginFormat):
             plugins.append(module.PLUGIN_FORMAT)
         if isinstance(getattr(module, "MODEL_FILE_FORMAT", None), ModelFileFormat):
             files[module.MODEL_FILE_FORMAT.name] = module.MODEL_FILE_FORMAT
-    return tuple(plugins), files
+        if isinstance(getattr(module, "THRUSTER_FORMAT", None), ThrusterFormat):
+            thrusters.append(module.THRUSTER_FORMAT)
+    return tuple(plugins), files, tuple(thrusters)
 
 
 def _package_path() -> list[str]:
@@ -113,6 +132,21 @@ def plugin_formats() -> tuple[PluginFormat, ...]:
 def model_file_formats() -> dict[str, ModelFileFormat]:
     """Every model-file format this package declares, by format name."""
     return _declared()[1]
+
+
+def thruster_formats() -> tuple[ThrusterFormat, ...]:
+    """Every thruster format this package declares, by module name."""
+    return _declared()[2]
+
+
+def read_thruster_plugins(plugins: list[ET.Element], where: str) -> list[ThrusterSpec]:
+    """The thruster specs of the ``plugins`` that a thruster format claims, in file order."""
+    out = []
+    for plugin in plugins:
+        fmt = next((f for f in thruster_formats() if f.matches(plugin)), None)
+        if fmt is not None:
+            out.append(fmt.read(plugin, where))
+    return out
 
 
 def read_plugins(plugins: list[ET.Element], facts: ModelFacts) -> tuple[Hydrodynamics, Found] | None:
@@ -168,3 +202,20 @@ def read(option: object, path: Path, fmt: str, model: pin.Model) -> Hydrodynamic
         return from_dict(option, link_masses(model))
     raise InvalidOption(f"hydrodynamics must be True, False, a dict or a vmpin.dynamics.Hydrodynamics, got "
                         f"{type(option).__name__}")
+
+
+def read_thrusters(option: object, path: Path, fmt: str) -> tuple[list[ThrusterSpec], dict[str, tuple[np.ndarray, str]]]:
+    """``True``: the file's own thruster plugins (none when its format has no thrusters);
+    ``False``/None: none; a list of dicts (``thruster_dict.py``): those. Returns the specs and
+    the axis and parent link of each of the file's moving joints."""
+    file_format = model_file_formats().get(fmt)
+    found = file_format.thrusters(path) if file_format is not None and file_format.thrusters is not None \
+        else ([], {})
+    if option is True:
+        return found
+    if option is False or option is None:
+        return [], {}
+    if isinstance(option, (list, tuple)):
+        return from_dicts(option), found[1]
+    raise InvalidOption(f"thrusters must be True, False or a list of dicts, got {type(option).__name__}",
+                        option="thrusters")

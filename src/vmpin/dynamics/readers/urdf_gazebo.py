@@ -24,7 +24,8 @@ import pinocchio as pin
 from ...errors import HydrodynamicsWarning
 from ..parameters import Hydrodynamics
 from .lumped_masses import link_masses, principal_links
-from .registry import CollisionShape, ModelFacts, ModelFileFormat, read_plugins
+from ..thrusters import ThrusterSpec
+from .registry import CollisionShape, ModelFacts, ModelFileFormat, read_plugins, read_thruster_plugins
 
 
 def collision_shapes(root: ET.Element) -> dict[str, list[CollisionShape]]:
@@ -75,4 +76,20 @@ def read_urdf(path: Path, model: pin.Model) -> Hydrodynamics | None:
     return hydrodynamics
 
 
-MODEL_FILE_FORMAT = ModelFileFormat("urdf", read_urdf)
+def read_urdf_thrusters(path: Path) -> tuple[list[ThrusterSpec], dict[str, tuple[np.ndarray, str]]]:
+    """The thruster plugins of the URDF's ``<gazebo>`` blocks, and each moving joint's axis
+    (its ``<axis xyz>``, default x, in the joint's frame) and parent link."""
+    root = ET.parse(path).getroot()
+    plugins = [p for block in root.findall("gazebo") for p in block.findall("plugin")]
+    axes = {}
+    for joint in root.findall("joint"):
+        if joint.get("type") in ("revolute", "continuous", "prismatic"):
+            axis = joint.find("axis")
+            xyz = axis.get("xyz", "1 0 0") if axis is not None else "1 0 0"
+            parent = joint.find("parent")
+            axes[joint.get("name", "")] = (np.array([float(x) for x in xyz.split()]),
+                                           parent.get("link", "") if parent is not None else "")
+    return read_thruster_plugins(plugins, str(path)), axes
+
+
+MODEL_FILE_FORMAT = ModelFileFormat("urdf", read_urdf, read_urdf_thrusters)
