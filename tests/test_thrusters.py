@@ -189,3 +189,72 @@ def test_bad_thrusters_are_refused_by_name(given, message):
 def test_allocation_without_thrusters_says_so():
     with pytest.raises(vmpin.InvalidOption, match="no thrusters"):
         allocate(vmpin.load("bluerov2_heavy_arm4"), np.zeros(6))
+
+
+def _slotine_li(robot, gravity: bool):
+    from vmpin.control import SlotineLi, screw_motion
+
+    if not gravity:
+        robot.model.gravity.setZero()
+    f = robot.formulation("body")
+    rng = np.random.default_rng(0)
+    q_pin = robot.state_space.random_configuration(rng)
+    q_pin[:3] = 0.0
+    q0, v0 = f.from_pinocchio(q_pin, robot.state_space.random_velocity(rng, 0.5))
+    return f, q0, v0, SlotineLi(robot, f, screw_motion(robot, q_pin, omega=1.0, joint_omega=1.5, seed=0), rate=5.0)
+
+
+def test_simulation_through_unsaturated_thrusters_is_the_asked_force():
+    from vmpin.control import ThrusterActuation
+
+    robot = vmpin.load(UUV8)
+    f, q0, v0, controller = _slotine_li(robot, gravity=False)
+    direct = vmpin.simulate(robot, f, q0, v0, 0.4, 0.004, controller)
+    through = vmpin.simulate(robot, f, q0, v0, 0.4, 0.004, ThrusterActuation(robot, controller))
+    assert max(through.records["thrusters_saturated"]) == 0
+    np.testing.assert_allclose(through.q, direct.q, rtol=0, atol=1e-10)   # allocation exact to ~1e-13 per stage
+    np.testing.assert_allclose(through.V, direct.V, rtol=1e-9)
+
+
+def test_saturated_thrusters_report_v_with_the_applied_force():
+    """With gravity and no buoyancy the 40 N thrusters cannot hold the vehicle: V rises, and the
+    reported V_dot (with the applied force) matches the recorded V's rate, the asked one does not."""
+    from vmpin.control import ThrusterActuation
+
+    robot = vmpin.load(UUV8)
+    f, q0, v0, controller = _slotine_li(robot, gravity=True)
+    dt = 0.002
+    run = vmpin.simulate(robot, f, q0, v0, 0.3, dt, ThrusterActuation(robot, controller))
+    thrusts = np.array([run.records[f"thrust.{t.name}"] for t in robot.thrusters])
+    assert np.all(np.abs(thrusts) <= 40.0 + 1e-9) and max(run.records["thrusters_saturated"]) > 0
+    V, t = np.asarray(run.V), np.asarray(run.t)
+    rate = (V[2:] - V[:-2]) / (2 * dt)                         # central differences: O(dt^2)
+    applied, asked = np.asarray(run.records["V_dot"])[1:-1], np.asarray(run.records["V_dot_asked"])[1:-1]
+    scale = np.abs(rate).max()
+    assert np.abs(rate - applied).max() <= 1e-2 * scale        # the allocation switches bounds: kinks
+    assert np.abs(rate - asked).max() > 0.2 * scale
+    assert V[-1] > V[0]
+
+
+@pytest.mark.parametrize("argv, message", [
+    ([str(UUV8), "--thrusters"], "give --controller"),
+    (["bluerov2_heavy_arm4", "--controller", "slotine-li", "--thrusters"], "no thrusters"),
+])
+def test_cli_thrusters_refusals(argv, message, capsys):
+    from vmpin.cli import ExitCode, main
+
+    assert main(["simulate", *argv, "--duration", "0.01"]) == ExitCode.BAD_INPUT
+    err = capsys.readouterr().err
+    assert message in err and "Traceback" not in err and len(err.strip().splitlines()) == 1
+
+
+def test_cli_reports_the_thrusters(capsys):
+    import json
+
+    from vmpin.cli import main
+
+    main(["simulate", str(UUV8), "--controller", "slotine-li", "--thrusters", "--no-gravity", "--duration", "0.02",
+          "--json"])
+    doc = json.loads(capsys.readouterr().out)
+    assert doc["thrusters"] and doc["summary"]["thrusters"]["count"] == 8
+    assert doc["summary"]["thrusters"]["max_allocation_residual"] < 1e-9

@@ -53,6 +53,12 @@ def allocate(robot: Robot, wrench: object, q: object = None) -> Allocation:
     B = robot.thruster_matrix(None if q is None else q)
     lo = np.array([t.thrust_min for t in robot.thrusters])
     hi = np.array([t.thrust_max for t in robot.thrusters])
+    return allocate_columns(B, w, lo, hi)
+
+
+def allocate_columns(B: np.ndarray, w: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> Allocation:
+    """Thrusts ``lo <= u <= hi`` with ``B u`` as close to ``w`` as they can be (module docstring):
+    the matrix-level step, for any rows of a thruster matrix (a formulation's vehicle rows)."""
     u = np.linalg.lstsq(B, w, rcond=None)[0]
     scale = max(1.0, float(np.linalg.norm(w)))
     if np.linalg.norm(B @ u - w) <= EXACT * scale and np.all(u >= lo) and np.all(u <= hi):

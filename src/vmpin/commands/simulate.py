@@ -62,6 +62,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         help=f"largest relative error estimate of a step (default {STEP_TOLERANCE:g})")
     parser.add_argument("--max-condition", type=float, default=MAX_CONDITION, metavar="X",
                         help=f"largest condition of the Jacobi-scaled M (default {MAX_CONDITION:g})")
+    parser.add_argument("--thrusters", action="store_true",
+                        help="the controller's vehicle force through the robot's thrusters (allocated, limits kept)")
     parser.add_argument("--json", action="store_true", help="one JSON document on stdout")
     parser.add_argument("--plot", metavar="FILE.png", help="V, skew term and tracking error (or energy), sigma_min")
     parser.add_argument("--trajectory", metavar="OUT.json", help="write the trajectory (vmpin view --animate plays it)")
@@ -87,6 +89,13 @@ def run(args: argparse.Namespace) -> int:
     q_pin, v_pin = initial_state(robot, args.initial, args.seed, args.pitch_rate)
     q0, v0 = f.from_pinocchio(q_pin, v_pin)
     controller = build_controller(robot, f, args, q_pin)
+    if args.thrusters:
+        if controller is None:
+            raise InvalidOption("--thrusters allocates a controller's vehicle force: give --controller",
+                                option="--thrusters")
+        from ..control import ThrusterActuation
+
+        controller = ThrusterActuation(robot, controller)
     options = {"max_condition": args.max_condition, "step_tolerance": args.step_tolerance}
     show = args.progress or sys.stderr.isatty()
     start = time.perf_counter()
@@ -177,6 +186,7 @@ def document(robot: Any, f: Any, args: argparse.Namespace, trajectory: Any, stop
     doc: dict[str, Any] = {"model": robot.name, "formulation": f.name, "integrator": args.integrator, "dt": args.dt,
                            "duration": args.duration,
                            "controller": None if args.controller == "none" else args.controller,
+                           "thrusters": bool(args.thrusters),
                            "initial": args.initial, "seed": args.seed, "wall_seconds": wall,
                            "gravity": [float(x) for x in robot.model.gravity.linear],
                            "hydrodynamics": fluid_terms(robot),
@@ -194,6 +204,11 @@ def document(robot: Any, f: Any, args: argparse.Namespace, trajectory: Any, stop
     for key in ("V", "tracking_error"):
         if key in trajectory.records:
             summary[key] = [float(trajectory.records[key][0]), float(trajectory.records[key][-1])]
+    if "thrusters_saturated" in trajectory.records:
+        saturated = np.asarray(trajectory.records["thrusters_saturated"])
+        summary["thrusters"] = {"count": len(robot.thrusters), "steps_saturated": int(np.count_nonzero(saturated)),
+                                "max_saturated": int(saturated.max()),
+                                "max_allocation_residual": float(np.max(trajectory.records["allocation_residual"]))}
     doc["summary"] = summary
     return doc
 
@@ -214,6 +229,11 @@ def text(doc: dict[str, Any]) -> str:
         for key in ("V", "tracking_error"):
             if key in s:
                 lines.append(f"  {key}: {s[key][0]:.4g} -> {s[key][1]:.4g}")
+        if "thrusters" in s:
+            th = s["thrusters"]
+            lines.append(f"  thrusters: {th['count']}, saturated in {th['steps_saturated']} of {doc['steps'] + 1} "
+                         f"records (at most {th['max_saturated']} at once); allocation residual <= "
+                         f"{th['max_allocation_residual']:.3g}")
     for name, check in doc["checks"].items():
         verdict = "holds" if check["holds"] else "FAILS"
         detail = ""

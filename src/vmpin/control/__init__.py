@@ -2,7 +2,8 @@
 
 ``base`` (the :class:`Controller` protocol, gains, the model terms, ``Mdot`` by central
 differences), ``desired`` (desired motions in Pinocchio's coordinates, mapped into a
-formulation's), ``slotine_li`` (:class:`SlotineLi`), ``pd_gravity`` (:class:`PDGravity`).
+formulation's), ``slotine_li`` (:class:`SlotineLi`), ``pd_gravity`` (:class:`PDGravity`),
+``thruster_actuation`` (:class:`ThrusterActuation`: a controller's vehicle force through the thrusters).
 """
 
 from __future__ import annotations
@@ -11,6 +12,7 @@ from .base import Controller, ModelTerms, gain
 from .desired import ScrewMotion, SetPoint, in_formulation, screw_motion
 from .pd_gravity import PDGravity
 from .slotine_li import SlotineLi
+from .thruster_actuation import ThrusterActuation
 
 __all__ = ["Controller", "ModelTerms", "PDGravity", "ScrewMotion", "SetPoint", "SlotineLi",
-           "gain", "in_formulation", "screw_motion"]
+           "ThrusterActuation", "gain", "in_formulation", "screw_motion"]
