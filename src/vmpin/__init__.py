@@ -41,6 +41,7 @@ from .checks import Report, check
 from .simulation import Trajectory, simulate
 from .allocation import Allocation, allocate
 from . import conventions
+from .identification.identify import identify
 
 __version__ = "0.1.0"
 
@@ -48,6 +49,7 @@ __all__ = sorted([
     "Allocation",
     "allocate",
     "conventions",
+    "identify",
     "ViewerWarning",
     "ModelWarning",
     "VmpinWarning",

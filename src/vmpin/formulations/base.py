@@ -193,6 +193,13 @@ class Formulation:
         T = self.velocity_transform(q)
         return T.T @ self.robot.environment.damping(q_pin, v_pin) @ T
 
+    def regressor(self, q: np.ndarray, v: np.ndarray, v_r: np.ndarray, a_r: np.ndarray) -> np.ndarray:
+        """``Y`` (nv x p) with ``Y @ robot.parameters().values == M a_r + C(q, v) v_r + g(q)`` in these
+        coordinates (Property 3; built from the link sums: ``identification/link_regressor.py``)."""
+        from ..identification.link_regressor import regressor
+
+        return regressor(self, q, v, v_r, a_r)
+
     def thruster_matrix(self, q: np.ndarray) -> np.ndarray:
         """``B_f(q) = T^T B(q)`` (nv x n): the generalized force of each unit thrust of
         ``robot.thrusters`` in these coordinates (thrusters on arm links through their link

@@ -103,6 +103,30 @@ class Robot:
                 first_body[frame.parentJoint] = frame.name
         return [first_body.get(j, self.model.names[j]) for j in range(1, self.model.njoints)]
 
+    def parameters(self) -> "Parameters":  # noqa: F821 - vmpin.identification.parameters.Parameters
+        """The inertial parameters ``theta`` (ten per body, Pinocchio's order; rotor inertias),
+        named: ``Y theta = M a_r + C v_r + g`` for every formulation's :meth:`regressor`."""
+        from ..identification.parameters import parameters_of
+
+        return parameters_of(self.model)
+
+    def base_parameters(self, formulation: str = "body", *, samples: int | None = None, seed: int = 0):
+        """The identifiable combinations of :meth:`parameters` in the equations of motion
+        (``identification/base_parameters.py``): the regressor ``Y(q, v, v, a)`` stacked at
+        random states of ``formulation``. (With ``v_r != v`` a factorization's ``C v_r`` can
+        depend on more parameters than the torques do.)"""
+        from ..identification.base_parameters import base_parameters
+
+        f = self.formulation(formulation) if isinstance(formulation, str) else formulation
+        p = len(self.parameters())
+        count = samples if samples is not None else max(20, 4 * p // max(f.nv, 1))
+        rng = np.random.default_rng(seed)
+        rows = []
+        for _ in range(count):
+            q, v = f.random_state(rng)
+            rows.append(f.regressor(q, v, v, rng.normal(size=f.nv)))
+        return base_parameters(np.vstack(rows), self.parameters().names)
+
     def thruster_matrix(self, q: np.ndarray | None = None) -> np.ndarray:
         """The 6 x n thrust configuration matrix: the wrench (force then moment, Pinocchio's
         order) of each unit thrust on the vehicle, in its body frame, at Pinocchio's ``q``

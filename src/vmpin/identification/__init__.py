@@ -1,0 +1,9 @@
+"""Linearity in the parameters (Property 3): the regressor of every built-in formulation.
+
+- ``parameters.py``: a robot's inertial parameters, named (:func:`parameters_of`);
+- ``link_regressor.py``: the regressor as a sum over links of terms linear in each link's
+  inertia (the paper's link sums ``M = sum P_i^T I_i P_i``, ``C = sum P_i^T (I_i Pdot_i - W_i P_i)``);
+- ``base_parameters.py``: the identifiable combinations (rank-revealing QR of stacked regressors);
+- ``least_squares.py``: the least-squares estimate and each body's physical consistency;
+- ``identify.py``: :func:`vmpin.identify` and simulated samples to feed it.
+"""

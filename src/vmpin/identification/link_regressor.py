@@ -1,0 +1,92 @@
+"""The regressor ``Y(q, v, v_r, a_r)`` with ``Y theta = M a_r + C(q, v) v_r + g(q)``, as link sums.
+
+The paper's sums (eqs. 6, 8) are sums over links of terms linear in each link's spatial inertia
+``I_i``; with ``nu_i = P_i v``, ``nu_r = P_i v_r`` and ``alpha_i = P_i a_r + Pdot_i v_r`` (body
+frame, Pinocchio's LOCAL Jacobians), each formulation's ``M a_r + C v_r`` is, in Pinocchio's
+coordinates,
+
+    body:          sum_i P_i^T (I_i alpha_i + nu_r x* I_i nu_i)        (C = P^T (I Pdot - W(I nu) P))
+    newton-euler:  sum_i P_i^T (I_i alpha_i + nu_i x* I_i nu_r)
+    pinocchio:     sum_i P_i^T (I_i alpha_i + 1/2 (nu_i x* I_i nu_r + I_i (nu_i x nu_r) + nu_r x* I_i nu_i))
+
+(the last is ``pin.computeCoriolisMatrix``; all three were measured equal to the formulations'
+own ``C v_r`` to 1e-15 relative), and gravity adds ``P_i^T I_i (-R_i^T g, 0)``. A formulation
+that changes the vehicle's velocity (``v_pin = T v``: euler-zyx, mixed, inertial) has
+``M' = T^T M T`` and ``C' = T^T (C T + M Tdot)``, so ``Y' = T^T Y_body(q, T v, T v_r, T a_r + Tdot v_r)``;
+with mimic joints ``Y_red = G^T Y(q, G v, G v_r, G a_r)``. ``I_i x = A(x) theta_i`` with
+``A(x) = pin.bodyRegressor(0, x)`` (6 x 10), so every block is ``P_i^T [A(alpha_i) + X(nu) A(...)]``:
+built from the geometry only, never from the masses (another model with the same joints and
+other masses has the same Y). Rotor inertias (``model.armature``), when the model has any, add
+one parameter per joint: ``armature_k a_r,k`` on its own row.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pinocchio as pin
+
+from ..errors import InvalidFormulation
+from .parameters import armature_joints
+
+BODY, NEWTON_EULER, PINOCCHIO = "body", "newton-euler", "pinocchio"
+_FORM_OF_NAME = {"body": BODY, "newton-euler": NEWTON_EULER, "pinocchio": PINOCCHIO}
+
+
+def _force_cross(nu: np.ndarray) -> np.ndarray:
+    """``nu x*`` (6 x 6) on a force (linear, angular): minus the transpose of the motion cross."""
+    return -pin.Motion(nu).action.T
+
+
+def _A(x: np.ndarray) -> np.ndarray:
+    return pin.bodyRegressor(pin.Motion.Zero(), pin.Motion(x))
+
+
+def pinocchio_regressor(model: pin.Model, data: pin.Data, q: np.ndarray, v: np.ndarray, v_r: np.ndarray,
+                        a_r: np.ndarray, form: str) -> np.ndarray:
+    """``Y`` (nv x p) in Pinocchio's coordinates for the factorization ``form``."""
+    pin.computeJointJacobians(model, data, q)
+    pin.computeJointJacobiansTimeVariation(model, data, q, v)
+    g = np.asarray(model.gravity.linear, dtype=float)
+    extra = armature_joints(model)
+    Y = np.zeros((model.nv, 10 * (model.njoints - 1) + len(extra)))
+    for j in range(1, model.njoints):
+        P = pin.getJointJacobian(model, data, j, pin.LOCAL)
+        Pdot = pin.getJointJacobianTimeVariation(model, data, j, pin.LOCAL)
+        nu, nu_r = P @ v, P @ v_r
+        gravity = np.concatenate([-data.oMi[j].rotation.T @ g, np.zeros(3)])
+        block = _A(P @ a_r + Pdot @ v_r + gravity)
+        if form == BODY:
+            block += _force_cross(nu_r) @ _A(nu)
+        elif form == NEWTON_EULER:
+            block += _force_cross(nu) @ _A(nu_r)
+        else:
+            block += 0.5 * (_force_cross(nu) @ _A(nu_r) + _A(pin.Motion(nu).action @ nu_r)
+                            + _force_cross(nu_r) @ _A(nu))
+        Y[:, 10 * (j - 1):10 * j] = P.T @ block
+    for c, k in enumerate(extra):
+        Y[k, 10 * (model.njoints - 1) + c] = a_r[k]
+    return Y
+
+
+def regressor(f, q: np.ndarray, v: np.ndarray, v_r: np.ndarray, a_r: np.ndarray) -> np.ndarray:
+    """``Y`` (f.nv x p) of a built-in formulation ``f`` at its own ``(q, v)``, for ``(v_r, a_r)``."""
+    robot = f.robot
+    if robot.hydrodynamics is not None:
+        raise InvalidFormulation(f"{f.name}: the regressor of the fluid's terms (added mass, damping, buoyancy) is "
+                                 "not built yet; load the robot with hydrodynamics=False for its rigid-body regressor")
+    if hasattr(f, "inner") and hasattr(f, "G"):                           # mimic joints: G^T Y G
+        G = f.G
+        inner = f.inner
+        return G.T @ regressor(inner, f.full_q(q), G @ v, G @ v_r, G @ a_r)
+    q, v = f.check_q(q), f.check_v(v)
+    v_r, a_r = f.check_v(v_r, "v_r"), f.check_v(a_r, "a_r")
+    data = robot.data
+    if hasattr(f, "base_transform"):                                      # v_pin = T v
+        q_pin, _ = f.to_pinocchio(q, v)
+        T, Tdot = f.velocity_transform(q), f.velocity_transform_dot(q, v)
+        return T.T @ pinocchio_regressor(robot.model, data, q_pin, T @ v, T @ v_r, T @ a_r + Tdot @ v_r, BODY)
+    form = _FORM_OF_NAME.get(f.name)
+    if form is None or not getattr(f, "pinocchio_coordinates", True):
+        raise InvalidFormulation(f"{f.name}: vmpin knows the link sums of the built-in formulations only; a user "
+                                 "formulation's regressor is not derived")
+    return pinocchio_regressor(robot.model, data, q, v, v_r, a_r, form)
