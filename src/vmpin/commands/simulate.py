@@ -34,7 +34,7 @@ from ..simulation.aba_reference import fluid_terms
 from . import ExitCode
 from .progress import progress_printer
 
-CONTROLLER_NAMES = ("none", "slotine-li", "pd")
+CONTROLLER_NAMES = ("none", "slotine-li", "adaptive-slotine-li", "pd")
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -42,8 +42,11 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--formulation", default="body", metavar="NAME",
                         help="coordinates to simulate in (default body)")
     parser.add_argument("--controller", choices=CONTROLLER_NAMES, default="none",
-                        help="slotine-li: track a screw motion about the initial configuration; pd: PD plus "
+                        help="slotine-li: track a screw motion about the initial configuration; adaptive-slotine-li: "
+                             "the same with its parameters adapted (from --parameter-error); pd: PD plus "
                              "gravity holding the initial configuration (default none: torque-free)")
+    parser.add_argument("--parameter-error", type=float, default=0.0, metavar="E",
+                        help="adaptive-slotine-li starts from parameters off by this fraction (seeded by --seed)")
     parser.add_argument("--duration", type=float, default=2.0, metavar="T", help="seconds (default 2)")
     parser.add_argument("--dt", type=float, default=0.002, metavar="H", help="fixed step in seconds (default 0.002)")
     parser.add_argument("--integrator", choices=list(INTEGRATORS), default="rk4")
@@ -178,6 +181,13 @@ def build_controller(robot: Any, f: Any, args: argparse.Namespace, q_pin: np.nda
     if not robot.has_free_flyer:
         raise InvalidOption(f"--controller slotine-li tracks a vehicle motion; {robot.name} has no free-flyer base")
     desired = screw_motion(robot, q_pin, omega=args.omega, joint_omega=1.5 * args.omega, seed=args.seed)
+    if args.controller == "adaptive-slotine-li":
+        from ..control import AdaptiveSlotineLi, wrong_parameters
+
+        theta0 = wrong_parameters(robot.parameters().values, args.parameter_error, args.seed)
+        return AdaptiveSlotineLi(robot, f, desired, theta0=theta0, Lambda=args.Lambda, rate=args.rate or 5.0)
+    if args.parameter_error:
+        raise InvalidOption("--parameter-error is for --controller adaptive-slotine-li", option="--parameter-error")
     return SlotineLi(robot, f, desired, Lambda=args.Lambda, rate=args.rate or 5.0)
 
 
@@ -201,7 +211,7 @@ def document(robot: Any, f: Any, args: argparse.Namespace, trajectory: Any, stop
                "sigma_min_min": float(np.min(trajectory.sigma_min)),
                "scaled_cond_max": float(np.max(trajectory.scaled_cond)),
                "step_error_max": float(np.max(trajectory.step_error))}
-    for key in ("V", "tracking_error"):
+    for key in ("V", "tracking_error", "parameter_error"):
         if key in trajectory.records:
             summary[key] = [float(trajectory.records[key][0]), float(trajectory.records[key][-1])]
     if "thrusters_saturated" in trajectory.records:
@@ -226,7 +236,7 @@ def text(doc: dict[str, Any]) -> str:
                      f"kinetic {s['kinetic_energy'][0]:.6g} -> {s['kinetic_energy'][1]:.6g}")
         lines.append(f"  sigma_min(M) >= {s['sigma_min_min']:.3g}; "
                      f"cond(Jacobi-scaled M) <= {s['scaled_cond_max']:.3g}; step error <= {s['step_error_max']:.2g}")
-        for key in ("V", "tracking_error"):
+        for key in ("V", "tracking_error", "parameter_error"):
             if key in s:
                 lines.append(f"  {key}: {s[key][0]:.4g} -> {s[key][1]:.4g}")
         if "thrusters" in s:

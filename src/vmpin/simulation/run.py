@@ -95,32 +95,77 @@ def simulate(robot: Any, formulation: Any, q0: Any, v0: Any, duration: float, dt
     return run.recorder.trajectory()
 
 
+class _WithControllerState:
+    """The configuration space seen by the integrators when a controller has a state ``z`` of its
+    own (an adaptive law's parameter estimate): the integrated "velocity" is ``[v; z]`` and its
+    rate ``[v_dot; z_dot]``, so every stage of the integrator advances ``z`` with the plant (``z``
+    lives in a vector space: only ``v`` moves the configuration)."""
+
+    def __init__(self, space: Coordinates, nv: int) -> None:
+        self.space, self.nv = space, nv
+
+    def tangent(self, q: np.ndarray, w: np.ndarray) -> np.ndarray:
+        return self.space.tangent(q, w[:self.nv])
+
+    def step(self, q: np.ndarray, xi: np.ndarray, h: float) -> np.ndarray:
+        return self.space.step(q, xi, h)
+
+    def normalized(self, q: np.ndarray) -> np.ndarray:
+        return self.space.normalized(q)
+
+
 class _Run:
-    """The loop of one run: the stages' accelerations, the guards, one row per step."""
+    """The loop of one run: the stages' accelerations, the guards, one row per step.
+
+    A controller with ``state0`` (an array) carries a state of its own, integrated with the plant
+    (:class:`_WithControllerState`): the run sets ``controller.state`` before each call of its
+    ``torque``, ``state_rate(t, q, v)`` and ``record``."""
 
     def __init__(self, f: Any, space: Coordinates, dynamics: ForwardDynamics, torque: Torque,
                  controller: Any, recorder: Recorder) -> None:
         self.f, self.space, self.dynamics = f, space, dynamics
         self.torque, self.controller, self.recorder = torque, controller, recorder
         self.potential = getattr(f, "potential", None)      # U(q) where known (built-in formulations)
+        state0 = getattr(controller, "state0", None)
+        self.nz = 0 if state0 is None else int(np.size(state0))
+        self.nv = f.nv
 
-    def accel(self, t: float, q: np.ndarray, v: np.ndarray) -> np.ndarray:
-        """``v_dot`` at one stage."""
-        if not (np.all(np.isfinite(q)) and np.all(np.isfinite(v))):
+    def _split(self, w: np.ndarray) -> np.ndarray:
+        """``v`` of the integrated ``[v; z]`` (and the controller's state set from ``z``)."""
+        if self.nz:
+            self.controller.state = w[self.nv:]
+            return w[:self.nv]
+        return w
+
+    def _rate(self, t: float, q: np.ndarray, v: np.ndarray, a: np.ndarray) -> np.ndarray:
+        if not self.nz:
+            return a
+        z_dot = np.asarray(self.controller.state_rate(t, q, v), dtype=float)
+        if not np.all(np.isfinite(z_dot)):
+            raise _Diverged(f"the controller's state rate at t = {t:.6g} s is not finite")
+        return np.concatenate([a, z_dot])
+
+    def accel(self, t: float, q: np.ndarray, w: np.ndarray) -> np.ndarray:
+        """``v_dot`` (and the controller state's rate) at one stage."""
+        if not (np.all(np.isfinite(q)) and np.all(np.isfinite(w))):
             raise _Diverged(f"the state at t = {t:.6g} s is not finite")
+        v = self._split(w)
         self.dynamics.time = t
-        return self.dynamics.acceleration(q, v, self.torque(t, q, v))[0]
+        return self._rate(t, q, v, self.dynamics.acceleration(q, v, self.torque(t, q, v))[0])
 
-    def evaluate(self, t: float, q: np.ndarray, v: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """``(v_dot, M, tau)`` at a step's state."""
+    def evaluate(self, t: float, q: np.ndarray, w: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """``(v_dot, M, tau)`` at a step's state (``v_dot`` with the controller state's rate)."""
+        v = self._split(w)
         self.dynamics.time = t
         applied = self.torque(t, q, v)
         a, M = self.dynamics.acceleration(q, v, applied)
-        return a, M, applied
+        return self._rate(t, q, v, a), M, applied
 
-    def record(self, t: float, q: np.ndarray, v: np.ndarray, M: np.ndarray, applied: np.ndarray,
+    def record(self, t: float, q: np.ndarray, w: np.ndarray, M: np.ndarray, applied: np.ndarray,
                error: float) -> np.ndarray:
-        """One row (with the exact guard on M's condition); returns ``diag(M)^1/2`` for the next error."""
+        """One row (with the exact guard on M's condition); returns the weights of the next error
+        (``diag(M)^1/2`` on v; 0 on a controller's state, which the guard does not judge)."""
+        v = self._split(w)
         numbers = self.dynamics.numbers(M)
         if not numbers.scaled_cond <= self.dynamics.max_condition:
             raise self.dynamics._singular("M is singular to working precision", M, q, v)
@@ -131,10 +176,14 @@ class _Run:
                           potential_energy=np.nan if self.potential is None else self.potential(q),
                           sigma_min=numbers.sigma_min, cond=numbers.cond,
                           scaled_cond=numbers.scaled_cond, step_error=error)
-        return np.sqrt(np.diag(M))
+        return np.concatenate([np.sqrt(np.diag(M)), np.zeros(self.nz)])
 
     def loop(self, q: np.ndarray, v: np.ndarray, dt: float, steps: int, step_fn: Callable, tolerance: float,
              progress: Callable[[str, int, int], None] | None) -> None:
+        space = self.space
+        if self.nz:
+            v = np.concatenate([v, np.asarray(self.controller.state0, dtype=float)])
+            space = _WithControllerState(self.space, self.nv)
         try:
             a, M, applied = self.evaluate(0.0, q, v)
         except _Diverged as exc:
@@ -145,7 +194,7 @@ class _Run:
             t_next = (k + 1) * dt
             error, why = np.inf, ""
             try:
-                result = step_fn(self.space, self.accel, t, q, v, dt, a)
+                result = step_fn(space, self.accel, t, q, v, dt, a)
                 if not (np.all(np.isfinite(result.q)) and np.all(np.isfinite(result.v))):
                     raise _Diverged(f"the state at t = {t_next:.6g} s is not finite")
                 a_next, M, applied = self.evaluate(t_next, result.q, result.v)
@@ -153,7 +202,7 @@ class _Run:
             except _Diverged as exc:
                 why = f": {exc}"
             if why or not error <= tolerance:
-                raise self._too_large(t, q, v, error, tolerance, why)
+                raise self._too_large(t, q, v[:self.nv], error, tolerance, why)
             q, v, t, a = result.q, result.v, t_next, a_next
             w = self.record(t, q, v, M, applied, error)
             if progress is not None and ((k + 1) % every == 0 or k + 1 == steps):

@@ -1,0 +1,92 @@
+"""Adaptive Slotine-Li (Slotine and Li, 1987): tracking with unknown parameters, by Property 3.
+
+With the regressor of the formulation (``identification/link_regressor.py``),
+``Y(q, v, v_r, a_r) theta = M a_r + C(q, v) v_r + g``, the law is
+
+    tau = Y(q, v, v_r, a_r) theta_hat - K s,        theta_hat' = -Gamma Y^T s,       s = v - v_r
+
+and with ``V = 1/2 s^T M s + 1/2 theta~^T Gamma^-1 theta~`` (``theta~ = theta_hat - theta``):
+
+    V_dot = s^T (Y theta~ - K s - C s) + 1/2 s^T Mdot s + theta~^T Gamma^-1 theta_hat'
+          = -s^T K s + 1/2 s^T (Mdot - 2C) s
+
+so V never increases only when ``Mdot - 2C`` is skew **in the coordinates of Y, M and C**
+(Properties 1 to 3 in one formulation): with newton-euler's C the skew term stays and V can
+rise (shown in the tests). ``theta_hat`` is a state of the controller that ``vmpin.simulate``
+integrates with the plant (``state0``, ``state_rate``). Dry robots only for now (the fluid's
+parameters are not in the regressor yet).
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+
+from ..errors import InvalidOption
+from .base import gain
+from .desired import Desired
+from .slotine_li import SlotineLi
+
+
+def wrong_parameters(theta: np.ndarray, error: float, seed: int = 0) -> np.ndarray:
+    """``theta`` with each parameter off by ``error`` (a fraction), up or down at random (seeded)."""
+    if not 0 <= error < 1:
+        raise InvalidOption(f"the parameter error must be a fraction in [0, 1), got {error}", option="parameter_error")
+    signs = np.random.default_rng(seed).choice([-1.0, 1.0], size=np.size(theta))
+    return np.asarray(theta, dtype=float) * (1.0 + error * signs)
+
+
+class AdaptiveSlotineLi(SlotineLi):
+    """Slotine-Li with the parameters adapted online from ``theta0`` (the model's own by default).
+
+    ``Gamma`` is the adaptation gain (a number, p numbers or a p x p matrix); by default
+    ``adaptation * diag((|theta0| + floor)^2)`` so every parameter adapts at a rate of its own
+    size (``floor``: 1e-3 of the largest |theta0|, for parameters that are zero)."""
+
+    name = "adaptive-slotine-li"
+
+    def __init__(self, robot: Any, formulation: Any, desired: Desired, *, theta0: Any = None, Gamma: Any = None,
+                 adaptation: float = 0.01, Lambda: Any = 1.0, K: Any = None, rate: float = 5.0,
+                 in_pinocchio: bool = True) -> None:
+        super().__init__(robot, formulation, desired, Lambda=Lambda, K=K, rate=rate, in_pinocchio=in_pinocchio)
+        params = robot.parameters()
+        self.theta = params.values.copy()                    # the truth, for the records only
+        self.names = params.names
+        theta0 = self.theta if theta0 is None else np.asarray(theta0, dtype=float)
+        if theta0.shape != self.theta.shape:
+            raise InvalidOption(f"theta0 needs {self.theta.size} parameters, got {theta0.size}", option="theta0")
+        if Gamma is None:
+            floor = 1e-3 * max(float(np.abs(theta0).max()), 1e-300)
+            Gamma = adaptation * (np.abs(theta0) + floor) ** 2
+        self.Gamma = gain(Gamma, theta0.size, "Gamma")
+        self.Gamma_inv = np.linalg.inv(self.Gamma)
+        self.state0 = theta0.copy()
+        #: theta_hat: set by the simulation before each call (its integrated state).
+        self.state = theta0.copy()
+        q_d, v_d, a_d = self.desired(0.0)
+        self.formulation.regressor(q_d, v_d, v_d, a_d)       # refuses now what it could not do later
+
+    def _regressor(self, t: float, q: np.ndarray, v: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        v_r, a_r, _ = self.reference(t, q, v)
+        return self.formulation.regressor(q, v, v_r, a_r), v - v_r
+
+    def torque(self, t: float, q: np.ndarray, v: np.ndarray) -> np.ndarray:
+        Y, s = self._regressor(t, q, v)
+        return Y @ self.state - self.K @ s
+
+    def state_rate(self, t: float, q: np.ndarray, v: np.ndarray) -> np.ndarray:
+        """``theta_hat' = -Gamma Y^T s``."""
+        Y, s = self._regressor(t, q, v)
+        return -self.Gamma @ (Y.T @ s)
+
+    def record(self, t: float, q: np.ndarray, v: np.ndarray) -> dict[str, float]:
+        out = super().record(t, q, v)
+        error = self.state - self.theta
+        adaptation_energy = 0.5 * float(error @ self.Gamma_inv @ error)
+        out["V_motion"] = out["V"]
+        out["V"] = out["V"] + adaptation_energy
+        out["V_parameters"] = adaptation_energy
+        out["parameter_error"] = float(np.linalg.norm(error) / max(np.linalg.norm(self.theta), 1e-300))
+        out["tau_norm"] = float(np.linalg.norm(self.torque(t, q, v)))
+        return out
