@@ -42,7 +42,10 @@ class AdaptiveSlotineLi(SlotineLi):
 
     ``Gamma`` is the adaptation gain (a number, p numbers or a p x p matrix); by default
     ``adaptation * diag((|theta0| + floor)^2)`` so every parameter adapts at a rate of its own
-    size (``floor``: 1e-3 of the largest |theta0|, for parameters that are zero)."""
+    size (``floor``: 1e-3 of the largest |theta0|, for parameters that are zero).
+    ``adaptation=0`` is the fixed-parameter law with ``theta0`` (the certainty-equivalent
+    Slotine-Li): then ``V = 1/2 s^T M s`` and ``V_dot`` gains ``s^T Y theta~``, which nothing
+    cancels. :attr:`estimates` keeps ``theta_hat`` at every recorded step."""
 
     name = "adaptive-slotine-li"
 
@@ -56,11 +59,17 @@ class AdaptiveSlotineLi(SlotineLi):
         theta0 = self.theta if theta0 is None else np.asarray(theta0, dtype=float)
         if theta0.shape != self.theta.shape:
             raise InvalidOption(f"theta0 needs {self.theta.size} parameters, got {theta0.size}", option="theta0")
-        if Gamma is None:
-            floor = 1e-3 * max(float(np.abs(theta0).max()), 1e-300)
-            Gamma = adaptation * (np.abs(theta0) + floor) ** 2
-        self.Gamma = gain(Gamma, theta0.size, "Gamma")
-        self.Gamma_inv = np.linalg.inv(self.Gamma)
+        self.adapting = not (Gamma is None and adaptation == 0)
+        if not self.adapting:
+            self.Gamma = self.Gamma_inv = np.zeros((theta0.size, theta0.size))
+        else:
+            if Gamma is None:
+                floor = 1e-3 * max(float(np.abs(theta0).max()), 1e-300)
+                Gamma = adaptation * (np.abs(theta0) + floor) ** 2
+            self.Gamma = gain(Gamma, theta0.size, "Gamma")
+            self.Gamma_inv = np.linalg.inv(self.Gamma)
+        #: theta_hat at every recorded step (``record``), in order.
+        self.estimates: list[np.ndarray] = []
         self.state0 = theta0.copy()
         #: theta_hat: set by the simulation before each call (its integrated state).
         self.state = theta0.copy()
@@ -82,8 +91,12 @@ class AdaptiveSlotineLi(SlotineLi):
 
     def record(self, t: float, q: np.ndarray, v: np.ndarray) -> dict[str, float]:
         out = super().record(t, q, v)
+        self.estimates.append(np.array(self.state, dtype=float))
         error = self.state - self.theta
         adaptation_energy = 0.5 * float(error @ self.Gamma_inv @ error)
+        if not self.adapting:                      # nothing cancels s^T Y theta~
+            Y, s = self._regressor(t, q, v)
+            out["V_dot"] = out["V_dot"] + float(s @ Y @ error)
         out["V_motion"] = out["V"]
         out["V"] = out["V"] + adaptation_energy
         out["V_parameters"] = adaptation_energy
