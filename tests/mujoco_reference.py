@@ -18,6 +18,8 @@ import mujoco
 import numpy as np
 import pinocchio as pin
 
+from conftest import rel
+
 
 def compile_mjcf(path, *, free_root: bool = False) -> mujoco.MjModel:
     """The MJCF at ``path`` compiled by MuJoCo with gravity off; ``free_root`` adds a free joint
@@ -89,3 +91,18 @@ class MujocoReference:
         mujoco.mj_fullM(self.mj, d, M)
         tau = M @ acc + d.qfrc_bias
         return S.T @ M @ S, S.T @ tau
+
+
+def agreement(robot: vmpin.Robot, reference: MujocoReference, seed: int = 0, states: int = 5) -> tuple[float, float]:
+    """max relative differences of M and of M a + C v (body formulation) against MuJoCo."""
+    f = robot.formulation("body")
+    rng = np.random.default_rng(seed)
+    worst_m = worst_tau = 0.0
+    for _ in range(states):
+        q, v = f.random_state(rng)
+        a = rng.normal(size=f.nv)
+        M_ref, tau_ref = reference.inertia_and_force(q, v, a)
+        M = f.inertia(q)
+        worst_m = max(worst_m, rel(M, M_ref))
+        worst_tau = max(worst_tau, rel(M @ a + f.coriolis(q, v) @ v, tau_ref))
+    return worst_m, worst_tau

@@ -15,8 +15,8 @@ import pytest
 
 import vmpin
 from conftest import rel
-from mujoco_reference import MujocoReference, compile_mjcf
-from test_mjcf import MUJOCO_TOL, agreement
+from mujoco_reference import MujocoReference, agreement, compile_mjcf
+from test_mjcf import MUJOCO_TOL
 from vmpin.models.composite import split_composite_joints
 
 MODELS = Path(__file__).parent / "data" / "models"
@@ -49,7 +49,7 @@ def test_composites_become_chains_named_after_the_mjcf_joints(humanoid, parsed):
     assert (humanoid.nq, humanoid.nv) == (parsed.nq, parsed.nv)
     assert [s.body for s in humanoid.split_joints] == ["left_thigh", "right_thigh", "left_upper_arm",
                                                        "right_upper_arm"]
-    assert any("#2053" in note for note in humanoid.notes)
+    assert any("several joints modelled as chains of simple joints" in note for note in humanoid.notes)
 
 
 def test_split_keeps_every_body_where_the_composite_put_it(humanoid, parsed):
@@ -113,7 +113,7 @@ def test_check_on_a_humanoid_is_as_predicted(humanoid):
         fr = report.formulations[name]
         assert fr.consistency.max_rel_error <= RNEA_TOL
         assert fr.skew.max_rel_residual <= SKEW_TOL
-    assert "note:" in str(report) and "#2053" in str(report)
+    assert "note:" in str(report) and "chains of simple joints" in str(report)
 
 
 def test_split_of_slides_and_hinges_in_one_body():

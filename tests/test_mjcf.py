@@ -14,30 +14,15 @@ import pytest
 
 import vmpin
 from conftest import rel
-from mujoco_reference import MujocoReference, compile_mjcf
+from mujoco_reference import MujocoReference, agreement, compile_mjcf
 from vmpin.models.loading import parser_reason
 
 MODELS = Path(__file__).parent / "data" / "models"
 ARM = MODELS / "mjcf_arm_no_freejoint.xml"
-#: MuJoCo and Pinocchio compute M and C v in double precision by different recursions (and
-#: MuJoCo composes the body frames from its own quaternions): measured 1e-15..1e-14; 1e-9 leaves
-#: room for other BLAS kernels and still catches any modelling difference (they were >= 1e-2).
-MUJOCO_TOL = 1e-9
-
-
-def agreement(robot: vmpin.Robot, reference: MujocoReference, seed: int = 0, states: int = 5) -> tuple[float, float]:
-    """max relative differences of M and of M a + C v (body formulation) against MuJoCo."""
-    f = robot.formulation("body")
-    rng = np.random.default_rng(seed)
-    worst_m = worst_tau = 0.0
-    for _ in range(states):
-        q, v = f.random_state(rng)
-        a = rng.normal(size=f.nv)
-        M_ref, tau_ref = reference.inertia_and_force(q, v, a)
-        M = f.inertia(q)
-        worst_m = max(worst_m, rel(M, M_ref))
-        worst_tau = max(worst_tau, rel(M @ a + f.coriolis(q, v) @ v, tau_ref))
-    return worst_m, worst_tau
+#: MuJoCo and vmpin compute M and C v in double precision by different recursions from the same
+#: compiled model: measured 1e-16..1e-15; 1e-12 leaves room for other BLAS kernels and still
+#: catches any modelling difference (they were >= 1e-2).
+MUJOCO_TOL = 1e-12
 
 
 def test_arm_without_free_joint_gets_a_free_flyer_vehicle():
@@ -76,12 +61,23 @@ def test_planar_root_under_a_free_flyer_says_why_m_is_singular():
 
 
 # --- what Pinocchio's parser refuses, and what vmpin refuses before it ---------------------
-def test_parser_refusal_shows_the_reason_line():
+def test_a_height_field_scene_loads_with_its_free_body():
+    """Pinocchio's MJCF parser refused height fields; MuJoCo's compiler reads the scene."""
+    r = vmpin.load(MODELS / "mjcf_height_field.xml")
+    assert r.nv == 6 and r.mass == pytest.approx(2.0)
+    m, tau = agreement(r, MujocoReference(compile_mjcf(MODELS / "mjcf_height_field.xml"), r.model))
+    assert m <= MUJOCO_TOL and tau <= MUJOCO_TOL
+
+
+def test_mujoco_refusal_shows_the_reason_line(tmp_path):
+    path = tmp_path / "missing_mesh.xml"
+    path.write_text(mjcf("<body name='a'><joint/><geom type='mesh' mesh='hull'/></body>",
+                         "<asset><mesh name='hull' file='hull.stl'/></asset>"))
     with pytest.raises(vmpin.InvalidModel) as info:
-        vmpin.load(MODELS / "mjcf_height_field.xml")
+        vmpin.load(path)
     message = str(info.value)
-    assert "hfields are not supported yet" in message and "mjcf-graph.cpp" not in message
-    assert "\n" not in message and "mjcf_height_field.xml" in message
+    assert "MuJoCo's compiler refused it" in message and "hull.stl" in message
+    assert "\n" not in message and "missing_mesh.xml" in message
 
 
 def test_parser_reason_of_a_cpp_exception():
@@ -107,42 +103,13 @@ def mjcf(world: str, head: str = "", tail: str = "") -> str:
     return f"<mujoco>{head}<worldbody>{world}</worldbody>{tail}</mujoco>"
 
 
-#: Features Pinocchio's MJCF parser (pin 4.1) reads differently from MuJoCo, each a file of that
-#: kind and the refusal's words. Each was measured: without the refusal, M or the masses differ
-#: from MuJoCo's (test_refused_features_do_differ_in_pinocchio).
+#: What MuJoCo compiles but is not a rigid tree, each a file of that kind and the refusal's words
+#: (the other features are read by MuJoCo's compiler: test_mjcf_compiled.py).
 REFUSED = {
-    "include": (mjcf("", "<include file='part.xml'/>"), "does not read <include>"),
-    "frame": (mjcf(f"<body name='a'><joint name='j1'/>{W}<frame pos='0 0 1'><body name='b'>"
-                   f"<joint name='j2'/>{W}</body></frame></body>"), "drops the bodies inside <frame>"),
-    "second_root_body": (mjcf(f"{ARM2}<body name='c' pos='1 0 0'><joint name='j3'/>{W}</body>"),
-                         "reads only the first body of <worldbody>"),
-    "mocap_first": (mjcf(f"<body name='target' mocap='true'/>{ARM2}"), "reads only the first body"),
-    "equality": (mjcf(ARM2, tail="<equality><joint joint1='j2' joint2='j1'/></equality>"),
-                 "equality constraint"),
-    "mesh_inertia": (mjcf("<body name='a'><joint name='j1'/><geom type='mesh' mesh='m'/></body>",
-                          "<asset><mesh name='m' vertex='0 0 0 1 0 0 0 1 0 0 0 1'/></asset>"),
-                     "mesh geom"),
-    "visual_geom_mass": (mjcf("<body name='a'><joint name='j1'/><geom type='box' size='.1 .2 .3' pos='.2 0 0' "
-                              "contype='0' conaffinity='0'/></body>"), 'contype="0" conaffinity="0"'),
-    "visual_geom_mass_by_default": (mjcf("<body name='a' childclass='vis'><joint name='j1'/>"
-                                         "<geom type='box' size='.1 .2 .3' pos='.2 0 0'/></body>",
-                                         "<default><default class='vis'><geom contype='0' conaffinity='0'/>"
-                                         "</default></default>"), 'contype="0" conaffinity="0"'),
-    "settotalmass": (mjcf(ARM2, "<compiler settotalmass='5'/>"), "settotalmass"),
-    "inertiagrouprange": (mjcf(ARM2.replace(W, "<geom type='sphere' size='.1'/><geom type='box' size='.1 .1 .1' "
-                                               "pos='.2 0 0' group='4'/>"),
-                               "<compiler inertiagrouprange='0 3'/>"), "inertiagrouprange"),
     "tendon_armature": (mjcf(ARM2, tail="<tendon><fixed name='t' armature='0.3'><joint joint='j1' coef='1'/>"
-                                        "</fixed></tendon>"), "tendon armature"),
-    "intrinsic_euler": (mjcf(ARM2.replace("pos='0.1 0 0.2'", "pos='0.1 0 0.2' euler='10 20 30'"),
-                             "<compiler eulerseq='XYZ'/>"), "upper-case (intrinsic) Euler"),
-    "axisangle_not_unit": (mjcf(ARM2.replace("pos='0.1 0 0.2'", "pos='0.1 0 0.2' axisangle='1 1 0 40'")),
-                           "does not normalize it"),
-    "two_orientations": (mjcf(ARM2.replace("pos='0.1 0 0.2'", "pos='0.1 0 0.2' zaxis='1 1 1' euler='10 20 30'")),
-                         "several orientations"),
+                                        "</fixed></tendon>"), "tendon 't' armature 0.3"),
     "flexcomp": (mjcf(f"{ARM2}<flexcomp name='f' type='grid' count='2 2 1' spacing='.1 .1 .1' dim='2'/>"),
                  "deformable"),
-    "replicate": (mjcf(f"<replicate count='2' offset='1 0 0'>{ARM2}</replicate>"), "<replicate>"),
 }
 
 
@@ -151,33 +118,9 @@ def test_refused_features_say_why(tmp_path, kind):
     text, words = REFUSED[kind]
     path = tmp_path / f"{kind}.xml"
     path.write_text(text)
-    (tmp_path / "part.xml").write_text(mjcf(ARM2))
     with pytest.raises(vmpin.InvalidModel) as info:
         vmpin.load(path)
     assert words in str(info.value) and "\n" not in str(info.value) and path.name in str(info.value)
-
-
-@pytest.mark.parametrize("kind", sorted(set(REFUSED) - {"include", "replicate", "two_orientations"}))
-def test_refused_features_do_differ_in_pinocchio(tmp_path, kind, monkeypatch):
-    """The reason for each refusal, measured: Pinocchio's model is not MuJoCo's (masses, M or nv)."""
-    import mujoco
-
-    monkeypatch.chdir(tmp_path)                  # MuJoCo writes its warnings to MUJOCO_LOG.TXT here
-
-    path = tmp_path / f"{kind}.xml"
-    path.write_text(REFUSED[kind][0])
-    pm = pin.buildModelFromMJCF(str(path))
-    mm = mujoco.MjModel.from_xml_path(str(path))
-    if kind == "equality":
-        assert mm.neq == 1 and pm.nv == mm.nv           # MuJoCo couples j1, j2; Pinocchio's tree leaves them free
-        return
-    differs = (pm.nq, pm.nv) != (mm.nq, mm.nv) or abs(sum(i.mass for i in pm.inertias) - mm.body_mass.sum()) > 1e-9
-    if not differs:
-        mm.opt.gravity[:] = 0
-        q = pin.integrate(pm, pin.neutral(pm), np.full(pm.nv, 0.3))
-        M_ref, _ = MujocoReference(mm, pm).inertia_and_force(q, np.zeros(pm.nv), np.zeros(pm.nv))
-        differs = rel(pin.crba(pm, pm.createData(), q), M_ref) > 1e-3
-    assert differs
 
 
 #: Features that load, in one file each, checked against MuJoCo.

@@ -18,7 +18,7 @@ EXPECTED = {
     ("mjcf_humanoid_hinges.xml", "free-flyer"): ExitCode.OK,       # composite joints split: all as predicted
     ("mjcf_planar_root.xml", "free-flyer"): ExitCode.OK,            # massless world vehicle: M singular, and
     ("mjcf_planar_root.xml", "fixed"): ExitCode.OK,                 # its root slides are predicted unbounded
-    ("mjcf_height_field.xml", "free-flyer"): ExitCode.BAD_INPUT,    # Pinocchio: hfields are not supported yet
+    ("mjcf_height_field.xml", "free-flyer"): ExitCode.OK,           # MuJoCo compiles the terrain; a free box
     ("urdf_mimic_elbow.urdf", "free-flyer"): ExitCode.OK,
     ("urdf_mimic_elbow.urdf", "fixed"): ExitCode.OK,
     ("urdf_rov_base_link.urdf", "free-flyer"): ExitCode.OK,

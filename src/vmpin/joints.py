@@ -143,3 +143,30 @@ def is_composite(model: pin.Model, joint: int) -> bool:
 def free_flyer() -> pin.JointModel:
     """A new free-flyer joint model (the vehicle's root)."""
     return pin.JointModelFreeFlyer()
+
+
+def _aligned(axis) -> int | None:
+    """The index of the coordinate axis ``axis`` is (exactly), else None."""
+    for k, unit in enumerate((_X, _Y, _Z)):
+        if tuple(float(a) for a in axis) == unit:
+            return k
+    return None
+
+
+def revolute_joint(axis) -> pin.JointModel:
+    """A revolute joint about the unit ``axis`` of its frame (an aligned kind when it is x, y or z)."""
+    k = _aligned(axis)
+    return (pin.JointModelRX, pin.JointModelRY, pin.JointModelRZ)[k]() if k is not None \
+        else pin.JointModelRevoluteUnaligned(*(float(a) for a in axis))
+
+
+def prismatic_joint(axis) -> pin.JointModel:
+    """A prismatic joint along the unit ``axis`` of its frame (an aligned kind when it is x, y or z)."""
+    k = _aligned(axis)
+    return (pin.JointModelPX, pin.JointModelPY, pin.JointModelPZ)[k]() if k is not None \
+        else pin.JointModelPrismaticUnaligned(*(float(a) for a in axis))
+
+
+def spherical_joint() -> pin.JointModel:
+    """A ball joint (unit quaternion x y z w, body angular velocity)."""
+    return pin.JointModelSpherical()

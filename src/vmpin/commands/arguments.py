@@ -42,3 +42,28 @@ def plot_file(path: str | None, flag: str = "--plot") -> None:
     if importlib.util.find_spec("matplotlib") is None:
         raise InvalidOption(f"{flag} needs matplotlib: pip install 'vmpin[plot]'", option=flag, value=path)
     output_file(path, flag)
+
+
+def add_model_options(parser) -> None:
+    """``--lock``, ``--package-dir`` and ``--xacro-arg``: how the model file is read."""
+    parser.add_argument("--lock", action="append", default=[], metavar="JOINT[=VALUE]",
+                        help="remove this joint at VALUE (default: its home position), e.g. the joints of a "
+                             "closed loop (repeatable)")
+    parser.add_argument("--package-dir", action="append", default=[], metavar="DIR",
+                        help="where package://NAME/ and $(find NAME) look for NAME (repeatable)")
+    parser.add_argument("--xacro-arg", action="append", default=[], metavar="NAME:=VALUE",
+                        help="a <xacro:arg> value for a .xacro file (repeatable)")
+
+
+def model_options(args) -> dict:
+    """The keyword arguments of :func:`vmpin.load` that :func:`add_model_options` gave."""
+    from ..models.locking import parse_lock
+
+    xacro_args = {}
+    for text in args.xacro_arg:
+        name, sep, value = text.partition(":=")
+        if not sep or not name:
+            raise InvalidOption(f"--xacro-arg {text!r}: give NAME:=VALUE")
+        xacro_args[name] = value
+    return {"lock": dict(parse_lock(text) for text in args.lock), "package_dirs": list(args.package_dir),
+            "xacro_args": xacro_args}

@@ -9,7 +9,7 @@ import sys
 from ..checks import DEFAULT_SAMPLES, check
 from ..models.loading import load
 from . import ExitCode
-from .arguments import plot_file, seed
+from .arguments import add_model_options, model_options, plot_file, seed
 from .progress import progress_printer
 
 
@@ -30,6 +30,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                              "or lock them")
     parser.add_argument("--no-hydrodynamics", action="store_true",
                         help="ignore the file's hydrodynamic parameters (a rigid body in vacuum)")
+    add_model_options(parser)
 
 
 def run(args: argparse.Namespace) -> int:
@@ -38,7 +39,7 @@ def run(args: argparse.Namespace) -> int:
     seed(args.seed)
     plot_file(args.plot)                     # before the run, not after it
     robot = load(args.model, root=args.root, massless=args.massless,
-                 hydrodynamics=not args.no_hydrodynamics)
+                 hydrodynamics=not args.no_hydrodynamics, **model_options(args))
     show = args.progress or sys.stderr.isatty()
     report = check(robot, args.formulation, samples=args.samples, seed=args.seed, refine=not args.no_refine,
                    progress=progress_printer("check " + robot.name) if show else None)

@@ -32,6 +32,7 @@ from ..models.loading import load
 from ..simulation import INTEGRATORS, MAX_CONDITION, STEP_TOLERANCE, simulate
 from ..simulation.aba_reference import fluid_terms
 from . import ExitCode
+from .arguments import add_model_options, model_options
 from .progress import progress_printer
 
 CONTROLLER_NAMES = ("none", "slotine-li", "adaptive-slotine-li", "pd")
@@ -77,10 +78,12 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         help="zero the model's gravity (e.g. a free-floating space robot); buoyancy goes with it")
     parser.add_argument("--no-hydrodynamics", action="store_true",
                         help="ignore the file's hydrodynamic parameters (a rigid body in vacuum)")
+    add_model_options(parser)
 
 
 def run(args: argparse.Namespace) -> int:
-    robot = load(args.model, massless=args.massless, hydrodynamics=not args.no_hydrodynamics)
+    robot = load(args.model, massless=args.massless, hydrodynamics=not args.no_hydrodynamics,
+                 **model_options(args))
     if args.no_gravity:
         robot.model.gravity.setZero()            # the environment reads it at every call
     if args.reference == "aba" and fluid_terms(robot):

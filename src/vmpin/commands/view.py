@@ -13,7 +13,7 @@ from types import FrameType
 
 from ..errors import InvalidOption
 from . import ExitCode
-from .arguments import output_file, seed
+from .arguments import add_model_options, model_options, output_file, seed
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -37,6 +37,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         help="also the angular momenta l_i (cyan; implies --momenta)")
     parser.add_argument("--no-hydrodynamics", action="store_true",
                         help="ignore the file's hydrodynamic parameters (no centres of buoyancy drawn)")
+    add_model_options(parser)
     parser.add_argument("--static", metavar="OUT.html",
                         help="write a self-contained page of the scene and animation; without "
                              "--port, exit after writing it")
@@ -54,7 +55,7 @@ def run(args: argparse.Namespace) -> int:
     seed(args.seed)
     output_file(args.static, "--static")
     serve = not args.no_wait and not (args.static and args.port is None)
-    robot = load(args.model, hydrodynamics=not args.no_hydrodynamics)
+    robot = load(args.model, hydrodynamics=not args.no_hydrodynamics, **model_options(args))
     viewer = view(robot, formulation=args.formulation, animate=args.animate, static=args.static,
                   port=args.port, geometry=args.geometry, frames=args.frames, seed=args.seed,
                   momenta="both" if args.momenta_angular else args.momenta)

@@ -9,14 +9,16 @@ format builds the Pinocchio model:
 * :func:`_urdf_model`: ``pin.buildModelFromUrdf`` (mimic joints stay independent joints;
   their constraints are read here, ``mimic.py``); rotor inertias (armature) from the SRDF
   where example-robot-data has them;
-* :func:`_mjcf_model`: ``pin.buildModelFromMJCF`` without a root; a model without a free
-  joint of its own goes under a free-flyer (its world body becomes the vehicle,
-  ``rebuild.with_free_flyer_root``); composite joints (a body with several joints) are
-  split into simple joints (``composite.py``), named after the MJCF joints;
+* :func:`_mjcf_model`: MuJoCo's compiler reads the file (``mujoco_tree.py``: the tree as
+  MuJoCo has it, a body with several joints as a chain of simple joints); a model without a
+  free joint of its own goes under a free-flyer (its world body becomes the vehicle,
+  ``rebuild.with_free_flyer_root``); ``<equality><joint>`` couplings are mimic joints, closed
+  loops are refused unless their joints are locked (``mujoco_equality.py``);
 * :func:`_upstream_model`: example-robot-data loaders that change the model after parsing
   (their ``__init__``: ``talos_legs`` keeps only the legs) give their own model.
 
-Massless joints then warn, raise or are locked (:func:`_check_inertia`). Pinocchio's
+Joints the user locks (``lock=``, ``locking.py``) are removed, then massless joints warn,
+raise or are locked (:func:`_check_inertia`). Pinocchio's
 exceptions become :class:`~vmpin.errors.InvalidModel` with the parser's own reason.
 """
 
@@ -24,19 +26,24 @@ from __future__ import annotations
 
 import os
 import warnings
+from collections.abc import Iterable, Mapping
 import xml.etree.ElementTree as ET
 from dataclasses import dataclass, field, replace
 
+import mujoco
 import numpy as np
 import pinocchio as pin
 
 from . import validate
-from .composite import Split, split_composite_joints, split_note
+from .composite import Split
 from ..dynamics.readers import read as read_hydrodynamics
 from ..dynamics.readers.registry import read_thrusters
 from ..dynamics.thrusters import bind as bind_thrusters
 from ..errors import InvalidModel, InvalidOption, ModelWarning, SingularInertia, SingularInertiaWarning
+from .locking import Locks, apply_locks, describe, lock_values
 from .mimic import MimicJoint, MimicMap, urdf_mimic_joints
+from .mujoco_equality import Loop, read_equalities
+from .mujoco_tree import body_name, compile_file, passive_notes, tree_model, vehicle_body
 from .rebuild import lock_joints, with_free_flyer_root
 from .robot import Robot
 from .sources import ModelSource, resolve
@@ -58,10 +65,14 @@ class Built:
     mimics: list[MimicJoint] = field(default_factory=list)
     splits: list[Split] = field(default_factory=list)
     geometry: object = None            #: (kind -> GeometryModel) when the source has its own
+    home: dict[str, float] = field(default_factory=dict)     #: joint -> home value (MJCF ref) to lock at
+    held: dict[str, float] = field(default_factory=dict)     #: joints the file itself holds at a value
+    loops: list[Loop] = field(default_factory=list)          #: closed loops (MJCF connect/weld)
 
 
 def load(source: str | os.PathLike | Robot, *, root: str = "free-flyer", massless: str = "warn",
-         hydrodynamics: object = True, thrusters: object = True) -> Robot:
+         hydrodynamics: object = True, thrusters: object = True, lock: Locks | None = None,
+         package_dirs: Iterable[str | os.PathLike] = (), xacro_args: Mapping[str, str] | None = None) -> Robot:
     """Load ``source`` (URDF/MJCF path, bundled name, example-robot-data name).
 
     ``root="free-flyer"`` makes joint 1 a ``JointModelFreeFlyer`` (the vehicle);
@@ -77,7 +88,11 @@ def load(source: str | os.PathLike | Robot, *, root: str = "free-flyer", massles
     (``vmpin.dynamics.readers.python_dict``). ``thrusters=True`` (default) reads the file's
     thruster plugins (uuv_simulator, gz-sim): their joints are actuators, locked (a note says
     so), and ``robot.thrusters`` lists them; a list of dicts gives them
-    (``vmpin.dynamics.readers.thruster_dict``). A robot passed in is returned as it is.
+    (``vmpin.dynamics.readers.thruster_dict``). ``lock={"joint": value}`` removes joints at a value
+    (``None``: the home position; ``locking.py``), e.g. the joints of a closed loop, so the rest
+    can be checked. ``package_dirs`` are where ``package://pkg/`` and ``$(find pkg)`` look first;
+    ``xacro_args`` the ``<xacro:arg>`` values of a ``.xacro`` file (``xacro_files.py``). A robot
+    passed in is returned as it is.
     """
     if isinstance(source, Robot):
         return source
@@ -85,7 +100,7 @@ def load(source: str | os.PathLike | Robot, *, root: str = "free-flyer", massles
         raise InvalidOption(f"root must be one of {ROOTS}, got {root!r}")
     if massless not in MASSLESS:
         raise InvalidOption(f"massless must be one of {MASSLESS}, got {massless!r}")
-    src = resolve(source)
+    src = resolve(source, package_dirs, xacro_args)
     validate.validate_file(src.path, package_dirs=src.package_dirs)
     free_flyer = root == "free-flyer"
     if src.loader is not None:
@@ -96,11 +111,14 @@ def load(source: str | os.PathLike | Robot, *, root: str = "free-flyer", massles
         built = _mjcf_model(src, free_flyer)
     specs, axes = read_thrusters(thrusters, src.path, src.format)
     built, thruster_note = _lock_thruster_joints(built, specs, src.label)
-    model, mimics, found, locked = _inertia_findings(built.model, src.label, massless, built.mimics)
+    locked_model, locked_mimics, lock_notes = _with_locks(built, lock or {}, src.label)
+    lock_notes += _coupling_notes(locked_model, locked_mimics, src.label)
+    model, mimics, found, locked = _inertia_findings(locked_model, src.label, massless, locked_mimics)
     geometry = built.geometry if built.geometry is not None and model is built.model else \
         (lambda kind: _build_geometry(model, src, kind))
     robot = Robot(model, name=src.name, source=src.label, path=src.path, package_dirs=src.package_dirs,
-                  geometry=geometry, notes=list(src.notes) + built.notes + thruster_note, mimic_joints=mimics,
+                  geometry=geometry, notes=list(src.notes) + built.notes + thruster_note + lock_notes,
+                  mimic_joints=mimics,
                   split_joints=built.splits,
                   hydrodynamics=read_hydrodynamics(hydrodynamics, src.path, src.format, model))
     robot.massless_joints, robot.locked_joints = found, locked
@@ -129,26 +147,34 @@ def _urdf_model(src: ModelSource, free_flyer: bool) -> Built:
             else pin.buildModelFromUrdf(path)
     if src.srdf is not None and src.rotor_parameters:
         _load_armature(model, src)
-    return Built(model, *_urdf_mimics(src, model))
+    return Built(model, mimics=_urdf_mimics(src, model))
 
 
 def _mjcf_model(src: ModelSource, free_flyer: bool) -> Built:
-    with _parser(src):
-        model = pin.buildModelFromMJCF(str(src.path))
-    notes = []
-    root = _xml(src)
+    """The tree of MuJoCo's compiled model (``mujoco_tree.py``), its couplings and loops."""
+    mj = compile_file(str(src.path), src.label)
+    tree = tree_model(mj, src.label, vehicle_body(mj) if free_flyer and not _free_root(mj) else 0)
+    found = read_equalities(mj, tree, src.label)
+    model, notes = tree.model, found.notes + passive_notes(mj, tree)
     if free_flyer and not has_free_flyer_root(model):
-        with _parser(src):
-            model = with_free_flyer_root(model)
+        model = with_free_flyer_root(model)
         if model.inertias[1].mass == 0 and model.njoints > 2:
-            first = next(iter(root.iter("worldbody"))).find("body")
+            first = next((b for b in range(1, mj.nbody) if mj.body_parentid[b] == 0), 1)
             notes.append(f"the free-flyer vehicle carries the MJCF world body, which has no mass: the first "
-                         f"body '{first.get('name') if first is not None else model.names[2]}' moves on joints "
-                         "of its own, so M is singular; root='fixed' keeps the model's own root joints")
-    model, splits = split_composite_joints(model, lambda composite, body, count: _mjcf_joint_names(root, body))
-    if splits:
-        notes.append(split_note(splits))
-    return Built(model, notes, splits=splits)
+                         f"body '{body_name(mj, first)}' moves on joints of its own, so M is singular; "
+                         "root='fixed' keeps the model's own root joints")
+    if tree.splits:
+        notes.append(f"{len(tree.splits)} MJCF bod{'y' if len(tree.splits) == 1 else 'ies'} with several joints "
+                     "modelled as chains of simple joints ("
+                     + "; ".join(f"body '{s.body}': {', '.join(s.components)}" for s in tree.splits) + ")")
+    MimicMap(model, found.couplings, src.label)            # refuses what it cannot model
+    return Built(model, notes, found.couplings, tree.splits, home=tree.home, held=found.held, loops=found.loops)
+
+
+def _free_root(mj) -> bool:
+    """Whether the first joint of a compiled MJCF is a free joint of a top-level body."""
+    return bool(mj.njnt) and int(mj.jnt_type[0]) == int(mujoco.mjtJoint.mjJNT_FREE) \
+        and mj.body_parentid[mj.jnt_bodyid[0]] == 0
 
 
 def _upstream_model(src: ModelSource, free_flyer: bool) -> Built:
@@ -174,8 +200,7 @@ def _upstream_model(src: ModelSource, free_flyer: bool) -> Built:
         model, geometry = with_free_flyer_root(model), None
     elif not free_flyer and has_free_flyer_root(model):
         model, geometry = lock_joints(model, [1]), None
-    notes, mimics = _urdf_mimics(src, model)
-    return Built(model, notes, mimics, geometry=None if geometry is None else geometry.get)
+    return Built(model, mimics=_urdf_mimics(src, model), geometry=None if geometry is None else geometry.get)
 
 
 # --- shared steps ----------------------------------------------------------------------------
@@ -209,29 +234,43 @@ def parser_reason(exc: BaseException) -> str:
     return lines[0]
 
 
-def _urdf_mimics(src: ModelSource, model: pin.Model) -> tuple[list[str], list[MimicJoint]]:
-    """The URDF's mimic joints that ``model`` has, and the note saying how they are modelled."""
+def _urdf_mimics(src: ModelSource, model: pin.Model) -> list[MimicJoint]:
+    """The URDF's mimic joints that ``model`` has (refused when they cannot be modelled)."""
     mimics = [m for m in urdf_mimic_joints(_xml(src)) if model.existJointName(m.joint)]
+    MimicMap(model, mimics, src.label)
+    return mimics
+
+
+def _coupling_notes(model: pin.Model, mimics: list[MimicJoint], label: str) -> list[str]:
+    """The note saying how coupled joints are modelled (none without couplings)."""
     if not mimics:
-        return [], []
-    coupled = MimicMap(model, mimics, src.label)            # refuses what it cannot model
+        return []
+    coupled = MimicMap(model, mimics, label)            # refuses what it cannot model
     return [f"{len(mimics)} mimic joint(s) coupled, {'; '.join(coupled.describe())}: M and C of the "
-            f"{model.nv - len(mimics)} independent coordinates, G^T M G and G^T C G (docs/models.md)"], mimics
+            f"{model.nv - len(mimics)} independent coordinates, G^T M G and G^T C G (docs/models.md)"]
+
+
+def _with_locks(built: Built, lock: Locks, label: str) -> tuple[pin.Model, list[MimicJoint], list[str]]:
+    """The built model with the user's locks and the file's held joints applied; a closed loop
+    with a joint left free is refused (``mujoco_equality.py``)."""
+    values = lock_values(built.model, {**built.held, **dict(lock)}, built.mimics, built.home, label)
+    for loop in built.loops:
+        free = [j for j in loop.joints if j not in values]
+        if free:
+            raise InvalidModel(f"{loop.describe()} closes a kinematic loop, which vmpin's tree model would leave "
+                               f"open (another system): lock the loop's joints to check the rest "
+                               f"(lock={{...}}, --lock JOINT[=VALUE]): {', '.join(free)}", file=label)
+    if not values:
+        return built.model, built.mimics, []
+    notes = [f"locked {describe(values)} (removed: what they carry is welded to their parent)"]
+    notes += [f"{loop.describe()} holds: every joint of its loop is locked" for loop in built.loops]
+    mimics = [m for m in built.mimics if m.joint not in values and m.mimicked not in values]
+    return apply_locks(built.model, values), mimics, notes
 
 
 def _xml(src: ModelSource) -> ET.Element:
     """The file's XML (already validated: no DOCTYPE, well formed)."""
     return ET.parse(src.path).getroot()
-
-
-def _mjcf_joint_names(root: ET.Element, body: str) -> list[str] | None:
-    """Names of the joints of MJCF body ``body`` in order (Pinocchio's ``<body>Joint_<k>`` for
-    unnamed ones), or None when the body is not found."""
-    for elem in root.iter("body"):
-        if elem.get("name") == body:
-            joints = [j for j in elem if j.tag in ("joint", "freejoint")]
-            return [j.get("name") or f"{body}Joint_{k}" for k, j in enumerate(joints)]
-    return None
 
 
 def _check_inertia(model: pin.Model, label: str, massless: str,

@@ -93,7 +93,7 @@ def with_free_flyer_root(model: pin.Model) -> pin.Model:
     joint = vehicle.addJoint(0, pin.JointModelFreeFlyer(), pin.SE3.Identity(), ROOT_JOINT)
     frame = vehicle.addJointFrame(joint)
     out = append(vehicle, model, frame, pin.SE3.Identity())
-    out.name = model.name
+    out.name, out.gravity = model.name, model.gravity
     return out
 
 

@@ -15,14 +15,19 @@ from __future__ import annotations
 
 import difflib
 import os
+import tempfile
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from collections.abc import Iterable, Mapping
+
 from ..errors import InvalidModel, ModelNotFound
+from .validate.limits import MAX_FILE_BYTES
+from .xacro_files import expand, needs_xacro, unexpanded_expression_line
 
 #: Bundled models live in the package's ``urdf/`` folder (``VMPIN_MODELS`` overrides).
 BUNDLED_DIR = Path(os.environ.get("VMPIN_MODELS", Path(__file__).resolve().parent.parent / "urdf"))
-_MODEL_SUFFIXES = {".urdf": "urdf", ".xml": "mjcf", ".mjcf": "mjcf"}
+_MODEL_SUFFIXES = {".urdf": "urdf", ".xml": "mjcf", ".mjcf": "mjcf", ".xacro": "xacro"}
 
 
 @dataclass(frozen=True)
@@ -31,17 +36,18 @@ class ModelSource:
 
     name: str
     path: Path
-    format: str                                   #: "urdf" or "mjcf"
+    format: str                                   #: "urdf" or "mjcf" (a xacro file is expanded to "urdf")
     origin: str                                   #: "file", "bundled" or "example-robot-data"
     package_dirs: tuple[str, ...] = field(default=())
     srdf: Path | None = None                      #: for rotor inertias (armature)
     rotor_parameters: bool = False
     loader: str | None = None                     #: example-robot-data loader class to run (its __init__)
     notes: tuple[str, ...] = ()                   #: what the name resolved to, when it needs saying
+    given: Path | None = None                     #: the user's file when ``path`` was made from it (xacro)
 
     @property
     def label(self) -> str:
-        return f"{self.origin}:{self.name}" if self.origin != "file" else str(self.path)
+        return f"{self.origin}:{self.name}" if self.origin != "file" else str(self.given or self.path)
 
 
 def bundled_models() -> dict[str, Path]:
@@ -59,13 +65,16 @@ def example_robot_data_models() -> dict[str, type]:
             if getattr(loader, "urdf_filename", "")}
 
 
-def resolve(source: str | os.PathLike) -> ModelSource:
-    """Find ``source``: an existing file first, then a bundled name, then example-robot-data."""
+def resolve(source: str | os.PathLike, package_dirs: Iterable[str | os.PathLike] = (),
+            xacro_args: Mapping[str, str] | None = None) -> ModelSource:
+    """Find ``source``: an existing file first, then a bundled name, then example-robot-data.
+    ``package_dirs`` are where ``package://pkg/`` and xacro's ``$(find pkg)`` look first (a
+    package directory, or one holding packages); ``xacro_args`` the ``<xacro:arg>`` values."""
     text = os.fspath(source)
     path = Path(text).expanduser()
     if path.is_file():
-        return ModelSource(path.stem, path.resolve(), _format_of(path), "file",
-                           package_dirs=(str(path.resolve().parent),))
+        return _from_file(path.resolve(), tuple(str(Path(d).expanduser().resolve()) for d in package_dirs),
+                          xacro_args)
     bundled = bundled_models()
     if text in bundled:
         p = bundled[text]
@@ -84,6 +93,46 @@ def resolve(source: str | os.PathLike) -> ModelSource:
     hint = f"did you mean {', '.join(close)}? " if close else ""
     raise ModelNotFound(f"'{text}' is not a file, a bundled model or an example-robot-data robot; "
                         f"{hint}`vmpin models` lists the {len(names)} known names")
+
+
+def _from_file(path: Path, package_dirs: tuple[str, ...], xacro_args: Mapping[str, str] | None) -> ModelSource:
+    """A file, expanded by xacro when it is a xacro file (``xacro_files.py``)."""
+    fmt = _format_of(path)
+    # Pinocchio resolves package://pkg/ as <dir>/pkg/: a package directory's parent is such a dir
+    dirs = (str(path.parent),) + tuple(dict.fromkeys(d for p in package_dirs for d in (p, str(Path(p).parent))))
+    with path.open("rb") as fh:
+        data = fh.read(MAX_FILE_BYTES)
+    if fmt == "xacro" or (fmt == "urdf" and needs_xacro(data)):
+        expanded = expand(path, package_dirs, xacro_args)
+        args = f" with {', '.join(f'{k}:={v}' for k, v in xacro_args.items())}" if xacro_args else ""
+        note = f"expanded by xacro{args}" + ("" if fmt == "xacro" else " (this .urdf file is xacro)")
+        return ModelSource(path.name.removesuffix(".xacro").removesuffix(".urdf"), expanded, "urdf", "file",
+                           package_dirs=dirs, notes=(note,), given=path)
+    cleaned, quirks = _without_quirks(data)
+    if quirks:
+        copy = Path(tempfile.mkdtemp(prefix="vmpin-urdf-")) / path.name
+        copy.write_bytes(cleaned)
+        return ModelSource(path.stem, copy, fmt, "file", package_dirs=dirs, given=path,
+                           notes=(f"read without {' and '.join(quirks)}, as pybullet and ROS read it",))
+    line = unexpanded_expression_line(data) if fmt == "urdf" else None
+    if line is not None:
+        raise InvalidModel(f"this file needs xacro: an unexpanded ${{...}} expression at line {line} (run xacro, "
+                           "or load the .xacro file it came from)", file=str(path))
+    return ModelSource(path.stem, path, fmt, "file", package_dirs=dirs)
+
+
+def _without_quirks(data: bytes) -> tuple[bytes, list[str]]:
+    """A file's bytes without what pybullet-era files carry around the XML: NUL bytes after the
+    root's end tag, blank lines before ``<?xml``; and what was removed."""
+    quirks, text = [], data
+    stripped = text.rstrip(b"\0")
+    if len(stripped) < len(text) and b"\0" not in stripped:
+        quirks.append(f"the {len(text) - len(stripped)} NUL byte(s) after the end")
+        text = stripped
+    if text[:1].isspace() and text.lstrip().startswith(b"<?xml"):
+        quirks.append("the blank lines before <?xml")
+        text = text.lstrip()
+    return text, quirks
 
 
 def _format_of(path: Path) -> str:

@@ -1,5 +1,5 @@
 <!-- A terrain scene: a height field under a free-floating box robot. Pinocchio's MJCF parser
-     refuses height fields ("hfields are not supported yet"). Written for vmpin's tests. -->
+     refused height fields; MuJoCo's compiler reads it. Written for vmpin's tests. -->
 <mujoco model="mjcf_height_field">
   <asset>
     <hfield name="terrain" nrow="3" ncol="3" size="5 5 0.5 0.1"/>

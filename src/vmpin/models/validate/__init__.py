@@ -24,8 +24,8 @@ What is checked where:
 * ``meshes.py``: ``package://`` and relative mesh lookup
   (:class:`MissingMeshWarning`, defined in :mod:`vmpin.errors` with the other warnings).
 * ``mjcf.py``: finite numbers, magnitudes, masses and inertias of MJCF.
-* ``mjcf_features.py``: MJCF features that Pinocchio's MJCF parser leaves out or reads
-  differently from MuJoCo (``<include>``, ``<frame>``, ``<equality>``, mesh inertia, ...).
+* MJCF features (``<include>``, ``<frame>``, mesh inertia, ``<equality>``, ...) are read by
+  MuJoCo's own compiler (``models/mujoco_tree.py``), which refuses what it cannot compile.
 * ``inertia.py``: positive semi-definite inertia and the triangle inequality
   (:class:`NonPhysicalInertiaWarning`, in :mod:`vmpin.errors`), shared by URDF and MJCF.
 * ``model.py``: :func:`check_model` and :func:`singular_joints`.
@@ -63,7 +63,6 @@ from .limits import INERTIA_ABS_TOL, INERTIA_REL_TOL, LIMITS, MAX_FILE_BYTES, SI
 from .meshes import default_package_dirs
 from .messages import _show, _Where
 from .mjcf import _check_mjcf
-from .mjcf_features import _check_mjcf_features
 from .model import check_model, singular_joints
 from .urdf import URDF_JOINT_TYPES, _check_urdf
 
@@ -113,7 +112,6 @@ def validate_file(path: str | os.PathLike, *, package_dirs: Iterable[str | os.Pa
         _check_urdf(root, top, p.resolve().parent, dirs, strict)
     else:
         _check_mjcf(root, top, strict)
-        _check_mjcf_features(root, top)
     for message, category in top.notes:
         warnings.warn(message, category, stacklevel=2)
 

@@ -1,0 +1,2 @@
+<!-- <frame>: body b sits in a frame turned and moved inside body a. Written for vmpin's tests (MuJoCo compiles it; vmpin must agree with mj_fullM and qfrc_bias). -->
+<mujoco model='frame'><worldbody><body name='a'><joint name='j1'/><inertial pos="0.05 0.01 0.1" mass="1" diaginertia="0.01 0.012 0.008"/><frame pos='0 0 1' euler='0 30 0'><body name='b'><joint name='j2'/><inertial pos="0.05 0.01 0.1" mass="1" diaginertia="0.01 0.012 0.008"/></body></frame></body></worldbody></mujoco>

@@ -1,0 +1,2 @@
+<!-- <option gravity>: a world without gravity along z but with some along x. Written for vmpin's tests (MuJoCo compiles it; vmpin must agree with mj_fullM and qfrc_bias). -->
+<mujoco model='gravity'><option gravity='1.5 0 0'/><worldbody><body name='a'><joint name='j1' axis='0 0 1'/><inertial pos="0.05 0.01 0.1" mass="1" diaginertia="0.01 0.012 0.008"/><body name='b' pos='0.1 0 0.2'><joint name='j2' axis='0 1 0'/><inertial pos="0.05 0.01 0.1" mass="1" diaginertia="0.01 0.012 0.008"/></body></body></worldbody></mujoco>

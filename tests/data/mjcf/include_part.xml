@@ -1,0 +1,2 @@
+<!-- The included part of include.xml: an arm on a base body. Written for vmpin's tests. -->
+<mujoco><worldbody><body name='base' pos='0 0 0.5' euler='0 0 30'><inertial pos="0.05 0.01 0.1" mass="1" diaginertia="0.01 0.012 0.008"/><body name='a'><joint name='j1' axis='0 0 1'/><inertial pos="0.05 0.01 0.1" mass="1" diaginertia="0.01 0.012 0.008"/><body name='b' pos='0.1 0 0.2'><joint name='j2' axis='0 1 0'/><inertial pos="0.05 0.01 0.1" mass="1" diaginertia="0.01 0.012 0.008"/></body></body></body></worldbody></mujoco>

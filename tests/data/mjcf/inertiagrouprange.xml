@@ -1,0 +1,2 @@
+<!-- <compiler inertiagrouprange>: geoms of group 4 give no mass. Written for vmpin's tests (MuJoCo compiles it; vmpin must agree with mj_fullM and qfrc_bias). -->
+<mujoco model='inertiagrouprange'><compiler inertiagrouprange='0 3'/><worldbody><body name='a'><joint name='j1' axis='0 0 1'/><geom type='sphere' size='.1'/><geom type='box' size='.1 .1 .1' pos='.2 0 0' group='4'/><body name='b' pos='0.1 0 0.2'><joint name='j2' axis='0 1 0'/><geom type='box' size='.1 .1 .1' pos='.2 0 0' group='1'/></body></body></worldbody></mujoco>

@@ -1,0 +1,2 @@
+<!-- A nonlinear joint coupling (refused). Written for vmpin's tests (MuJoCo compiles it; vmpin must agree with mj_fullM and qfrc_bias). -->
+<mujoco model='nonlinear'><worldbody><body name='a'><joint name='j1' axis='0 0 1'/><inertial pos="0.05 0.01 0.1" mass="1" diaginertia="0.01 0.012 0.008"/><body name='b' pos='0.1 0 0.2'><joint name='j2' axis='0 1 0'/><inertial pos="0.05 0.01 0.1" mass="1" diaginertia="0.01 0.012 0.008"/></body></body></worldbody><equality><joint joint1='j2' joint2='j1' polycoef='0 1 0.5 0 0'/></equality></mujoco>

@@ -1,0 +1,2 @@
+<!-- Inertia from a mesh geom (a tetrahedron given by its vertices, no file). Written for vmpin's tests (MuJoCo compiles it; vmpin must agree with mj_fullM and qfrc_bias). -->
+<mujoco model='mesh_inertia'><asset><mesh name='m' vertex='0 0 0 0.3 0 0 0 0.2 0 0 0 0.1'/></asset><worldbody><body name='a'><joint name='j1' axis='0 0 1'/><geom type='mesh' mesh='m' density='2000'/><body name='b' pos='0.1 0 0.2'><joint name='j2' axis='0 1 0'/><geom type='mesh' mesh='m' pos='0.1 0 0'/></body></body></worldbody></mujoco>

@@ -1,0 +1,2 @@
+<!-- <replicate>: three copies of a pendulum on a rail body, each turned 120 degrees. Written for vmpin's tests (MuJoCo compiles it; vmpin must agree with mj_fullM and qfrc_bias). -->
+<mujoco model='replicate'><worldbody><body name='rail'><inertial pos="0.05 0.01 0.1" mass="1" diaginertia="0.01 0.012 0.008"/><replicate count='3' euler='0 0 120'><body name='p' pos='0.3 0 0'><joint name='h' axis='1 0 0'/><inertial pos="0.05 0.01 0.1" mass="1" diaginertia="0.01 0.012 0.008"/></body></replicate></body></worldbody></mujoco>
