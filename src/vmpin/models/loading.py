@@ -46,6 +46,7 @@ from .mujoco_equality import Loop, read_equalities
 from .mujoco_tree import body_name, compile_file, passive_notes, tree_model, vehicle_body
 from .rebuild import lock_joints, with_free_flyer_root
 from .robot import Robot
+from .urdf_planar import orient_planar_joints, planar_axes
 from .sources import ModelSource, resolve
 from ..state import has_free_flyer_root
 from ..structure import SINGULAR_TOL, diagonal_floors, scaled_min_eigenvalue
@@ -147,7 +148,11 @@ def _urdf_model(src: ModelSource, free_flyer: bool) -> Built:
             else pin.buildModelFromUrdf(path)
     if src.srdf is not None and src.rotor_parameters:
         _load_armature(model, src)
-    return Built(model, mimics=_urdf_mimics(src, model))
+    axes = planar_axes(_xml(src))
+    turned = orient_planar_joints(model, axes)
+    notes = [f"planar joint '{n}' moves in the plane normal to its axis {np.round(axes[n], 6).tolist()} (Pinocchio's "
+             "URDF parser reads every planar joint as the xy plane; urdf_planar.py)" for n in turned]
+    return Built(model, notes, mimics=_urdf_mimics(src, model))
 
 
 def _mjcf_model(src: ModelSource, free_flyer: bool) -> Built:

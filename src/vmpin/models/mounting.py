@@ -4,7 +4,9 @@ vehicle's free-flyer body (a model, a ``pin.Inertia`` or a mass/inertia mapping)
 Vehicle and arm files from different vendors share names (both have a ``base_link``,
 the ROS norm): the arm's clashing joints and frames get a prefix (``ur5/base_link``), a
 :class:`~vmpin.errors.NameConflictWarning` lists them and ``Robot.renamed`` maps the new
-names back. Mimic joints of either part keep their constraints.
+names back. Mimic joints of either part keep their constraints, the hydrodynamics of both
+(the vehicle's added mass, damping and buoyancy, the arm's links under their new names) are
+kept together, and the joints left with no inertia are found again on the whole.
 """
 
 from __future__ import annotations
@@ -18,8 +20,9 @@ from typing import Any
 import numpy as np
 import pinocchio as pin
 
+from ..dynamics.parameters import Hydrodynamics
 from ..errors import InvalidModel, InvalidOption, NameConflictWarning
-from .loading import _check_inertia, load
+from .loading import _inertia_findings, load
 from .rebuild import append, frame_names, joint_names, lock_joints, rename
 from .robot import Robot
 from ..state import has_free_flyer_root
@@ -58,10 +61,28 @@ def mount(arm: str | os.PathLike | Robot, vehicle: str | os.PathLike | Robot | M
     mimics = list(vehicle_robot.mimic.mimics if vehicle_robot.mimic else []) + \
         [m.renamed(renames) for m in (arm_robot.mimic.mimics if arm_robot.mimic else [])]
     mimics = [m for m in mimics if model.existJointName(m.joint) and model.existJointName(m.mimicked)]
-    model, mimics = _check_inertia(model, label, "warn", mimics)
+    model, mimics, massless, _ = _inertia_findings(model, label, "warn", mimics)
     renamed = dict(vehicle_robot.renamed) | {new: old for old, new in renames.items()}
-    return Robot(model, name=label, source=f"mount({arm_name}, {vehicle_robot.name})", notes=notes,
-                 mimic_joints=mimics, renamed=renamed)
+    robot = Robot(model, name=label, source=f"mount({arm_name}, {vehicle_robot.name})", notes=notes,
+                  mimic_joints=mimics, renamed=renamed,
+                  hydrodynamics=_both_hydrodynamics(vehicle_robot, arm_robot, renames))
+    robot.massless_joints = massless
+    robot.locked_joints = list(vehicle_robot.locked_joints) + [renames.get(n, n) for n in arm_robot.locked_joints]
+    return robot
+
+
+def _both_hydrodynamics(vehicle: Robot, arm: Robot, renames: Mapping[str, str]) -> Hydrodynamics | None:
+    """The vehicle's and the arm's per-link records together (the arm's links renamed), in the
+    vehicle's fluid (its density and current; the arm's when the vehicle has none)."""
+    parts = [h for h in (vehicle.hydrodynamics, arm.hydrodynamics) if h is not None]
+    if not parts:
+        return None
+    records = [] if vehicle.hydrodynamics is None else list(vehicle.hydrodynamics.links.values())
+    if arm.hydrodynamics is not None:
+        records += [r.replace(link=renames.get(r.link, r.link)) for r in arm.hydrodynamics.links.values()]
+    fluid = parts[0]
+    return Hydrodynamics(records, fluid_density=fluid.fluid_density, current=fluid.current,
+                         sources=[s for h in parts for s in h.sources])
 
 
 def _conflicts(vehicle: pin.Model, arm: pin.Model, prefix: str) -> dict[str, str]:

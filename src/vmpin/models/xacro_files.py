@@ -5,6 +5,7 @@ the URDF to a temporary file (Pinocchio's parser reads files). ``$(find pkg)`` i
 directory of package ``pkg``, looked up (:func:`find_package`) in:
 
 1. ``package_dirs`` (``--package-dir``): a directory named ``pkg``, or one holding ``pkg/``;
+   then the directories above the file itself (a file inside its own package finds it);
 2. ``ROS_PACKAGE_PATH`` (ROS 1): ``pkg/`` with a ``package.xml`` up to three levels below each entry;
 3. ``AMENT_PREFIX_PATH`` (ROS 2): ``<prefix>/share/pkg``.
 
@@ -82,20 +83,22 @@ def expand(path: Path, package_dirs: Iterable[str] = (), args: Mapping[str, str]
     """The URDF that xacro makes of ``path``, in a temporary file."""
     import xacro
 
-    dirs = [str(d) for d in package_dirs]
+    dirs = [str(d) for d in package_dirs] + [str(p) for p in Path(path).resolve().parents]
     try:
         with _packages_from(dirs):
             doc = xacro.process_file(str(path), mappings=dict(args or {}))
         text = doc.toprettyxml(indent="  ")
-    except MissingPackage as exc:
-        raise InvalidModel(f"xacro: $(find {exc.args[0]}): no package '{exc.args[0]}' in --package-dir / "
-                           "package_dirs, ROS_PACKAGE_PATH or AMENT_PREFIX_PATH", file=str(path)) from None
     except Exception as exc:            # xacro raises its own, substitution and XML errors, NameError ...
-        kind = type(exc).__name__
-        reason = " ".join(str(exc).split()) or kind
-        if kind == "ArgException":
-            reason = f"<xacro:arg name='{reason}'> has no value: give xacro_args={{'{reason}': ...}} / " \
-                     f"--xacro-arg {reason}:=VALUE"
+        missing = exc if isinstance(exc, MissingPackage) else getattr(exc, "exc", None)
+        if isinstance(missing, MissingPackage):
+            name = missing.args[0]
+            raise InvalidModel(f"xacro: $(find {name}): no package '{name}' in --package-dir / package_dirs, the "
+                               "file's own directories, ROS_PACKAGE_PATH or AMENT_PREFIX_PATH", file=str(path)) from None
+        reason = " ".join(str(exc).split()) or type(exc).__name__
+        inner = getattr(exc, "exc", None)
+        if "ArgException" in (type(exc).__name__, type(inner).__name__):
+            name = (inner or exc).args[0] if (inner or exc).args else reason.split()[-1]
+            reason = f"$(arg {name}) has no value: give xacro_args={{'{name}': ...}} / --xacro-arg {name}:=VALUE"
         raise InvalidModel(f"xacro could not expand it: {reason}", file=str(path)) from None
     out = Path(tempfile.mkdtemp(prefix="vmpin-xacro-")) / (path.name.removesuffix(".xacro").removesuffix(".urdf")
                                                            + ".urdf")
