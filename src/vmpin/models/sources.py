@@ -23,11 +23,12 @@ from collections.abc import Iterable, Mapping
 
 from ..errors import InvalidModel, ModelNotFound
 from .validate.limits import MAX_FILE_BYTES
+from .sdf_files import to_urdf
 from .xacro_files import expand, needs_xacro, unexpanded_expression_line
 
 #: Bundled models live in the package's ``urdf/`` folder (``VMPIN_MODELS`` overrides).
 BUNDLED_DIR = Path(os.environ.get("VMPIN_MODELS", Path(__file__).resolve().parent.parent / "urdf"))
-_MODEL_SUFFIXES = {".urdf": "urdf", ".xml": "mjcf", ".mjcf": "mjcf", ".xacro": "xacro"}
+_MODEL_SUFFIXES = {".urdf": "urdf", ".xml": "mjcf", ".mjcf": "mjcf", ".xacro": "xacro", ".sdf": "sdf"}
 
 
 @dataclass(frozen=True)
@@ -108,6 +109,11 @@ def _from_file(path: Path, package_dirs: tuple[str, ...], xacro_args: Mapping[st
         note = f"expanded by xacro{args}" + ("" if fmt == "xacro" else " (this .urdf file is xacro)")
         return ModelSource(path.name.removesuffix(".xacro").removesuffix(".urdf"), expanded, "urdf", "file",
                            package_dirs=dirs, notes=(note,), given=path)
+    if fmt == "sdf":
+        urdf, notes = to_urdf(path, package_dirs)
+        return ModelSource(path.parent.name if path.name == "model.sdf" else path.stem, urdf, "urdf", "file",
+                           package_dirs=dirs, given=path,
+                           notes=(f"SDF read into a URDF (sdf_files.py): {urdf.name}", *notes))
     cleaned, quirks = _without_quirks(data)
     if quirks:
         copy = Path(tempfile.mkdtemp(prefix="vmpin-urdf-")) / path.name
@@ -141,7 +147,7 @@ def _format_of(path: Path) -> str:
     if fmt is None or path.suffix.lower() == ".xml":
         with path.open("rb") as fh:
             head = fh.read(4096)
-        fmt = "urdf" if b"<robot" in head and b"<mujoco" not in head else "mjcf"
+        fmt = "sdf" if b"<sdf" in head else "urdf" if b"<robot" in head and b"<mujoco" not in head else "mjcf"
     return fmt
 
 
