@@ -143,3 +143,13 @@ def test_mount_keeps_the_hulls_added_mass_and_its_buoyancy():
     M = f.inertia(f.from_pinocchio(q, None)[0])
     # at rest with every link aligned with the hull, M00 = total mass + the hull's -xDotU (10 kg)
     assert M[0, 0] == pytest.approx(r.mass + 10.0, rel=1e-12)
+
+
+def test_a_package_uri_in_a_xacro_include_resolves_from_the_package_dirs(tmp_path):
+    path = tmp_path / "uses_package.urdf.xacro"
+    path.write_text('<robot name="r" xmlns:xacro="http://www.ros.org/wiki/xacro">'
+                    '<xacro:include filename="package://vmpin_arm_description/urdf/link.xacro"/>'
+                    '<xacro:rod name="only" m="3" l="0.4"/></robot>')
+    r = vmpin.load(path, package_dirs=[XACRO])
+    assert r.mass == pytest.approx(3.0)
+    assert r.model.inertias[1].inertia[1, 1] == pytest.approx(3 * 0.4 ** 2 / 12)        # m l^2 / 12 at the CoM

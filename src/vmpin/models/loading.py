@@ -102,7 +102,12 @@ def load(source: str | os.PathLike | Robot, *, root: str = "free-flyer", massles
     if massless not in MASSLESS:
         raise InvalidOption(f"massless must be one of {MASSLESS}, got {massless!r}")
     src = resolve(source, package_dirs, xacro_args)
-    validate.validate_file(src.path, package_dirs=src.package_dirs)
+    try:
+        validate.validate_file(src.path, package_dirs=src.package_dirs)
+    except InvalidModel as exc:
+        if src.given is None:
+            raise
+        raise InvalidModel(str(exc).replace(str(src.path), f"{src.given} (as read into {src.path.name})", 1)) from None
     free_flyer = root == "free-flyer"
     if src.loader is not None:
         built = _upstream_model(src, free_flyer)

@@ -104,11 +104,11 @@ def _from_file(path: Path, package_dirs: tuple[str, ...], xacro_args: Mapping[st
     with path.open("rb") as fh:
         data = fh.read(MAX_FILE_BYTES)
     if fmt == "xacro" or (fmt == "urdf" and needs_xacro(data)):
-        expanded = expand(path, package_dirs, xacro_args)
+        expanded, warned = expand(path, package_dirs, xacro_args)
         args = f" with {', '.join(f'{k}:={v}' for k, v in xacro_args.items())}" if xacro_args else ""
         note = f"expanded by xacro{args}" + ("" if fmt == "xacro" else " (this .urdf file is xacro)")
         return ModelSource(path.name.removesuffix(".xacro").removesuffix(".urdf"), expanded, "urdf", "file",
-                           package_dirs=dirs, notes=(note,), given=path)
+                           package_dirs=dirs, notes=(note, *warned), given=path)
     if fmt == "sdf":
         urdf, notes = to_urdf(path, package_dirs)
         return ModelSource(path.parent.name if path.name == "model.sdf" else path.stem, urdf, "urdf", "file",

@@ -9,17 +9,20 @@ directory of package ``pkg``, looked up (:func:`find_package`) in:
 2. ``ROS_PACKAGE_PATH`` (ROS 1): ``pkg/`` with a ``package.xml`` up to three levels below each entry;
 3. ``AMENT_PREFIX_PATH`` (ROS 2): ``<prefix>/share/pkg``.
 
-The same directories' parents let Pinocchio resolve ``package://pkg/`` meshes. Every failure
+``package://pkg/`` in an ``<xacro:include filename>`` is resolved the same way, and the same
+directories' parents let Pinocchio resolve ``package://pkg/`` meshes. xacro's warnings become
+notes of the robot. Every failure
 is one :class:`~vmpin.errors.InvalidModel` line naming xacro, the file and what was missing.
 """
 
 from __future__ import annotations
 
+import io
 import os
 import re
 import tempfile
 from collections.abc import Iterable, Mapping
-from contextlib import contextmanager
+from contextlib import contextmanager, redirect_stderr
 from pathlib import Path
 
 from ..errors import InvalidModel
@@ -67,25 +70,39 @@ def _package_below(root: Path, name: str, depth: int) -> Path | None:
 
 
 @contextmanager
-def _packages_from(package_dirs: list[str]):
-    """xacro's ``$(find)`` (ROS 2's ament index in the package) answered by :func:`find_package`."""
+def _packages_from(package_dirs: list[str], said: io.StringIO):
+    """xacro's ``$(find)`` (ROS 2's ament index in the package) answered by :func:`find_package`,
+    ``package://pkg/`` include paths resolved the same way, and xacro's own warnings (printed to
+    stderr) kept in ``said``."""
+    import xacro
     from xacro import substitution_args
 
-    before = substitution_args._eval_find
+    find, absolute = substitution_args._eval_find, xacro.abs_filename_spec
+
+    def resolved(spec: str) -> str:
+        if spec.startswith("package://"):
+            name, _, rest = spec[len("package://"):].partition("/")
+            return str(find_package(name, package_dirs) / rest)
+        return absolute(spec)
+
     substitution_args._eval_find = lambda pkg: str(find_package(pkg, package_dirs))
+    xacro.abs_filename_spec = resolved
     try:
-        yield
+        with redirect_stderr(said):
+            yield
     finally:
-        substitution_args._eval_find = before
+        substitution_args._eval_find, xacro.abs_filename_spec = find, absolute
 
 
-def expand(path: Path, package_dirs: Iterable[str] = (), args: Mapping[str, str] | None = None) -> Path:
-    """The URDF that xacro makes of ``path``, in a temporary file."""
+def expand(path: Path, package_dirs: Iterable[str] = (), args: Mapping[str, str] | None = None) \
+        -> tuple[Path, list[str]]:
+    """The URDF that xacro makes of ``path``, in a temporary file, and xacro's warnings."""
     import xacro
 
     dirs = [str(d) for d in package_dirs] + [str(p) for p in Path(path).resolve().parents]
+    said = io.StringIO()
     try:
-        with _packages_from(dirs):
+        with _packages_from(dirs, said):
             doc = xacro.process_file(str(path), mappings=dict(args or {}))
         text = doc.toprettyxml(indent="  ")
     except Exception as exc:            # xacro raises its own, substitution and XML errors, NameError ...
@@ -103,7 +120,8 @@ def expand(path: Path, package_dirs: Iterable[str] = (), args: Mapping[str, str]
     out = Path(tempfile.mkdtemp(prefix="vmpin-xacro-")) / (path.name.removesuffix(".xacro").removesuffix(".urdf")
                                                            + ".urdf")
     out.write_text(text, encoding="utf-8")
-    return out
+    warned = [line.strip() for line in said.getvalue().splitlines() if line.strip().startswith("warning")]
+    return out, [f"xacro {line}" for line in warned]
 
 
 def needs_xacro(data: bytes) -> bool:
