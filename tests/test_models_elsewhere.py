@@ -73,7 +73,7 @@ def test_a_urdf_that_is_xacro_is_expanded_and_an_unexpanded_one_says_so(tmp_path
     assert r.mass == pytest.approx(2.0) and "this .urdf file is xacro" in r.notes[0]
     plain = tmp_path / "unexpanded.urdf"
     plain.write_text('<robot name="r">\n' + LINK.format("a", "${m}") + "</robot>")
-    with pytest.raises(vmpin.InvalidModel, match=r"this file needs xacro: an unexpanded \$\{...\} expression at line 2"):
+    with pytest.raises(vmpin.InvalidModel, match=r"this file needs xacro: an unexpanded xacro expression \$\{...\} at line 2"):
         vmpin.load(plain)
 
 

@@ -78,8 +78,9 @@ def joint_name(mj: mujoco.MjModel, joint: int) -> str:
 
 def vehicle_body(mj: mujoco.MjModel) -> int:
     """The body a free-flyer vehicle is put at when the model has no free joint: the first
-    top-level body when it has no joint of its own (an arm's base), else the world (0)."""
-    first = next((b for b in range(1, mj.nbody) if mj.body_parentid[b] == 0), 0)
+    top-level body that is not a mocap target, when it has no joint of its own (an arm's base),
+    else the world (0)."""
+    first = next((b for b in range(1, mj.nbody) if mj.body_parentid[b] == 0 and mj.body_mocapid[b] < 0), 0)
     return first if first and mj.body_jntnum[first] == 0 else 0
 
 

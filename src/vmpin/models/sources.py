@@ -122,7 +122,7 @@ def _from_file(path: Path, package_dirs: tuple[str, ...], xacro_args: Mapping[st
                            notes=(f"read without {' and '.join(quirks)}, as pybullet and ROS read it",))
     line = unexpanded_expression_line(data) if fmt == "urdf" else None
     if line is not None:
-        raise InvalidModel(f"this file needs xacro: an unexpanded ${{...}} expression at line {line} (run xacro, "
+        raise InvalidModel(f"this file needs xacro: an unexpanded xacro expression ${{...}} at line {line} (run xacro, "
                            "or load the .xacro file it came from)", file=str(path))
     return ModelSource(path.stem, path, fmt, "file", package_dirs=dirs)
 
