@@ -201,3 +201,23 @@ def test_cli_lock_loads_the_loop_and_a_bad_lock_exits_2():
     assert locked.returncode in (0, 1) and "locked 'crank_joint' = 0.3" in locked.stdout + locked.stderr
     bad = subprocess.run(run + ["--lock", "crank_joint=abc"], capture_output=True, text=True)
     assert bad.returncode == 2 and "'abc' is not a number" in bad.stderr and "Traceback" not in bad.stderr
+
+
+def test_a_locked_loop_says_how_far_from_closed_it_is():
+    """The four-bar at crank 0.3, rocker -0.2 (both about y): the connect's anchors are apart by
+    |R_y(0.3) (0.3, 0, 0.2) - (0.3, 0, 0) - R_y(-0.2) (0, 0, 0.2)| (closed form); 0 at the home."""
+    from vmpin.models.mujoco_equality import read_equalities
+    from vmpin.models.mujoco_tree import tree_model
+
+    mj = mujoco.MjModel.from_xml_path(str(DATA / "connect_loop.xml"))
+    (loop,) = read_equalities(mj, tree_model(mj, "x"), "x").loops
+
+    def R_y(a):
+        return np.array([[np.cos(a), 0, np.sin(a)], [0, 1, 0], [-np.sin(a), 0, np.cos(a)]])
+
+    expected = np.linalg.norm(R_y(0.3) @ [0.3, 0, 0.2] - np.array([0.3, 0, 0]) - R_y(-0.2) @ [0, 0, 0.2])
+    values = {"crank_joint": 0.3, "coupler_joint": None, "rocker_joint": -0.2}
+    assert loop.gap(mj, values) == pytest.approx(expected, rel=1e-12)
+    assert loop.gap(mj, dict.fromkeys(values)) <= 1e-15
+    r = vmpin.load(DATA / "connect_loop.xml", root="fixed", lock=values)
+    assert any("m from closed (MuJoCo's kinematics)" in note for note in r.notes)

@@ -69,6 +69,7 @@ class Built:
     home: dict[str, float] = field(default_factory=dict)     #: joint -> home value (MJCF ref) to lock at
     held: dict[str, float] = field(default_factory=dict)     #: joints the file itself holds at a value
     loops: list[Loop] = field(default_factory=list)          #: closed loops (MJCF connect/weld)
+    compiled: object = None                                  #: MuJoCo's compiled model (MJCF)
 
 
 def load(source: str | os.PathLike | Robot, *, root: str = "free-flyer", massless: str = "warn",
@@ -178,7 +179,8 @@ def _mjcf_model(src: ModelSource, free_flyer: bool) -> Built:
                      "modelled as chains of simple joints ("
                      + "; ".join(f"body '{s.body}': {', '.join(s.components)}" for s in tree.splits) + ")")
     MimicMap(model, found.couplings, src.label)            # refuses what it cannot model
-    return Built(model, notes, found.couplings, tree.splits, home=tree.home, held=found.held, loops=found.loops)
+    return Built(model, notes, found.couplings, tree.splits, home=tree.home, held=found.held, loops=found.loops,
+                 compiled=mj)
 
 
 def _free_root(mj) -> bool:
@@ -273,7 +275,8 @@ def _with_locks(built: Built, lock: Locks, label: str) -> tuple[pin.Model, list[
     if not values:
         return built.model, built.mimics, []
     notes = [f"locked {describe(values)} (removed: what they carry is welded to their parent)"]
-    notes += [f"{loop.describe()} holds: every joint of its loop is locked" for loop in built.loops]
+    notes += [f"{loop.describe()} holds: every joint of its loop is locked; at the locked values the loop is "
+              f"{loop.gap(built.compiled, values):.3g} m from closed (MuJoCo's kinematics)" for loop in built.loops]
     mimics = [m for m in built.mimics if m.joint not in values and m.mimicked not in values]
     return apply_locks(built.model, values), mimics, notes
 

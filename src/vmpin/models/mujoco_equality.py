@@ -27,6 +27,7 @@ from .mimic import MimicJoint
 from .mujoco_tree import Tree, body_name
 
 _EQ = mujoco.mjtEq
+_ONE_COORDINATE = (int(mujoco.mjtJoint.mjJNT_HINGE), int(mujoco.mjtJoint.mjJNT_SLIDE))
 _KIND = {int(_EQ.mjEQ_CONNECT): "connect", int(_EQ.mjEQ_WELD): "weld", int(_EQ.mjEQ_JOINT): "joint",
          int(_EQ.mjEQ_TENDON): "tendon", int(_EQ.mjEQ_FLEX): "flex"}
 
@@ -39,10 +40,41 @@ class Loop:
     name: str
     bodies: tuple[str, str]
     joints: tuple[str, ...]          #: the joints on the tree path between the two bodies
+    index: int = -1                  #: the equality's id in the compiled model
 
     def describe(self) -> str:
         named = f" '{self.name}'" if self.name else ""
         return f"<equality><{self.kind}{named}> between bodies '{self.bodies[0]}' and '{self.bodies[1]}'"
+
+    def gap(self, mj: mujoco.MjModel, values: dict[str, float | None]) -> float:
+        """How far the loop is from closed (m) with the joints of ``values`` at those values and
+        the others at ``qpos0``, by MuJoCo's kinematics: a connect's two anchors apart (0 when it
+        closes); for a weld, how far body1's origin moved in body2's frame from where it is at
+        ``qpos0`` (where MuJoCo's compiler puts a weld without ``relpose``)."""
+        def kinematics(at: dict[str, float | None]) -> mujoco.MjData:
+            data = mujoco.MjData(mj)
+            data.qpos[:] = mj.qpos0
+            for name, value in at.items():
+                j = mujoco.mj_name2id(mj, mujoco.mjtObj.mjOBJ_JOINT, name)
+                if j >= 0 and value is not None and mj.jnt_type[j] in _ONE_COORDINATE:
+                    data.qpos[mj.jnt_qposadr[j]] = value
+            mujoco.mj_kinematics(mj, data)
+            return data
+
+        e, one, two = self.index, int(mj.eq_obj1id[self.index]), max(int(mj.eq_obj2id[self.index]), 0)
+        data = kinematics(values)
+        if int(mj.eq_objtype[e]) == int(mujoco.mjtObj.mjOBJ_SITE):
+            return float(np.linalg.norm(data.site_xpos[one] - data.site_xpos[two]))
+
+        def in_frame(d: mujoco.MjData, body: int, point: np.ndarray) -> np.ndarray:
+            return d.xpos[body] + d.xmat[body].reshape(3, 3) @ point
+
+        if self.kind == "connect":
+            return float(np.linalg.norm(in_frame(data, one, mj.eq_data[e][0:3]) - in_frame(data, two, mj.eq_data[e][3:6])))
+        home = kinematics({})
+        def relative(d: mujoco.MjData) -> np.ndarray:
+            return d.xmat[two].reshape(3, 3).T @ (d.xpos[one] - d.xpos[two])
+        return float(np.linalg.norm(relative(data) - relative(home)))
 
 
 @dataclass
@@ -71,7 +103,7 @@ def read_equalities(mj: mujoco.MjModel, tree: Tree, label: str) -> Equalities:
         elif kind in ("connect", "weld"):
             bodies = [_body_of(mj, e, obj) for obj in (one, two)]
             out.loops.append(Loop(kind, name, (body_name(mj, bodies[0]), body_name(mj, bodies[1])),
-                                  tuple(_loop_joints(mj, tree, *bodies))))
+                                  tuple(_loop_joints(mj, tree, *bodies)), e))
         else:
             raise InvalidModel(f"{named}: a {kind} equality constraint is not a coupling of joints of the tree "
                                "vmpin can model", file=label)
