@@ -60,7 +60,7 @@ class Derived:
         of size nv, as the protocol names only arrays."""
         if v is not None:
             return self._f.from_pinocchio(q, v)
-        return self._f.from_pinocchio(q, np.zeros(self.robot.nv))[0], None
+        return self._f.from_pinocchio(q, np.zeros(self.robot.model.nv))[0], None
 
     def velocity_transform(self, q: np.ndarray) -> np.ndarray:
         if hasattr(self._f, "velocity_transform"):

@@ -150,7 +150,7 @@ class UserFormulation:
     def from_pinocchio(self, q: Array, v: Array | None) -> tuple[Array, Array | None]:
         if self._from_pinocchio is not None:          # the user's function gets arrays only
             if v is None:
-                return self._from_pinocchio(q, np.zeros(self.robot.nv))[0], None
+                return self._from_pinocchio(q, np.zeros(self.robot.model.nv))[0], None
             return self._from_pinocchio(q, v)
         if self.pinocchio_coordinates:
             return q, v
