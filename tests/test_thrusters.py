@@ -258,3 +258,30 @@ def test_cli_reports_the_thrusters(capsys):
     doc = json.loads(capsys.readouterr().out)
     assert doc["thrusters"] and doc["summary"]["thrusters"]["count"] == 8
     assert doc["summary"]["thrusters"]["max_allocation_residual"] < 1e-9
+
+
+def test_thrusters_of_an_sdf_model():
+    """gz-sim Thruster systems inside an SDF <model>: the joint frames are the child links' (posed
+    in the model frame), the axes in the joint frames; limits as the blocks state them."""
+    robot = vmpin.load(DATA / "rov_thrusters.sdf")
+    assert robot.nv == 6 and [t.name for t in robot.thrusters] == ["prop_left_joint", "prop_up_joint"]
+    assert (robot.thrusters[0].thrust_min, robot.thrusters[0].thrust_max) == (-25.0, 30.0)
+    assert (robot.thrusters[1].thrust_min, robot.thrusters[1].thrust_max) == (-1000.0, 1000.0)
+    columns = []
+    for xyz, rpy, axis in (((-0.2, 0.15, 0.02), (0, 0, 0.3), (1, 0, 0)),
+                           ((0.1, 0, 0.1), (0, -math.pi / 2, 0), (0.6, 0.8, 0))):
+        d = rpy_matrix(*rpy) @ np.array(axis, dtype=float)      # SDF's pose: the same fixed-axis rpy
+        columns.append(np.concatenate([d, np.cross(xyz, d)]))
+    np.testing.assert_allclose(robot.thruster_matrix(), np.column_stack(columns), atol=1e-14)
+
+
+def test_mount_keeps_the_vehicles_thrusters(uuv8, gz6):
+    """An arm mounted on a thruster-driven vehicle: the vehicle's thrusters push the same links
+    at the same points (the matrix is unchanged), the arm's ride along."""
+    with pytest.warns(vmpin.NameConflictWarning):          # both files name their hull base_link
+        robot = vmpin.mount(GZ6, UUV8, pin.SE3(np.eye(3), np.array([0.0, 0.0, -0.2])))
+    assert len(robot.thrusters) == 8 + 7
+    B = robot.thruster_matrix()
+    np.testing.assert_allclose(B[:, :8], uuv8.thruster_matrix(), atol=1e-14)
+    # the arm's own thrusters, moved by the mount placement (a translation): forces unchanged
+    np.testing.assert_allclose(B[:3, 8:], gz6.thruster_matrix()[:3], atol=1e-14)

@@ -11,6 +11,8 @@ kept together, and the joints left with no inertia are found again on the whole.
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import os
 import warnings
 from collections.abc import Mapping
@@ -68,7 +70,22 @@ def mount(arm: str | os.PathLike | Robot, vehicle: str | os.PathLike | Robot | M
                   hydrodynamics=_both_hydrodynamics(vehicle_robot, arm_robot, renames))
     robot.massless_joints = massless
     robot.locked_joints = list(vehicle_robot.locked_joints) + [renames.get(n, n) for n in arm_robot.locked_joints]
+    robot.thrusters = _both_thrusters(model, vehicle_robot, arm_robot, renames)
     return robot
+
+
+def _both_thrusters(model: pin.Model, vehicle: Robot, arm: Robot, renames: Mapping[str, str]) -> list:
+    """Both parts' thrusters on the mounted model: each still pushes its own link (renamed on a
+    conflict) at the same point of that link's frame."""
+    out = []
+    for part, names in ((vehicle, {}), (arm, renames)):
+        for t in part.thrusters:
+            link = names.get(t.link, t.link)
+            if not model.existFrame(link, pin.FrameType.BODY):
+                raise InvalidModel(f"thruster '{t.name}': its link '{link}' is not in the mounted model")
+            out.append(replace(t, name=names.get(t.name, t.name), link=link,
+                               frame_id=model.getFrameId(link, pin.FrameType.BODY)))
+    return out
 
 
 def _both_hydrodynamics(vehicle: Robot, arm: Robot, renames: Mapping[str, str]) -> Hydrodynamics | None:
