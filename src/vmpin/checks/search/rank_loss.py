@@ -240,8 +240,9 @@ def _search(model, box: SearchBox, block: Block, kinds, floors, inertia, q_gener
                 "it" if not any(g.dofs for g in block.groups) else "each of its coordinates also moves, through a "
                 "mimic joint, a link with inertia or a joint with armature")
         return finding
-    per_axis = int(min(MAX_PER_AXIS, max(3, np.floor(GRID_BUDGET ** (1.0 / len(coords)) + 1e-9))))
-    axes = [np.linspace(a, b, per_axis) for a, b in zip(lo, hi)]
+    moving = max(int(np.sum(hi > lo)), 1)          # a joint locked by its limits (lo = hi) takes one point
+    per_axis = int(min(MAX_PER_AXIS, max(3, np.floor(GRID_BUDGET ** (1.0 / moving) + 1e-9))))
+    axes = [np.linspace(a, b, per_axis) if b > a else np.array([a]) for a, b in zip(lo, hi)]
     grid = np.array(list(itertools.product(*axes)))
     Ms = np.array([part(inertia(configuration(x))) for x in grid])
     vals = np.asarray(scaled_min_eigenvalue(Ms, block_floors))

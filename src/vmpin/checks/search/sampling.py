@@ -51,7 +51,8 @@ def shoemake(u: np.ndarray) -> np.ndarray:
 class SearchBox:
     """The range of every tangent coordinate of a Pinocchio model: joint limits where the
     joint has them, ``[-pi, pi]`` for angles without, ``+-2 L`` around 0 for positions
-    without bounds (``unbounded``: the vehicle position, limitless prismatic joints)."""
+    without bounds (``unbounded``: the vehicle position, limitless prismatic joints). A joint
+    whose limits are equal (URDF ``lower = upper``) is locked: its range is that one value."""
 
     model: pin.Model
     length: float
@@ -76,7 +77,8 @@ class SearchBox:
             joint = model.joints[j]
             if joint.nv == 1 and joint.nq == 1:
                 a, b = model.lowerPositionLimit[joint.idx_q], model.upperPositionLimit[joint.idx_q]
-                if np.isfinite(a) and np.isfinite(b) and b > a and not limitless(model, j, L):
+                # b == a: a joint locked by its limits is a fixed joint, searched at that one value
+                if np.isfinite(a) and np.isfinite(b) and b >= a and not limitless(model, j, L):
                     if kind_of(joint).revolute:
                         b = min(b, a + 2 * np.pi)               # one turn covers every angle
                     lo[joint.idx_v], hi[joint.idx_v] = a, b
