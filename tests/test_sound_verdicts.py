@@ -79,3 +79,35 @@ def test_a_joint_locked_by_equal_limits_is_searched_at_its_one_value():
             q[model.joints[model.getJointId("hip_yaw")].idx_q] = yaw
             worst = min(worst, scaled_min(pin.crba(model, data, q)))
     assert worst > 1e-4 and group["scaled_min"] > 1e-4
+
+
+def zyx_wrist() -> Robot:
+    """A vehicle with a body on a spherical ZYX joint 0.3 m off its centre, every link a body."""
+    model = pin.Model()
+    j = model.addJoint(0, pin.JointModelFreeFlyer(), pin.SE3.Identity(), "vehicle")
+    model.appendBodyToJoint(j, pin.Inertia(10.0, np.zeros(3), np.diag([1.0, 2.0, 3.0])), pin.SE3.Identity())
+    j = model.addJoint(j, pin.JointModelSphericalZYX(), pin.SE3(np.eye(3), np.array([0.3, 0.0, 0.0])), "wrist")
+    model.appendBodyToJoint(j, pin.Inertia(1.0, np.array([0.0, 0.0, -0.2]), np.diag([0.02, 0.03, 0.01])),
+                            pin.SE3.Identity())
+    return Robot(model, name="zyx_wrist", source="test")
+
+
+def test_a_spherical_zyx_joint_is_predicted_singular_at_its_middle_angle():
+    """Its Euler-angle rates lose rank at a middle angle of +-pi/2, whatever the inertias: the
+    prediction knows it, the verdict says where. Reference: crba at the reported configuration is
+    singular, at a generic one regular. (C of this joint, Pinocchio #2053, is another matter.)"""
+    from vmpin.checks.prediction import expected_for
+
+    r = zyx_wrist()
+    f = r.formulation("body")
+    expected, why = expected_for(f, r)
+    assert not expected.bounded and "wrist" in why
+    b = body_verdict(r)
+    assert not b.holds and b.argument == "singular" and "wrist" in b.reason
+    (finding,) = [g for g in b.structure["groups"] if g["rank_loss"]]
+    assert abs(abs(finding["at"]["wrist[1]"]) - np.pi / 2) < 1e-12
+    model, data = r.model, r.model.createData()
+    q = np.asarray(finding["q"])
+    assert scaled_min(pin.crba(model, data, q)) < SINGULAR
+    q[model.joints[2].idx_q + 1] = 0.4
+    assert scaled_min(pin.crba(model, data, q)) > 1e-4

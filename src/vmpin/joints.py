@@ -26,11 +26,15 @@ Per kind (Pinocchio's ``joint.shortname()``):
 - ``span_invariant``: the joint's own coordinates leave the span of its world motion subspace
   unchanged (``structure.py``'s rank-loss argument);
 - ``revolute``: one angle with a 2 pi period (a turn covers every angle: ``checks/search``);
-- ``mimicable``: one coordinate, revolute or prismatic (what URDF mimic joints may couple).
+- ``mimicable``: one coordinate, revolute or prismatic (what URDF mimic joints may couple);
+- ``rate_singular``: ``(k, at)`` when the motion subspace loses rank wherever the joint's
+  coordinate ``k`` (its q offset) is ``at + n pi``: spherical ZYX's Euler-angle rates at a middle
+  angle of +-pi/2, where M is singular whatever the link inertias (``checks/search/rank_loss``).
 """
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import pinocchio as pin
@@ -60,6 +64,7 @@ class JointKind:
     span_invariant: bool = False
     revolute: bool = False
     mimicable: bool = False
+    rate_singular: tuple[int, float] | None = None
 
     @property
     def compiled(self) -> bool:
@@ -106,7 +111,7 @@ _KINDS = (
               leading_translations=3, pure_translation=True, constant_subspace=True, span_invariant=True),
     _helical("JointModelHX", _X), _helical("JointModelHY", _Y), _helical("JointModelHZ", _Z),
     _helical("JointModelHelicalUnaligned", None),
-    JointKind("JointModelSphericalZYX"),
+    JointKind("JointModelSphericalZYX", rate_singular=(1, 0.5 * math.pi)),
     JointKind("JointModelUniversal"),
     JointKind("JointModelComposite"),
     JointKind("JointModelMimic"),

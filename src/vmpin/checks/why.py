@@ -132,8 +132,8 @@ def reason_for(argument: str, f, robot, d1, d2, d1_scaled: float, structure, pos
                         "set and the model's rank-loss configurations; nothing singular found")
     elif argument == "singular":
         if structure is not None and structure.found and not own:
-            parts.insert(0, f"M loses rank: {'; '.join(g.describe() for g in structure.found)} "
-                            f"({_links_words(structure)})")
+            links = f" ({_links_words(structure)})" if structure.deficient else ""
+            parts.insert(0, f"M loses rank: {'; '.join(g.describe() for g in structure.found)}{links}")
         elif singular is not None:
             parts.insert(0, f"singular at {singular['where']}: sigma_min = {singular['sigma_min']:.3g}, "
                             f"cond(M) = {singular['cond']:.3g}")

@@ -33,6 +33,7 @@ import pinocchio as pin
 
 from ...structure import (SINGULAR_TOL, DeficientLink, JointGroup, added_mass_of, deficient_links, diagonal_floors,
                          joint_groups, pinocchio_inertia, scaled_min_eigenvalue)
+from ...joints import kind_of
 from .minimize import compass_search
 from .sampling import SearchBox
 
@@ -58,6 +59,7 @@ class GroupFinding:
     coverage: dict[str, Any] = field(default_factory=dict)
     columns: int = 0                    #: coordinates (of M's, mimic joints reduced) the block has
     regular_because: str = ""           #: why a block without coordinates is regular
+    because: str = ""                   #: why it loses rank, when not the links' inertias
 
     @property
     def proved(self) -> bool:
@@ -73,7 +75,8 @@ class GroupFinding:
             return f"joints {joints}: regular at every configuration ({self.regular_because})"
         where = ", ".join(f"{k} = {v:.4g}" for k, v in self.at.items()) or "any configuration"
         if self.rank_loss:
-            return f"joints {joints} lose rank at {where} (scaled lambda_min {self.scaled_min:.2g})"
+            why = f": {self.because}" if self.because else ""
+            return f"joints {joints} lose rank at {where} (scaled lambda_min {self.scaled_min:.2g}){why}"
         c = self.coverage
         if not self.internal:
             return (f"joints {joints}: regular, and no angle can change that (no internal joint; "
@@ -152,7 +155,41 @@ def analyse(robot: Any) -> RankLoss:
     xi_generic = pin.difference(model, pin.neutral(model), q_generic)
     findings = [_search(model, box, block, kinds, floors, inertia, q_generic, xi_generic)
                 for block in blocks(model, joint_groups(model, deficient), box.reduction)]
+    findings += rate_singularities(model, box, floors, inertia, q_generic)
     return RankLoss(box.length, deficient, findings)
+
+
+def rate_singularities(model: pin.Model, box: SearchBox, floors, inertia, q_generic) -> list[GroupFinding]:
+    """Joints whose own motion subspace loses rank inside their range (``joints.rate_singular``:
+    spherical ZYX at a middle angle of +-pi/2), whatever the link inertias: M is singular there
+    (``S u = 0`` for some rate ``u`` makes every link twist, hence ``u^T M u``, zero). Each is
+    reported at the value closest to the generic configuration inside the joint's range (its
+    limits where finite, else one turn), with the measured scaled lambda_min of M there."""
+    out = []
+    for j in range(1, model.njoints):
+        joint = model.joints[j]
+        singular = kind_of(joint).rate_singular
+        if singular is None:
+            continue
+        k, at = singular
+        iq = joint.idx_q + k
+        lo, hi = model.lowerPositionLimit[iq], model.upperPositionLimit[iq]
+        if not (-np.pi <= lo <= hi <= np.pi):                    # no usable limits (URDF writes +-1.8e308)
+            lo, hi = -np.pi, np.pi
+        values = [at + n * np.pi for n in range(int(np.floor((lo - at) / np.pi)), int(np.ceil((hi - at) / np.pi)) + 1)]
+        values = [x for x in values if lo <= x <= hi]
+        if not values:
+            continue
+        q = q_generic.copy()
+        q[iq] = min(values, key=lambda x: abs(x - q_generic[iq]))
+        name = model.names[j]
+        best = float(scaled_min_eigenvalue(inertia(q), floors))
+        finding = _finding(model, [], [name], {name: kind_of(joint).shortname}, [name], best, [], q, False,
+                           {"grid_points": 1, "refine_starts": 0, "evaluations": 1}, joint.nv)
+        finding.at = {f"{name}[{k}]": float(q[iq])}
+        finding.because = "its own motion subspace (the rates of its angles) loses rank there"
+        out.append(finding)
+    return out
 
 
 def blocks(model: pin.Model, groups: list[JointGroup], reduction: Any = None) -> list[Block]:
