@@ -38,6 +38,8 @@ def test_underwater_models_check_as_predicted(name):
     for fr in report.formulations.values():
         reason = fr.checks["dissipative"].reason
         assert ("positive semidefinite" in reason) == structural and ("sampled directions" in reason)
+        # issue 25: only the structure proves it; a search that finds nothing says "not proven"
+        assert fr.checks["dissipative"].status == ("proven" if structural else "not proven")
         assert fr.checks["restoring"].max_rel_error < 1e-7
     assert report.formulations["newton-euler"].skew.max_rel_residual > 0.1
 
@@ -186,5 +188,6 @@ def test_verdicts_are_the_same_in_metres_and_millimetres():
     for name in names:
         for check in ("consistency", "skew", "dissipative", "restoring"):
             assert a[name].checks[check].holds == b[name].checks[check].holds, (name, check)
-        assert a[name].checks["dissipative"].holds and a[name].checks["restoring"].holds
+        assert a[name].checks["dissipative"].status == "not proven"      # a forward-speed term: searched only
+        assert a[name].checks["restoring"].holds
     assert not a["newton-euler"].skew.holds and not b["newton-euler"].skew.holds

@@ -111,3 +111,148 @@ def test_a_spherical_zyx_joint_is_predicted_singular_at_its_middle_angle():
     assert scaled_min(pin.crba(model, data, q)) < SINGULAR
     q[model.joints[2].idx_q + 1] = 0.4
     assert scaled_min(pin.crba(model, data, q)) > 1e-4
+
+
+def test_a_row_without_inertia_is_judged_against_the_others_and_still_catches_an_error():
+    """point_mass_wrist: point masses at the joints' origins, so turning the wrist moves nothing: its
+    row of M and C is zero, the equation 0 = 0 computed as round-off. Pinocchio's own C (the
+    pinocchio row) was failed on that round-off (per-row ratio ~1). Reference: Pinocchio's
+    |C v - rnea| relative to |rnea| at the sampled states. A C wrong in that row (a user's, adding
+    0.1 of the elbow's rate squared there) still fails."""
+    with pytest.warns(vmpin.SingularInertiaWarning, match="wrist"):      # M is singular: Property 1 fails
+        r = vmpin.load(DATA / "point_mass_wrist.urdf")
+    wrist = r.model.joints[r.model.getJointId("wrist")].idx_v
+    model, data = r.model, r.model.createData()
+    rng = np.random.default_rng(5)
+    for _ in range(8):
+        q, v = r.random_configuration(rng), rng.normal(size=model.nv)
+        assert abs(pin.crba(model, data, q)[wrist, wrist]) < 1e-15          # the row moves no inertia
+        Cv = pin.computeCoriolisMatrix(model, data, q, v) @ v
+        rnea = pin.rnea(model, data, q, v, np.zeros(model.nv)) - pin.computeGeneralizedGravity(model, data, q)
+        assert np.linalg.norm(Cv - rnea) <= 1e-12 * np.linalg.norm(rnea)   # Pinocchio is right there
+    report = vmpin.check(r, ["pinocchio", "body"], samples=24, seed=0)
+    for name in ("pinocchio", "body"):
+        checks = report.formulations[name].checks
+        assert checks["consistency"].holds and checks["skew"].holds, name
+    body = r.formulation("body")
+    elbow = r.model.joints[r.model.getJointId("elbow")].idx_v
+
+    def wrong_coriolis(q, v):
+        C = body.coriolis(q, v).copy()
+        C[wrist, elbow] += 0.1 * v[elbow]
+        return C
+
+    user = vmpin.UserFormulation(r, inertia=body.inertia, coriolis=wrong_coriolis, name="wrong-wrist-row")
+    wrong = vmpin.check(r, [user], samples=24, seed=0).formulations["wrong-wrist-row"].checks
+    assert not wrong["consistency"].holds and wrong["consistency"].worst_equation == wrist
+
+
+def test_the_rank_search_states_its_cost_and_keeps_to_its_bound():
+    """Each joint group costs at most GRID_BUDGET + REFINE_BUDGET evaluations of M, stated in the
+    reason with the time; a compass search never exceeds its evaluations (a function whose minimum
+    it approaches forever, |x - 1/3| on a box it cannot reach it in)."""
+    from vmpin.checks.search import rank_loss as rl
+    from vmpin.checks.search.minimize import compass_search
+
+    calls = []
+
+    def slope(x):
+        calls.append(1)
+        return float(np.sum(np.abs(x - np.array([1 / 3, np.pi / 7, np.e / 9]))))
+
+    _, _, n = compass_search(slope, np.zeros(3), -np.ones(3), np.ones(3), np.full(3, 0.7), min_step=0.0,
+                             max_evaluations=100)
+    assert n == len(calls) <= 100
+    r = vmpin.load(DATA / "locked_hip.urdf")
+    (group,) = rl.analyse(r).groups
+    assert group.coverage["evaluations"] <= rl.GRID_BUDGET + rl.REFINE_BUDGET == group.coverage["bound"]
+    assert f"{group.coverage['evaluations']} evaluations of M" in group.describe()
+
+
+# --- Hydrodynamics -------------------------------------------------------------------------------------
+def _cone_damping(w: np.ndarray) -> np.ndarray:
+    """Q_0 = 20 (I - 1.01 w w^T): nu^T D nu = |nu_0| 20 (|nu|^2 - 1.01 (w . nu)^2) is negative only
+    within asin(sqrt(0.01 / 1.01)) = 0.1 rad of w (closed form)."""
+    Q = np.zeros((6, 6, 6))
+    Q[:, :, 0] = 20.0 * (np.eye(6) - 1.01 * np.outer(w, w))
+    return Q
+
+
+def _hull(Q: np.ndarray) -> dict:
+    return {"links": {"hull": {"linear_damping": [5.0] * 6, "quadratic_damping": Q.tolist()}}}
+
+
+def test_a_narrow_cone_of_negative_power_is_found_and_refused():
+    """The cone around w (with a surge component, so w itself creates energy: power at w, closed
+    form, |w_0| 20 (1 - 1.01) < 0) is found by the damping search and the file is refused."""
+    from vmpin.dynamics.validation import cubic_coefficient, dissipation_search
+
+    w = np.array([0.3, 0.5, -0.2, 0.6, 0.1, -0.5])
+    w /= np.linalg.norm(w)
+    Q = _cone_damping(w)
+    assert cubic_coefficient(Q, np.zeros((6, 6, 6)), w[None])[0] == pytest.approx(-0.2 * abs(w[0]), rel=1e-12)
+    b, e = dissipation_search(Q, np.zeros((6, 6, 6)))
+    assert b < 0 and np.arccos(min(1.0, abs(e @ w))) < 0.1
+    with pytest.raises(vmpin.errors.InvalidHydrodynamics, match="hull"):
+        vmpin.load(DATA / "rov_arm4.urdf", hydrodynamics=_hull(Q))
+
+
+def test_dissipativity_is_proven_only_by_the_structure():
+    """PSD terms: "proven". A quadratic term that is not PSD, Q_0 = diag(1, -0.02, 1, 1, 1, 1), kept
+    dissipative by Q_1 = 50 I (closed form for unit e: b(e) = |e_0| (1 - 1.02 e_1^2) + 50 |e_1|, whose
+    first term is negative only for |e_1| > 0.99, where the second exceeds 49; also sampled on 200,000
+    directions here): nothing is found, but no argument proves it: "not proven", with the coverage,
+    never "holds"; not a failure either."""
+    from vmpin.dynamics.validation import cubic_coefficient
+
+    psd = np.zeros((6, 6, 6))
+    psd[:, :, 0] = np.eye(6)
+    Q = psd.copy()
+    Q[1, 1, 0] = -0.02
+    Q[:, :, 1] = 50.0 * np.eye(6)
+    E = np.random.default_rng(7).normal(size=(200_000, 6))
+    E /= np.linalg.norm(E, axis=1, keepdims=True)
+    assert cubic_coefficient(Q, np.zeros((6, 6, 6)), E).min() >= 0          # the reference: it dissipates
+    for terms, status in ((psd, "proven"), (Q, "not proven")):
+        r = vmpin.load(DATA / "rov_arm4.urdf", hydrodynamics=_hull(terms))
+        report = vmpin.check(r, ["body"], samples=8, seed=0, refine=False)
+        d = report.formulations["body"].checks["dissipative"]
+        assert d.status == status and d.holds == (status == "proven") and not d.refuted
+        assert report.ok
+        if status == "not proven":
+            assert "not proven" in d.reason and "sampled directions" in d.reason
+            assert "dissipative NOT PROVEN" in str(report)
+
+
+# --- Users' equations -------------------------------------------------------------------------------------
+def test_a_user_coriolis_wrong_only_at_higher_speed_fails_consistency():
+    """A user's C equal to Pinocchio's while max |v| <= 6 and scaled by 1 + 0.1 (max |v| - 6) beyond
+    (not linear in v; at unit configuration speed max |v| <= L = 1.66 here, so it passed). Reference:
+    |C v - rnea(q, v, 0) + g| / |rnea - g| from Pinocchio is round-off at max |v| = 1 and 0.6 at 12
+    (the factor 1.6 minus 1, closed form). The check's states reach 10 and 100 times the unit speed
+    (a user's speeds over decades), and C(q, 10 v) != 10 C(q, v)."""
+    r = vmpin.load(DATA / "rov_arm4.urdf", hydrodynamics=False)
+    model, data = r.model, r.model.createData()
+
+    def coriolis(q, v):
+        C = pin.computeCoriolisMatrix(model, data, q, v)
+        return C * (1.0 + 0.1 * max(0.0, float(np.abs(v).max()) - 6.0))
+
+    def inertia(q):
+        M = pin.crba(model, data, q)
+        return np.triu(M) + np.triu(M, 1).T
+
+    rng = np.random.default_rng(9)
+    q, u = r.random_configuration(rng), rng.normal(size=model.nv)
+    for speed, error in ((1.0, 0.0), (12.0, 0.6)):
+        v = speed * u / np.abs(u).max()
+        bias = pin.rnea(model, data, q, v, np.zeros(model.nv)) - pin.computeGeneralizedGravity(model, data, q)
+        rel = np.linalg.norm(coriolis(q, v) @ v - bias) / np.linalg.norm(bias)
+        assert rel == pytest.approx(error, abs=1e-9)
+    user = vmpin.UserFormulation(r, inertia=inertia, coriolis=coriolis, name="fast-wrong")
+    checks = vmpin.check(r, [user], samples=16, seed=0, refine=False).formulations["fast-wrong"].checks
+    assert not checks["consistency"].holds and "speeds" in checks["consistency"].coverage
+    right = vmpin.UserFormulation(r, inertia=inertia, coriolis=lambda q, v: pin.computeCoriolisMatrix(model, data, q, v),
+                                  name="right")
+    checks = vmpin.check(r, [right], samples=16, seed=0, refine=False).formulations["right"].checks
+    assert checks["consistency"].holds and checks["skew"].holds

@@ -11,7 +11,8 @@ rest). Each equation k is judged against its own terms,
 
 so the light arm's equations count as much as the heavy vehicle's, and a change of
 units (which scales each equation by a constant) changes nothing. The largest e_k
-over equations and states is the residual; NaN or inf anywhere is a failure.
+over equations and states is the residual; NaN or inf anywhere is a failure. An equation whose
+coordinate moves no inertia (``0 = 0``) is judged against the others' terms (``rows.py``).
 """
 
 from __future__ import annotations
@@ -25,6 +26,7 @@ from ..dynamics import Reference
 from ..formulations.base import Formulation
 from .protocol import OUTPUT_FAILURES, finite
 from .report import state_record
+from .rows import judged_rows, row_floors, scaling
 from .tolerances import CONSISTENCY_TOL, CONSISTENCY_TOL_FD, FD_STEP
 
 
@@ -43,22 +45,16 @@ class Consistency:
         return dict(vars(self))
 
 
-def per_equation(residual: np.ndarray, terms: np.ndarray) -> np.ndarray:
-    """``|residual_k| / terms_k`` (0 where both vanish, inf where only the terms do)."""
-    r = np.abs(residual)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        e = r / terms
-    return np.where(r == 0, 0.0, np.where(terms > 0, e, np.inf))
-
-
 def consistency(f, run) -> Consistency:
     """Per-equation ``|M a + C v - tau_ref|`` with ``tau_ref = T^T rnea(q_pin, T v, T a + Tdot v, fext)``."""
     reference = Reference(run.robot.environment, run.robot.data)
     analytic = isinstance(f, Formulation)
     tol = CONSISTENCY_TOL if analytic else CONSISTENCY_TOL_FD
     method = ("per equation; analytic T, Tdot" if analytic else
-              "per equation; T from to_pinocchio, Tdot v by central differences")
+              "per equation; T from to_pinocchio, Tdot v by central differences; speeds over four decades, "
+              f"and C(q, {HOMOGENEITY_FACTOR:g} v) = {HOMOGENEITY_FACTOR:g} C(q, v)")
     worst, worst_state, worst_k = 0.0, {}, None
+    floors = row_floors(f, run)
     for (q, v), a in zip(run.states, run.accelerations):
         try:
             q_pin, v_pin = f.to_pinocchio(q, v)
@@ -79,12 +75,35 @@ def consistency(f, run) -> Consistency:
                                               "what": getattr(exc, "what", None)})
         Ma, Cv = M * a, C * v
         terms = np.abs(Ma).sum(axis=1) + np.abs(Cv).sum(axis=1) + np.abs(tau)
-        e = per_equation(Ma.sum(axis=1) + Cv.sum(axis=1) - tau, terms)
+        empty = ~(np.diagonal(M) > floors)            # rows without inertia: 0 = 0 (``rows.py``)
+        e = judged_rows(Ma.sum(axis=1) + Cv.sum(axis=1) - tau, terms, empty, scaling(M, floors))
         k = int(np.argmax(np.where(np.isnan(e), np.inf, e)))
         if not np.isfinite(e[k]):                  # a residual where every term vanishes (or NaN): the worst
             return Consistency(False, float("inf"), tol, method, {**state_record(q, v), "a": a.tolist()}, k,
                                run.coverage, {"reason": f"equation {k} has a residual {Ma.sum(axis=1)[k] + Cv.sum(axis=1)[k] - tau[k]:.3g} "
                                               "where all its terms vanish"})
+        if not analytic:                           # a user's C must also be linear in v
+            try:
+                e = np.maximum(e, homogeneity(f, q, v, C, empty, scaling(M, floors)))
+            except OUTPUT_FAILURES as exc:
+                return Consistency(False, float("inf"), tol, method, {**state_record(q, v), "a": a.tolist()}, None,
+                                   run.coverage, {"reason": f"{exc}: a failure, not a skipped sample",
+                                                  "what": getattr(exc, "what", None)})
+            k = int(np.argmax(np.where(np.isnan(e), np.inf, e)))
         if e[k] >= worst:
             worst, worst_state, worst_k = float(e[k]), {**state_record(q, v), "a": a.tolist()}, k
     return Consistency(bool(worst <= tol), worst, tol, method, worst_state, worst_k, run.coverage)
+
+
+#: The speed factor of the homogeneity test of a user's C.
+HOMOGENEITY_FACTOR = 10.0
+
+
+def homogeneity(f, q: np.ndarray, v: np.ndarray, C: np.ndarray, empty: np.ndarray, s: np.ndarray) -> np.ndarray:
+    """Per equation, ``|(C(q, c v) - c C(q, v)) v|_k`` over ``sum_j (|C(q, c v)_kj| + c |C_kj|) |v_j|``
+    (``c`` = :data:`HOMOGENEITY_FACTOR`): a Coriolis matrix is linear in v, so ``C(q, c v) = c C(q, v)``
+    to round-off; a user's C that is right at the sampled speeds only is caught here too."""
+    c = HOMOGENEITY_FACTOR
+    Cc = finite(f.coriolis(q, c * v), f"{f.name}: coriolis")
+    terms = (np.abs(Cc) + c * np.abs(C)) @ np.abs(v)
+    return judged_rows((Cc - c * C) @ v, terms, empty, s)

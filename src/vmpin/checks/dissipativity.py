@@ -9,7 +9,10 @@ states, plus, for each link whose damping is not dissipative term by term, the r
 rigidly (joints at rest) with that link's worst twist from ``dynamics/validation.py``.
 
 Where every link's damping terms are positive semidefinite and none is signed, ``D``
-dissipates at every state: the verdict says so (a structural reason, not a search).
+dissipates at every state: the verdict says so, ``proven`` (a structural reason, not a search;
+for linear damping this is exact, the smallest eigenvalue of its symmetric part). Otherwise no
+search proves it: a state that creates energy ``fails``; none found is ``not proven``, with the
+search's coverage, never "holds" (issue 25: a cone of negative power 0.1 rad wide was missed).
 Residuals are relative to the gross power ``sum_k |v_r,k (D v_r)_k|`` (each term a power, so
 the figure does not depend on units).
 """
@@ -35,10 +38,17 @@ class Dissipativity:
     reason: str
     directions: int = 0
     worst_state: dict[str, Any] = field(default_factory=dict)
+    status: str = "proven"        #: "proven" (holds), "not proven" (nothing found, no argument), "fails"
+
+    @property
+    def refuted(self) -> bool:
+        """A state that creates energy was found (``not proven`` is not refuted)."""
+        return self.status == "fails"
 
     def to_dict(self) -> dict[str, Any]:
-        return {"holds": self.holds, "min_rel_power": self.min_rel_power, "tolerance": self.tolerance,
-                "reason": self.reason, "directions": self.directions, "worst_state": self.worst_state}
+        return {"holds": self.holds, "status": self.status, "min_rel_power": self.min_rel_power,
+                "tolerance": self.tolerance, "reason": self.reason, "directions": self.directions,
+                "worst_state": self.worst_state}
 
 
 def _power(f, q: np.ndarray, v_c: np.ndarray, v_r: np.ndarray) -> tuple[float, float]:
@@ -111,15 +121,19 @@ def dissipativity(f, robot, states) -> Dissipativity:
                     rel = -np.inf
                 if rel < worst:
                     worst, worst_state = rel, {**state_record(q, v_c + s * d), "v_r": (s * d).tolist(), "power": p}
-    holds = bool(worst >= -DISSIPATION_TOL)
-    if structural:
+    found = not bool(worst >= -DISSIPATION_TOL)
+    status = "fails" if found else "proven" if structural else "not proven"
+    if status == "proven":
         reason = ("every damped link's linear and |nu|-quadratic terms are positive semidefinite and none is signed: "
                   f"v_r^T D v_r >= 0 at every state (also {tested} sampled directions, every speed)")
-    elif holds:
-        reason = (f"{tested} sampled directions of v_r, every speed along each (power s^2 a + s^3 b), and the worst "
-                  "twist of each link whose damping is not dissipative term by term: no energy created")
+    elif status == "not proven":
+        reason = ("not proven: a damped link has a term that is signed or does not dissipate on its own, so no "
+                  f"argument covers every state; searched {tested} sampled directions of v_r, every speed along each (power "
+                  "s^2 a + s^3 b), and the worst twist of each such link (4,096 random directions, the axes and "
+                  "their pairs, the eigenvectors of its negative terms, refined from the 8 lowest): no energy "
+                  "created there")
     else:
         v_r = ", ".join(f"{x:.4g}" for x in worst_state["v_r"])
         reason = (f"energy created: v_r^T D v_r = {worst_state['power']:.3g} at v_r = [{v_r}] (q: worst_state; "
                   f"{tested} directions searched, every speed along each)")
-    return Dissipativity(holds, float(worst), DISSIPATION_TOL, reason, tested, worst_state)
+    return Dissipativity(status == "proven", float(worst), DISSIPATION_TOL, reason, tested, worst_state, status)

@@ -80,8 +80,10 @@ class FormulationReport:
     @property
     def ok(self) -> bool:
         """Built-in: measured verdicts equal the predicted ones. User: everything holds.
-        A check the paper does not predict must hold in both cases."""
-        others = all(r.holds for name, r in self.checks.items() if name not in PAPER_CHECKS)
+        A check the paper does not predict must not fail in both cases (``not proven`` is said in
+        the report, with its coverage, but is no failure: ``refuted``)."""
+        others = all(not getattr(r, "refuted", not r.holds) for name, r in self.checks.items()
+                     if name not in PAPER_CHECKS)
         return others and self.measured == (Expected(True, True, True) if self.user else self.expected)
 
     def to_dict(self) -> dict[str, Any]:

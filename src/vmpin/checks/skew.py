@@ -25,8 +25,7 @@ from typing import Any
 
 import numpy as np
 
-from ..structure import added_mass_of, diagonal_floors
-from .consistency import per_equation
+from .rows import judged_rows, row_floors, scaling
 from .protocol import OUTPUT_FAILURES, finite
 from .report import state_record
 from .tolerances import FD_NOISE, FD_STEP, SKEW_TOL
@@ -54,50 +53,11 @@ def inertia_dot_fd(f, q: np.ndarray, v: np.ndarray, h: float = FD_STEP) -> np.nd
             - finite(f.inertia(f.integrate(q, v, -h)), f"{f.name}: inertia")) / (2 * h)
 
 
-def scaling(M: np.ndarray, floors: np.ndarray | float = 0.0) -> np.ndarray:
-    """``D^-1/2`` as a vector; a coordinate without inertia (``M_kk <= floors_k``) is judged in the
-    units of the heaviest one.
-
-    Why a floor and not only ``M_kk <= 0``: a DoF that moves no inertia (``structure.py``: a link
-    without inertia about its joint's axis) has ``M_kk = 0`` exactly in Pinocchio's local-frame
-    CRBA, but any sum taken in another frame (the compiled link sums: rotated inertias and
-    Jacobian columns) leaves ``|M_kk| ~ eps`` times the link's inertia, of either sign; divided by
-    its square root, column k of every other row would be weighted ~1e8 times the others and
-    round-off there read as a failure. The floors (:func:`vmpin.structure.diagonal_floors`, 64
-    eps times the mass the DoF moves, times ``L^2`` for a rotation) are the ones the structural
-    and rank checks use to call a DoF massless. This is sound: row k's own weight cancels in its
-    ratio ``s_k`` (numerator and denominator both carry ``D_kk^-1/2``), and column k of the other
-    rows is judged in the units of the heaviest coordinate, as it is for an exact zero; a
-    coordinate whose ``M_kk`` exceeds its floor (any real inertia, however light relative to the
-    vehicle: the floor is relative to its own subtree) keeps its own units."""
-    d = np.diagonal(M).copy()
-    d[~(d > floors)] = max(float(d.max(initial=0.0)), 1e-300)
-    return 1.0 / np.sqrt(d)
-
-
-def _floors(f, run) -> np.ndarray | float:
-    """:func:`vmpin.structure.diagonal_floors` in ``f``'s velocity coordinates when they are
-    Pinocchio's joint columns (a velocity change only mixes the six base columns, whose floors are
-    the whole robot's mass: round-off of zero in any of them), or their reduction ``G`` (mimic);
-    else 0 (exact zeros only)."""
-    robot = getattr(run, "robot", None)
-    model = getattr(robot, "model", None)
-    nv = getattr(f, "nv", None)
-    if model is None or nv is None:
-        return 0.0
-    floors = diagonal_floors(model, run.box.length, added_mass_of(robot))
-    if nv == model.nv:
-        return floors
-    red = getattr(run.box, "reduction", None)
-    G = None if red is None else getattr(red, "G", None)
-    return np.square(G).T @ floors if G is not None and G.shape == (model.nv, nv) else 0.0
-
-
 def skew(f, run) -> Skew:
     """Row-wise ``|N~ + N~^T| / (|Mdot~| + 2|C~| + 2|C~^T|)``, Mdot from differences of M."""
     has_analytic = getattr(f, "has_inertia_dot", True)
     worst, worst_state, worst_k, mdot_err = 0.0, {}, None, 0.0
-    floors = _floors(f, run)
+    floors = row_floors(f, run)
     for q, v in run.states:
         try:
             T = finite(f.velocity_transform(q), f"{f.name}: velocity_transform")
@@ -113,7 +73,7 @@ def skew(f, run) -> Skew:
         N, Ds, Cs = (Md - 2 * C) * S, Md * S, C * S
         terms = (np.linalg.norm(Ds, axis=1) + 2 * np.linalg.norm(Cs, axis=1) + 2 * np.linalg.norm(Cs, axis=0)
                  + FD_NOISE / (h * SKEW_TOL) * np.linalg.norm(M * S, axis=1))
-        res = per_equation(np.linalg.norm(N + N.T, axis=1), terms)
+        res = judged_rows(np.linalg.norm(N + N.T, axis=1), terms, ~(np.diagonal(M) > floors))
         k = int(np.argmax(res))
         if res[k] >= worst:
             worst, worst_state, worst_k = float(res[k]), state_record(q, v), k

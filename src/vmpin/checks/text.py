@@ -42,7 +42,8 @@ def format_report(report: Any) -> str:
         lines.append(f"{name:<14} {fr.section[:16]:<16} {cells[0]:<14} {cells[1]:<14} {cells[2]:<14} "
                      f"{fr.consistency.max_rel_error:>11.1e} {fr.skew.max_rel_residual:>9.1e} "
                      f"{b.d1:>9.2e} {b.d2:>9.2e} {b.d1_scaled:>9.2e}  {verdict}")
-    failed = [f"  {name}: {check} FAILS: {getattr(result, 'reason', '')}" for name, fr in report.formulations.items()
+    failed = [f"  {name}: {check} {'FAILS' if getattr(result, 'refuted', True) else 'NOT PROVEN'}: "
+              f"{getattr(result, 'reason', '')}" for name, fr in report.formulations.items()
               for check, result in fr.checks.items() if check not in _PAPER and not result.holds]
     others = sorted({check for fr in report.formulations.values() for check in fr.checks if check not in _PAPER})
     lines += ["", f"{', '.join(others)}: " + ("hold for every formulation" if not failed else "")] + failed

@@ -96,10 +96,31 @@ def _directions(extra: np.ndarray | None = None) -> np.ndarray:
     return E / np.linalg.norm(E, axis=1, keepdims=True)
 
 
+def suspect_directions(Q: np.ndarray, S: np.ndarray) -> np.ndarray:
+    """Where ``b`` can be negative: each eigenvector ``u`` of a ``sym(Q_k)`` or ``sym(S_k)`` with a
+    negative eigenvalue, and ``u`` tilted towards axis ``k`` (whose ``|e_k|`` weighs that term:
+    ``cos t u + sin t e_k``, t in 0.05 .. 1.2 rad), both signs. A cone of negative power around
+    ``u`` narrower than the random directions' spacing is found from these (issue 25: Q_0 =
+    20 (I - 1.01 w w^T), negative within 0.1 rad of w only, was missed by 4,096 random ones)."""
+    out = []
+    for T in (Q, S):
+        for k in range(6):
+            lam, vec = np.linalg.eigh(0.5 * (T[:, :, k] + T[:, :, k].T))
+            for i in np.flatnonzero(lam < 0):
+                u = vec[:, i]
+                for t in (0.0, 0.05, 0.15, 0.4, 0.8, 1.2):
+                    for sk in (1.0, -1.0):
+                        e = np.cos(t) * u + np.sin(t) * sk * np.eye(6)[k]
+                        out += [e, -e]
+    return np.array(out).reshape(-1, 6)
+
+
 def dissipation_search(Q: np.ndarray, S: np.ndarray) -> tuple[float, np.ndarray]:
-    """Smallest ``b(e)`` found over unit directions (seeded normals, the axes, their pairs),
-    refined by a seeded local search around the best ones; and its direction."""
-    E = _directions()
+    """Smallest ``b(e)`` found over unit directions (seeded normals, the axes, their pairs, the
+    :func:`suspect_directions`), refined by a seeded local search around the best ones; and its
+    direction."""
+    suspects = suspect_directions(Q, S)
+    E = _directions(suspects if len(suspects) else None)
     b = cubic_coefficient(Q, S, E)
     rng = np.random.default_rng(SEARCH_SEED + 1)
     order = np.argsort(b)[:8]

@@ -19,7 +19,8 @@ def compass_search(fun: Callable[[np.ndarray], float], x0: np.ndarray, lo: np.nd
     """Minimize ``fun`` from ``x0`` by compass (pattern) search: try +-step along each
     coordinate, move to any improvement (and once more in the same direction), halve the
     steps when none improves; stop when the steps fall below ``min_step`` times the box,
-    or the value below ``stop_below``. Returns (x, f(x), evaluations)."""
+    or the value below ``stop_below``, or after ``max_evaluations`` evaluations (never more).
+    Returns (x, f(x), evaluations)."""
     x, fx = np.clip(np.asarray(x0, dtype=float), lo, hi), None
     fx = fun(x)
     step = np.asarray(step, dtype=float).copy()
@@ -31,6 +32,8 @@ def compass_search(fun: Callable[[np.ndarray], float], x0: np.ndarray, lo: np.nd
             if step[k] <= min_step * width[k]:
                 continue
             for sign in (1.0, -1.0):
+                if count >= max_evaluations:
+                    break
                 y = x.copy()
                 y[k] = np.clip(x[k] + sign * step[k], lo[k], hi[k])
                 if y[k] == x[k]:

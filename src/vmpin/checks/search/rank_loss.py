@@ -24,6 +24,7 @@ verdict of every formulation.
 from __future__ import annotations
 
 import itertools
+import time
 import weakref
 from dataclasses import dataclass, field
 from typing import Any
@@ -42,6 +43,11 @@ from .sampling import SearchBox
 GRID_BUDGET = 4096
 MAX_PER_AXIS = 721               #: 0.5 degree over a full turn for a single internal joint
 REFINE_STARTS = 8
+#: Evaluations of M the compass searches of one group may spend in all (each start gets its
+#: share): with the grid, a group costs at most ``GRID_BUDGET + REFINE_BUDGET`` evaluations of M
+#: (a crba of the whole model and one small eigenvalue problem each), whatever its dimension
+#: (issue 25: without a budget, 8 starts of up to 4000 steps each took 39-58 s on laikago).
+REFINE_BUDGET = 4096
 
 
 @dataclass
@@ -83,7 +89,8 @@ class GroupFinding:
                     f"scaled lambda_min {self.scaled_min:.3g})")
         return (f"joints {joints}: no rank loss found (smallest scaled lambda_min {self.scaled_min:.3g} at {where}; "
                 f"{c['grid_points']} grid points over {len(self.internal)} internal joint(s) "
-                f"+ compass search from the {c['refine_starts']} best)")
+                f"+ compass search from the {c['refine_starts']} best; {c['evaluations']} evaluations of M, "
+                f"{c['seconds']:.2g} s)")
 
     def to_dict(self) -> dict[str, Any]:
         return dict(vars(self))
@@ -185,7 +192,7 @@ def rate_singularities(model: pin.Model, box: SearchBox, floors, inertia, q_gene
         name = model.names[j]
         best = float(scaled_min_eigenvalue(inertia(q), floors))
         finding = _finding(model, [], [name], {name: kind_of(joint).shortname}, [name], best, [], q, False,
-                           {"grid_points": 1, "refine_starts": 0, "evaluations": 1}, joint.nv)
+                           {"grid_points": 1, "refine_starts": 0, "evaluations": 1, "seconds": 0.0}, joint.nv)
         finding.at = {f"{name}[{k}]": float(q[iq])}
         finding.because = "its own motion subspace (the rates of its angles) loses rank there"
         out.append(finding)
@@ -270,7 +277,7 @@ def _search(model, box: SearchBox, block: Block, kinds, floors, inertia, q_gener
         x = xi_generic[coords]
         best = 0.0 if everywhere else value(x)
         finding = _finding(model, coords, names, kinds_of, internal, best, x, configuration(x), everywhere,
-                           {"grid_points": 1, "refine_starts": 0, "evaluations": 1}, len(columns))
+                           {"grid_points": 1, "refine_starts": 0, "evaluations": 1, "seconds": 0.0}, len(columns))
         if not columns.size:
             finding.regular_because = (
                 "every joint of the group has armature, rotor inertia on M's diagonal, so no null vector can move "
@@ -278,6 +285,7 @@ def _search(model, box: SearchBox, block: Block, kinds, floors, inertia, q_gener
                 "mimic joint, a link with inertia or a joint with armature")
         return finding
     moving = max(int(np.sum(hi > lo)), 1)          # a joint locked by its limits (lo = hi) takes one point
+    start = time.perf_counter()
     per_axis = int(min(MAX_PER_AXIS, max(3, np.floor(GRID_BUDGET ** (1.0 / moving) + 1e-9))))
     axes = [np.linspace(a, b, per_axis) if b > a else np.array([a]) for a, b in zip(lo, hi)]
     grid = np.array(list(itertools.product(*axes)))
@@ -288,7 +296,8 @@ def _search(model, box: SearchBox, block: Block, kinds, floors, inertia, q_gener
     evaluations = len(grid)
     spacing = (hi - lo) / max(per_axis - 1, 1)
     for i in order:
-        x, fx, n = compass_search(value, grid[i], lo, hi, spacing, stop_below=1e-3 * SINGULAR_TOL)
+        x, fx, n = compass_search(value, grid[i], lo, hi, spacing, stop_below=1e-3 * SINGULAR_TOL,
+                                  max_evaluations=REFINE_BUDGET // REFINE_STARTS)
         evaluations += n
         if fx < best:
             best_x, best = x, fx
@@ -296,7 +305,8 @@ def _search(model, box: SearchBox, block: Block, kinds, floors, inertia, q_gener
             break
     return _finding(model, coords, names, kinds_of, internal, best, best_x, configuration(best_x), False,
                     {"grid_points": len(grid), "per_axis": per_axis, "refine_starts": len(order),
-                     "evaluations": evaluations, "ranges": [[float(a), float(b)] for a, b in zip(lo, hi)]},
+                     "evaluations": evaluations, "seconds": time.perf_counter() - start,
+                     "bound": GRID_BUDGET + REFINE_BUDGET, "ranges": [[float(a), float(b)] for a, b in zip(lo, hi)]},
                     len(columns))
 
 

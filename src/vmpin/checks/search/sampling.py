@@ -16,7 +16,8 @@ Jacobi-scaled coordinates of the physical M (``T^T M_pin T`` in the formulation'
 coordinates, never the formulation's own M), ``v = D^-1/2 z``, ``z ~ N(0, I)`` (equal
 kinetic energy per coordinate: the light links move fast), for the others ``z_k`` in
 each coordinate's own unit (rad/s, L/s: all move alike); then scaled so the configuration
-moves at unit speed. A change of units (m or mm) or of the overall mass only rescales
+moves at unit speed (a user formulation's, whose C nothing makes linear in v, at speeds over four
+decades, :data:`USER_SPEEDS`). A change of units (m or mm) or of the overall mass only rescales
 ``v`` as a whole, so the same physical states are sampled.
 """
 
@@ -28,7 +29,7 @@ from typing import Any
 import numpy as np
 import pinocchio as pin
 
-from ...formulations.base import limitless, pinocchio_unbounded_coordinates
+from ...formulations.base import Formulation, limitless, pinocchio_unbounded_coordinates
 from ...joints import kind_of
 from ...state import has_free_flyer_root
 from ...structure import angular_dofs, length_scale, pinocchio_inertia
@@ -178,6 +179,12 @@ def physical_rates(box: SearchBox, M_phys: np.ndarray, T: np.ndarray, z: np.ndar
     return v / speed if speed > 0 else v
 
 
+#: Configuration speeds a user formulation's states cycle through (rad/s, L/s): unit speed tests
+#: only a C linear in v, so a user's C, which nothing makes linear, is tested over four decades
+#: (issue 25: a C exact below |v| = 1.5 and wrong by 0.67 at 3 passed at unit speed).
+USER_SPEEDS = (1e-2, 1e-1, 1.0, 1e1, 1e2)
+
+
 def coverage(n: int, how: str, box: SearchBox | None) -> dict[str, Any]:
     """What a set of sampled states covers, for the report."""
     if box is None:
@@ -222,7 +229,11 @@ def sample_states(f, robot, box: SearchBox, n: int, rng: np.random.Generator) \
         except Exception:          # noqa: BLE001 - a user's map that fails here fails its checks with a reason
             states.append((q, z))
             accelerations.append(w)
-    return states, accelerations, coverage(n, how, box if stratified else None)
+    covered = coverage(n, how, box if stratified else None)
+    if not isinstance(f, Formulation):                 # a user's C: speeds over decades
+        states = [(q, v * USER_SPEEDS[i % len(USER_SPEEDS)]) for i, (q, v) in enumerate(states)]
+        covered["speeds"] = f"configuration speeds {USER_SPEEDS[0]:g} .. {USER_SPEEDS[-1]:g} (cycled over the states)"
+    return states, accelerations, covered
 
 
 def _stratifies(f, robot, box: SearchBox, rng: np.random.Generator) -> bool:
