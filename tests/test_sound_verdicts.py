@@ -256,3 +256,111 @@ def test_a_user_coriolis_wrong_only_at_higher_speed_fails_consistency():
                                   name="right")
     checks = vmpin.check(r, [right], samples=16, seed=0, refine=False).formulations["right"].checks
     assert checks["consistency"].holds and checks["skew"].holds
+
+
+# --- Simulation and control ---------------------------------------------------------------------------
+MIMIC = Path(__file__).parent / "data" / "models" / "urdf_mimic_elbow.urdf"
+
+
+def _keeps_mimic(r, q_pins, v_pins) -> float:
+    """Largest violation of the mimic constraints over a run's Pinocchio states."""
+    return max(r.mimic.reduction().violation(q, v)[1] for q, v in zip(q_pins, v_pins))
+
+
+@pytest.mark.parametrize("initial", ["random", "rest"])
+def test_simulate_runs_a_mimic_robot_from_either_initial_state(initial, capsys):
+    """urdf_mimic_elbow (elbow = 2 shoulder + 0.1): both initial states keep the constraint
+    (they were refused as bad input: a random state ignoring it, a rest state of the unreduced size)."""
+    import json
+
+    from vmpin.cli import ExitCode, main
+
+    code = main(["simulate", str(MIMIC), "--duration", "0.1", "--dt", "0.01", "--initial", initial, "--json"])
+    assert code == ExitCode.OK
+    doc = json.loads(capsys.readouterr().out)
+    assert doc["steps"] == 10
+
+
+def test_the_aba_reference_of_a_mimic_robot_is_the_constrained_system():
+    """The reference integrates Lagrange's equations of the independent coordinates (Pinocchio's crba
+    and nonLinearEffects with G): the run matches it; the unconstrained aba from the same state
+    leaves the constraint (its elbow is not twice the shoulder), so the old comparison was no test."""
+    from vmpin.simulation.aba_reference import reference_run
+    from vmpin.simulation.compare import compare_with_reference
+
+    r = vmpin.load(MIMIC, hydrodynamics=False)
+    q_pin, v_pin = r.random_state(np.random.default_rng(4))
+    f = r.formulation("body")
+    q, v = f.from_pinocchio(q_pin, v_pin)
+    run = vmpin.simulate(r, f, q, v, 0.2, 0.01)
+    assert _keeps_mimic(r, run.q_pinocchio, run.v_pinocchio) < 1e-12
+    comparison = compare_with_reference(r, run, f)
+    assert comparison.holds and comparison.deviation < 1e-8
+    ref = reference_run(r, q_pin, v_pin, 0.2, 0.01)
+    assert _keeps_mimic(r, ref.q, ref.v) < 1e-12
+    free = r.model.copy()                                      # the same model with no constraint
+    data = free.createData()
+    a = pin.aba(free, data, q_pin, v_pin, np.zeros(free.nv))
+    red = r.mimic.reduction()
+    assert red.violation(q_pin, a)[1] > 1e-3                    # aba's accelerations break it
+
+
+@pytest.mark.parametrize("controller", ["pd", "slotine-li"])
+def test_controllers_run_on_a_mimic_robot_and_keep_the_constraint(controller):
+    """PD plus gravity holds a constrained configuration; Slotine-Li tracks a screw motion whose
+    joints keep the constraint (G times the independent ones); the recorded V never increases."""
+    from vmpin.control import PDGravity, SlotineLi, screw_motion
+    from vmpin.control.lyapunov import decrease
+
+    r = vmpin.load(MIMIC)
+    f = r.formulation("body")
+    q_pin, v_pin = r.random_state(np.random.default_rng(6))
+    if controller == "pd":
+        ctrl = PDGravity(r, f, q_pin, rate=2.0)
+    else:
+        desired = screw_motion(r)
+        q_d, v_d, a_d = desired(0.7)
+        assert r.mimic.reduction().violation(q_d, v_d)[1] < 1e-12
+        assert r.mimic.reduction().violation(q_d, a_d)[1] < 1e-12
+        ctrl = SlotineLi(r, f, desired, rate=5.0)
+        q_d0, v_d0, _ = desired(0.0)                           # start near the desired motion
+        G = r.mimic.reduction().G
+        q_pin = pin.integrate(r.model, q_d0, 0.1 * (G @ G.T @ (v_pin / np.abs(v_pin).max())))
+        v_pin = v_d0 + 0.2 * v_pin / np.abs(v_pin).max()
+    q, v = f.from_pinocchio(q_pin, 0.2 * v_pin)
+    run = vmpin.simulate(r, f, q, v, 1.0, 0.005, ctrl)
+    assert _keeps_mimic(r, run.q_pinocchio, run.v_pinocchio) < 1e-10
+    assert decrease(run).holds and np.all(np.diff(run.V) <= 1e-12 * np.abs(run.V[:-1]).max())
+
+
+def test_euler_zyx_slotine_li_tracks_across_yaw_pi_and_v_is_judged_as_recorded():
+    """The desired yaw 3 + 0.5 sin t crosses pi at t = 0.28 s; from_pinocchio wraps it to (-pi, pi],
+    the plant's yaw runs on unwrapped: the error is taken modulo 2 pi. Reference: the body run of the
+    same motion (Pinocchio coordinates, no angles to wrap): euler-zyx ends as close to the desired.
+    The recorded V (not only the formula's V_dot) never increases; a record whose V leaps while its
+    V_dot stays negative is judged "increases"."""
+    from types import SimpleNamespace
+
+    from vmpin.control import SlotineLi, screw_motion
+    from vmpin.control.lyapunov import decrease
+
+    r = vmpin.load(DATA / "rov_arm4.urdf", hydrodynamics=False)
+    q_c = r.neutral()
+    q_c[3:7] = pin.Quaternion(pin.rpy.rpyToMatrix(0.0, 0.0, 3.0)).coeffs()
+    desired = screw_motion(r, q_c, base_twist=(0.0, 0.0, 0.0, 0.0, 0.0, 0.5), joint_amplitude=0.1)
+    q_d0, v_d0, _ = desired(0.0)
+    final = {}
+    for name in ("body", "euler-zyx"):
+        f = r.formulation(name)
+        q, v = f.from_pinocchio(q_d0, v_d0 + 0.05)
+        run = vmpin.simulate(r, f, q, v, 2.0, 0.005, SlotineLi(r, f, desired, rate=5.0))
+        verdict = decrease(run)
+        assert verdict.holds and verdict.recorded_increases == 0 and np.all(np.diff(run.V) < 0), name
+        final[name] = run.records["tracking_error"][-1]
+    assert final["euler-zyx"] == pytest.approx(final["body"], rel=0.05)
+    t = np.arange(4.0)
+    leap = SimpleNamespace(t=t, V=np.array([1.0, 0.5, 12.5, 12.0]),
+                           records={"V_dot": -np.ones(4), "skew_term": np.zeros(4)})
+    verdict = decrease(leap)
+    assert not verdict.holds and verdict.increasing_steps == 0 and verdict.recorded_increases == 1
+    assert verdict.max_V_rise == pytest.approx(12.0) and verdict.rise_time == 2.0

@@ -143,12 +143,12 @@ def initial_state(robot: Any, initial: str, seed: int, pitch_rate: float | None)
     space = robot.state_space
     if initial == "random":
         rng = np.random.default_rng(seed)
-        q = space.random_configuration(rng)
+        q = robot.random_configuration(rng)              # mimic joints follow the joints they mimic
         if robot.has_free_flyer:
             q[:3] = 0.0
-        v = space.random_velocity(rng, 0.5)
+        v = _constrained_v(robot, space.random_velocity(rng, 0.5))
     elif initial == "rest":
-        q, v = pin.neutral(robot.model), np.zeros(robot.nv)
+        q, v = robot.neutral(), np.zeros(robot.model.nv)    # Pinocchio's sizes (the mimic joints' too)
     else:
         q, v = _state_file(robot, initial)
     if pitch_rate is not None:
@@ -157,6 +157,15 @@ def initial_state(robot: Any, initial: str, seed: int, pitch_rate: float | None)
         v = v.copy()
         v[3:6] = (0.0, pitch_rate, 0.0)
     return q, v
+
+
+def _constrained_v(robot: Any, v: np.ndarray) -> np.ndarray:
+    """``v`` with every mimic joint's rate set from the joint it mimics (``v = G v_red``)."""
+    mimic = getattr(robot, "mimic", None)
+    if not mimic:
+        return v
+    reduction = mimic.reduction()
+    return reduction.expand_v(reduction.reduce_v(v))
 
 
 def _state_file(robot: Any, path: str) -> tuple[np.ndarray, np.ndarray]:
@@ -257,7 +266,9 @@ def text(doc: dict[str, Any]) -> str:
         elif name == "lyapunov":
             detail = (f": max V_dot {check['max_V_dot']:.3g} at t = {check['time']:.4g} s "
                       f"(scale {check['scale']:.3g}), "
-                      f"max |skew term| {check['max_skew_term']:.3g}, {check['increasing_steps']} increasing steps")
+                      f"max |skew term| {check['max_skew_term']:.3g}, {check['increasing_steps']} increasing steps; "
+                      f"recorded V: largest rise {check['max_V_rise']:.3g} over a step (t = {check['rise_time']:.4g} s), "
+                      f"{check['recorded_increases']} increasing steps")
         lines.append(f"  {name}: {verdict}{detail}")
     if doc["trajectory_file"]:
         lines.append(f"  trajectory: {doc['trajectory_file']}")

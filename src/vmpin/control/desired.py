@@ -40,6 +40,7 @@ class ScrewMotion:
     joint_amplitude: np.ndarray         #: per joint velocity index (nv - 6)
     joint_omega: np.ndarray
     joint_phase: np.ndarray
+    reduction: Any = None               #: the mimic joints' (``robot.mimic.reduction()``), or None
 
     def __call__(self, t: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         w, wj = self.omega, self.joint_omega
@@ -47,6 +48,9 @@ class ScrewMotion:
         xi = np.concatenate([np.sin(w * t) * self.xi_b, self.joint_amplitude * np.sin(arg)])
         v = np.concatenate([w * np.cos(w * t) * self.xi_b, self.joint_amplitude * wj * np.cos(arg)])
         a = np.concatenate([-w * w * np.sin(w * t) * self.xi_b, -self.joint_amplitude * wj * wj * np.sin(arg)])
+        red = self.reduction
+        if red is not None:             # mimic joints follow the joints they mimic: G is constant
+            xi, v, a = (red.expand_v(red.reduce_v(x)) for x in (xi, v, a))
         return pin.integrate(self.model, self.q_c, xi), v, a
 
 
@@ -58,12 +62,16 @@ def screw_motion(robot: Any, q_c: Any = None, *, base_twist: Any = (0.2, 0.0, 0.
     0.1 m, rolling 0.1, pitching 0.3, yawing 0.2 rad), joint ``j`` by ``joint_amplitude`` at
     ``joint_omega`` rad/s with a phase drawn from ``seed``."""
     model = robot.model
-    q_c = pin.neutral(model) if q_c is None else robot.state_space.check_q(q_c)
+    mimic = getattr(robot, "mimic", None)
+    q_c = robot.neutral() if q_c is None else robot.state_space.check_q(q_c)
+    if mimic:
+        mimic.check_state(q_c)                 # the centre keeps the constraints: then every q_d does
     nj = model.nv - 6
     phases = np.random.default_rng(seed).uniform(0.0, 2 * np.pi, nj)
     return ScrewMotion(model, q_c, as_vector(base_twist, 6, "base_twist"), float(omega),
                        np.broadcast_to(np.asarray(joint_amplitude, dtype=float), (nj,)).copy(),
-                       np.broadcast_to(np.asarray(joint_omega, dtype=float), (nj,)).copy(), phases)
+                       np.broadcast_to(np.asarray(joint_omega, dtype=float), (nj,)).copy(), phases,
+                       mimic.reduction() if mimic else None)
 
 
 @dataclass

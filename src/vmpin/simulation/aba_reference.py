@@ -14,6 +14,13 @@ the call: ``vmpin.simulate``'s, which reads the same vector). ``aba`` cannot tak
 added mass (its force depends on the acceleration, and a 6 x 6 added mass is no rigid-body
 inertia), so a robot with hydrodynamics is refused (:class:`~vmpin.errors.ReferenceUnavailable`)
 unless the caller asks for the dry rigid body (``dry=True``).
+
+With mimic joints (``robot.mimic``: ``v = G v_red``, ``G`` constant) the system is the reduced
+one, and so is the reference: Lagrange's equations of the independent coordinates,
+``G^T M G a_red = tau_red - G^T h(q, v)`` with Pinocchio's ``crba`` and ``nonLinearEffects``
+(``h``: Coriolis, centrifugal and gravity), ``a = G a_red``; ``tau`` is then the reduced
+generalized force ``tau_red = G^T tau`` (one entry per independent coordinate). Integrating the
+unconstrained model (``aba``) would let the mimic joints drift off their constraints.
 """
 
 from __future__ import annotations
@@ -65,13 +72,16 @@ def reference_run(robot: Any, q0: Any, v0: Any, duration: float, dt: float,
             "compare with hydrodynamics=False, or pass dry=True to run the dry rigid body anyway", terms=terms)
     model = robot.model.copy()
     data = model.createData()
+    mimic = getattr(robot, "mimic", None)
+    G = mimic.reduction().G if mimic else None
     nv = model.nv
+    n_tau = nv if G is None else G.shape[1]           # the size of tau: the reduced force with mimic joints
     if tau is None:
-        force: Callable = lambda t, q, v: np.zeros(nv)                     # noqa: E731
+        force: Callable = lambda t, q, v: np.zeros(n_tau)                  # noqa: E731
     elif callable(tau):
-        force = lambda t, q, v: as_vector(tau(t, q, v), nv, "tau")         # noqa: E731
+        force = lambda t, q, v: as_vector(tau(t, q, v), n_tau, "tau")      # noqa: E731
     else:
-        constant = as_vector(tau, nv, "tau")
+        constant = as_vector(tau, n_tau, "tau")
         force = lambda t, q, v: constant                                    # noqa: E731
     steps = int(round(duration / dt))
     q = robot.state_space.check_q(q0)
@@ -79,10 +89,17 @@ def reference_run(robot: Any, q0: Any, v0: Any, duration: float, dt: float,
     ts, qs, vs = [0.0], [q], [v]
     arg = pin.ArgumentPosition.ARG1
 
+    def acceleration(t: float, q: np.ndarray, v: np.ndarray) -> np.ndarray:
+        if G is None:
+            return pin.aba(model, data, q, v, force(t, q, v)).copy()
+        M = pin.crba(model, data, q)
+        M = np.triu(M) + np.triu(M, 1).T
+        h = pin.nonLinearEffects(model, data, q, v)
+        return G @ np.linalg.solve(G.T @ M @ G, force(t, q, v) - G.T @ h)
+
     def derivative(t: float, q_start: np.ndarray, xi: np.ndarray, v: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         q = pin.integrate(model, q_start, xi)
-        a = pin.aba(model, data, q, v, force(t, q, v)).copy()
-        return np.linalg.solve(pin.dIntegrate(model, q_start, xi, arg), v), a
+        return np.linalg.solve(pin.dIntegrate(model, q_start, xi, arg), v), acceleration(t, q, v)
 
     for k in range(steps):
         t = k * dt

@@ -57,7 +57,7 @@ def compare_with_reference(robot: Any, trajectory: Trajectory, formulation: Any,
     :func:`simulate` (mapped to Pinocchio's coordinates for the reference: ``tau_pin = T^-T tau``)."""
     f = robot.formulation(formulation) if isinstance(formulation, str) else formulation
     dt, duration = trajectory.dt, float(trajectory.t[-1])
-    force = _pinocchio_torque(f, tau)
+    force = _pinocchio_torque(f, tau, robot)
     q0, v0 = trajectory.q_pinocchio[0], trajectory.v_pinocchio[0]
     ref = reference_run(robot, q0, v0, duration, dt, force)       # first: it refuses a robot in water
     ref_half = reference_run(robot, q0, v0, duration, dt / 2, force)
@@ -72,10 +72,15 @@ def compare_with_reference(robot: Any, trajectory: Trajectory, formulation: Any,
     return Comparison(found, 2 * (own + theirs) + floor, own, theirs)
 
 
-def _pinocchio_torque(f: Any, tau: Any):
-    """``tau`` (formulation coordinates) as a force on Pinocchio's state: ``T^-T tau(from_pinocchio(q, v))``."""
+def _pinocchio_torque(f: Any, tau: Any, robot: Any = None):
+    """``tau`` (formulation coordinates) as a force on Pinocchio's state: ``T^-T tau(from_pinocchio(q, v))``.
+    With mimic joints ``T = G T_red`` maps the independent rates, and the force is the reduced one,
+    ``G^T tau_pin = T_red^-T tau`` (``T_red``: the rows of ``T`` of the independent coordinates, where
+    ``G`` is the identity), which the reference's reduced equations take."""
     if tau is None:
         return None
+    mimic = getattr(robot, "mimic", None)
+    keep = mimic.reduction().keep_v if mimic else None
     if not (callable(tau) or hasattr(tau, "torque")):
         constant = np.asarray(tau, dtype=float)
         fn = lambda t, q, v: constant                                     # noqa: E731
@@ -85,6 +90,8 @@ def _pinocchio_torque(f: Any, tau: Any):
     def force(t: float, q_pin: np.ndarray, v_pin: np.ndarray) -> np.ndarray:
         q, v = f.from_pinocchio(q_pin, v_pin)
         T = np.asarray(f.velocity_transform(q), dtype=float)
+        if keep is not None and T.shape[0] != T.shape[1]:
+            T = T[keep]
         return np.linalg.solve(T.T, np.asarray(fn(t, q, v), dtype=float))
 
     return force
