@@ -1,0 +1,242 @@
+"""Rigorous first-order Taylor forms over a batch of boxes: what the certifier computes M with.
+
+A :class:`Form` is an array-valued function of the box offsets ``delta`` (``|delta_k| <= r_k``,
+``k = 1..d``) written as ``(c, g, e)``: for every ``delta`` in the box the exact real value
+satisfies, element by element,
+
+    | x(delta) - c - sum_k g_k delta_k | <= e
+
+(affine arithmetic with one remainder per element; a Taylor model of order one). Every
+operation returns a form with this property for the exact result of the exact operands: the
+quadratic terms of a product (``|sum_k a_k delta_k| |sum_l b_l delta_l|``), the Taylor remainder
+of sine and cosine (``|delta|^2 / 2``) and the floating-point round-off of computing ``c`` and
+``g`` all go into ``e``. Near a box of radius ``r`` a form's remainder is ``O(r^2)``: the linear
+part carries the derivatives exactly (forward-mode differentiation), which is what gives the
+certifier's eigenvalue bounds their quadratic convergence (``eigen_bounds.py``).
+
+Floating point (IEEE double, round to nearest, ``u = 2^-53``):
+
+- a dot product of ``n`` terms computed in any order is within ``gamma_n |a|^T |b|`` of the
+  exact one, ``gamma_n = n u / (1 - n u)`` (Higham, *Accuracy and Stability of Numerical
+  Algorithms*, 2nd ed., eq. 3.5; any summation order, FMA included); :func:`gamma` over-estimates it;
+- a bound (a non-negative quantity built from upper bounds by additions and products) computed in
+  floating point with at most 4000 roundings is below its exact value by a factor of at most
+  ``(1 - u)^4000 > 1 - 2^-41``; :func:`up` multiplies by ``1 + 2^-40`` and adds ``2^-1000``
+  (which covers underflow: at most ``2^-1075`` per operation) so that every bound is an upper
+  bound of the exact quantity. Every bound below passes through :func:`up` once it is computed
+  (each from a few dozen roundings at most);
+- sine and cosine (numpy's) are within ``SINCOS_ERROR`` of the exact values for the arguments
+  used here (``|t| < 8``): an assumption, measured against 40-digit arithmetic in
+  ``tests/test_certify_enclosure.py``.
+
+The model's numbers (link inertias, joint placements and axes, as Pinocchio holds them in double
+precision) are taken as exact: the certificate is for that model.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+#: Unit round-off of IEEE double precision (round to nearest).
+U = 2.0 ** -53
+#: An upper bound of the relative error of numpy's sin and cos on |t| < 8, as an absolute error
+#: on values in [-1, 1]: 4 units in the last place of 1 (measured below 1 ulp; see the module doc).
+SINCOS_ERROR = 2.0 ** -50
+_UP = 1.0 + 2.0 ** -40
+_TINY = 2.0 ** -1000
+
+
+def gamma(n: int) -> float:
+    """An upper bound of ``gamma_n = n u / (1 - n u)`` (valid for ``n u < 0.01``)."""
+    return 1.01 * n * U
+
+
+def up(x: np.ndarray) -> np.ndarray:
+    """An upper bound of a non-negative quantity that floating point computed as ``x`` (see the
+    module docstring: at most 4000 roundings behind it)."""
+    return x * _UP + _TINY
+
+
+def down(x: np.ndarray, scale: np.ndarray) -> np.ndarray:
+    """A lower bound of a quantity computed as ``x`` with a few dozen roundings on values of size
+    at most ``scale`` (an upper bound of the magnitudes involved)."""
+    return x - up(64 * U * np.abs(scale))
+
+
+@dataclass
+class Form:
+    """``x(delta) in c + sum_k g_k delta_k + [-e, e]`` over each box of a batch.
+
+    Shapes: ``c`` and ``e`` are ``(B, *shape)``, ``g`` is ``(B, d, *shape)``, ``r`` is ``(B, d)``
+    (the boxes' radii, shared by every form of one evaluation)."""
+
+    c: np.ndarray
+    g: np.ndarray
+    e: np.ndarray
+    r: np.ndarray
+
+    # --- construction -----------------------------------------------------------------------
+    @classmethod
+    def constant(cls, value: np.ndarray, r: np.ndarray, error: np.ndarray | float = 0.0,
+                 batched: bool = False) -> "Form":
+        """The constant ``value`` (one for every box, or ``batched``: one per box), exact or within
+        ``error``."""
+        batch, d = r.shape
+        value = np.asarray(value, dtype=float)
+        c = value.copy() if batched else np.broadcast_to(value, (batch,) + value.shape).copy()
+        e = np.broadcast_to(np.asarray(error, dtype=float), c.shape).copy()
+        return cls(c, np.zeros((batch, d) + c.shape[1:]), e, r)
+
+    @classmethod
+    def variable(cls, center: np.ndarray, k: int, r: np.ndarray, scale: float = 1.0, offset: float = 0.0) -> "Form":
+        """``scale * (center + delta_k) + offset`` (shape ``(B,)``): a joint coordinate, or a mimic
+        joint's ``scale * q_a + offset``."""
+        batch, d = r.shape
+        c = scale * center + offset
+        g = np.zeros((batch, d))
+        g[:, k] = scale
+        e = up(2 * U * (np.abs(scale * center) + np.abs(c))) if (scale != 1.0 or offset != 0.0) else np.zeros(batch)
+        return cls(c, g, e, r)
+
+    @property
+    def shape(self) -> tuple[int, ...]:
+        return self.c.shape[1:]
+
+    # --- bounds -----------------------------------------------------------------------------
+    def lin(self) -> np.ndarray:
+        """An upper bound of ``|sum_k g_k delta_k|`` over the box: ``sum_k |g_k| r_k``."""
+        r = self.r.reshape(self.r.shape + (1,) * len(self.shape))
+        return up(np.sum(np.abs(self.g) * r, axis=1))
+
+    def mag(self) -> np.ndarray:
+        """An upper bound of ``|x(delta)|`` over the box."""
+        return up(np.abs(self.c) + self.lin() + self.e)
+
+    def width(self) -> np.ndarray:
+        """An upper bound of ``|x(delta) - c|`` over the box."""
+        return up(self.lin() + self.e)
+
+    # --- exact rearrangements ---------------------------------------------------------------
+    def __getitem__(self, index) -> "Form":
+        index = index if isinstance(index, tuple) else (index,)
+        return Form(self.c[(slice(None),) + index], self.g[(slice(None), slice(None)) + index],
+                    self.e[(slice(None),) + index], self.r)
+
+    @property
+    def T(self) -> "Form":
+        """The transpose of a batch of matrices."""
+        return Form(np.swapaxes(self.c, -1, -2), np.swapaxes(self.g, -1, -2), np.swapaxes(self.e, -1, -2), self.r)
+
+    def __neg__(self) -> "Form":
+        return Form(-self.c, -self.g, self.e.copy(), self.r)
+
+    # --- arithmetic -------------------------------------------------------------------------
+    def __add__(self, other: "Form") -> "Form":
+        c, g = self.c + other.c, self.g + other.g
+        return Form(c, g, up(self.e + other.e + U * (self.mag() + other.mag())), self.r)
+
+    def __sub__(self, other: "Form") -> "Form":
+        return self + (-other)
+
+    def add_constant(self, value: np.ndarray) -> "Form":
+        """``x + value`` for an exact constant ``value``."""
+        c = self.c + value
+        return Form(c, self.g.copy(), up(self.e + U * np.abs(c)), self.r)
+
+    def times_constant(self, value: np.ndarray) -> "Form":
+        """``x * value`` elementwise (``value`` exact, broadcast against ``x``'s shape)."""
+        value = np.asarray(value, dtype=float)
+        a = np.abs(value)
+        return Form(self.c * value, self.g * value[None] if value.ndim else self.g * value,
+                    up(self.e * a + U * self.mag() * a), self.r)
+
+    def outer_constant(self, value: np.ndarray, error: np.ndarray | float = 0.0) -> "Form":
+        """``x * value`` for a scalar form ``x`` (shape ``(B,)``) and a constant array ``value``, exact
+        or within ``error`` of the exact one."""
+        value = np.asarray(value, dtype=float)
+        extra = (1,) * value.ndim
+        a = np.abs(value)
+        m = self.mag().reshape(self.e.shape + extra)
+        return Form(self.c.reshape(self.c.shape + extra) * value, self.g.reshape(self.g.shape + extra) * value,
+                    up(self.e.reshape(self.e.shape + extra) * a + U * m * a + m * error), self.r)
+
+    def __matmul__(self, other: "Form") -> "Form":
+        """The product of two batches of matrices (or a matrix and a vector stack ``(B, n, p)``)."""
+        n = self.shape[-1]
+        c = self.c @ other.c
+        g = self.c[:, None] @ other.g + self.g @ other.c[:, None]
+        la, lb = self.lin(), other.lin()
+        ma, mb = up(np.abs(self.c) + la + self.e), up(np.abs(other.c) + lb + other.e)
+        e = up(la @ lb + ma @ other.e + self.e @ mb + gamma(n + 1) * (ma @ mb))
+        return Form(c, g, e, self.r)
+
+    def left_constant(self, C: np.ndarray) -> "Form":
+        """``C @ x`` for an exact constant matrix ``C`` (``(m, n)`` or ``(B, m, n)``)."""
+        n = C.shape[-1]
+        A = np.abs(C)
+        Cg = C[:, None] if C.ndim == 3 else C
+        e = up(A @ self.e + gamma(n) * (A @ up(np.abs(self.c) + self.lin())))
+        return Form(C @ self.c, Cg @ self.g, e, self.r)
+
+    def right_constant(self, C: np.ndarray) -> "Form":
+        """``x @ C`` for an exact constant matrix ``C`` (``(n, p)`` or ``(B, n, p)``)."""
+        n = C.shape[-2]
+        A = np.abs(C)
+        Cg = C[:, None] if C.ndim == 3 else C
+        e = up(self.e @ A + gamma(n) * (up(np.abs(self.c) + self.lin()) @ A))
+        return Form(self.c @ C, self.g @ Cg, e, self.r)
+
+    def symmetric(self) -> "Form":
+        """``(x + x^T) / 2``: an enclosure of a matrix known to be symmetric, with the two
+        triangles' enclosures averaged (an exact symmetric value lies in both)."""
+        c = 0.5 * (self.c + np.swapaxes(self.c, -1, -2))
+        g = 0.5 * (self.g + np.swapaxes(self.g, -1, -2))
+        m = self.mag()
+        e = up(0.5 * (self.e + np.swapaxes(self.e, -1, -2)) + U * (m + np.swapaxes(m, -1, -2)))
+        return Form(c, g, e, self.r)
+
+
+def cos_sin(t: Form) -> tuple[Form, Form]:
+    """``cos t`` and ``sin t`` of a scalar form ``t`` (shape ``(B,)``).
+
+    With ``w`` an upper bound of ``|t - t0|`` (``t0 = t.c``), Taylor's theorem gives
+    ``cos t = cos t0 - sin t0 (t - t0) + rho``, ``|rho| <= w^2 / 2`` (and likewise for sine). Where
+    that form's half-width reaches 1 (wide boxes) the trivial enclosure ``0 +- 1`` is taken."""
+    w = t.width()
+    c0, s0 = np.cos(t.c), np.sin(t.c)
+    taylor = up(0.5 * w * w)
+    shape = (1,) * (t.g.ndim - 1)
+
+    def form(value, slope):
+        # value + slope * (t - t0): the linear part is slope * g; (t - t0) - sum g delta is within t.e
+        g = slope.reshape(slope.shape[:1] + shape) * t.g
+        # the computed value and slope are each within SINCOS_ERROR of the exact cos t0, -sin t0
+        e = up(taylor + np.abs(slope) * t.e + SINCOS_ERROR * (1.0 + w) + U * np.abs(slope) * t.lin())
+        wide = up(np.abs(slope) * t.lin() + e) >= 1.0          # wider than [-1, 1]
+        if np.any(wide):
+            value, g, e = np.where(wide, 0.0, value), np.where(wide[:, None], 0.0, g), np.where(wide, 1.0, e)
+        return Form(value, g, e, t.r)
+
+    return form(c0, -s0), form(s0, c0)
+
+
+def stack_blocks(rows: list[list[Form | None]], r: np.ndarray, sizes: tuple[list[int], list[int]]) -> Form:
+    """A block matrix from forms (None: an exact zero block of the size in ``sizes``)."""
+    batch, d = r.shape
+    heights, widths = sizes
+    c = np.zeros((batch, sum(heights), sum(widths)))
+    g = np.zeros((batch, d, sum(heights), sum(widths)))
+    e = np.zeros_like(c)
+    i0 = 0
+    for row, h in zip(rows, heights):
+        j0 = 0
+        for block, w in zip(row, widths):
+            if block is not None:
+                c[:, i0:i0 + h, j0:j0 + w] = block.c
+                g[:, :, i0:i0 + h, j0:j0 + w] = block.g
+                e[:, i0:i0 + h, j0:j0 + w] = block.e
+            j0 += w
+        i0 += h
+    return Form(c, g, e, r)

@@ -1,0 +1,193 @@
+"""Branch and bound on the joint box: bounds of inf lambda_min(M) and sup lambda_max(M).
+
+The box (``InertiaEnclosure.coordinates``) is cut into sub-boxes; each gets rigorous bounds
+(``eigen_bounds.box_bounds``: ``lower_min`` below every ``lambda_min`` in it, ``upper_max`` above
+every ``lambda_max``) and each actual configuration evaluated gets the other sides
+(``lambda_min(M(q)) <= point_min``, so ``inf lambda_min <= point_min``). At every moment
+
+    d1_lower = min over the sub-boxes (kept or discarded) of lower_min  <=  inf lambda_min  <=  d1_upper
+    d2_lower  <=  sup lambda_max  <=  d2_upper = max over the sub-boxes of upper_max
+
+because the sub-boxes cover the box (a split box's two halves cover it: the halves' radii are
+rounded up, :func:`_split`) and the ``d*_upper``/``d*_lower`` ends are values at configurations
+inside the joint limits. A sub-box is discarded for d1 once its ``lower_min`` is within the gap
+of ``d1_upper`` (it cannot hold a point that would widen the gap; its bound stays in ``d1_lower``),
+likewise for d2; the search ends when no sub-box is left (both gaps reached) or at the time limit
+(the bounds reached are still valid). Best first: each round splits the sub-boxes with the
+lowest ``lower_min`` and the highest ``upper_max``, in two along the coordinate whose first- and
+second-order terms weigh most in the enclosure (:func:`_scores`).
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from ..checks.search.sampling import latin_hypercube
+from ..structure import SINGULAR_TOL, scaled_min_eigenvalue
+from .affine import U, up
+from .eigen_bounds import BoxBounds, box_bounds
+from .enclosure import InertiaEnclosure
+
+#: Sub-boxes split per round on each side (d1, d2): the batch the enclosure is computed for.
+SPLITS_PER_ROUND = 64
+#: Configurations evaluated before the first split (stratified, Latin hypercube): first incumbents.
+SEED_POINTS = 64
+#: Vertices re-evaluated as points each round (per side): the incumbents' candidates.
+CANDIDATES = 4
+
+
+@dataclass
+class Extreme:
+    """A bound reached at a configuration (the box coordinates ``x``)."""
+
+    value: float
+    x: np.ndarray
+    scaled: float = 1.0         #: the Jacobi-scaled lambda_min there (floating point): how singular M is
+
+
+@dataclass
+class SearchResult:
+    d1_lower: float
+    d1_upper: Extreme
+    d2_lower: Extreme
+    d2_upper: float
+    boxes: int                  #: sub-boxes and points whose enclosure was computed
+    rounds: int
+    seconds: float
+    finished: bool              #: every sub-box discarded (both gaps reached) before the time limit
+    singular: bool              #: M singular to round-off at d1_upper's point: no positive d1 to certify
+    notes: list[str] = field(default_factory=list)
+
+
+def gap_of_d1(lower: float, upper: float) -> float:
+    """``(d1_upper - d1_lower) / d1_upper``, infinite unless ``d1_upper > 0``."""
+    return (upper - lower) / upper if upper > 0 else float("inf")
+
+
+def gap_of_d2(lower: float, upper: float) -> float:
+    """``(d2_upper - d2_lower) / d2_lower``, infinite unless ``d2_lower > 0``."""
+    return (upper - lower) / lower if lower > 0 else float("inf")
+
+
+def branch_and_bound(enclosure: InertiaEnclosure, gap: float, time_limit: float,
+                     rng: np.random.Generator | None = None, start: np.ndarray | None = None) -> SearchResult:
+    """Bounds of inf lambda_min and sup lambda_max of the enclosed M over the whole box; ``start``:
+    configurations (box coordinates) evaluated first, besides the stratified ones (the structural
+    analysis's rank-loss configurations: where M is singular, if anywhere)."""
+    began = time.perf_counter()
+    lo, hi = enclosure.lo, enclosure.hi
+    d = len(lo)
+    unit = np.array([1.0 if c.angle else enclosure.length for c in enclosure.coordinates])
+    rng = np.random.default_rng(0) if rng is None else rng
+    seeds = lo + (hi - lo) * latin_hypercube(rng, SEED_POINTS, d) if d else np.zeros((1, 0))
+    if start is not None and len(start):
+        seeds = np.concatenate([seeds, np.asarray(start, dtype=float).reshape(-1, d)])
+    best1, best2 = _points(enclosure, seeds)
+    evaluated = len(seeds)
+    centre = 0.5 * (lo + hi)
+    radius = up(0.5 * (hi - lo) + U * (np.abs(lo) + np.abs(hi)))
+
+    def evaluate(C: np.ndarray, R: np.ndarray) -> tuple[BoxBounds, np.ndarray]:
+        M = enclosure.enclose(C, R)
+        return box_bounds(M), _scores(M, unit)
+
+    C, R = centre[None], radius[None]
+    bounds, S = evaluate(C, R)
+    best1, best2 = _improve(enclosure, bounds, C, R, best1, best2, lo, hi)
+    evaluated += 1 + 2 * CANDIDATES
+    L1, H2 = bounds.lower_min, bounds.upper_max
+    a1, a2 = np.ones(1, bool), np.ones(1, bool)
+    dead1, dead2 = np.inf, -np.inf
+    rounds, singular, notes = 0, False, []
+    while True:
+        if not singular and best1.scaled <= SINGULAR_TOL:
+            singular = True             # M singular to round-off somewhere: no positive d1 to certify
+            notes.append(f"the Jacobi-scaled lambda_min(M) is {best1.scaled:.2g} <= {SINGULAR_TOL:g} at a configuration "
+                         "of the box: M is singular there (to round-off), so no positive d1 exists; d1's search stopped")
+        kill1 = a1 & ((L1 >= best1.value - gap * abs(best1.value)) | singular)
+        kill2 = a2 & (H2 <= best2.value + gap * abs(best2.value))
+        if kill1.any():
+            dead1 = min(dead1, float(np.min(L1[kill1])))
+        if kill2.any():
+            dead2 = max(dead2, float(np.max(H2[kill2])))
+        a1, a2 = a1 & ~kill1, a2 & ~kill2
+        keep = a1 | a2
+        C, R, L1, H2, S, a1, a2 = C[keep], R[keep], L1[keep], H2[keep], S[keep], a1[keep], a2[keep]
+        if not keep.any() or d == 0 or time.perf_counter() - began > time_limit:
+            break
+        pick = np.zeros(len(C), bool)
+        pick[_lowest(np.where(a1, L1, np.inf), SPLITS_PER_ROUND)] = True
+        pick[_lowest(np.where(a2, -H2, np.inf), SPLITS_PER_ROUND)] = True
+        C_new, R_new = _split(C[pick], R[pick], S[pick])
+        bounds, S_new = evaluate(C_new, R_new)
+        best1, best2 = _improve(enclosure, bounds, C_new, R_new, best1, best2, lo, hi)
+        evaluated += len(C_new) + 2 * CANDIDATES
+        rounds += 1
+        C = np.concatenate([C[~pick], C_new])
+        R = np.concatenate([R[~pick], R_new])
+        L1 = np.concatenate([L1[~pick], bounds.lower_min])
+        H2 = np.concatenate([H2[~pick], bounds.upper_max])
+        S = np.concatenate([S[~pick], S_new])
+        a1 = np.concatenate([a1[~pick], a1[pick], a1[pick]])       # _split: all left halves, then all right
+        a2 = np.concatenate([a2[~pick], a2[pick], a2[pick]])
+    d1_lower = min(dead1, float(np.min(L1[a1], initial=np.inf)))
+    d2_upper = max(dead2, float(np.max(H2[a2], initial=-np.inf)))
+    finished = not (a1.any() or a2.any())
+    if not finished:
+        notes.append(f"time limit ({time_limit:g} s) reached with {int(a1.sum())} sub-boxes open for d1 and "
+                     f"{int(a2.sum())} for d2: the bounds reached are valid, the gap is not")
+    return SearchResult(d1_lower, best1, best2, d2_upper, evaluated, rounds, time.perf_counter() - began,
+                        finished, singular, notes)
+
+
+def _points(enclosure: InertiaEnclosure, X: np.ndarray) -> tuple[Extreme, Extreme]:
+    """The best ``d1_upper`` and ``d2_lower`` among the configurations ``X`` (inside the box)."""
+    M = enclosure.enclose(X, np.zeros_like(X))
+    b = box_bounds(M)
+    i, j = int(np.argmin(b.point_min)), int(np.argmax(b.point_max))
+    scaled = float(scaled_min_eigenvalue(M.c[i]))
+    return Extreme(float(b.point_min[i]), X[i].copy(), scaled), Extreme(float(b.point_max[j]), X[j].copy())
+
+
+def _improve(enclosure, bounds: BoxBounds, C, R, best1: Extreme, best2: Extreme, lo, hi) -> tuple[Extreme, Extreme]:
+    """Evaluate, as points, the vertices of the new sub-boxes with the lowest ``point_min`` and the
+    highest ``point_max`` (moved into the joint limits: a rounded-up radius may reach past them)."""
+    k = min(CANDIDATES, len(C))
+    i = np.argsort(bounds.point_min)[:k]
+    j = np.argsort(-bounds.point_max)[:k]
+    X = np.concatenate([C[i] + bounds.point_min_vertex[i] * R[i], C[j] + bounds.point_max_vertex[j] * R[j]])
+    p1, p2 = _points(enclosure, np.clip(X, lo, hi))
+    return (p1 if p1.value < best1.value else best1), (p2 if p2.value > best2.value else best2)
+
+
+def _lowest(values: np.ndarray, k: int) -> np.ndarray:
+    """Indices of the ``k`` smallest finite-or-not entries that are below +inf."""
+    order = np.argsort(values)[:k]
+    return order[values[order] < np.inf]
+
+
+def _scores(M, unit: np.ndarray) -> np.ndarray:
+    """Per sub-box and coordinate, how much splitting it would tighten the enclosure: its linear
+    term ``r_k ||M_k||`` plus its share of the remainder ``||E||`` (by ``(r_k / unit_k)^2``)."""
+    r = M.r
+    slope = r * np.sqrt(np.sum(M.g ** 2, axis=(-2, -1)))
+    rho = (r / unit) ** 2
+    share = rho / np.maximum(np.sum(rho, axis=1, keepdims=True), 1e-300)
+    return slope + np.sqrt(np.sum(M.e ** 2, axis=(-2, -1)))[:, None] * share
+
+
+def _split(C: np.ndarray, R: np.ndarray, S: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Each box in two halves along its best-scoring coordinate. The halves' centres ``c +- r/2`` are
+    rounded, so their radius is ``r/2`` plus that rounding, rounded up: together they cover the box."""
+    k = np.argmax(S, axis=1)
+    rows = np.arange(len(C))
+    half = R[rows, k] * 0.5
+    left, right = C.copy(), C.copy()
+    left[rows, k] -= half
+    right[rows, k] += half
+    radius = R.copy()
+    radius[rows, k] = up(half + U * (np.abs(C[rows, k]) + R[rows, k]))
+    return np.concatenate([left, right]), np.concatenate([radius, radius])

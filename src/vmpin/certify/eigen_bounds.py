@@ -1,0 +1,204 @@
+"""Rigorous bounds of the extreme eigenvalues of M over a box, from its first-order enclosure.
+
+Input: a :class:`~vmpin.certify.affine.Form` ``M(delta) in M0 + sum_k M_k delta_k + [-E, E]``
+(``|delta_k| <= r_k``) of a symmetric matrix, per box of a batch. Output (:class:`BoxBounds`), per box:
+
+- ``lower_min <= lambda_min(M(q))`` and ``lambda_max(M(q)) <= upper_max`` for *every* q of the box;
+- at one vertex of the box (an actual configuration), ``lambda_min <= point_min`` and
+  ``lambda_max >= point_max``: what the certificate's ``d1_upper`` and ``d2_lower`` are made of.
+
+The argument, step by step (no step trusts a floating-point eigenvalue):
+
+1. **Vertices.** For every ``delta`` of the box, ``M(delta)`` lies in the set ``{X : |X - A(delta)| <= E}``
+   with ``A(delta) = M0 + sum_k M_k delta_k``. The smallest ``lambda_min`` over that set,
+   ``phi(delta) = min_x (x^T A(delta) x - |x|^T E |x|)`` (unit ``x``, Rayleigh), is a minimum of affine
+   functions of ``delta``: concave, so its minimum over the box is at one of the ``2^d`` vertices
+   (and the largest ``lambda_max``, convex, has its maximum at one). Exact for the affine part: the
+   only slack is the remainder ``E``, ``O(r^2)``, so the bounds converge quadratically as the boxes
+   shrink. The vertex matrices ``A_v`` are computed in floating point; their round-off
+   (``gamma_{d+2} (|M0| + sum_k |M_k| r_k)``) is added to ``E``.
+2. **One vertex** (:func:`set_bounds`): ``W`` the eigenvectors LAPACK returns for ``A_v`` (any matrix;
+   nothing is assumed of it), ``eta >= ||W^T W - I||_2`` (the Gram matrix's round-off bounded);
+   Ostrowski's theorem (Horn & Johnson, *Matrix Analysis*, 2nd ed., Thm. 4.5.9) gives
+   ``lambda_k(W^T X W) = theta_k lambda_k(X)``, ``theta_k in [1 - eta, 1 + eta]``. ``S = W^T X W`` is
+   within ``R`` of ``diag(D)`` (``D`` the computed diagonal of ``W^T A_v W``; ``R`` its off-diagonal,
+   the products' round-off and ``|W|^T E |W|``), and the comparison matrix ``diag(D) - R`` bounds
+   ``lambda_min(S)`` from below to second order in the couplings (:func:`_comparison`): a heavy
+   vehicle's large remainders barely move a light link's eigenvalue, where Weyl's ``- rho(E)`` would
+   swamp it. Weyl's bound ``min D - rho(R)`` is taken too (the larger counts); ``lambda_min(S) <=
+   S_ii`` (Rayleigh) gives the other side.
+
+Floating point: the products' round-off by ``gamma_n`` (``affine.gamma``), every computed bound
+passed through ``affine.up``/``affine.down`` (``affine``'s module docstring says why that suffices).
+"""
+
+from __future__ import annotations
+
+import itertools
+from dataclasses import dataclass
+
+import numpy as np
+
+from .affine import Form, U, down, gamma, up
+
+#: Power iterations towards the Perron vector before Collatz-Wielandt's bound.
+POWER_STEPS = 6
+#: Boxes of more coordinates than this are not enumerated by vertex (2^d matrices per box).
+MAX_VERTEX_DIMENSION = 10
+
+
+@dataclass
+class BoxBounds:
+    """Per box of a batch (arrays of shape ``(B,)``; ``vertex``: ``(B, d)`` signs)."""
+
+    lower_min: np.ndarray        #: <= lambda_min(M(q)) for every q of the box
+    upper_max: np.ndarray        #: >= lambda_max(M(q)) for every q of the box
+    point_min: np.ndarray        #: >= lambda_min(M(q)) at q = centre + point_min_vertex * r
+    point_max: np.ndarray        #: <= lambda_max(M(q)) at q = centre + point_max_vertex * r
+    point_min_vertex: np.ndarray
+    point_max_vertex: np.ndarray
+
+
+def perron_bound(R: np.ndarray) -> np.ndarray:
+    """An upper bound of the spectral radius of each non-negative matrix of ``R`` ``(B, n, n)``: the
+    smaller of Collatz-Wielandt's ``max_i (R x)_i / x_i`` (``x`` after a few power iterations,
+    floored positive: any positive ``x`` gives an upper bound) and the Frobenius norm."""
+    n = R.shape[-1]
+    x = np.ones(R.shape[:-1])
+    for _ in range(POWER_STEPS):
+        x = np.einsum("bij,bj->bi", R, x)
+        top = np.max(x, axis=-1, keepdims=True)
+        x = np.where(top > 0, x / np.where(top > 0, top, 1.0), 1.0)
+        x = np.maximum(x, 1e-6)
+    Rx = up(np.einsum("bij,bj->bi", R, x) * (1 + gamma(n)))
+    collatz = up(np.max(Rx / x, axis=-1))
+    frobenius = up(np.sqrt(up(np.sum(R * R, axis=(-2, -1)) * (1 + gamma(n * n)))))
+    return np.minimum(collatz, frobenius)
+
+
+def set_bounds(A: np.ndarray, E: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """``(lower_min, upper_min, lower_max, upper_max)``: ``lower_min <= lambda_min(X) <= upper_min`` and
+    ``lower_max <= lambda_max(X) <= upper_max`` for every symmetric ``X`` with ``|X - A| <= E``
+    (``A`` ``(N, n, n)`` symmetric floating-point matrices, exact as stored; ``E >= 0`` symmetric).
+    Steps 2 and 3 of the module docstring."""
+    n = A.shape[-1]
+    _, W = np.linalg.eigh(A)
+    Wt = np.swapaxes(W, -1, -2)
+    absW, absWt = np.abs(W), np.abs(Wt)
+    P = A @ W
+    B = Wt @ P
+    # S = W^T X W = B + (W^T A W - B) + W^T (X - A) W; |W^T A W - B| <= gamma_n |Wt| (|fl(A W)| + |A| |W|)
+    err = up(gamma(n) * (absWt @ (np.abs(P) + np.abs(A) @ absW)))
+    spread = up((absWt @ E @ absW) * (1 + gamma(2 * n)))
+    D = np.diagonal(B, axis1=-2, axis2=-1).copy()
+    idx = np.arange(n)
+    off = np.abs(B)
+    off[:, idx, idx] = 0.0
+    R = up(off + err + spread)                    # |S - diag(D)| <= R, elementwise (diagonal included)
+    G = Wt @ W
+    eta = perron_bound(up(np.abs(G - np.eye(n)) + gamma(n) * (absWt @ absW)))   # G_ii - 1 exact (Sterbenz)
+    rho = perron_bound(R)
+    Rii = R[:, idx, idx]
+    lower_min = np.maximum(_comparison(D, R), down(np.min(D, axis=-1) - rho, np.max(np.abs(D), axis=-1) + rho))
+    upper_max = -np.maximum(_comparison(-D, R), down(np.min(-D, axis=-1) - rho, np.max(np.abs(D), axis=-1) + rho))
+    upper_min = np.min(D + Rii, axis=-1)          # lambda_min(S) <= S_ii <= D_i + R_ii (Rayleigh)
+    lower_max = np.max(D - Rii, axis=-1)
+    upper_min = upper_min + up(4 * U * np.abs(upper_min))
+    lower_max = down(lower_max, np.max(np.abs(D) + Rii, axis=-1))
+    upper_max = upper_max + up(4 * U * np.abs(upper_max))
+    wide = ~(eta < 0.5)                # LAPACK's vectors far from orthonormal, or not finite: no bound
+    inf = np.inf
+    return (np.where(wide, -inf, _divide(lower_min, eta, lower=True)),
+            np.where(wide, inf, _divide(upper_min, eta, lower=False)),
+            np.where(wide, -inf, _divide(lower_max, eta, lower=True)),
+            np.where(wide, inf, _divide(upper_max, eta, lower=False)))
+
+
+def _comparison(D: np.ndarray, R: np.ndarray) -> np.ndarray:
+    """A lower bound of ``lambda_min(S)`` for every symmetric ``S`` with ``|S - diag(D)| <= R``.
+
+    For a unit ``x``, ``x^T S x >= |x|^T C |x|`` with ``C = diag(D) - R`` (Ostrowski's comparison matrix,
+    Horn & Johnson, *Topics in Matrix Analysis*, Sec. 2.5), so ``lambda_min(S) >= lambda_min(C)``; ``C``
+    is a Z-matrix, so for any positive ``z``, ``lambda_min(C) >= min_i (C z)_i / z_i`` (Collatz-Wielandt
+    for the non-negative ``sI - C``). ``z`` approximates C's lowest eigenvector (:func:`_lowest_vector`):
+    nothing is assumed of it for the bound to hold, only for it to be tight. Near a simple lowest eigenvalue
+    this is ``D_i - R_ii - sum_j R_ij^2 / (D_j - D_i) + ...``: the couplings count squared, so a heavy
+    vehicle's large entries barely move a light link's eigenvalue (unlike Weyl's ``- rho(R)``)."""
+    z = _lowest_vector(D, R)
+    finite = np.all(np.isfinite(R), axis=(-2, -1)) & np.all(np.isfinite(D), axis=-1)
+    n = D.shape[-1]
+    coupling = up(np.einsum("bij,bj->bi", R, z) * (1 + gamma(n)))     # (R z)_i, includes R_ii z_i
+    ratio = up(coupling / z)
+    bound = np.min(down(D - ratio, np.abs(D) + ratio), axis=-1)
+    return np.where(finite, bound, -np.inf)
+
+
+def _lowest_vector(D: np.ndarray, R: np.ndarray, steps: int = 3) -> np.ndarray:
+    """A positive approximation of the lowest eigenvector of ``diag(D) - R`` (``R >= 0``), nearly
+    diagonal: from ``e_i`` (``i`` the smallest ``D_i``), a few fixed-point steps of
+    ``z_j = (R z)_j / (D_j - mu)`` (``j != i``; ``mu`` the current Rayleigh quotient), which is the
+    eigenvector equation; entries whose ``D_j - mu`` is not clearly positive (a cluster) get 1.
+    Floored at ``1e-12``: any positive vector gives a valid bound (:func:`_comparison`)."""
+    batch, n = D.shape
+    rows = np.arange(batch)
+    i = np.argmin(D, axis=-1)
+    z = np.zeros((batch, n))
+    z[rows, i] = 1.0
+    Rs = np.where(np.isfinite(R), R, 0.0)
+    Ds = np.where(np.isfinite(D), D, 0.0)
+    for _ in range(steps):
+        Rz = np.einsum("bij,bj->bi", Rs, z)
+        mu = Ds[rows, i] - Rz[rows, i] / z[rows, i]
+        split = Ds - mu[:, None]
+        usable = split > 2.0 * np.diagonal(Rs, axis1=-2, axis2=-1) + 1e-300
+        z = np.where(usable, Rz / np.where(usable, split, 1.0), 1.0)
+        z[rows, i] = 1.0
+    return np.maximum(z, 1e-12)
+
+
+def box_bounds(M: Form) -> BoxBounds:
+    """:class:`BoxBounds` of the symmetric matrices enclosed by ``M`` over each box of its batch.
+
+    ``phi(delta) = min { lambda_min(X) : |X - A(delta)| <= E } = min_x (x^T A(delta) x - |x|^T E |x|)``
+    (unit ``x``) is concave in ``delta`` (a minimum of affine functions), so its minimum over the box
+    is at a vertex, where :func:`set_bounds` bounds it from below; likewise the maximum of the convex
+    ``max { lambda_max(X) }``. The vertex bounds of the other sides hold at that vertex's
+    configuration, which lies in the box."""
+    batch, d = M.r.shape
+    n = M.shape[-1]
+    if d > MAX_VERTEX_DIMENSION:
+        raise ValueError(f"{d} box coordinates: vertex enumeration covers at most {MAX_VERTEX_DIMENSION}")
+    signs = np.array(list(itertools.product((-1.0, 1.0), repeat=d))).reshape(-1, d)     # (V, d)
+    if not np.any(M.r):
+        signs = signs[:1] * 0.0                                   # points: the one vertex is the centre
+    V = len(signs)
+    steps = signs[None] * M.r[:, None, :]                         # (B, V, d), exact (sign changes)
+    A = M.c[:, None] + np.einsum("bvk,bkij->bvij", steps, M.g)
+    A = 0.5 * (A + np.swapaxes(A, -1, -2))                        # exact M is symmetric; halving exact
+    # |fl(A_v) - A(delta_v)| at every vertex; the larger of each pair (i, j), (j, i) bounds the average's
+    rounding = _symmetric_bound(up(gamma(d + 2) * (np.abs(M.c) + M.lin())))
+    E = up(rounding + _symmetric_bound(M.e))
+    E = np.broadcast_to(E[:, None], A.shape).reshape(-1, n, n)
+    lo_min, hi_min, lo_max, hi_max = (x.reshape(batch, V) for x in set_bounds(A.reshape(-1, n, n), E))
+    i, j = np.argmin(hi_min, axis=1), np.argmax(lo_max, axis=1)
+    rows = np.arange(batch)
+    return BoxBounds(np.min(lo_min, axis=1), np.max(hi_max, axis=1), hi_min[rows, i], lo_max[rows, j],
+                     signs[i], signs[j])
+
+
+def _symmetric_bound(E: np.ndarray) -> np.ndarray:
+    """``max(E, E^T)``: bounds both triangles of a symmetric matrix's error."""
+    return np.maximum(E, np.swapaxes(E, -1, -2))
+
+
+def _divide(x: np.ndarray, eta: np.ndarray, *, lower: bool) -> np.ndarray:
+    """A bound of ``lambda(A) = lambda(B) / theta``, ``theta in [1 - eta, 1 + eta]``, from a bound ``x``
+    of ``lambda(B)``: a lower bound stays one (a positive one divided by ``1 + eta``, a negative one by
+    ``1 - eta``), an upper bound likewise the other way round."""
+    big = up(1.0 + eta)
+    small = down(1.0 - eta, 1.0)
+    if lower:
+        y = np.where(x >= 0, x / big, x / small)
+        return down(y, np.abs(y))
+    y = np.where(x >= 0, x / small, x / big)
+    return y + up(4 * U * np.abs(y))

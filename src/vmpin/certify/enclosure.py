@@ -1,0 +1,285 @@
+"""An enclosure of the body-frame M of a robot over boxes of its joint coordinates.
+
+M is the paper's eq. (6), ``M(q) = sum_i P_i^T (I_i + A_i) P_i`` (plus the armature on the
+diagonal), in body-frame velocities: the vehicle twist in the vehicle frame and the joint rates.
+It is computed here by the composite-rigid-body recursion (Featherstone, *Rigid Body Dynamics
+Algorithms*, 2008, Sec. 6.2, which is the same sum regrouped):
+
+    Ic_j = I_j + A_j + sum_{children c} X_c Ic_c X_c^T,      F = Ic_j S_j,   M_jj = S_j^T F,
+    F <- X_k F,  M_{lambda(k) j} = S_{lambda(k)}^T F      (k = j, lambda(j), ... up to the root)
+
+with ``X_k`` the force transform from joint k's frame to its parent's, ``[[R, 0], [p^ R, R]]``
+for Pinocchio's ``liMi = placement_k * motion_k(q_k)``, and ``S_k`` the joint's motion subspace
+in its own frame (constant for the joints handled here). Every quantity is a
+:class:`~vmpin.certify.affine.Form` over the box, so the result encloses M(q) for every q of the box.
+
+What M depends on (the reason the box has only these coordinates): the transform of a joint
+whose parent is the universe (the vehicle's free-flyer, a fixed base's first joint) is never used,
+so its coordinates do not enter M; nor do the positions that translate the whole robot rigidly
+(``pinocchio_rigid_translations``: a fixed base's root slides), which only move frames without
+rotating them relative to each other (they are held at 0). The box coordinates are the other joints'
+angles and limited prismatic positions, within the limits as the checks use them
+(:class:`~vmpin.checks.search.sampling.SearchBox`: one turn of a revolute joint whose limits are wider, ``[-pi, pi]``
+for a continuous one). With mimic joints M is ``G^T M G`` and a mimic joint's coordinate is
+``k q_a + c`` of the joint it mimics. Joints of any other kind inside the chain (spherical,
+free-flyer, planar, translation, helical, universal) are not handled: :attr:`InertiaEnclosure.unsupported`.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import pinocchio as pin
+
+from ..checks.search.sampling import SearchBox
+from ..formulations.base import limitless, pinocchio_rigid_translations
+from ..joints import PRISMATIC, REVOLUTE, REVOLUTE_UNBOUNDED, joint_kind
+from ..structure import added_mass_of, link_inertia
+from .affine import Form, U, cos_sin, stack_blocks, up
+
+
+def _role(model: pin.Model, joint: int) -> str | None:
+    """"revolute" (one angle, limited or continuous), "prismatic" (one length), or None."""
+    code = joint_kind(model, joint).code
+    return "revolute" if code in (REVOLUTE, REVOLUTE_UNBOUNDED) else "prismatic" if code == PRISMATIC else None
+
+
+@dataclass(frozen=True)
+class Coordinate:
+    """One coordinate of the box: a joint's angle (rad) or a limited prismatic position (length)."""
+
+    name: str           #: the joint's name
+    joint: int          #: its Pinocchio joint id
+    lo: float
+    hi: float
+    angle: bool         #: an angle (else a length)
+
+
+@dataclass(frozen=True)
+class _Joint:
+    """What the recursion needs of one Pinocchio joint."""
+
+    id: int
+    parent: int
+    rows: slice                          #: its rows of Pinocchio's M
+    S: np.ndarray                        #: (6, nv) motion subspace in its own frame
+    kind: str                            #: "root", "revolute", "prismatic" or "fixed"
+    axis: np.ndarray | None              #: unit axis in its own frame
+    aligned: bool                        #: the axis is a basis vector (exact products)
+    R0: np.ndarray                       #: placement rotation
+    p0: np.ndarray                       #: placement translation
+    variable: tuple[int, float, float] | None   #: (box coordinate, multiplier, offset), None: held at 0
+
+
+def _cross(p: np.ndarray) -> np.ndarray:
+    return np.array([[0.0, -p[2], p[1]], [p[2], 0.0, -p[0]], [-p[1], p[0], 0.0]])
+
+
+def _cross_form(p: Form) -> Form:
+    """``p^`` of a vector form ``(B, 3, 1)``: an exact rearrangement."""
+    c = np.zeros(p.c.shape[:1] + (3, 3))
+    g = np.zeros(p.g.shape[:2] + (3, 3))
+    e = np.zeros_like(c)
+    for (i, j, k, sign) in ((0, 1, 2, -1), (0, 2, 1, 1), (1, 0, 2, 1), (1, 2, 0, -1), (2, 0, 1, -1), (2, 1, 0, 1)):
+        c[:, i, j], g[:, :, i, j], e[:, i, j] = sign * p.c[:, k, 0], sign * p.g[:, :, k, 0], p.e[:, k, 0]
+    return Form(c, g, e, p.r)
+
+
+class InertiaEnclosure:
+    """``enclose(center, radius)``: a :class:`Form` of M (the robot's independent coordinates,
+    Pinocchio's order) over each box ``|x - center| <= radius`` of :attr:`coordinates`.
+
+    ``scaling`` (a vector of exact floats ``s``): enclose ``diag(s) M diag(s)`` instead."""
+
+    def __init__(self, robot, scaling: np.ndarray | None = None) -> None:
+        model = robot.model
+        self.robot, self.model = robot, model
+        box = SearchBox.for_robot(robot)
+        added = added_mass_of(robot)
+        rigid = pinocchio_rigid_translations(model)
+        mimic = robot.mimic.reduction() if robot.mimic is not None else None
+        mimics = {}                                # mimic joint id -> (mimicked joint id, k, c)
+        if mimic is not None:
+            for (m, a), k, c in zip(mimic.pairs_v, mimic.multiplier, mimic.offset):
+                mimics[_joint_of(model, int(m))] = (_joint_of(model, int(a)), float(k), float(c))
+        self.unsupported: list[str] = []
+        self.unbounded: list[str] = []
+        needed: set[int] = set()                   # joints whose coordinate enters M
+        for j in range(1, model.njoints):
+            kind, role = model.joints[j].shortname(), _role(model, j)
+            if model.parents[j] == 0:
+                if not joint_kind(model, j).constant_subspace:
+                    self.unsupported.append(f"joint '{model.names[j]}' ({kind}) at the root: its motion subspace "
+                                            "changes with its configuration")
+                continue
+            if role == "prismatic" and model.joints[j].idx_v in rigid:
+                continue
+            if role is None:
+                self.unsupported.append(f"joint '{model.names[j]}' is a {kind}; the certifier encloses revolute "
+                                        "and prismatic joints (one coordinate each) inside the chain")
+                continue
+            if role == "prismatic" and limitless(model, j, box.length):
+                self.unbounded.append(f"joint '{model.names[j]}' (prismatic, no limits)")
+            needed.add(mimics[j][0] if j in mimics else j)
+        order = sorted(needed)
+        self.coordinates = [Coordinate(model.names[j], j, float(box.lo[model.joints[j].idx_v]),
+                                       float(box.hi[model.joints[j].idx_v]), _role(model, j) == "revolute")
+                            for j in order]
+        index = {j: k for k, j in enumerate(order)}
+        self.joints: list[_Joint] = []
+        q0 = pin.neutral(model)
+        for j in range(1, model.njoints):
+            jm = model.joints[j]
+            data = jm.createData()
+            jm.calc(data, q0)
+            S = np.asarray(data.S, dtype=float).reshape(6, jm.nv)
+            placement = model.jointPlacements[j]
+            variable, axis, aligned, role = None, None, True, "fixed"
+            if model.parents[j] == 0:
+                role = "root"
+            elif _role(model, j) is not None:
+                role = _role(model, j)
+                axis = S[3:, 0].copy() if role == "revolute" else S[:3, 0].copy()
+                aligned = joint_kind(model, j).axis is not None
+                if j in mimics:
+                    a, k, c = mimics[j]
+                    variable = (index[a], k, c)
+                elif j in index:
+                    variable = (index[j], 1.0, 0.0)
+            self.joints.append(_Joint(j, int(model.parents[j]), slice(jm.idx_v, jm.idx_v + jm.nv), S, role, axis,
+                                      aligned, np.array(placement.rotation), np.array(placement.translation), variable))
+        self.inertias = {j: link_inertia(model, j, added) for j in range(1, model.njoints)}
+        self.armature = np.asarray(model.armature, dtype=float).copy()
+        self.G = mimic.G if mimic is not None else None
+        self.scaling = None if scaling is None else np.asarray(scaling, dtype=float)
+        self.nv = robot.nv
+        self.length = box.length                   #: the robot's length (the unit of its lengths)
+
+    @property
+    def certifiable(self) -> bool:
+        return not self.unsupported and not self.unbounded
+
+    @property
+    def lo(self) -> np.ndarray:
+        return np.array([c.lo for c in self.coordinates])
+
+    @property
+    def hi(self) -> np.ndarray:
+        return np.array([c.hi for c in self.coordinates])
+
+    def configuration(self, x: np.ndarray) -> np.ndarray:
+        """Pinocchio's q (``robot.model``'s, mimic joints set from the joints they mimic) with the box
+        coordinates at ``x``, everything else at the neutral configuration (M does not depend on it)."""
+        model = self.model
+        q = pin.neutral(model)
+
+        def put(joint: int, t: float) -> None:
+            jm = model.joints[joint]
+            if joint_kind(model, joint).circle is not None:
+                q[jm.idx_q:jm.idx_q + 2] = np.cos(t), np.sin(t)
+            else:
+                q[jm.idx_q] = t
+
+        for k, coordinate in enumerate(self.coordinates):      # a mimicked root joint has no transform
+            put(coordinate.joint, float(x[k]))
+        for jt in self.joints:
+            if jt.variable is not None:
+                k, mult, off = jt.variable
+                put(jt.id, mult * float(x[k]) + off)
+        return q
+
+    def coordinates_of(self, q: np.ndarray) -> np.ndarray | None:
+        """The box coordinates of a Pinocchio configuration ``q`` (angles brought into their range by
+        whole turns), or None when it lies outside the box."""
+        x = np.empty(len(self.coordinates))
+        for k, c in enumerate(self.coordinates):
+            jm = self.model.joints[c.joint]
+            kind = joint_kind(self.model, c.joint)
+            t = float(np.arctan2(q[jm.idx_q + 1], q[jm.idx_q])) if kind.circle is not None else float(q[jm.idx_q])
+            if c.angle:
+                t = c.lo + (t - c.lo) % (2 * np.pi)
+            if not c.lo <= t <= c.hi:
+                return None
+            x[k] = t
+        return x
+
+    # --- the recursion ----------------------------------------------------------------------
+    def enclose(self, center: np.ndarray, radius: np.ndarray) -> Form:
+        """M over each box of the batch (``center``, ``radius``: ``(B, d)``; radii upper bounds)."""
+        if not self.certifiable:
+            raise ValueError("the enclosure covers revolute and limited prismatic joints only: "
+                             + "; ".join(self.unsupported + self.unbounded))
+        r = np.ascontiguousarray(radius, dtype=float)
+        batch = r.shape[0]
+        transforms: dict[int, Form] = {}
+        for jt in self.joints:
+            if jt.kind in ("revolute", "prismatic", "fixed") and jt.parent != 0:
+                transforms[jt.id] = self._transform(jt, center, r)
+        composite: dict[int, Form] = {j: Form.constant(K, r) for j, K in self.inertias.items()}
+        for jt in reversed(self.joints):
+            if jt.parent != 0:
+                X = transforms[jt.id]
+                composite[jt.parent] = composite[jt.parent] + (X @ composite[jt.id]) @ X.T
+        nv = self.model.nv
+        c = np.zeros((batch, nv, nv))
+        g = np.zeros((batch, r.shape[1], nv, nv))
+        e = np.zeros_like(c)
+        joints = {jt.id: jt for jt in self.joints}
+        for jt in self.joints:
+            F = composite[jt.id].right_constant(jt.S)
+            blocks = [(jt.rows, F.left_constant(jt.S.T))]
+            k = jt.id
+            while joints[k].parent != 0:
+                F = transforms[k] @ F
+                k = joints[k].parent
+                blocks.append((joints[k].rows, F.left_constant(joints[k].S.T)))
+            for rows, block in blocks:               # block: rows of joint k, columns of jt
+                c[:, rows, jt.rows], g[:, :, rows, jt.rows], e[:, rows, jt.rows] = block.c, block.g, block.e
+                if rows != jt.rows:
+                    c[:, jt.rows, rows] = np.swapaxes(block.c, -1, -2)
+                    g[:, :, jt.rows, rows] = np.swapaxes(block.g, -1, -2)
+                    e[:, jt.rows, rows] = np.swapaxes(block.e, -1, -2)
+        M = Form(c, g, e, r)
+        if np.any(self.armature):
+            M = M.add_constant(np.diag(self.armature))
+        if self.G is not None:
+            M = M.right_constant(self.G).left_constant(self.G.T)
+        M = M.symmetric()                            # centre and slopes exactly symmetric from here
+        if self.scaling is not None:
+            M = M.times_constant(self.scaling[:, None]).times_constant(self.scaling[None, :])
+        return M
+
+    def _transform(self, jt: _Joint, center: np.ndarray, r: np.ndarray) -> Form:
+        """The force transform from joint ``jt``'s frame to its parent's over the box."""
+        if jt.variable is None:
+            t = Form.constant(np.zeros(r.shape[0]), r, batched=True)
+        else:
+            k, mult, off = jt.variable
+            t = Form.variable(center[:, k], k, r, mult, off)
+        a = jt.axis
+        if jt.kind == "revolute":
+            outer = np.outer(a, a)
+            exact = 0.0 if jt.aligned else up(U * np.abs(outer) + 4 * U)   # fl(a a^T), and I - a a^T
+            cos, sin = cos_sin(t)
+            Rm = (cos.outer_constant(np.eye(3) - outer, exact) + sin.outer_constant(_cross(a))).add_constant(outer)
+            if not jt.aligned:
+                Rm = Form(Rm.c, Rm.g, up(Rm.e + exact), r)
+            R = Rm.left_constant(jt.R0)
+            P = R.left_constant(_cross(jt.p0))
+        else:
+            R = Form.constant(jt.R0, r)
+            v = jt.R0 @ a
+            v_error = 0.0 if jt.aligned else up(3 * U * (np.abs(jt.R0) @ np.abs(a)) + U * np.abs(v))
+            p = t.outer_constant(v[:, None], v_error if np.ndim(v_error) == 0 else v_error[:, None]).add_constant(
+                jt.p0[:, None])
+            P = _cross_form(p).right_constant(jt.R0)
+        return stack_blocks([[R, None], [P, R]], r, ([3, 3], [3, 3]))
+
+
+def _joint_of(model: pin.Model, iv: int) -> int:
+    for j in range(1, model.njoints):
+        jm = model.joints[j]
+        if jm.idx_v <= iv < jm.idx_v + jm.nv:
+            return j
+    raise IndexError(iv)
