@@ -38,6 +38,7 @@ from .models.robot import Robot
 from .models.loading import load
 from .models.mounting import mount
 from .checks import Report, check
+from .certify import Certificate, certify
 from .simulation import Trajectory, simulate
 from .allocation import Allocation, allocate
 from . import conventions
@@ -57,6 +58,7 @@ __all__ = sorted([
     "ReferenceUnavailable",
     "InvalidHydrodynamics",
     "HydrodynamicsWarning",
+    "Certificate",
     "FORMULATIONS",
     "Expected",
     "Formulation",
@@ -82,6 +84,7 @@ __all__ = sorted([
     "ViewerError",
     "VmpinError",
     "__version__",
+    "certify",
     "check",
     "load",
     "mount",

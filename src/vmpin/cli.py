@@ -1,4 +1,4 @@
-"""Command-line interface: ``vmpin models | check | bench | view | simulate``.
+"""Command-line interface: ``vmpin models | check | certify | bench | view | simulate``.
 
 Each subcommand lives in ``vmpin/commands/<name>.py`` and exposes
 ``add_arguments(parser)`` and ``run(args) -> int``; the table of them and the exit

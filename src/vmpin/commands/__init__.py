@@ -12,6 +12,7 @@ import enum
 COMMANDS = {
     "models": "list the models vmpin can load",
     "check": "check Property 1 (bounded M) and Property 2 (skew Mdot - 2C) per formulation",
+    "certify": "certified bounds of Property 1's constants d1 and d2 (branch and bound, round-off included)",
     "bench": "time every formulation beside the raw Pinocchio calls",
     "view": "show a robot and its singular configurations in a browser (meshcat)",
     "simulate": "simulate in a formulation's coordinates, with a passivity-based controller if asked",

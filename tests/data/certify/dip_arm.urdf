@@ -1,15 +1,16 @@
 <?xml version="1.0"?>
-<!-- lambda_min(M) with a sharp dip: a nearly massless first link (1e-4 of the second) and a
+<!-- lambda_min(M) with a sharp dip: a nearly massless first link (1e-6 of the second) and a
      near point mass at the end of the second, so the arm is close to singular only where it is
-     straight (elbow near 0: the dip is about 0.01 rad wide); the tool joint has narrow limits
+     straight: lambda_min falls from 8.7e-4 to 2.0e-4 within 0.1 rad of elbow 0 (below 3e-4 only for
+     the elbow within 0.04 rad, of a 0.9 rad range); the tool joint has narrow limits
      (0.01 rad). The certificate must contain the dip's minimum (tests/test_certify.py). -->
 <robot name="dip_arm">
   <link name="hull">
     <inertial><mass value="40"/><inertia ixx="1.2" ixy="0" ixz="0" iyy="2.1" iyz="0" izz="2.5"/></inertial>
   </link>
   <link name="a1">
-    <inertial><origin xyz="0.25 0 0"/><mass value="0.0002"/>
-      <inertia ixx="1e-8" ixy="0" ixz="0" iyy="1e-8" iyz="0" izz="1e-8"/></inertial>
+    <inertial><origin xyz="0.25 0 0"/><mass value="0.000002"/>
+      <inertia ixx="1e-10" ixy="0" ixz="0" iyy="1e-10" iyz="0" izz="1e-10"/></inertial>
   </link>
   <link name="a2">
     <inertial><origin xyz="0.3 0 0"/><mass value="2"/>

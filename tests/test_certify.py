@@ -1,0 +1,253 @@
+"""vmpin.certify (issue 28): certified bounds of d1 = inf lambda_min(M) and d2 = sup lambda_max(M).
+
+The promise is ``d1_lower <= inf lambda_min <= d1_upper`` and ``d2_lower <= sup lambda_max <= d2_upper``.
+It is tested against an independent reference, Pinocchio's M (``crba`` plus the fluid's added mass,
+``structure.pinocchio_inertia``) and LAPACK's eigenvalues of it: dense stratified sampling of the
+joint box plus local polishing (scipy's bounded L-BFGS-B from the best samples) must never find a
+``lambda_min`` below ``d1_lower`` nor a ``lambda_max`` above ``d2_upper``; a certificate whose bounds
+are shrunk by a factor must be caught by that same search (mutation); the enclosure itself must
+contain Pinocchio's M over boxes; singular models never get ``d1_lower > 0``; metres and millimetres
+give the same unit-free constants.
+"""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+from dataclasses import replace
+from pathlib import Path
+
+import numpy as np
+import pytest
+from scipy.optimize import minimize
+
+import vmpin
+from vmpin.certify import certify
+from vmpin.certify.affine import SINCOS_ERROR
+from vmpin.certify.enclosure import InertiaEnclosure
+from vmpin.checks.search.sampling import latin_hypercube
+from vmpin.errors import InvalidOption
+from vmpin.structure import pinocchio_inertia
+
+DATA = Path(__file__).parent / "data"
+CERT = DATA / "certify"
+EPS = np.finfo(float).eps
+#: Pinocchio's M and LAPACK's eigenvalues of it carry their own round-off: a few hundred ulps of
+#: |M| (crba's sums over at most a dozen links, eigvalsh backward stable). A reference value may
+#: pass a bound by that much without the bound being wrong.
+REFERENCE_ROUNDOFF = 256 * EPS
+
+
+def _reference(robot, enclosure):
+    inertia = pinocchio_inertia(robot)
+    G = robot.mimic.reduction().G if robot.mimic is not None else None
+
+    def eig(x: np.ndarray) -> np.ndarray:
+        M = inertia(enclosure.configuration(np.asarray(x, dtype=float)))
+        if G is not None:
+            M = G.T @ M @ G
+        return np.linalg.eigvalsh(M)
+
+    return eig
+
+
+def search_extremes(robot, samples: int = 1500, polish: int = 6, seed: int = 3):
+    """(min lambda_min, max lambda_max, scale) found by stratified samples of the box plus bounded
+    local descents from the best ``polish`` samples: an estimate from above of the infimum and
+    from below of the supremum, by Pinocchio's M (the reference), never the enclosure."""
+    enclosure = InertiaEnclosure(robot)
+    eig = _reference(robot, enclosure)
+    lo, hi = enclosure.lo, enclosure.hi
+    X = lo + (hi - lo) * latin_hypercube(np.random.default_rng(seed), samples, len(lo))
+    lam = np.array([eig(x)[[0, -1]] for x in X])
+    lowest, highest = float(lam[:, 0].min()), float(lam[:, 1].max())
+    bounds = list(zip(lo, hi))
+    for i in np.argsort(lam[:, 0])[:polish]:
+        r = minimize(lambda x: eig(x)[0], X[i], method="L-BFGS-B", bounds=bounds)
+        lowest = min(lowest, float(eig(np.clip(r.x, lo, hi))[0]))
+    for i in np.argsort(-lam[:, 1])[:polish]:
+        r = minimize(lambda x: -eig(x)[-1], X[i], method="L-BFGS-B", bounds=bounds)
+        highest = max(highest, float(eig(np.clip(r.x, lo, hi))[-1]))
+    return lowest, highest, float(lam[:, 1].max())
+
+
+def violations(certificate, found) -> list[str]:
+    """What the search found outside the certificate (empty: consistent with it)."""
+    lowest, highest, scale = found
+    slack = REFERENCE_ROUNDOFF * scale
+    out = []
+    if lowest < certificate.d1_lower - slack:
+        out.append(f"lambda_min {lowest:.9g} found below d1_lower {certificate.d1_lower:.9g}")
+    if highest > certificate.d2_upper + slack:
+        out.append(f"lambda_max {highest:.9g} found above d2_upper {certificate.d2_upper:.9g}")
+    return out
+
+
+# --- the enclosure contains Pinocchio's M ---------------------------------------------------------
+
+@pytest.mark.parametrize("source", [CERT / "arm2_vehicle.urdf", CERT / "dip_arm.urdf", DATA / "good" / "rov_arm3.urdf",
+                                    DATA / "models" / "urdf_mimic_elbow.urdf", "bluerov2_heavy_arm4"])
+def test_the_enclosure_contains_pinocchios_M_over_boxes(source):
+    robot = vmpin.load(source)
+    enclosure = InertiaEnclosure(robot)
+    eig_ref = pinocchio_inertia(robot)
+    G = robot.mimic.reduction().G if robot.mimic is not None else None
+    rng = np.random.default_rng(5)
+    d = len(enclosure.coordinates)
+    lo, hi = enclosure.lo, enclosure.hi
+    for radius in (0.0, 0.01, 0.3):
+        centres = lo + (hi - lo) * rng.random((6, d))
+        R = np.full((6, d), radius)
+        M = enclosure.enclose(centres, R)
+        for b in range(6):
+            for _ in range(12):
+                delta = R[b] * rng.uniform(-1, 1, d)
+                ref = eig_ref(enclosure.configuration(centres[b] + delta))
+                if G is not None:
+                    ref = G.T @ ref @ G
+                affine = M.c[b] + np.einsum("kij,k->ij", M.g[b], delta)
+                excess = np.abs(ref - affine) - M.e[b]
+                assert excess.max() <= REFERENCE_ROUNDOFF * np.abs(ref).max(), (source, radius, excess.max())
+
+
+def test_numpy_sine_and_cosine_are_within_the_assumed_error():
+    # the one assumption of the floating-point account: measured against the 64-bit-mantissa
+    # long double sin/cos (error ~1e-19, far below the 2^-50 assumed) on the arguments the
+    # certifier uses (|t| < 8)
+    if np.finfo(np.longdouble).eps > 1e-18:
+        pytest.skip("no extended-precision long double on this platform to measure against")
+    t = np.random.default_rng(0).uniform(-8, 8, 200_000)
+    exact = t.astype(np.longdouble)
+    assert np.max(np.abs(np.sin(t) - np.sin(exact))) <= SINCOS_ERROR
+    assert np.max(np.abs(np.cos(t) - np.cos(exact))) <= SINCOS_ERROR
+
+
+# --- soundness against dense sampling and polishing -------------------------------------------------
+
+@pytest.mark.parametrize("source, gap, limit", [
+    (CERT / "arm2_vehicle.urdf", 0.01, 30),
+    (CERT / "dip_arm.urdf", 0.1, 8),             # the dip: ~0.04 rad wide in the elbow, a 0.01 rad tool joint
+    (DATA / "good" / "rov_arm3.urdf", 0.1, 8),    # revolute, prismatic, continuous
+    (DATA / "models" / "urdf_mimic_elbow.urdf", 0.1, 5),
+    ("bluerov2_heavy_arm4", 0.1, 5),             # added mass; the time limit ends first: bounds still valid
+])
+def test_no_sampled_state_lies_outside_the_certificate(source, gap, limit):
+    robot = vmpin.load(source)
+    c = certify(robot, gap=gap, time_limit=limit)
+    assert c.d1_lower <= c.d1_upper and c.d2_lower <= c.d2_upper
+    found = search_extremes(robot)
+    assert violations(c, found) == [], source
+    # the certificate's inner ends are values at configurations: the reference agrees there
+    enclosure = InertiaEnclosure(robot)
+    eig = _reference(robot, enclosure)
+    q_pin = robot.formulation("body").to_pinocchio(np.asarray(c.argmin_q), np.zeros(robot.nv))[0]
+    assert eig(enclosure.coordinates_of(np.asarray(q_pin)))[0] <= c.d1_upper + REFERENCE_ROUNDOFF * found[2]
+    if c.certified:
+        assert c.d1_gap <= gap and c.d2_gap <= gap
+
+
+def test_the_narrow_dip_is_inside_the_certificate():
+    # lambda_min falls by a factor 4 only where the elbow is within ~0.04 rad of straight (of a
+    # 0.9 rad range; the tool joint's range is 0.01 rad): the certified interval must hold the
+    # dip's minimum, found by the reference search
+    robot = vmpin.load(CERT / "dip_arm.urdf")
+    c = certify(robot, gap=0.1, time_limit=8)
+    lowest, _, scale = search_extremes(robot)
+    typical = np.median([_reference(robot, InertiaEnclosure(robot))(x)[0]
+                         for x in np.array([[0.3, 0.3, 0.705], [-0.5, 0.45, 0.70], [1.0, -0.35, 0.71]])])
+    assert lowest < 0.3 * typical                               # the search did find the dip
+    assert c.d1_lower <= lowest + REFERENCE_ROUNDOFF * scale
+
+
+@pytest.mark.parametrize("factor", [1.05, 1.5])
+def test_a_shrunk_certificate_is_caught_by_the_sampling_test(factor):
+    # mutation: the same test must fail on bounds moved inwards by a factor (the 1 % certificate
+    # of arm2: d1_lower * 1.05 is above d1_upper, a value M takes)
+    robot = vmpin.load(CERT / "arm2_vehicle.urdf")
+    c = certify(robot, gap=0.01, time_limit=30)
+    assert c.certified
+    found = search_extremes(robot)
+    assert violations(c, found) == []
+    assert violations(replace(c, d1_lower=c.d1_lower * factor), found)
+    assert violations(replace(c, d2_upper=c.d2_upper / factor), found)
+
+
+# --- singular models --------------------------------------------------------------------------
+
+@pytest.mark.filterwarnings("ignore::UserWarning")       # the loader's singular-inertia warning
+def test_singular_somewhere_never_gets_a_positive_d1_lower():
+    robot = vmpin.load(CERT / "singular_straight_arm.urdf")
+    c = certify(robot, gap=0.1, time_limit=5)
+    assert c.d1_lower is not None and not c.d1_lower > 0
+    assert not c.certified
+    assert "singular" in c.reason
+
+
+@pytest.mark.filterwarnings("ignore::UserWarning")
+@pytest.mark.parametrize("name", ["point_mass_hip.urdf", "massless_fingers.urdf"])
+def test_rank_loss_models_never_get_a_positive_d1_lower(name):
+    # point masses on aligned axes (the hip at roll -pi/2) and massless leaves (singular everywhere)
+    robot = vmpin.load(DATA / "soundness" / name)
+    c = certify(robot, gap=0.1, time_limit=5)
+    assert c.d1_lower is not None and not c.d1_lower > 0
+    assert not c.certified
+
+
+# --- units ----------------------------------------------------------------------------------
+
+def test_metres_and_millimetres_give_the_same_scaled_constants():
+    si = certify(vmpin.load(CERT / "arm2_vehicle.urdf"), gap=0.01, time_limit=30, scaled=True)
+    mm = certify(vmpin.load(CERT / "arm2_vehicle_mm.urdf"), gap=0.01, time_limit=30, scaled=True)
+    assert si.certified and mm.certified
+    # each interval holds the same unit-free constant (S M S / m is the same matrix up to the
+    # rounding of its unit conversions, ~1e-16): the intervals meet, and are each within 1 %
+    assert max(si.d1_lower, mm.d1_lower) <= min(si.d1_upper, mm.d1_upper) * (1 + 1e-12)
+    assert max(si.d2_lower, mm.d2_lower) <= min(si.d2_upper, mm.d2_upper) * (1 + 1e-12)
+    # in model units they differ (kg m^2 against kg mm^2 on the angles): the scaling is doing work
+    a = certify(vmpin.load(CERT / "arm2_vehicle.urdf"), gap=0.1, time_limit=10)
+    b = certify(vmpin.load(CERT / "arm2_vehicle_mm.urdf"), gap=0.1, time_limit=10)
+    assert b.d2_upper > 1e3 * a.d2_upper
+
+
+# --- refusals and bad input -------------------------------------------------------------------
+
+@pytest.mark.parametrize("formulation, words", [("euler-zyx", "singular"), ("inertial", "unbounded")])
+def test_formulations_without_finite_constants_certify_nothing(formulation, words):
+    c = certify(vmpin.load(CERT / "arm2_vehicle.urdf"), formulation)
+    assert c.d1_lower is None and not c.certified and words in c.reason
+
+
+def test_formulations_sharing_the_body_M_get_its_certificate():
+    robot = vmpin.load(CERT / "arm2_vehicle.urdf")
+    body = certify(robot, "body", gap=0.05, time_limit=20)
+    mixed = certify(robot, "mixed", gap=0.05, time_limit=20)
+    assert mixed.certified and (mixed.d1_lower, mixed.d2_upper) == (body.d1_lower, body.d2_upper)
+
+
+@pytest.mark.parametrize("name, words", [("planar_wrist.urdf", "JointModelPlanar"),
+                                         ("limitless_slide.urdf", "no finite d2")])
+def test_unsupported_joints_and_limitless_slides_are_refused_with_a_reason(name, words):
+    c = certify(vmpin.load(CERT / name), time_limit=5)
+    assert c.d1_lower is None and c.d2_upper is None and not c.certified and words in c.reason, c.reason
+
+
+def test_bad_options_are_one_line_errors():
+    robot = vmpin.load(CERT / "arm2_vehicle.urdf")
+    for kwargs in ({"gap": 0.0}, {"gap": 1.5}, {"gap": float("nan")}, {"time_limit": -1}):
+        with pytest.raises(InvalidOption):
+            certify(robot, **kwargs)
+    with pytest.raises(vmpin.UnknownFormulation):
+        certify(robot, "no-such-formulation")
+
+
+def test_the_cli_prints_json_and_exits_by_the_verdict():
+    run = [sys.executable, "-m", "vmpin", "certify", str(CERT / "arm2_vehicle.urdf")]
+    done = subprocess.run(run + ["--gap", "0.05", "--json"], capture_output=True, text=True, timeout=300)
+    assert done.returncode == 0, done.stderr
+    doc = json.loads(done.stdout)
+    assert doc["certified"] and doc["d1_lower"] <= doc["d1_upper"] and doc["boxes"] > 0
+    refused = subprocess.run(run + ["--formulation", "euler-zyx"], capture_output=True, text=True, timeout=300)
+    assert refused.returncode == 1 and "nothing certified" in refused.stdout
+    bad = subprocess.run(run + ["--gap", "3"], capture_output=True, text=True, timeout=300)
+    assert bad.returncode == 2 and len(bad.stderr.strip().splitlines()) == 1
