@@ -23,9 +23,9 @@ import pytest
 from scipy.optimize import minimize
 
 import vmpin
-from vmpin.certify import certify
-from vmpin.certify.affine import SINCOS_ERROR
-from vmpin.certify.enclosure import InertiaEnclosure
+from vmpin import certify
+from vmpin.certification.affine import SINCOS_ERROR
+from vmpin.certification.enclosure import InertiaEnclosure
 from vmpin.checks.search.sampling import latin_hypercube
 from vmpin.errors import InvalidOption
 from vmpin.structure import pinocchio_inertia
@@ -251,3 +251,20 @@ def test_the_cli_prints_json_and_exits_by_the_verdict():
     assert refused.returncode == 1 and "nothing certified" in refused.stdout
     bad = subprocess.run(run + ["--gap", "3"], capture_output=True, text=True, timeout=300)
     assert bad.returncode == 2 and len(bad.stderr.strip().splitlines()) == 1
+
+
+def test_check_with_certify_puts_the_certificate_beside_the_estimates():
+    # the check's d1 (an estimate from above of the infimum, by its own search) and d2 (from below
+    # of the supremum) must lie inside the certified intervals' outer ends: two independent routes
+    from vmpin.checks import check
+
+    report = check(vmpin.load(CERT / "arm2_vehicle.urdf"), ["body", "mixed", "euler-zyx"], samples=16,
+                   certify={"gap": 0.05, "time_limit": 20})
+    body = report.formulations["body"].bounded
+    c = body.certificate
+    assert c["certified"] and c["d1_lower"] <= body.d1 and body.d2 <= c["d2_upper"]
+    assert report.formulations["mixed"].bounded.certificate["shared_with"] == "body"
+    assert report.formulations["euler-zyx"].bounded.certificate["d1_lower"] is None
+    doc = json.loads(json.dumps(report.to_dict(), allow_nan=False))
+    assert doc["formulations"]["body"]["bounded"]["certificate"]["boxes"] == c["boxes"]
+    assert "certificate (certified" in str(report)

@@ -38,7 +38,7 @@ from .models.robot import Robot
 from .models.loading import load
 from .models.mounting import mount
 from .checks import Report, check
-from .certify import Certificate, certify
+from .certification import Certificate, certify
 from .simulation import Trajectory, simulate
 from .allocation import Allocation, allocate
 from . import conventions

@@ -61,6 +61,8 @@ class Boundedness:
     singular_set: dict[str, Any] | None = None
     shared_with: str | None = None
     failure: dict[str, Any] | None = None
+    #: ``vmpin.certify``'s certified bounds of d1 and d2 (``check(..., certify=...)``), or None
+    certificate: dict[str, Any] | None = None
 
     def to_dict(self) -> dict[str, Any]:
         return dict(vars(self))

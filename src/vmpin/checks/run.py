@@ -70,8 +70,12 @@ CHECKS: dict[str, Callable[[Any, Run], Any]] = {
 
 
 def check(robot: Robot | str, formulations: Iterable[str | Any] | None = None, *, samples: int = DEFAULT_SAMPLES,
-          seed: int = 0, refine: bool = True, progress: Callable[[str, int, int], None] | None = None) -> Report:
-    """Check ``formulations`` (names, formulation objects, or :class:`UserFormulation`) of ``robot``."""
+          seed: int = 0, refine: bool = True, progress: Callable[[str, int, int], None] | None = None,
+          certify: dict[str, float] | None = None) -> Report:
+    """Check ``formulations`` (names, formulation objects, or :class:`UserFormulation`) of ``robot``.
+
+    ``certify`` (``{"gap": G, "time_limit": S}``, either optional): add ``vmpin.certify``'s certified
+    bounds of d1 and d2 to each bounded verdict (one branch and bound per class of M)."""
     samples, seed = positive_int(samples, "samples"), valid_seed(seed)
     robot = load(robot)
     chosen = _resolve(robot, formulations)
@@ -91,9 +95,28 @@ def check(robot: Robot | str, formulations: Iterable[str | Any] | None = None, *
         results[f.name] = FormulationReport(f.name, getattr(f, "section", "user"), getattr(f, "summary", ""),
                                             expected, checks, not isinstance(f, Formulation),
                                             time.perf_counter() - start, why)
+    if certify is not None:
+        _add_certificates(robot, chosen, results, certify)
     if progress:
         progress("", len(chosen), len(chosen))
     return Report(robot, seed, samples, results)
+
+
+def _add_certificates(robot: Robot, chosen: Sequence[Any], results: dict[str, FormulationReport],
+                      options: dict[str, float]) -> None:
+    """``bounded.certificate`` of every row: the body class's one certificate, the others' refusals."""
+    from ..certification.certificate import certify_formulation
+
+    gap, limit = float(options.get("gap", 0.1)), float(options.get("time_limit", 120.0))
+    done: dict[str, dict[str, Any]] = {}
+    for f in chosen:
+        key = "body" if getattr(f, "name", None) == "body" or getattr(f, "shares_inertia_with", None) == "body" \
+            else f.name
+        if key not in done:
+            done[key] = certify_formulation(robot.formulation("body") if key == "body" else f, robot, gap,
+                                            limit).to_dict()
+        results[f.name].bounded.certificate = {**done[key], "formulation": f.name,
+                                               "shared_with": key if key != f.name else None}
 
 
 def _resolve(robot: Robot, formulations: Iterable[str | Any] | None) -> Sequence[Any]:

@@ -58,6 +58,8 @@ def format_report(report: Any) -> str:
             continue
         shown[name] = b.reason
         lines.append(f"  {name}: [{b.argument}] {b.reason}{why}")
+        if b.certificate is not None:
+            lines.append(f"  {name}: {_certificate_words(b.certificate)}")
     failures = [f"  {name} {what}: {getattr(fr, what).failure['reason']}" for name, fr in report.formulations.items()
                 for what in ("consistency", "skew") if getattr(getattr(fr, what), "failure", None)]
     if failures:
@@ -69,6 +71,15 @@ def format_report(report: Any) -> str:
               f"{_first(report, 'skew')}; singular M at scaled d1 <= {SINGULAR_TOL:g} (d1, d2 in model units)",
               "everything as predicted" if report.ok else "SOME VERDICTS DIFFER FROM THE PREDICTION"]
     return "\n".join(lines)
+
+
+def _certificate_words(c: dict[str, Any]) -> str:
+    if c["d1_lower"] is None:
+        return f"certificate: nothing certified: {c['reason']}"
+    verdict = "certified" if c["certified"] else "NOT certified"
+    return (f"certificate ({verdict}, gap {c['gap']:g}, {c['boxes']} boxes, {c['seconds']:.1f} s): "
+            f"d1 in [{c['d1_lower']:.4g}, {c['d1_upper']:.4g}], d2 in [{c['d2_lower']:.4g}, {c['d2_upper']:.4g}]"
+            + ("" if c["certified"] else f"; {c['reason']}"))
 
 
 def _first(report: Any, what: str) -> str:

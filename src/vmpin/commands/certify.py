@@ -6,7 +6,7 @@ import argparse
 import json
 import sys
 
-from ..certify import certify
+from ..certification import certify
 from ..errors import InvalidOption
 from ..models.loading import load
 from . import ExitCode

@@ -31,6 +31,12 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--no-hydrodynamics", action="store_true",
                         help="ignore the file's hydrodynamic parameters (a rigid body in vacuum)")
     add_model_options(parser)
+    parser.add_argument("--certify", action="store_true",
+                        help="add certified bounds of d1 and d2 to the bounded verdict (vmpin certify)")
+    parser.add_argument("--certify-gap", type=float, default=0.1, metavar="G",
+                        help="with --certify: the relative gap to reach (default 0.1)")
+    parser.add_argument("--certify-time-limit", type=float, default=120.0, metavar="S",
+                        help="with --certify: seconds of branch and bound (default 120)")
 
 
 def run(args: argparse.Namespace) -> int:
@@ -41,8 +47,12 @@ def run(args: argparse.Namespace) -> int:
     robot = load(args.model, root=args.root, massless=args.massless,
                  hydrodynamics=not args.no_hydrodynamics, **model_options(args))
     show = args.progress or sys.stderr.isatty()
+    if args.certify and not (0 < args.certify_gap < 1 and args.certify_time_limit > 0):
+        raise_bad(f"--certify-gap must be in (0, 1) and --certify-time-limit positive, got {args.certify_gap:g} and "
+                  f"{args.certify_time_limit:g}")
+    options = {"gap": args.certify_gap, "time_limit": args.certify_time_limit} if args.certify else None
     report = check(robot, args.formulation, samples=args.samples, seed=args.seed, refine=not args.no_refine,
-                   progress=progress_printer("check " + robot.name) if show else None)
+                   progress=progress_printer("check " + robot.name) if show else None, certify=options)
     if args.plot:
         from ..checks.plot import plot_report
 

@@ -11,7 +11,7 @@ Algorithms*, 2008, Sec. 6.2, which is the same sum regrouped):
 with ``X_k`` the force transform from joint k's frame to its parent's, ``[[R, 0], [p^ R, R]]``
 for Pinocchio's ``liMi = placement_k * motion_k(q_k)``, and ``S_k`` the joint's motion subspace
 in its own frame (constant for the joints handled here). Every quantity is a
-:class:`~vmpin.certify.affine.Form` over the box, so the result encloses M(q) for every q of the box.
+:class:`~vmpin.certification.affine.Form` over the box, so the result encloses M(q) for every q of the box.
 
 What M depends on (the reason the box has only these coordinates): the transform of a joint
 whose parent is the universe (the vehicle's free-flyer, a fixed base's first joint) is never used,

@@ -102,8 +102,13 @@ def certify(robot, formulation: str = "body", gap: float = 0.1, time_limit: floa
     if not (isinstance(time_limit, (int, float)) and np.isfinite(time_limit) and time_limit > 0):
         raise InvalidOption(f"certify: time_limit must be a positive number of seconds, got {time_limit!r}",
                             option="time_limit", value=time_limit)
-    f = robot.formulation(formulation)
-    name = f.name
+    return certify_formulation(robot.formulation(formulation), robot, float(gap), float(time_limit), scaled=scaled,
+                               seed=seed)
+
+
+def certify_formulation(f, robot, gap: float, time_limit: float, *, scaled: bool = False, seed: int = 0) -> Certificate:
+    """:func:`certify` of a formulation object ``f`` of ``robot`` (a user's too: refused with the reason)."""
+    name = getattr(f, "name", type(f).__name__)
     refusal = _refusal(f, robot)
     if refusal is not None:
         return _nothing(name, gap, refusal, scaled)
@@ -149,16 +154,16 @@ def _nothing(name: str, gap: float, reason: str, scaled: bool) -> Certificate:
 
 def _refusal(f, robot) -> str | None:
     """Why ``f``'s M has no certificate here, or None when it is the body-frame M's class."""
-    if f.name == "body" or getattr(f, "shares_inertia_with", None) == "body":
+    if getattr(f, "name", None) == "body" or getattr(f, "shares_inertia_with", None) == "body":
         return None
     if getattr(f, "singular_configurations", None) is not None:
-        return (f"{f.name}'s M is singular on its singular set (e.g. pitch +-pi/2 for euler-zyx), so no positive d1 "
+        return (f"{f.name}'s M is singular on its declared singular set (euler-zyx: pitch +-pi/2), so no positive d1 "
                 "exists; certified nothing")
     expected = getattr(f, "expected", None)
     if expected is not None and expected.bounded is False:
         return (f"{f.name}'s M depends on unbounded coordinates (the vehicle position), along which it grows: no "
                 "finite d2 exists; certified nothing")
-    return (f"{f.name}'s M is its own (not the body-frame M up to an orthogonal congruence); the certifier encloses "
+    return (f"{getattr(f, 'name', type(f).__name__)}'s M is its own (not the body-frame M up to an orthogonal congruence); the certifier encloses "
             "the body-frame M (formulations body, pinocchio, newton-euler, mixed)")
 
 

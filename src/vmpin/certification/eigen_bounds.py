@@ -1,6 +1,6 @@
 """Rigorous bounds of the extreme eigenvalues of M over a box, from its first-order enclosure.
 
-Input: a :class:`~vmpin.certify.affine.Form` ``M(delta) in M0 + sum_k M_k delta_k + [-E, E]``
+Input: a :class:`~vmpin.certification.affine.Form` ``M(delta) in M0 + sum_k M_k delta_k + [-E, E]``
 (``|delta_k| <= r_k``) of a symmetric matrix, per box of a batch. Output (:class:`BoxBounds`), per box:
 
 - ``lower_min <= lambda_min(M(q))`` and ``lambda_max(M(q)) <= upper_max`` for *every* q of the box;

@@ -1,6 +1,6 @@
 """Certified Property 1 constants (issue 28): rigorous bounds of d1 and d2, one concept per file.
 
-- ``certificate.py``: :func:`certify` and :class:`Certificate` (what is certified, what refused);
+- ``certificate.py``: :func:`certify` (``vmpin.certify``) and :class:`Certificate` (what is certified, what refused);
 - ``branch_and_bound.py``: the search over the joint box;
 - ``enclosure.py``: M over a box of joint coordinates (composite-rigid-body recursion on forms);
 - ``affine.py``: the first-order forms with rigorous remainders the enclosure computes with;

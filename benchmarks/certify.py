@@ -1,0 +1,110 @@
+"""Certified d1 and d2 (issue 28): the targets, and how the cost grows with the number of joints.
+
+    python benchmarks/certify.py                    # writes benchmarks/results/certify.json
+    python benchmarks/certify.py --time-limit 30 --out /tmp/c     # a quick look elsewhere
+
+Targets (issue 28): a 2-joint arm on a vehicle to 1 % in seconds; bluerov2_heavy_arm4 (4 joints,
+added mass) and a 4-6 joint arm to 10 % within 120 s. For each model: ``vmpin.certify`` with the
+target gap and time limit, its bounds, the gaps reached, boxes and seconds; and the cost of one
+box beside one raw ``pin.crba`` call in the same run (the ratio is what carries over between
+machines). Growth with the joints: ``chain_<6+j>`` (``vmpin.bench.robot_set``, j revolute joints
+on a vehicle) for j = 1..6 at 10 %: the boxes and seconds to the gap (or the gaps reached at the
+time limit), and the cost per box (a batch of 256 boxes: ``2^j`` vertex matrices each).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+import pinocchio as pin
+
+import vmpin
+from vmpin.bench.robot_set import chain
+from vmpin import certify
+from vmpin.certification.eigen_bounds import box_bounds
+from vmpin.certification.enclosure import InertiaEnclosure
+
+HERE = Path(__file__).resolve().parent
+DATA = HERE.parent / "tests" / "data"
+#: (label, source, gap, time limit)
+TARGETS = (("2-joint arm on a vehicle (arm2_vehicle)", DATA / "certify" / "arm2_vehicle.urdf", 0.01, 120.0),
+           ("bluerov2_heavy_arm4 (4 joints, added mass)", "bluerov2_heavy_arm4", 0.1, 120.0),
+           ("rov_arm4 (4 joints, soundness set)", DATA / "soundness" / "rov_arm4.urdf", 0.1, 120.0),
+           ("chain_12 (6 revolute joints, robot_set)", "chain_12", 0.1, 120.0))
+
+
+def load(source):
+    return chain(int(str(source).split("_")[1])) if str(source).startswith("chain_") else vmpin.load(source)
+
+
+def crba_seconds(robot, repeat: int = 2000) -> float:
+    """Median seconds of one raw ``pin.crba`` call (the unit of the ratios)."""
+    model, data = robot.model, robot.data
+    qs = [pin.randomConfiguration(model, -np.ones(model.nq), np.ones(model.nq)) for _ in range(16)]
+    times = []
+    for k in range(repeat):
+        t = time.perf_counter()
+        pin.crba(model, data, qs[k % 16])
+        times.append(time.perf_counter() - t)
+    return float(np.median(times))
+
+
+def box_seconds(robot, batch: int = 256) -> float:
+    """Seconds per box of the enclosure and its eigenvalue bounds, over one batch of boxes."""
+    enclosure = InertiaEnclosure(robot)
+    d = len(enclosure.coordinates)
+    rng = np.random.default_rng(0)
+    centres = enclosure.lo + (enclosure.hi - enclosure.lo) * rng.random((batch, d))
+    radii = np.full((batch, d), 0.05)
+    best = np.inf
+    for _ in range(3):
+        t = time.perf_counter()
+        box_bounds(enclosure.enclose(centres, radii))
+        best = min(best, time.perf_counter() - t)
+    return best / batch
+
+
+def row(label: str, robot, gap: float, limit: float) -> dict:
+    c = certify(robot, gap=gap, time_limit=limit)
+    per_box, crba = box_seconds(robot), crba_seconds(robot)
+    out = {"label": label, "model": robot.name, "joints": len(InertiaEnclosure(robot).coordinates), "nv": robot.nv,
+           "target_gap": gap, "time_limit_s": limit, **{k: getattr(c, k) for k in (
+               "certified", "d1_lower", "d1_upper", "d2_lower", "d2_upper", "d1_gap", "d2_gap", "boxes", "seconds",
+               "reason")},
+           "seconds_per_box": per_box, "crba_seconds": crba, "box_over_crba": per_box / crba}
+    for key in ("d1_gap", "d2_gap"):
+        if out[key] is not None and not np.isfinite(out[key]):
+            out[key] = None
+    print(f"{label}: {'certified' if c.certified else 'NOT certified'} d1 [{c.d1_lower:.4g}, {c.d1_upper:.4g}] "
+          f"d2 [{c.d2_lower:.4g}, {c.d2_upper:.4g}] gaps {out['d1_gap']}, {out['d2_gap']}; {c.boxes} boxes "
+          f"{c.seconds:.1f} s; one box = {out['box_over_crba']:.0f} crba", flush=True)
+    return out
+
+
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--time-limit", type=float, default=None, help="override every time limit (s)")
+    parser.add_argument("--joints", type=int, default=6, help="largest chain of the growth sweep")
+    parser.add_argument("--out", type=Path, default=HERE / "results", help="directory of certify.json")
+    args = parser.parse_args(argv)
+    began = time.time()
+    load_before = os.getloadavg()
+    targets = [row(label, load(src), gap, args.time_limit or limit) for label, src, gap, limit in TARGETS]
+    growth = [row(f"chain_{6 + j}", chain(6 + j), 0.1, args.time_limit or 120.0) for j in range(1, args.joints + 1)]
+    doc = {"command": "python benchmarks/certify.py " + " ".join(argv if argv is not None else sys.argv[1:]),
+           "started_utc": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime(began)), "cores": os.cpu_count(),
+           "load_average_start": load_before, "load_average_end": os.getloadavg(),
+           "targets": targets, "growth_with_joints": growth}
+    args.out.mkdir(parents=True, exist_ok=True)
+    (args.out / "certify.json").write_text(json.dumps(doc, indent=1, allow_nan=False) + "\n")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
