@@ -133,12 +133,16 @@ def _comparison(D: np.ndarray, R: np.ndarray) -> np.ndarray:
     return np.where(finite, bound, -np.inf)
 
 
-def _lowest_vector(D: np.ndarray, R: np.ndarray, steps: int = 3) -> np.ndarray:
+def _lowest_vector(D: np.ndarray, R: np.ndarray, steps: int = 12) -> np.ndarray:
     """A positive approximation of the lowest eigenvector of ``diag(D) - R`` (``R >= 0``), nearly
     diagonal: from ``e_i`` (``i`` the smallest ``D_i``), a few fixed-point steps of
     ``z_j = (R z)_j / (D_j - mu)`` (``j != i``; ``mu`` the current Rayleigh quotient), which is the
     eigenvector equation; entries whose ``D_j - mu`` is not clearly positive (a cluster) get 1.
-    Floored at ``1e-12``: any positive vector gives a valid bound (:func:`_comparison`)."""
+    Floored at ``1e-12``: any positive vector gives a valid bound (:func:`_comparison`). Twelve
+    steps, not three: row j's ratio ``(R z)_j / z_j`` is ``D_j - mu`` only at the fixed point, and a
+    heavy mode's ``D_j`` (a 21 kg vehicle direction on bluerov2_heavy_arm4) turns a 1e-5 relative
+    miss into 2e-4, four times the light wrist's ``lambda_min``; with twelve the bound of a box of
+    radius 0.02 rad there is within 0.2 % of the sampled minimum (it was -0.006 with three)."""
     batch, n = D.shape
     rows = np.arange(batch)
     i = np.argmin(D, axis=-1)
