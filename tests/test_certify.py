@@ -6,7 +6,7 @@ It is tested against an independent reference, Pinocchio's M (``crba`` plus the 
 joint box plus local polishing (scipy's bounded L-BFGS-B from the best samples) must never find a
 ``lambda_min`` below ``d1_lower`` nor a ``lambda_max`` above ``d2_upper``; a certificate whose bounds
 are shrunk by a factor must be caught by that same search (mutation); the enclosure itself must
-contain Pinocchio's M over boxes; singular models never get ``d1_lower > 0``; metres and millimetres
+contain Pinocchio's M over boxes (and a shrunk remainder must not); singular models never get ``d1_lower > 0``; metres and millimetres
 give the same unit-free constants.
 """
 
@@ -86,29 +86,41 @@ def violations(certificate, found) -> list[str]:
 
 # --- the enclosure contains Pinocchio's M ---------------------------------------------------------
 
-@pytest.mark.parametrize("source", [CERT / "arm2_vehicle.urdf", CERT / "dip_arm.urdf", DATA / "good" / "rov_arm3.urdf",
-                                    DATA / "models" / "urdf_mimic_elbow.urdf", "bluerov2_heavy_arm4"])
-def test_the_enclosure_contains_pinocchios_M_over_boxes(source):
-    robot = vmpin.load(source)
+def worst_excess(robot, radii=(0.0, 0.01, 0.3), shrink: float = 1.0) -> float:
+    """The largest amount, relative to |M|, by which Pinocchio's M leaves the enclosure (its
+    remainder multiplied by ``shrink``) at random points of random boxes, vertices included."""
     enclosure = InertiaEnclosure(robot)
-    eig_ref = pinocchio_inertia(robot)
+    inertia = pinocchio_inertia(robot)
     G = robot.mimic.reduction().G if robot.mimic is not None else None
     rng = np.random.default_rng(5)
     d = len(enclosure.coordinates)
     lo, hi = enclosure.lo, enclosure.hi
-    for radius in (0.0, 0.01, 0.3):
+    worst = -np.inf
+    for radius in radii:
         centres = lo + (hi - lo) * rng.random((6, d))
         R = np.full((6, d), radius)
         M = enclosure.enclose(centres, R)
         for b in range(6):
-            for _ in range(12):
-                delta = R[b] * rng.uniform(-1, 1, d)
-                ref = eig_ref(enclosure.configuration(centres[b] + delta))
+            for k in range(12):
+                delta = R[b] * (rng.choice([-1.0, 1.0], d) if k < 4 else rng.uniform(-1, 1, d))
+                ref = inertia(enclosure.configuration(centres[b] + delta))
                 if G is not None:
                     ref = G.T @ ref @ G
                 affine = M.c[b] + np.einsum("kij,k->ij", M.g[b], delta)
-                excess = np.abs(ref - affine) - M.e[b]
-                assert excess.max() <= REFERENCE_ROUNDOFF * np.abs(ref).max(), (source, radius, excess.max())
+                worst = max(worst, float(np.max(np.abs(ref - affine) - shrink * M.e[b]) / np.abs(ref).max()))
+    return worst
+
+
+@pytest.mark.parametrize("source", [CERT / "arm2_vehicle.urdf", CERT / "dip_arm.urdf", DATA / "good" / "rov_arm3.urdf",
+                                    DATA / "models" / "urdf_mimic_elbow.urdf", "bluerov2_heavy_arm4"])
+def test_the_enclosure_contains_pinocchios_M_over_boxes(source):
+    assert worst_excess(vmpin.load(source)) <= REFERENCE_ROUNDOFF, source
+
+
+def test_a_shrunk_remainder_is_caught_by_the_enclosure_test():
+    # mutation: the remainder is within a factor ~2 of what M does over a box (rov_arm3's worst
+    # |M - affine| / e was 0.73), so a quarter of it must be caught
+    assert worst_excess(vmpin.load(DATA / "good" / "rov_arm3.urdf"), radii=(0.3,), shrink=0.25) > REFERENCE_ROUNDOFF
 
 
 def test_numpy_sine_and_cosine_are_within_the_assumed_error():
