@@ -280,3 +280,12 @@ def test_check_with_certify_puts_the_certificate_beside_the_estimates():
     doc = json.loads(json.dumps(report.to_dict(), allow_nan=False))
     assert doc["formulations"]["body"]["bounded"]["certificate"]["boxes"] == c["boxes"]
     assert "certificate (certified" in str(report)
+
+
+def test_a_vehicle_alone_is_certified_to_its_round_off_margin():
+    # closed form: M = diag(m, m, m, Ixx, Iyy, Izz) = diag(40, 40, 40, 1.2, 2.1, 2.5), constant
+    c = certify(vmpin.load(CERT / "hull_only.urdf"), gap=0.01)
+    assert c.certified and c.coordinates == []
+    assert c.d1_lower <= 1.2 <= c.d1_upper and c.d2_lower <= 40.0 <= c.d2_upper
+    # the floating-point margin: outward rounding of a few thousand ulps, no more
+    assert 0 < c.d1_upper - c.d1_lower < 1e-9 * 40 and 0 < c.d2_upper - c.d2_lower < 1e-9 * 40

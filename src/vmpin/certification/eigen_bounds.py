@@ -172,7 +172,7 @@ def box_bounds(M: Form) -> BoxBounds:
     n = M.shape[-1]
     if d > MAX_VERTEX_DIMENSION:
         raise ValueError(f"{d} box coordinates: vertex enumeration covers at most {MAX_VERTEX_DIMENSION}")
-    signs = np.array(list(itertools.product((-1.0, 1.0), repeat=d))).reshape(-1, d)     # (V, d)
+    signs = np.array(list(itertools.product((-1.0, 1.0), repeat=d)), dtype=float).reshape(2 ** d, d)   # (V, d)
     if not np.any(M.r):
         signs = signs[:1] * 0.0                                   # points: the one vertex is the centre
     V = len(signs)
