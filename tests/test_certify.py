@@ -117,6 +117,17 @@ def test_the_enclosure_contains_pinocchios_M_over_boxes(source):
     assert worst_excess(vmpin.load(source)) <= REFERENCE_ROUNDOFF, source
 
 
+@pytest.mark.parametrize("source", [DATA / "models" / "urdf_gantry_arm.urdf", DATA / "soundness" / "mjcf_hip_limited.xml"])
+def test_the_enclosure_contains_pinocchios_M_on_gantries_and_split_hinges(source):
+    assert worst_excess(vmpin.load(source)) <= REFERENCE_ROUNDOFF, source
+
+
+def test_the_enclosure_adds_the_armature():
+    robot = vmpin.load(CERT / "arm2_vehicle.urdf")
+    robot.model.armature[6:] = [0.02, 0.005]           # rotor inertias on M's diagonal (crba adds them too)
+    assert worst_excess(robot) <= REFERENCE_ROUNDOFF
+
+
 def test_a_shrunk_remainder_is_caught_by_the_enclosure_test():
     # mutation: the remainder is within a factor ~2 of what M does over a box (rov_arm3's worst
     # |M - affine| / e was 0.73), so a quarter of it must be caught
@@ -126,10 +137,10 @@ def test_a_shrunk_remainder_is_caught_by_the_enclosure_test():
 def test_numpy_sine_and_cosine_are_within_the_assumed_error():
     # the one assumption of the floating-point account: measured against the 64-bit-mantissa
     # long double sin/cos (error ~1e-19, far below the 2^-50 assumed) on the arguments the
-    # certifier uses (|t| < 8)
+    # certifier uses (angles within one turn, or a mimic multiple of one: |t| < 100)
     if np.finfo(np.longdouble).eps > 1e-18:
         pytest.skip("no extended-precision long double on this platform to measure against")
-    t = np.random.default_rng(0).uniform(-8, 8, 200_000)
+    t = np.random.default_rng(0).uniform(-100, 100, 200_000)
     exact = t.astype(np.longdouble)
     assert np.max(np.abs(np.sin(t) - np.sin(exact))) <= SINCOS_ERROR
     assert np.max(np.abs(np.cos(t) - np.cos(exact))) <= SINCOS_ERROR

@@ -26,8 +26,8 @@ Floating point (IEEE double, round to nearest, ``u = 2^-53``):
   bound of the exact quantity. Every bound below passes through :func:`up` once it is computed
   (each from a few dozen roundings at most);
 - sine and cosine (numpy's) are within ``SINCOS_ERROR`` of the exact values for the arguments
-  used here (``|t| < 8``): an assumption, measured against 40-digit arithmetic in
-  ``tests/test_certify_enclosure.py``.
+  used here (angles within one turn, or a mimic multiple of one: ``|t| < 100``): an assumption,
+  measured against long double (64-bit mantissa) sine and cosine in ``tests/test_certify.py``.
 
 The model's numbers (link inertias, joint placements and axes, as Pinocchio holds them in double
 precision) are taken as exact: the certificate is for that model.
@@ -41,7 +41,7 @@ import numpy as np
 
 #: Unit round-off of IEEE double precision (round to nearest).
 U = 2.0 ** -53
-#: An upper bound of the relative error of numpy's sin and cos on |t| < 8, as an absolute error
+#: An upper bound of the error of numpy's sin and cos on |t| < 100, as an absolute error
 #: on values in [-1, 1]: 4 units in the last place of 1 (measured below 1 ulp; see the module doc).
 SINCOS_ERROR = 2.0 ** -50
 _UP = 1.0 + 2.0 ** -40
