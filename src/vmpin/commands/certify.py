@@ -10,6 +10,7 @@ from ..certification import certify
 from ..errors import InvalidOption
 from ..models.loading import load
 from . import ExitCode
+from .arguments import add_model_options, model_options
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -26,6 +27,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         help="free-flyer (default): joint 1 is the vehicle; fixed: the model's own root")
     parser.add_argument("--no-hydrodynamics", action="store_true",
                         help="ignore the file's hydrodynamic parameters (a rigid body in vacuum)")
+    add_model_options(parser)
 
 
 def run(args: argparse.Namespace) -> int:
@@ -34,7 +36,7 @@ def run(args: argparse.Namespace) -> int:
     if not args.time_limit > 0:
         raise InvalidOption(f"--time-limit must be positive, got {args.time_limit:g}", option="--time-limit",
                             value=args.time_limit)
-    robot = load(args.model, root=args.root, hydrodynamics=not args.no_hydrodynamics)
+    robot = load(args.model, root=args.root, hydrodynamics=not args.no_hydrodynamics, **model_options(args))
     result = certify(robot, args.formulation, gap=args.gap, time_limit=args.time_limit, scaled=args.scaled)
     if args.json:
         json.dump({"model": robot.name, **result.to_dict()}, sys.stdout, indent=1, allow_nan=False)
