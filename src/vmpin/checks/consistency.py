@@ -84,7 +84,7 @@ def consistency(f, run) -> Consistency:
                                               "where all its terms vanish"})
         if not analytic:                           # a user's C must also be linear in v
             try:
-                e = np.maximum(e, homogeneity(f, q, v, C, empty, scaling(M, floors)))
+                e = np.maximum(e, homogeneity(f, q, v, C, empty, scaling(M, floors)) * (tol / HOMOGENEITY_TOL))
             except OUTPUT_FAILURES as exc:
                 return Consistency(False, float("inf"), tol, method, {**state_record(q, v), "a": a.tolist()}, None,
                                    run.coverage, {"reason": f"{exc}: a failure, not a skipped sample",
@@ -97,6 +97,11 @@ def consistency(f, run) -> Consistency:
 
 #: The speed factor of the homogeneity test of a user's C.
 HOMOGENEITY_FACTOR = 10.0
+#: What the homogeneity test allows, relative to its row's terms: it is there to catch a C that is
+#: wrong away from the sampled speeds (errors of order 1: 0.67 at |v| = 3 in issue 25), not
+#: round-off; a light row beside a 1e5 kg vehicle (heavy_rov_slider.urdf) measured 3.2e-6 with
+#: Pinocchio's exactly linear C, above the consistency tolerance of 1e-6.
+HOMOGENEITY_TOL = 1e-4
 
 
 def homogeneity(f, q: np.ndarray, v: np.ndarray, C: np.ndarray, empty: np.ndarray, s: np.ndarray) -> np.ndarray:
