@@ -15,7 +15,7 @@ import pytest
 import vmpin
 from conftest import robot
 from vmpin.checks import check
-from vmpin.formulations.links import LinkKinematics
+from vmpin.linksums import LinkKinematics
 from vmpin.spatial import momentum_skew
 
 SAMPLES = 12 if os.environ.get("VMPIN_FAST") else 60

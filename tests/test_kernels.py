@@ -120,10 +120,10 @@ def test_bad_states_through_the_compiled_paths_say_what_is_wrong(name, formulati
 
 
 def test_the_hot_entry_points_never_compile_another_version():
-    """inertia_fk and sums_fk are compiled for float64 C vectors only (kernels/links.py): other
+    """The entry points inertia and sums are compiled for float64 C vectors only (linksums/entry_points.py): other
     inputs (lists, float32, non-contiguous, read-only) are refused at once and take the checked
     path, with the same numbers, instead of compiling a new version for tens of seconds."""
-    from vmpin.kernels import links as compiled
+    from vmpin.linksums import entry_points as compiled
 
     f = robot("falcon_bravo7_no_ee").formulation("body")
     q, v = f.random_state(np.random.default_rng(2))
@@ -136,13 +136,13 @@ def test_the_hot_entry_points_never_compile_another_version():
         scale = 1e-6 if np.asarray(q_in).dtype == np.float32 else 1e-14      # float32 rounds q itself
         assert np.abs(f.inertia(q_in) - M).max() <= scale * np.abs(M).max()
         assert np.abs(f.coriolis(q_in, v_in) - C).max() <= max(scale, 1e-7 if v_in is not v else 0) * np.abs(C).max()
-    assert len(compiled.inertia_fk.signatures) == 1 and len(compiled.sums_fk.signatures) == 1
+    assert len(compiled.inertia.signatures) == 1 and len(compiled.sums.signatures) == 1
 
 
 def test_the_pinocchio_route_entry_points_never_compile_another_version():
-    """inertia_given, sums_given and dynamics_given are compiled for float64 C vectors only, as the
-    compiled route's: other inputs take the checked path (the same numbers) instead."""
-    from vmpin.kernels import links as compiled
+    """The Pinocchio route calls the same entry points (inertia, sums, inertia_and_sums), compiled
+    for float64 C vectors only: other inputs take the checked path (the same numbers) instead."""
+    from vmpin.linksums import entry_points as compiled
 
     r = robot("falcon_bravo7_no_ee")
     f, ref = type(r.formulation("body"))(r, route="pinocchio"), r.formulation("body")
@@ -158,7 +158,7 @@ def test_the_pinocchio_route_entry_points_never_compile_another_version():
         both = f.inertia_and_coriolis(q_in, v_in)
         assert np.abs(both[0] - M).max() <= scale * np.abs(M).max()
         assert np.abs(both[1] - C).max() <= scale * np.abs(C).max()
-    for kernel in (compiled.inertia_given, compiled.sums_given, compiled.dynamics_given):
+    for kernel in (compiled.inertia, compiled.sums, compiled.inertia_and_sums):
         assert len(kernel.signatures) == 1
 
 
@@ -259,8 +259,8 @@ def test_helical_joints_take_placements_only_and_their_own_motion_subspaces(rout
     (on the manifold) for Mdot = A + A^T (MDOT_HALF), which tests dJ. Tolerances: 1e-12 of |M| (a few
     roundings of the same sums in other frames), 1e-6 relative for the differences (h = 1e-5:
     truncation h^2 |d3M| and round-off eps |M| / h, both below it here)."""
-    from vmpin.formulations.links import LinkKinematics
-    from vmpin.kernels import layout as L
+    from vmpin.linksums import LinkKinematics
+    from vmpin.linksums import layout as L
 
     if route == "pinocchio" and not kernels.ENABLED:
         pytest.skip("the Pinocchio-kinematics route is compiled")
@@ -295,8 +295,8 @@ def test_a_pinocchio_dj_is_never_held_across_velocities():
     """Joints whose motion subspace varies (helical, universal) take dJ from Pinocchio's pass with
     v: at the same q object with another v the pass runs again (the numpy route's numbers)."""
     from test_kinematics import unknown_joints
-    from vmpin.formulations.links import LinkKinematics
-    from vmpin.kernels import layout as L
+    from vmpin.linksums import LinkKinematics
+    from vmpin.linksums import layout as L
 
     model = unknown_joints()
     given, plain = LinkKinematics(model, route="pinocchio"), LinkKinematics(model, route="numpy")
@@ -316,7 +316,7 @@ def test_a_pinocchio_dj_is_never_held_across_velocities():
 def test_tables_fit_in_their_arrays(name):
     """layout.view builds the kernels' tables on a raw pointer (no bounds check): every table
     pack lays out must lie inside ints / buf and no two may overlap."""
-    from vmpin.kernels import layout as L
+    from vmpin.linksums import layout as L
 
     k = robot(name).formulation("body").kinematics
     ints, buf = k._ints, k._buf
@@ -341,7 +341,7 @@ def test_unit_vehicle_columns_give_the_general_sums(name, formulation, route):
     flag turned off, to round-off of the summation order: 1e-13 of the size of the terms summed,
     |M| for M and |M| |v| for C and Mdot (a 1e5 kg hull's terms cancel to an arm's 0.2 in C's
     vehicle block: 1e-11 apart there, each 1e-16 of the terms)."""
-    from vmpin.kernels import layout as L
+    from vmpin.linksums import layout as L
 
     r = robot(name)
     f = r.formulation(formulation)
@@ -383,4 +383,18 @@ def test_numba_cache_is_emptied_when_any_kernel_source_changes(tmp_path):
     assert (cache / "entry.f-1.py311.nbi").exists()
     (tmp_path / "callee.py").write_text("def g(): return 2\n")   # only the callee changes
     assert _invalidate_stale_cache(tmp_path)
+    assert not (cache / "entry.f-1.py311.nbi").exists()
+    # with the sources named (linksums/: its compiled files and another folder's): a listed file in
+    # another folder empties the cache, an unlisted one of the folder (Python only) does not
+    other = tmp_path / "other"
+    other.mkdir()
+    (other / "inlined.py").write_text("def h(): return 1\n")
+    (tmp_path / "python_only.py").write_text("x = 1\n")
+    sources = [tmp_path / "entry.py", tmp_path / "callee.py", other / "inlined.py"]
+    assert _invalidate_stale_cache(tmp_path, sources)          # another set of sources: a new stamp
+    (cache / "entry.f-1.py311.nbi").write_bytes(b"index")
+    (tmp_path / "python_only.py").write_text("x = 2\n")
+    assert not _invalidate_stale_cache(tmp_path, sources)
+    (other / "inlined.py").write_text("def h(): return 2\n")
+    assert _invalidate_stale_cache(tmp_path, sources)
     assert not (cache / "entry.f-1.py311.nbi").exists()

@@ -1,5 +1,5 @@
-"""Forward kinematics: the compiled kernel (``kernels/kinematics.py``) and the bulk read of
-Pinocchio's own (``formulations/pinocchio_kinematics.py``) against Pinocchio's
+"""Forward kinematics: the compiled kernel (``linksums/compiled_kinematics.py``) and the bulk read of
+Pinocchio's own (``linksums/pinocchio_binding.py``) against Pinocchio's
 ``forwardKinematics`` / ``computeJointJacobians`` / ``computeJointJacobiansTimeVariation``.
 
 Tolerance 1e-13 relative to the largest entry: a placement is a product of at most ~10
@@ -17,12 +17,10 @@ import pytest
 
 import vmpin
 from conftest import robot
-from vmpin import kernels
+from vmpin import kernels, linksums
 from vmpin.bench.robot_set import chain, tree
-from vmpin.formulations import links, pinocchio_kinematics
-from vmpin.formulations.links import LinkKinematics
-from vmpin.kernels import layout
-from vmpin.kernels.kinematics import joint_code
+from vmpin.linksums import LinkKinematics, layout, pinocchio_binding
+from vmpin.linksums.compiled_kinematics import joint_code
 
 DATA = Path(__file__).parent / "data" / "performance"
 TOL = 1e-13
@@ -101,12 +99,12 @@ def test_compiled_placements_and_jacobians_equal_pinocchio(name):
 def test_bulk_view_of_pinocchio_placements_is_pinocchio_element_by_element(name):
     model = MODELS[name]
     data = model.createData()
-    view = pinocchio_kinematics.placement_view(model, data)
+    view = pinocchio_binding.placement_view(model, data)
     assert view is not None, "the layout check failed on this build: the element-by-element route runs"
     assert not view.flags.writeable
     for q in _configurations(model):
         pin.forwardKinematics(model, data, q)
-        np.testing.assert_array_equal(view, pinocchio_kinematics.element_copy(data))
+        np.testing.assert_array_equal(view, pinocchio_binding.element_copy(data))
 
 
 @pytest.mark.parametrize("route", ["numpy", "pinocchio"] if kernels.ENABLED else ["numpy"])
@@ -116,7 +114,7 @@ def test_placements_element_by_element_when_the_layout_check_fails(monkeypatch, 
     model = MODELS["rov_odd_axes"]
     v = np.random.default_rng(3).normal(size=model.nv)
     bulk = LinkKinematics(model, route=route)
-    monkeypatch.setattr(pinocchio_kinematics, "placement_view", lambda model, data: None)
+    monkeypatch.setattr(pinocchio_binding, "placement_view", lambda model, data: None)
     copied = LinkKinematics(model, route=route)
     assert bulk.pinocchio.bulk and not copied.pinocchio.bulk
     for q in _configurations(model)[:3]:
@@ -195,4 +193,4 @@ def test_routes_are_chosen_by_joint_types_and_numba():
     assert LinkKinematics(MODELS["every_joint_tree"]).route == ("compiled" if kernels.ENABLED else "numpy")
     with pytest.raises(ValueError, match="route must be one of"):
         LinkKinematics(MODELS["chain_30"], route="fast")
-    assert set(links.ROUTES) == {"auto", "compiled", "pinocchio", "numpy"}
+    assert set(linksums.ROUTES) == {"auto", "compiled", "pinocchio", "numpy"}

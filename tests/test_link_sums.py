@@ -25,8 +25,8 @@ from conftest import rel, robot
 from vmpin import kernels
 from vmpin.bench.robot_set import chain, tree
 from vmpin.formulations.body import BodyFormulation
-from vmpin.formulations.links import LinkKinematics
-from vmpin.kernels import layout
+from vmpin.linksums import LinkKinematics
+from vmpin.linksums import layout
 from vmpin.spatial import force_cross, momentum_skew
 
 DATA = Path(__file__).parent / "data" / "performance"
@@ -90,6 +90,29 @@ def test_velocity_change_sums_are_the_congruence(name, route):
         assert rel(lk.sums(q, v_pin, layout.BODY, T=stack), T.T @ (ref["body"] @ T + M @ Td)) <= 1e-12
         A = T.T @ ref["mdot-half"] @ T + T.T @ M @ Td
         assert rel(lk.sums(q, v_pin, layout.MDOT_HALF, T=stack), A) <= 1e-12
+
+
+@pytest.mark.skipif(not kernels.ENABLED, reason="one route without numba: nothing to compare")
+@pytest.mark.parametrize("name", ["falcon_bravo7_no_ee", "talos", "ball_wrist_rov", "planar_floating", "tree_30"])
+def test_every_route_leaves_the_same_state_in_the_shared_tables(name):
+    """One layout for every route (``layout.Views``): after the same call the numpy twin and the
+    compiled routes hold the same placements, Jacobian and its rate, world and composite inertias
+    and twists in the same slots. Reference: the numpy twin (Pinocchio's pass, then numpy). Each
+    array within 1e-12 of its largest entry (a few dozen roundings of the same products in another
+    order; a unit vehicle column is exact on the compiled route, round-off of Pinocchio's on the twin)."""
+    r = ROBOTS[name]
+    ks = {route: LinkKinematics(r.model, route=route) for route in ROUTES}
+    for q, v in _states(r):
+        for k in ks.values():
+            k.sums(q, v, layout.BODY)
+        twin = ks["numpy"].tables
+        for route in ("compiled", "pinocchio"):
+            tables = ks[route].tables
+            for field in ("placements", "jacobian", "jacobian_rate", "world_inertias", "composite_inertias",
+                          "twists"):
+                ours, ref = getattr(tables, field), getattr(twin, field)
+                assert np.isfinite(ours).all(), (route, field)
+                assert np.abs(ours - ref).max() <= 1e-12 * max(np.abs(ref).max(), 1e-300), (route, field)
 
 
 def rnea_6x6(model: pin.Model, inertias: np.ndarray, q: np.ndarray, v: np.ndarray, a: np.ndarray) -> np.ndarray:

@@ -26,10 +26,10 @@ from __future__ import annotations
 import numpy as np
 
 from ..dynamics import added_mass
-from ..kernels import layout
+from ..linksums import layout
 from ..spatial import momentum_skew
 from .base import Expected, Formulation
-from .links import LinkKinematics, LinkState
+from ..linksums import LinkKinematics, LinkState
 
 
 #: The factorization of C_A that each kind of link sum gives with I_i + A_i (``added_mass.py``).
@@ -39,7 +39,7 @@ _FACTORIZATION_OF = {layout.BODY: added_mass.SKEW, layout.NEWTON_EULER: added_ma
 class BodyFormulation(Formulation):
     """``M``, ``C`` from the paper's ``P_i`` and ``W_i`` (eq. 6, 7, 13, 19).
 
-    ``route`` picks how the link sums are computed (``links.py``: ``"auto"``, ``"compiled"``,
+    ``route`` picks how the link sums are computed (``entry_points.py``: ``"auto"``, ``"compiled"``,
     ``"pinocchio"``, ``"numpy"``); ``inertias`` (n, 6, 6) replaces the rigid links' inertias
     (joint frames), e.g. ``I_i + A_i`` with a fluid's added mass.
     """
@@ -56,8 +56,9 @@ class BodyFormulation(Formulation):
         self.armature = np.array(self.model.armature, dtype=float).copy()
         self.kinematics = LinkKinematics(self.model, inertias, armature=self.armature, data=self.data,
                                          space=self.space, route=route)
-        #: the dry robot's M, C and both (``kinematics.fast``: fast_paths.py), read without an attribute lookup
-        self._fast_inertia, self._fast_sums, self._fast_dynamics = self.kinematics.fast
+        #: the dry robot's M, C and both (``kinematics.fast``: linksums/routes.py), read without an attribute lookup
+        fast = self.kinematics.fast
+        self._fast_inertia, self._fast_sums, self._fast_dynamics = fast.inertia, fast.sums, fast.dynamics
         #: M and C are this class's link sums (a subclass that replaces either, as the pinocchio row
         #: does, answers inertia_and_coriolis with its own two calls)
         self._own_sums = (type(self).inertia is BodyFormulation.inertia
@@ -98,14 +99,14 @@ class BodyFormulation(Formulation):
         Pinocchio's CRBA computes for rigid links: tests compare both, and
         :meth:`inertia_from_links`), with a fluid's ``M_A`` (:meth:`link_sums`). The state is
         checked in the same call."""
-        if getattr(self.robot, "in_fluid", True) is False:      # dry: the shortest path (fast_paths.py)
+        if getattr(self.robot, "in_fluid", True) is False:      # dry: the shortest path (linksums/routes.py)
             M = self._fast_inertia(q)
             return M if M is not None else self.kinematics.inertia(q)   # refused: checked there
         return self.link_sums().inertia(q)
 
     def inertia_stack(self, qs) -> np.ndarray:
         """:meth:`inertia` at each configuration of ``qs``, (k, nv, nv), in one compiled call."""
-        return self.link_sums().inertia_stack(qs)
+        return self.link_sums().inertia_batch(qs)
 
     def inertia_from_links(self, q: np.ndarray) -> np.ndarray:
         """eq. (6) summed explicitly over links (the fluid's ``M_A`` from its own per-link sum)."""
@@ -141,11 +142,8 @@ class BodyFormulation(Formulation):
     def coriolis_unchecked(self, q: np.ndarray, v: np.ndarray) -> np.ndarray:
         return self.coriolis_in(q, v)
 
-    def inertia_dot_unchecked(self, q: np.ndarray, v: np.ndarray) -> np.ndarray:
-        return self.inertia_dot_in(q, v)
-
-    # --- world-frame link sums (links.py), optionally after a velocity change -------------
-    #: ``B_i`` of ``C = sum_i J_i^T (oI_i dJ_i - B_i J_i)`` in the world frame (link_sums.py):
+    # --- world-frame link sums (vmpin.linksums), optionally after a velocity change -------------
+    #: ``B_i`` of ``C = sum_i J_i^T (oI_i dJ_i - B_i J_i)`` in the world frame (linksums/numpy_twin.py):
     #: ``P_i^T I_i Pdot_i = J_i^T oI_i (dJ_i - (nu_i x) J_i)`` and ``X_i^T W(h_i) X_i = W(X_i^T h_i)``,
     #: so eq. (7) is ``B_i = oI_i (nu_i x) + W(oI_i nu_i)`` (``layout.BODY``).
     link_kind = layout.BODY

@@ -11,11 +11,11 @@ from __future__ import annotations
 import numpy as np
 
 from ..dynamics import added_mass
-from ..kernels import layout
+from ..linksums import layout
 from ..spatial import force_cross
 from .base import Expected
 from .body import BodyFormulation
-from .links import LinkState
+from ..linksums import LinkState
 
 
 class NewtonEulerFormulation(BodyFormulation):
@@ -27,7 +27,7 @@ class NewtonEulerFormulation(BodyFormulation):
     expected = Expected(consistent=True, bounded=True, skew=False)
     shares_inertia_with = "body"     # only C differs: the same M
 
-    #: World-frame ``B_i`` (links.py): ``P^T (I Pdot + (nu x*) I P) = J^T oI dJ - J^T (oI (nu x) - (nu x*) oI) J``
+    #: World-frame ``B_i`` (vmpin.linksums): ``P^T (I Pdot + (nu x*) I P) = J^T oI dJ - J^T (oI (nu x) - (nu x*) oI) J``
     #: and ``(nu x*) oI = -(oI (nu x))^T``, so ``B_i = oI (nu x) + (oI (nu x))^T``.
     link_kind = layout.NEWTON_EULER
     #: The fluid's ``C_A`` in the same non-skew factorization: a counter-example stays one.

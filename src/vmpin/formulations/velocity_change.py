@@ -8,7 +8,7 @@ velocities change):
 ``Mdot' - 2C' = T^T (Mdot - 2C) T + (Tdot^T M T - T^T M Tdot)`` stays skew, but
 ``M'`` is bounded only if ``T`` is (``docs/conventions.md``). ``M``, ``C``, ``Mdot`` are the
 paper's W-form ones (:class:`~vmpin.formulations.body.BodyFormulation`), and each primed
-matrix is the same link sum with ``J' = J T`` (``links.py``): no congruence of nv x nv matrices
+matrix is the same link sum with ``J' = J T`` (``entry_points.py``): no congruence of nv x nv matrices
 is formed. Subclasses give ``T_b`` and ``d/dt T_b`` (numpy, the readable route); with numba,
 their compiled twins (``vmpin/kernels/velocity_change.py``, ``kernels/euler_zyx.py``) run inside
 the link kernel, so M or C of these formulations is one compiled call too (without a fluid's
@@ -19,7 +19,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..kernels.layout import MDOT_HALF
+from ..linksums.layout import MDOT_HALF
 from ..kernels.velocity_change import CHANGES
 from .base import Formulation
 from .body import BodyFormulation
@@ -37,7 +37,7 @@ class VelocityChange(Formulation):
         #: code of the compiled twin of T_b, d/dt T_b (vmpin.kernels.velocity_change.CHANGES), or None
         self.change_code = CHANGES.get(self.name) if self.body.kinematics.route == "compiled" else None
         #: the body's own link sums while the robot is dry (the common case: read without a call), and
-        #: their shortest paths (``fast_paths.py``: the compiled route's, as ``change_code`` is)
+        #: their shortest paths (``linksums/routes.py``: the compiled route's, as ``change_code`` is)
         self._dry_sums = self.body.kinematics if self.change_code is not None else None
         #: (``None`` when the kernels have no twin of ``T_b``); the sums' kind read once
         self._dry_inertia = self._dry_coriolis = None
@@ -119,7 +119,7 @@ class VelocityChange(Formulation):
         """:meth:`inertia` at each configuration of ``qs``, one compiled call when it can."""
         sums = self._compiled()
         if sums is not None:
-            Ms = sums.inertia_stack(qs, self.change_code)
+            Ms = sums.inertia_batch(qs, self.change_code)
             if Ms is not None:
                 return Ms
         return super().inertia_stack(qs)

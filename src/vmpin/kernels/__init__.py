@@ -1,13 +1,9 @@
-"""Compiled kernels (numba) for the hot paths, one file per concept, each the twin of numpy
-(or Pinocchio) code it is tested against:
+"""Compiled kernels (numba) that are not link sums, one file per concept, each the twin of
+numpy (or Pinocchio) code it is tested against, and the switch every compiled file reads:
 
-- ``layout.py``: the packed ``ints``/``buf`` tables the link kernels read (plain numpy);
-- ``kinematics.py``: forward kinematics of the common joints (twin: Pinocchio's own,
-  ``vmpin/formulations/pinocchio_kinematics.py``);
-- ``link_sums.py``: M, C and Mdot as sums over links (twin: ``vmpin/formulations/link_sums.py``);
-- ``links.py``: the entry points of ``LinkKinematics`` (twin: ``vmpin/formulations/links.py``);
 - ``velocity_change.py``, ``euler_zyx.py``: ``T_b``, ``d/dt T_b`` of mixed, inertial and
-  euler-zyx (twins: ``vmpin/formulations/mixed.py``, ``inertial.py``, ``euler_zyx.py``);
+  euler-zyx (twins: ``vmpin/formulations/mixed.py``, ``inertial.py``, ``euler_zyx.py``), inlined
+  into the link-sum engine's entry points (``vmpin/linksums/``, which holds the link kernels);
 - ``spectrum.py``: extreme eigenvalues of stacks of M (twin: ``numpy.linalg.eigvalsh``);
 - ``states.py``: ``normalize_units``, ``all_finite`` (twin: ``vmpin/state.py``).
 
@@ -22,9 +18,11 @@ seconds), later ones load them (``benchmarks/startup.py`` measures both; docs/pe
 This file holds the switch: :data:`ENABLED` (numba imported and not turned off), and
 each kernel file defines its kernels only when it is set. It also keeps numba's disk cache
 honest: numba keys a cached entry point on its own source file only, so editing a kernel
-that an entry point calls from another file (``inertias.py`` under ``links.py``) would keep
-the old machine code running. :func:`_invalidate_stale_cache` stamps the cache next to these
-sources with a hash of all of them and empties it when they change.
+that an entry point calls from another file (``velocity_change.py`` under
+``vmpin/linksums/entry_points.py``) would keep the old machine code running.
+:func:`_invalidate_stale_cache` stamps a cache with a hash of the sources it depends on and
+empties it when they change (``vmpin/linksums/__init__.py`` stamps its own with its compiled
+files and this folder's).
 """
 
 from __future__ import annotations
@@ -44,13 +42,14 @@ ENABLED = njit is not None
 _STAMP = "vmpin-kernels.sha256"
 
 
-def _invalidate_stale_cache(folder: Path = Path(__file__).resolve().parent) -> bool:
-    """Empty numba's cache in ``folder/__pycache__`` when any ``folder/*.py`` changed since it
-    was written (True if it was emptied). Best effort: an unwritable cache (an installed
-    package; numba then caches elsewhere, and an upgrade rewrites every file) is left alone."""
+def _invalidate_stale_cache(folder: Path = Path(__file__).resolve().parent, sources: list[Path] | None = None) -> bool:
+    """Empty numba's cache in ``folder/__pycache__`` when any of ``sources`` (default: every
+    ``folder/*.py``; a folder whose kernels inline others' names those too) changed since it was
+    written (True if it was emptied). Best effort: an unwritable cache (an installed package;
+    numba then caches elsewhere, and an upgrade rewrites every file) is left alone."""
     digest = hashlib.sha256()
-    for source in sorted(folder.glob("*.py")):
-        digest.update(source.name.encode() + b"\0" + source.read_bytes())
+    for source in sorted(folder.glob("*.py")) if sources is None else sorted(sources):
+        digest.update(source.parent.name.encode() + b"/" + source.name.encode() + b"\0" + source.read_bytes())
     cache = folder / "__pycache__"
     stamp = cache / _STAMP
     try:

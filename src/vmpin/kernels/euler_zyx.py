@@ -6,7 +6,7 @@ The numpy twin takes ``T_Theta^-1`` and its time derivative from Pinocchio
 (``pin.rpy.computeRpyJacobian(rpy, pin.LOCAL)``, ``computeRpyJacobianTimeDerivative``); these
 kernels write the same entries out by hand (equal to round-off, ``tests/test_bench.py``)
 because the hot path computes ``T_b``, ``d/dt T_b``, the quaternion and the body velocity in
-one compiled call (``euler_zyx_state``, inlined into the link kernels of ``links.py``, which
+one compiled call (``euler_zyx_state``, inlined into the link kernels of ``vmpin/linksums/entry_points.py``, which
 check the joints' unit norms next), and compiled code cannot call Pinocchio's Python bindings.
 """
 

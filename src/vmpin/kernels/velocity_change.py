@@ -1,6 +1,6 @@
 """Compiled base transforms of the velocity changes (numba); twins of
 ``vmpin/formulations/mixed.py``, ``inertial.py`` (``base_transform``, ``base_transform_dot``;
-euler-zyx's are in ``euler_zyx.py``), inlined into the link kernels of ``links.py``, which
+euler-zyx's are in ``euler_zyx.py``), inlined into the link kernels of ``entry_points.py``, which
 take a :data:`CHANGES` code: the link sums of ``mixed``, ``inertial`` and ``euler-zyx`` are
 then one compiled call from the formulation's own ``(q, v)`` (tests compare every kernel here
 with its numpy twin to round-off).

@@ -1,4 +1,4 @@
-"""Compiled link sums (numba); twin of ``vmpin/formulations/link_sums.py`` (the numpy route,
+"""Compiled link sums (numba); twin of ``vmpin/linksums/numpy_twin.py`` (the numpy route,
 ``LinkKinematics`` on ``VMPIN_NO_NUMBA=1``), tested against it and against the per-link
 reference route.
 
@@ -15,16 +15,16 @@ an input: any symmetric 6x6) and ``B_i`` of ``kind``:
 is ``T^T M T`` and ``T^T (C T + M Tdot)``. Like CRBA, a sum over links is a sum over each
 column's subtree: only ``72`` floats per link and ``nv x nv`` appear.
 
-Every quantity is in the origin link's frame (``kinematics.py``) and about a link's own joint
+Every quantity is in the origin link's frame (``compiled_kinematics.py``) and about a link's own joint
 origin ``p_k``: ``oI_k``, ``nu_k``, ``J_b``, ``dJ_b`` about ``p_owner``; the composites ``Ic_k`` and of
-``-B`` about ``p_k`` (``inertias.shift_add``); entry ``(a, b)`` (b the deeper column) is
+``-B`` about ``p_k`` (``compiled_inertias.shift_add``); entry ``(a, b)`` (b the deeper column) is
 ``J'_a . f_b`` with the wrench ``f_b`` carried up the tree from ``p_owner(b)`` to ``p_owner(a)``, one
 shift per link passed. About one shared point the sums lost ``eps (d / r)^2`` for a link of size
-``r`` at distance ``d`` (``vmpin/formulations/link_sums.py``); now ``eps d / r`` at most.
+``r`` at distance ``d`` (``vmpin/linksums/numpy_twin.py``); now ``eps d / r`` at most.
 
 The functions here work on the tables of ``layout.py`` (made once per call by
-``layout.tables``) and are inlined into the entry points of ``links.py``. ``oI`` and its
-composite (subtree) sum ``Ic`` depend on q only: ``inertias.py`` forms them once per
+``layout.tables``) and are inlined into the entry points of ``entry_points.py``. ``oI`` and its
+composite (subtree) sum ``Ic`` depend on q only: ``compiled_inertias.py`` forms them once per
 configuration, and ``inertia_sum`` leaves ``F_b = Ic J'_b`` per column, which ``velocity_sum``
 reuses at the same state.
 """
@@ -33,14 +33,19 @@ from __future__ import annotations
 
 import numpy as np
 
-from . import ENABLED, njit
+from ..kernels import ENABLED, njit
 from . import layout as L
 from .layout import BODY, MDOT_HALF, NEWTON_EULER  # noqa: F401 - the kinds, re-exported
 
 if ENABLED:
-    from .inertias import shift_add
+    from .compiled_inertias import shift_add
 
     _OPTIONS = dict(cache=True, nogil=True, error_model="numpy")
+
+    @njit(inline="always", **_OPTIONS)
+    def _fkey(ints, buf):  # pragma: no cover - compiled
+        """``buf[F_KEY]``: which velocity change the ``F`` column of the state was formed with."""
+        return buf[ints[L.F_KEY]:ints[L.F_KEY] + L.F_KEY_SIZE]
 
     @njit(inline="always", **_OPTIONS)
     def _shift_wrench(sc, o, ls, src, dst):  # pragma: no cover - compiled
@@ -149,15 +154,17 @@ if ENABLED:
         return acc
 
     @njit(inline="always", **_OPTIONS)
-    def inertia_sum(li, owner, sup, cc, ls, cs, sc, fkey, branched, unit_base, T, out):  # pragma: no cover
+    def inertia_sum(t, ints, buf, T, out):  # pragma: no cover - compiled
         """``M' = sum J'^T oI J' + T^T diag(armature) T`` from ``J`` and ``Ic`` in the state; leaves
         ``F_b = Ic J'_b`` (about ``p_owner(b)``) and marks it (``fkey``) for ``velocity_sum``. The
-        wrench ``F_b`` is carried up the tree to each supporting column's joint (``sc[36:42]``).
+        wrench ``F_b`` is carried up the tree to each supporting column's joint (the scratch slot ``layout.WRENCH``).
 
         ``unit_base`` (``layout.UNIT_BASE``, no velocity change): the vehicle's columns are the unit
         twists at the origin, so ``J_a . f = f[a]`` and the vehicle's block of M is ``Ic_0``: the
         same numbers as the products (a product with an exact 0 or 1 adds nothing), fewer flops."""
-        C, Fc, W = L.IC, L.F, 36
+        li, owner, sup, cc, ls, cs, sc = t.li, t.owner, t.sup, t.cc, t.ls, t.cs, t.sc
+        fkey, branched, unit_base = _fkey(ints, buf), ints[L.BRANCHED] == 1, ints[L.UNIT_BASE] == 1
+        C, Fc, W = L.IC, L.F, L.WRENCH
         changed = T.shape[0] != 0
         unit = unit_base and not changed
         blocks = unit_base and changed and _block_diagonal(T)   # J'_a = T_b[:, a]: three rows of it
@@ -317,12 +324,13 @@ if ENABLED:
                 shift_add(ls, i, p, C, sc)
 
     @njit(inline="always", **_OPTIONS)
-    def velocity_sum(v, li, owner, sup, cc, ls, cs, sc, fkey, dj_given, branched, unit_base, kind, T,
-                     out):  # pragma: no cover - compiled
+    def velocity_sum(v, t, ints, buf, kind, T, out):  # pragma: no cover - compiled
         """The sums of ``kind`` (module docstring) at ``v`` (Pinocchio's velocity) from ``J``, ``oI``
         and ``Ic`` in the state; False when ``v`` has a non-finite entry or the wrong length.
         ``unit_base`` as in :func:`inertia_sum`: ``J_a = e_a`` for the vehicle's columns."""
-        if not _twists(v, li, ls, cs, dj_given):
+        li, owner, sup, cc, ls, cs, sc = t.li, t.owner, t.sup, t.cc, t.ls, t.cs, t.sc
+        fkey, branched, unit_base = _fkey(ints, buf), ints[L.BRANCHED] == 1, ints[L.UNIT_BASE] == 1
+        if not _twists(v, li, ls, cs, ints[L.DJ_GIVEN] == 1):
             return False
         IC, BC, Fc = L.IC, L.BC, L.F
         reuse = _same_change(fkey, T)                 # F_b = Ic J'_b from inertia_sum at this state
@@ -332,7 +340,7 @@ if ENABLED:
         if changed:
             _changed_columns(cs, T, True, unit_base, blocks)
         _couplings(li, ls, kind, sc)
-        F, G = 36, 42                                 # sc[F:F+6] = f, sc[G:G+12] = g: wrenches, carried up the tree
+        F, G = L.WRENCH, L.WRENCH_PAIR               # sc[F:F+6] = f, sc[G:G+12] = g: wrenches, carried up the tree
         if branched:
             out[:, :] = 0.0                           # entries of two branches stay zero
         for b in range(cs.shape[0]):

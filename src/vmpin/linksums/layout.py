@@ -1,5 +1,8 @@
-"""The two packed arrays every link kernel reads: ``ints`` (int64) and ``buf`` (float64), each
-a short header of offsets followed by tables with one row per link or per velocity column.
+"""The two packed arrays every route of the link-sum engine reads and writes: ``ints`` (int64)
+and ``buf`` (float64), each a short header of offsets followed by tables with one row per link
+or per velocity column, and a scratch region of named slots. One layout for every route: the
+compiled kernels reach the tables through :class:`Tables` (made by :func:`tables` in each call),
+the numpy twin through :class:`Views` (:func:`views`, numpy views of the same slots by name).
 
 Why tables in two arrays: numba's dispatcher costs ~0.1 us per array argument and each
 array view made inside a kernel ~0.03 us (measured: 0.16 us for one argument, 0.63 us for
@@ -15,12 +18,14 @@ subtree (composite) sums.
 
 from __future__ import annotations
 
+from typing import NamedTuple
+
 import numpy as np
 
 from ..joints import is_free_flyer
-from . import ENABLED, njit
+from ..kernels import ENABLED, njit
 
-#: What a link sum computes (``link_sums.py``; ``vmpin/formulations/link_sums.py``): ``B_i`` of
+#: What a link sum computes (``compiled_sums.py``; ``vmpin/linksums/numpy_twin.py``): ``B_i`` of
 #: ``sum_i J_i^T (oI_i dJ_i - B_i J_i)``: the paper's C (eq. 7), the Newton-Euler C, half of Mdot.
 BODY, NEWTON_EULER, MDOT_HALF = 0, 1, 2
 
@@ -29,30 +34,45 @@ N, NV, NQ, NGROUPS, DJ_GIVEN = range(5)
 LINK_INTS, OWNER, SUP_IDX, GROUP_PTR, GROUP_IDX = range(5, 10)        # offsets into ints
 LINK_CONST, COLUMN_CONST, KEY, QN, LINK_STATE, COLUMN_STATE, SCRATCH, F_KEY, CHANGE = range(10, 19)  # into buf
 BRANCHED = 19           #: 1 when some link's parent is not the link before it (a tree: M, C have zero blocks)
-ORIGIN = 20             #: the link whose position is the origin of the kernels' world frame (kinematics.py)
+ORIGIN = 20             #: the link whose position is the origin of the kernels' world frame (compiled_kinematics.py)
 #: 1 when the origin link is a free-flyer vehicle (link 0, columns 0-5): in its own frame its placement
 #: is the identity and its Jacobian columns are the unit twists ``e_0 .. e_5`` exactly, which the link
-#: sums read as such (``link_sums.py``: an entry with a vehicle column is one component of a wrench)
+#: sums read as such (``compiled_sums.py``: an entry with a vehicle column is one component of a wrench)
 UNIT_BASE = 21
-#: The Pinocchio-kinematics route (``links.py`` ``*_given``): addresses of the robot's ``pin.Data``
+#: The Pinocchio-kinematics route (``entry_points.py`` ``*_given``): addresses of the robot's ``pin.Data``
 #: buffers its kernels read, so that they are not three more arguments of every call (~0.05-0.1 us
 #: each in numba's dispatch, measured): ``data.oMi`` as (njoints, 12) rows (rotation column-major, translation),
 #: ``data.J`` and ``data.dJ`` (6 x nv, column-major: (nv, 6) rows). 0 on the compiled route.
-#: ``vmpin.formulations.links.LinkKinematics`` writes them (:func:`bind_pinocchio`).
+#: ``pinocchio_binding.PinocchioBinding.bind`` writes them.
 OMI_ADDRESS, J_ADDRESS, DJ_ADDRESS = 22, 23, 24
 #: 1 on the Pinocchio-kinematics route when every joint's motion subspace is constant in its own
-#: frame (``link_model.py``): its pass is ``pin.forwardKinematics`` (placements only) and the kernel
+#: frame (``model_tables.py``): its pass is ``pin.forwardKinematics`` (placements only) and the kernel
 #: forms each Jacobian column from the placement and the joint's ``S`` (Pinocchio's ``data.joints[i].S``,
 #: in ``S_LOCAL``), as ``computeJointJacobians`` does; 0 otherwise (``data.J`` is read)
 J_FROM_SUBSPACES = 25
 HEADER = 26
 
-#: ``mode`` of the ``*_given`` kernels (``links.py`` ``_given_state``): whether Pinocchio's pass was
-#: run just before the call (``PASSED``: on ``q`` as given; ``PASSED_NORMALIZED``: on ``buf[QN]``,
-#: which the kernel left there from this ``q``) or not (``HELD``: the tables may hold ``q``'s
-#: kinematics already).
-HELD, PASSED, PASSED_NORMALIZED = 0, 1, 2
-#: Statuses of the ``*_given`` kernels beside 0..3: ``PASS_NEEDED`` (``HELD``, and the tables do not
+class Tables(NamedTuple):
+    """The views a compiled kernel works on, made once per call (:func:`tables`): one argument
+    instead of eight (numba passes a named tuple of arrays to an inlined function at no cost)."""
+
+    li: np.ndarray       #: link ints (n, LINK_INTS_WIDTH): PARENT, JTYPE, IDX_Q, IDX_V, NV_J, SUP_START, ...
+    owner: np.ndarray    #: (nv,) the link whose joint has column b
+    sup: np.ndarray      #: the support columns of every link (``li[k, SUP_START:SUP_END]`` indexes it)
+    lc: np.ndarray       #: link constants (n, LINK_CONST_WIDTH): PLACEMENT, AXIS, INERTIA, MASS, COM, ICOM
+    cc: np.ndarray       #: column constants (nv, COLUMN_CONST_WIDTH): S_LOCAL, ARMATURE
+    ls: np.ndarray       #: link state (n, LINK_STATE_WIDTH): OM, OI, IC, NU, BC
+    cs: np.ndarray       #: column state (nv, COLUMN_STATE_WIDTH): JAC, DJAC, JL, JR, F
+    sc: np.ndarray       #: scratch (SCRATCH_SIZE): the slots BLOCK ... ORIGIN_PLACEMENT
+
+
+#: ``mode`` of the entry points (``entry_points.py``): where the state's kinematics come from.
+#: ``COMPILED_KINEMATICS``: computed in the call (the compiled route). The Pinocchio route
+#: (``entry_points._given_state``): whether Pinocchio's pass was run just before the call
+#: (``PASSED``: on ``q`` as given; ``PASSED_NORMALIZED``: on ``buf[QN]``, which the kernel left there
+#: from this ``q``) or not (``HELD``: the tables may hold ``q``'s kinematics already).
+HELD, PASSED, PASSED_NORMALIZED, COMPILED_KINEMATICS = 0, 1, 2, 3
+#: Statuses of the Pinocchio route's calls beside 0..3: ``PASS_NEEDED`` (``HELD``, and the tables do not
 #: hold this ``q``: run the pass on ``q``, call with ``PASSED``); ``RENORMALIZE`` (``PASSED``, and a
 #: unit group of ``q`` is off by more than round-off: ``buf[QN]`` holds it renormalized; run the
 #: pass on that, call with ``PASSED_NORMALIZED``). Nothing is written to the outputs then.
@@ -81,6 +101,15 @@ COLUMN_STATE_WIDTH = 30
 TOLERANCE, ROUND_OFF = 0, 1
 #: floats of the scratch region: a kernel's small temporaries (3x3 and 6x6 blocks), no allocation
 SCRATCH_SIZE = 128
+# --- scratch slots (offsets into the scratch region). Slots that overlap are never live at once:
+#     the kinematics' (joint transform, placed transform) are done before the inertias' block is used
+BLOCK = 0                   #: a 6x6 (36): ``compiled_inertias``' ``I R^T`` and the copy a shift works on
+JOINT_ROTATION, JOINT_TRANSLATION = 0, 9       #: ``X_J = (R, p)`` of one joint (9 row-major, 3)
+PLACED_ROTATION, PLACED_TRANSLATION = 12, 21   #: ``jM * X_J = (A, a)`` (9 row-major, 3)
+WRENCH = 36                 #: a wrench carried up the tree (6): ``inertia_sum``'s ``F_b``, ``velocity_sum``'s ``f``
+WRENCH_PAIR = 42            #: ``velocity_sum``'s ``g = [Ic J'_b; -Bc^T J'_b]`` (12), carried with ``f``
+PINOCCHIO_ORIGIN = 100      #: the origin link's world placement read from Pinocchio's pass (12, SE3 layout)
+ORIGIN_PLACEMENT = 112      #: the origin link's world placement of the compiled kinematics (12, SE3 layout)
 #: buf[F_KEY]: 0 stale, 1 the F column of the state holds ``Ic J' `` for the ``T_b`` stored after
 #: it (36 floats), 2 for no velocity change (``inertia_sum`` sets it, ``velocity_sum`` reuses F)
 F_KEY_SIZE = 37
@@ -95,7 +124,7 @@ def pack(model, inertias: np.ndarray, armature: np.ndarray, joint_types: np.ndar
     """``(ints, buf)`` for ``model`` (a ``pin.Model``).
 
     ``inertias`` (n, 6, 6) link inertias in the joint frames; ``armature`` (nv,);
-    ``joint_types`` (n,) codes of ``kinematics.py`` (-1: Pinocchio computes the kinematics);
+    ``joint_types`` (n,) codes of ``compiled_kinematics.py`` (-1: Pinocchio computes the kinematics);
     ``axes`` (n, 3) joint axes (revolute, prismatic); ``motion_subspaces`` (nv, 6): column
     ``b`` of its joint's constant motion subspace ``S`` in the joint frame; ``unit_groups``
     the indices of q of each unit-norm group (quaternions, (cos, sin) pairs); ``tolerance``,
@@ -179,18 +208,36 @@ def normalized_q(ints: np.ndarray, buf: np.ndarray) -> np.ndarray:
     return buf[start:start + int(ints[NQ])]
 
 
-def bind_pinocchio(ints: np.ndarray, placements: np.ndarray, J: np.ndarray, dJ: np.ndarray) -> None:
-    """Write the addresses of Pinocchio's ``placements`` ((njoints, 12), C-contiguous), ``J`` and
-    ``dJ`` ((6, nv), Fortran-contiguous) into ``ints`` (:data:`OMI_ADDRESS`). The arrays must live
-    as long as ``ints`` is used, at the same address: the kernels read them there."""
+class Views(NamedTuple):
+    """numpy views of the tables, by name: what the numpy twin (``numpy_twin.py``) reads and
+    writes, the same floats the compiled kernels reach through :class:`Tables` (one layout for
+    every route; tests compare the state the routes leave here)."""
+
+    link_inertias: np.ndarray       #: (n, 6, 6) ``I_i`` in the joint frames (``LINK_CONST`` ``INERTIA``)
+    armature: np.ndarray            #: (nv,) (``COLUMN_CONST`` ``ARMATURE``)
+    placements: np.ndarray          #: (n, 12) ``oM_i`` in the origin link's frame (``LINK_STATE`` ``OM``)
+    world_inertias: np.ndarray      #: (n, 6, 6) ``oI_i`` about each joint (``OI``)
+    composite_inertias: np.ndarray  #: (n, 6, 6) ``Ic_i`` about each joint (``IC``)
+    twists: np.ndarray              #: (n, 6) ``nu_i`` at each joint (``NU``)
+    jacobian: np.ndarray            #: (nv, 6) column b of ``J`` at its joint (``COLUMN_STATE`` ``JAC``)
+    jacobian_rate: np.ndarray       #: (nv, 6) column b of ``dJ`` (``DJAC``)
+    change: np.ndarray              #: (2, 6, 6) ``T = [T_b, d/dt T_b]`` (``CHANGE``)
+    normalized_q: np.ndarray        #: (nq,) ``q`` with its unit groups renormalized (``QN``)
+
+
+def views(ints: np.ndarray, buf: np.ndarray) -> Views:
+    """The :class:`Views` of ``(ints, buf)`` (no copy: every view is checked to share ``buf``)."""
+    def part(slot: int, start: int, width: int, shape: tuple[int, ...]) -> np.ndarray:
+        out = table(ints, buf, slot)[:, start:start + width].view()
+        out.shape = shape                          # raises rather than copy
+        return out
+
     n, nv = int(ints[N]), int(ints[NV])
-    if placements.shape != (n + 1, 12) or not placements.flags.c_contiguous or placements.dtype != np.float64:
-        raise ValueError("placements must be a C-contiguous float64 (njoints, 12) array")
-    for M in (J, dJ):
-        if M.shape != (6, nv) or not M.flags.f_contiguous or M.dtype != np.float64:
-            raise ValueError("J and dJ must be Fortran-contiguous float64 (6, nv) arrays")
-    ints[OMI_ADDRESS] = placements.__array_interface__["data"][0]
-    ints[J_ADDRESS], ints[DJ_ADDRESS] = J.__array_interface__["data"][0], dJ.__array_interface__["data"][0]
+    return Views(part(LINK_CONST, INERTIA, 36, (n, 6, 6)), part(COLUMN_CONST, ARMATURE, 1, (nv,)),
+                 part(LINK_STATE, OM, 12, (n, 12)), part(LINK_STATE, OI, 36, (n, 6, 6)),
+                 part(LINK_STATE, IC, 36, (n, 6, 6)), part(LINK_STATE, NU, 6, (n, 6)),
+                 part(COLUMN_STATE, JAC, 6, (nv, 6)), part(COLUMN_STATE, DJAC, 6, (nv, 6)),
+                 change(ints, buf), normalized_q(ints, buf))
 
 
 def table(ints: np.ndarray, buf: np.ndarray, slot: int) -> np.ndarray:
@@ -251,8 +298,7 @@ if ENABLED:
 
     @njit(inline="always", cache=True, nogil=True)
     def tables(ints, buf):  # pragma: no cover - compiled
-        """The compiled twin of :func:`table`: one view per table (link ints, column owners,
-        supports, link and column constants, link and column state, scratch), made once per
+        """The compiled twin of :func:`table`: one view per table (:class:`Tables`), made once per
         kernel call (:func:`view`)."""
         n, nv = ints[N], ints[NV]
         li = view(ints, ints[LINK_INTS], n, LINK_INTS_WIDTH)
@@ -263,4 +309,4 @@ if ENABLED:
         ls = view(buf, ints[LINK_STATE], n, LINK_STATE_WIDTH)
         cs = view(buf, ints[COLUMN_STATE], nv, COLUMN_STATE_WIDTH)
         sc = buf[ints[SCRATCH]:ints[SCRATCH] + SCRATCH_SIZE]
-        return li, owner, sup, lc, cc, ls, cs, sc
+        return Tables(li, owner, sup, lc, cc, ls, cs, sc)

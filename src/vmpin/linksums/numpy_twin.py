@@ -1,5 +1,5 @@
 """The link sums in numpy: the readable route (``VMPIN_NO_NUMBA=1``, or numba
-missing) and the twin of ``vmpin/kernels/link_sums.py``, which computes the same sums in
+missing) and the twin of ``vmpin/linksums/compiled_sums.py``, which computes the same sums in
 one compiled call (tests compare the two, and both with the per-link reference).
 
 Why the world frame: with ``X_i = Ad(oM_i^-1)`` the paper's per-link objects are
@@ -33,7 +33,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..errors import InvalidModel
-from ..kernels.layout import BODY, NEWTON_EULER
+from .layout import BODY, NEWTON_EULER, Views
 from ..spatial import MOMENTUM_SKEW_MAP, MOTION_CROSS_MAP, hat
 
 
@@ -69,7 +69,7 @@ def inverse_actions(oM: np.ndarray) -> np.ndarray:
 
 def at_joints(oM: np.ndarray, J: np.ndarray, dJ: np.ndarray | None, origin: int, owner: np.ndarray):
     """Pinocchio's placements (n, 12), ``J`` and ``dJ`` (world, about the world's origin) as the sums
-    take them (``kernels/kinematics.py``): in the frame of link ``origin`` (``oF^-1 oM_k``; a fixed
+    take them (``linksums/compiled_kinematics.py``): in the frame of link ``origin`` (``oF^-1 oM_k``; a fixed
     frame, so the sums are the same), each column at its own joint's origin ``p_owner(b)``
     (``linear -= p x angular``, ``p`` in the world, then ``R_F^T``): no lever arm from a far point
     and no rotated far point enters a sum (module docstring)."""
@@ -134,7 +134,7 @@ def jacobian_rate(J: np.ndarray, nu: np.ndarray, owner: np.ndarray) -> np.ndarra
 
 
 def coupling(kind: int, oI: np.ndarray, nu: np.ndarray) -> np.ndarray:
-    """``B_i`` (n, 6, 6) of ``kind`` (``vmpin.kernels.layout.BODY``, ``NEWTON_EULER``,
+    """``B_i`` (n, 6, 6) of ``kind`` (``vmpin.linksums.layout.BODY``, ``NEWTON_EULER``,
     ``MDOT_HALF``): ``oI (nu x) + W(oI nu)``, ``oI (nu x) + (oI (nu x))^T``, ``oI (nu x)``."""
     n = len(oI)
     cross = oI @ (nu @ MOTION_CROSS_MAP).reshape(n, 6, 6)
@@ -175,14 +175,19 @@ class CompositeSums:
         self.upper = mask[owner].T.astype(bool)
         self.lower = (mask[owner].astype(bool) & (owner[:, None] != owner[None, :])).astype(float)
 
-    def __call__(self, oM: np.ndarray, oI: np.ndarray, B: np.ndarray | None, JL: np.ndarray,
+    def of(self, A: np.ndarray, oM: np.ndarray) -> np.ndarray:
+        """The subtree sums (composites) of ``A`` (n, 6, 6, about each link's joint) about each link's joint."""
+        return composites(A, oM[:, 9:], self.subtree)
+
+    def __call__(self, oM: np.ndarray, Ic: np.ndarray, Bc: np.ndarray | None, JL: np.ndarray,
                  JR: np.ndarray) -> np.ndarray:
-        """``JL`` (6, nv) and ``JR`` (12, nv, ``[dJ; J]``, or (6, nv) ``J`` when ``B`` is None: then
-        the sum is ``sum JL_i^T oI_i JR_i``, eq. 6), every column at its own joint, ``oI``, ``B``
-        about each link's joint, ``oM`` (n, 12) the placements (the joints' positions)."""
+        """``JL`` (6, nv) and ``JR`` (12, nv, ``[dJ; J]``, or (6, nv) ``J`` when ``Bc`` is None: then
+        the sum is ``sum JL_i^T oI_i JR_i``, eq. 6), every column at its own joint, ``Ic``, ``Bc`` the
+        composites (:meth:`of`) of ``oI`` and ``B`` about each link's joint, ``oM`` (n, 12) the
+        placements (the joints' positions)."""
         p, owner = oM[:, 9:], self.owner
-        Ic = composites(oI, p, self.subtree)[owner]                          # each column's subtree
-        Bc = None if B is None else composites(B, p, self.subtree)[owner]
+        Ic = Ic[owner]                                                       # each column's subtree
+        Bc = None if Bc is None else Bc[owner]
         P = p[owner]
         if Bc is None:
             f = np.matmul(Ic, JR.T[:, :, None])[:, :, 0]                     # column b deeper: JL_a . f_b
@@ -204,24 +209,39 @@ def congruence(M: np.ndarray, Tb: np.ndarray) -> np.ndarray:
     return 0.5 * (out + out.T)
 
 
-def inertia(composite: CompositeSums, inertias: np.ndarray, armature: np.ndarray, oM: np.ndarray, J: np.ndarray,
-            T: np.ndarray) -> np.ndarray:
-    """``M' = sum J'^T oI J' + T^T diag(armature) T`` from placements (n, 12) and ``J`` (6, nv)."""
-    JT = changed_columns(J, T)
-    return composite(oM, world_inertias(oM, inertias), None, JT, JT) + armature_term(armature, T, False)
+def load(composite: CompositeSums, views: Views, oM: np.ndarray, J: np.ndarray, dJ: np.ndarray | None) -> None:
+    """The state of one configuration into the tables (``views``), as the compiled kernels leave it:
+    placements (n, 12) and ``J`` (6, nv; ``dJ`` when Pinocchio's is needed) as :func:`at_joints` makes
+    them, then the world inertias ``oI_i`` and their composites ``Ic_i``."""
+    views.placements[:] = oM
+    views.jacobian[:] = J.T
+    if dJ is not None:
+        views.jacobian_rate[:] = dJ.T
+    views.world_inertias[:] = world_inertias(oM, views.link_inertias)
+    views.composite_inertias[:] = composite.of(views.world_inertias, oM)
 
 
-def sums(composite: CompositeSums, inertias: np.ndarray, armature: np.ndarray, oM: np.ndarray, J: np.ndarray,
-         dJ: np.ndarray | None, v: np.ndarray, kind: int, T: np.ndarray, owner: np.ndarray) -> np.ndarray:
-    """``sum J'^T (oI dJ' - B J') + T^T diag(armature) Tdot`` at Pinocchio's velocity ``v`` (``dJ`` None:
-    ``nu x J``, the joints' motion subspaces being constant)."""
-    nu = joint_twists(J, v, composite.support_t, oM[:, 9:], owner)
-    if dJ is None:
-        dJ = jacobian_rate(J, nu, owner)
-    oI = world_inertias(oM, inertias)
+def inertia(composite: CompositeSums, views: Views, T: np.ndarray) -> np.ndarray:
+    """``M' = sum J'^T oI J' + T^T diag(armature) T`` from the state in the tables (:func:`load`)."""
+    JT = changed_columns(views.jacobian.T, T)
+    return composite(views.placements, views.composite_inertias, None, JT, JT) + armature_term(views.armature, T,
+                                                                                               False)
+
+
+def sums(composite: CompositeSums, views: Views, v: np.ndarray, kind: int, T: np.ndarray, dj_given: bool
+         ) -> np.ndarray:
+    """``sum J'^T (oI dJ' - B J') + T^T diag(armature) Tdot`` at Pinocchio's velocity ``v`` from the state
+    in the tables (:func:`load`), which then hold the twists ``nu_i`` and (unless ``dj_given``: Pinocchio's,
+    loaded) ``dJ = nu x J``, the joints' motion subspaces being constant."""
+    oM, J = views.placements, views.jacobian.T
+    views.twists[:] = joint_twists(J, v, composite.support_t, oM[:, 9:], composite.owner)
+    if not dj_given:
+        views.jacobian_rate[:] = jacobian_rate(J, views.twists, composite.owner).T
+    dJ, oI = views.jacobian_rate.T, views.world_inertias
     JL = changed_columns(J, T)
     JR = np.concatenate([changed_columns(dJ, T, J), JL])
-    return composite(oM, oI, np.negative(coupling(kind, oI, nu)), JL, JR) + armature_term(armature, T, True)
+    Bc = composite.of(np.negative(coupling(kind, oI, views.twists)), oM)
+    return composite(oM, views.composite_inertias, Bc, JL, JR) + armature_term(views.armature, T, True)
 
 
 def changed_columns(A: np.ndarray, T: np.ndarray, J: np.ndarray | None = None) -> np.ndarray:

@@ -1,10 +1,10 @@
 """Compiled world and composite inertias of the links (numba); twin of
-``vmpin/formulations/link_sums.py``'s ``world_inertias`` (tests compare the routes), used by the
-link kernels once per configuration (``links.py``).
+``vmpin/linksums/numpy_twin.py``'s ``world_inertias`` (tests compare the routes), used by the
+link kernels once per configuration (``entry_points.py``).
 
 ``oI_k = blockdiag(R_k, R_k) I_k blockdiag(R_k, R_k)^T``: the link inertia ``I_k`` (an input, any
 symmetric 6x6 in the joint frame) in the world's axes, about link k's own joint origin ``p_k``
-(not about one point shared by all links: see ``link_sums.py`` on precision); ``Ic_k`` is the
+(not about one point shared by all links: see ``compiled_sums.py`` on precision); ``Ic_k`` is the
 composite of link k's subtree about ``p_k``, built as CRBA builds it: ``Ic_k = oI_k + sum over
 children c of X_c^T Ic_c X_c`` (:func:`shift_add`, ``X_c`` the shift by ``p_c - p_k``, a
 difference of two nearby points). A link whose inertia is the model's rigid body
@@ -14,7 +14,7 @@ difference of two nearby points). A link whose inertia is the model's rigid body
 
 from __future__ import annotations
 
-from . import ENABLED, njit
+from ..kernels import ENABLED, njit
 from . import layout as L
 
 if ENABLED:
@@ -24,19 +24,19 @@ if ENABLED:
     def _general_world_inertia(k, lc, ls, sc):  # pragma: no cover - compiled
         """``oI_k = blockdiag(R, R) I_k blockdiag(R, R)^T`` (``Z = I blockdiag(R, R)^T`` in the scratch,
         ``oI`` in place): about the joint's origin, in the world's axes. Any symmetric 6x6 ``I_k``."""
-        M, I0, O = L.OM, L.INERTIA, L.OI
+        M, I0, O, B = L.OM, L.INERTIA, L.OI, L.BLOCK
         r00, r10, r20 = ls[k, M], ls[k, M + 1], ls[k, M + 2]          # R column-major
         r01, r11, r21 = ls[k, M + 3], ls[k, M + 4], ls[k, M + 5]
         r02, r12, r22 = ls[k, M + 6], ls[k, M + 7], ls[k, M + 8]
         for r in range(6):                        # Z = I blockdiag(R, R)^T, row r
             for bc in range(0, 6, 3):
                 i0, i1, i2 = lc[k, I0 + 6 * r + bc], lc[k, I0 + 6 * r + bc + 1], lc[k, I0 + 6 * r + bc + 2]
-                sc[6 * r + bc] = i0 * r00 + i1 * r01 + i2 * r02
-                sc[6 * r + bc + 1] = i0 * r10 + i1 * r11 + i2 * r12
-                sc[6 * r + bc + 2] = i0 * r20 + i1 * r21 + i2 * r22
+                sc[B + 6 * r + bc] = i0 * r00 + i1 * r01 + i2 * r02
+                sc[B + 6 * r + bc + 1] = i0 * r10 + i1 * r11 + i2 * r12
+                sc[B + 6 * r + bc + 2] = i0 * r20 + i1 * r21 + i2 * r22
         for br in range(0, 6, 3):                 # Y = blockdiag(R, R) Z
             for c in range(6):
-                z0, z1, z2 = sc[6 * br + c], sc[6 * br + 6 + c], sc[6 * br + 12 + c]
+                z0, z1, z2 = sc[B + 6 * br + c], sc[B + 6 * br + 6 + c], sc[B + 6 * br + 12 + c]
                 ls[k, O + 6 * br + c] = r00 * z0 + r01 * z1 + r02 * z2
                 ls[k, O + 6 * br + 6 + c] = r10 * z0 + r11 * z1 + r12 * z2
                 ls[k, O + 6 * br + 12 + c] = r20 * z0 + r21 * z1 + r22 * z2
@@ -100,27 +100,27 @@ if ENABLED:
     @njit(inline="always", **_OPTIONS)
     def shift_add(ls, src, dst, o, sc):  # pragma: no cover - compiled
         """``ls[dst, o:o+36] += X^T A X`` for ``A = ls[src, o:o+36]`` (a 6x6 that maps a twist at
-        ``p_src`` to a wrench there: an inertia, or the coupling ``B`` of ``link_sums.py``), ``X =
+        ``p_src`` to a wrench there: an inertia, or the coupling ``B`` of ``compiled_sums.py``), ``X =
         [[I, -hat(d)], [0, I]]`` the twist at ``p_src`` of a twist at ``p_dst``, ``d = p_src - p_dst``:
         ``A`` about ``p_dst``. Right columns ``+= d x`` left ones row by row, then bottom rows ``+= d x``
-        top ones column by column (``sc[0:36]`` holds the copy)."""
-        M = L.OM
+        top ones column by column (``sc[BLOCK:BLOCK+36]`` holds the copy)."""
+        M, B = L.OM, L.BLOCK
         dx, dy, dz = ls[src, M + 9] - ls[dst, M + 9], ls[src, M + 10] - ls[dst, M + 10], \
             ls[src, M + 11] - ls[dst, M + 11]
         for e in range(36):
-            sc[e] = ls[src, o + e]
+            sc[B + e] = ls[src, o + e]
         for r in range(6):                        # A X: right columns of row r += d x (its left columns)
-            a0, a1, a2 = sc[6 * r], sc[6 * r + 1], sc[6 * r + 2]
-            sc[6 * r + 3] += dy * a2 - dz * a1
-            sc[6 * r + 4] += dz * a0 - dx * a2
-            sc[6 * r + 5] += dx * a1 - dy * a0
+            a0, a1, a2 = sc[B + 6 * r], sc[B + 6 * r + 1], sc[B + 6 * r + 2]
+            sc[B + 6 * r + 3] += dy * a2 - dz * a1
+            sc[B + 6 * r + 4] += dz * a0 - dx * a2
+            sc[B + 6 * r + 5] += dx * a1 - dy * a0
         for c in range(6):                        # X^T (A X): bottom rows of column c += d x (its top rows)
-            t0, t1, t2 = sc[c], sc[6 + c], sc[12 + c]
-            sc[18 + c] += dy * t2 - dz * t1
-            sc[24 + c] += dz * t0 - dx * t2
-            sc[30 + c] += dx * t1 - dy * t0
+            t0, t1, t2 = sc[B + c], sc[B + 6 + c], sc[B + 12 + c]
+            sc[B + 18 + c] += dy * t2 - dz * t1
+            sc[B + 24 + c] += dz * t0 - dx * t2
+            sc[B + 30 + c] += dx * t1 - dy * t0
         for e in range(36):
-            ls[dst, o + e] += sc[e]
+            ls[dst, o + e] += sc[B + e]
 
     @njit(inline="always", **_OPTIONS)
     def composite_inertias(li, ls, sc):  # pragma: no cover - compiled

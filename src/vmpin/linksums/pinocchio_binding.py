@@ -1,5 +1,6 @@
-"""Pinocchio's forward kinematics, read in bulk: the route for every joint type, and the
-reference the compiled kinematics (``vmpin/kernels/kinematics.py``) is tested against.
+"""The one object through which the link-sum engine reads Pinocchio's buffers in place:
+:class:`PinocchioBinding`. Pinocchio's forward kinematics are the route for every joint type,
+and the reference the compiled kinematics (``compiled_kinematics.py``) is tested against.
 
 One call, ``pin.computeJointJacobians(model, data, q)`` (or
 ``computeJointJacobiansTimeVariation`` when ``dJ`` is needed from Pinocchio), leaves the
@@ -14,13 +15,18 @@ configurations against element access); when a build differs, :meth:`placements`
 copies element by element instead. Either way the numbers are Pinocchio's.
 
 No second model and no second ``pin.Data``: the ``data`` passed in (the robot's own,
-shared by its formulations) is the only Pinocchio memory used.
+shared by its formulations) is the only Pinocchio memory used. The Pinocchio route's kernels
+read the placements, ``data.J`` and ``data.dJ`` at their addresses, which
+:meth:`PinocchioBinding.bind` writes into the tables (``layout.OMI_ADDRESS``) after checking
+their shapes and layout; the binding keeps the arrays alive (the engine holds the binding).
 """
 
 from __future__ import annotations
 
 import numpy as np
 import pinocchio as pin
+
+from . import layout
 
 #: Bytes of one ``SE3`` in ``data.oMi`` and of its rotation (9 doubles before the translation).
 SE3_BYTES, ROTATION_BYTES = 96, 72
@@ -59,8 +65,10 @@ def element_copy(data: pin.Data) -> np.ndarray:
     return np.array([np.concatenate([M.rotation.ravel(order="F"), M.translation]) for M in data.oMi])
 
 
-class PinocchioKinematics:
-    """Placements and world Jacobians of ``model`` from Pinocchio's own passes on ``data``."""
+class PinocchioBinding:
+    """Placements and world Jacobians of ``model`` from Pinocchio's own passes on ``data``, as
+    views of its buffers (:attr:`rows`, :attr:`J`, :attr:`dJ`), and their addresses for the kernels
+    (:meth:`bind`)."""
 
     def __init__(self, model: pin.Model, data: pin.Data) -> None:
         self.model, self.data = model, data
@@ -92,3 +100,18 @@ class PinocchioKinematics:
     def placements(self) -> np.ndarray:
         """``(njoints, 12)`` placements of the last pass (the view, or a copy)."""
         return self.rows
+
+    def bind(self, ints: np.ndarray) -> None:
+        """Write the addresses of :attr:`rows` ((njoints, 12), C-contiguous), :attr:`J` and :attr:`dJ`
+        ((6, nv), Fortran-contiguous) into the tables ``ints`` (``layout.OMI_ADDRESS``, ``J_ADDRESS``,
+        ``DJ_ADDRESS``): the Pinocchio route's kernels read them there, so this binding (and its
+        ``data``) must live as long as ``ints`` is used."""
+        n, nv = int(ints[layout.N]), int(ints[layout.NV])
+        rows = self.rows
+        if rows.shape != (n + 1, 12) or not rows.flags.c_contiguous or rows.dtype != np.float64:
+            raise ValueError("placements must be a C-contiguous float64 (njoints, 12) array")
+        for M in (self.J, self.dJ):
+            if M.shape != (6, nv) or not M.flags.f_contiguous or M.dtype != np.float64:
+                raise ValueError("J and dJ must be Fortran-contiguous float64 (6, nv) arrays")
+        ints[layout.OMI_ADDRESS] = _address(rows)
+        ints[layout.J_ADDRESS], ints[layout.DJ_ADDRESS] = _address(self.J), _address(self.dJ)

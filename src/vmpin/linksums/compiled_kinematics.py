@@ -1,14 +1,14 @@
 """Compiled forward kinematics (numba) for the common joints; the reference is Pinocchio's
 own (``pin.forwardKinematics``, ``pin.computeJointJacobians``: ``tests/test_kinematics.py``
 compares placements and world Jacobians to round-off), which also stays the route for every
-other joint type (``vmpin/formulations/links.py`` picks it when :func:`joint_code` is -1).
+other joint type (``vmpin/linksums/engine.py`` picks it when :func:`joint_code` is -1).
 
 For link ``k`` with parent ``p``: ``oM_k = oM_p * jM_k * X_J(q_k)`` (``jM_k`` Pinocchio's
 ``jointPlacements``), and each of its velocity columns ``b`` is ``J_b = Ad(oM_k) S_b`` with
 the joint's motion subspace ``S`` in the joint frame (constant for every joint here, so the
 time derivative is ``dJ_b = nu_k x J_b``, ``nu_k`` the world twist of link k). The kernels keep
 ``J_b`` at the joint's own origin (``blockdiag(R_k, R_k) S_b``) and ``nu_k`` there too: the
-link sums (``link_sums.py``) never form a lever arm from a far point.
+link sums (``compiled_sums.py``) never form a lever arm from a far point.
 
 Joint transforms ``X_J`` (Pinocchio's conventions, quaternions ``x y z w``):
 
@@ -29,7 +29,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from . import ENABLED, njit
+from ..kernels import ENABLED, njit
 from . import layout as L
 
 from ..joints import FREE_FLYER, PLANAR, PRISMATIC, REVOLUTE, REVOLUTE_UNBOUNDED, SPHERICAL, TRANSLATION, kind_of
@@ -88,12 +88,12 @@ def motion_subspace(code: int, axis: np.ndarray) -> np.ndarray:
 
 
 if ENABLED:
-    from .states import normalize_units
+    from ..kernels.states import normalize_units
 
     _OPTIONS = dict(cache=True, nogil=True, error_model="numpy")
-    # scratch offsets (layout.SCRATCH): X_J = (RJ, pJ), then jM * X_J = (A, a), rotations row-major
-    _RJ, _PJ, _A, _AP = 0, 9, 12, 21
-    _FRAME = 112                                  # the origin link's world placement (12 floats)
+    # scratch slots (layout.py): X_J = (RJ, pJ), then jM * X_J = (A, a), rotations row-major
+    _RJ, _PJ, _A, _AP = L.JOINT_ROTATION, L.JOINT_TRANSLATION, L.PLACED_ROTATION, L.PLACED_TRANSLATION
+    _FRAME = L.ORIGIN_PLACEMENT                   # the origin link's world placement (12 floats)
 
     @njit(inline="always", **_OPTIONS)
     def _quaternion_rotation(x, y, z, w, R, o):  # pragma: no cover - compiled
@@ -193,7 +193,7 @@ if ENABLED:
         return 0
 
     @njit(inline="always", **_OPTIONS)
-    def forward_kinematics(q, ints, buf, li, lc, cc, ls, cs, sc):  # pragma: no cover - compiled
+    def forward_kinematics(q, ints, buf, t):  # pragma: no cover - compiled
         """Placements ``oM`` and Jacobian ``J`` at ``q`` into the state tables (layout.py), in the
         frame of the origin link (``layout.ORIGIN``: the vehicle, or the last of a fixed base's root
         slides) at this instant: a fixed frame like the world's, so M, C and Mdot are the same, and
@@ -201,7 +201,7 @@ if ENABLED:
         the vehicle's y axis is at (0, 5000, 0), not at a rotated point whose rounding enters
         ``m |d|^2``-sized sums), whatever the vehicle's pose (the boundedness check evaluates M
         1000 m away). Each column ``J_b`` at its own joint's origin ``p_k``:
-        ``blockdiag(R_k, R_k) S_b``, as the link sums take it (``link_sums.py``).
+        ``blockdiag(R_k, R_k) S_b``, as the link sums take it (``compiled_sums.py``).
 
         Returns 0 when done, 1 when ``q`` has a non-finite entry or the wrong length, 2 when a
         unit group (quaternion, (cos, sin) pair) is off by more than the tolerance (the caller's
@@ -209,6 +209,7 @@ if ENABLED:
         status = normalized_q(q, ints, buf)
         if status != 0:
             return status
+        li, lc, cc, ls, cs, sc = t.li, t.lc, t.cc, t.ls, t.cs, t.sc
         qn = buf[ints[L.QN]:ints[L.QN] + ints[L.NQ]]
         M, S, J = L.OM, L.S_LOCAL, L.JAC
         origin = ints[L.ORIGIN]

@@ -1,5 +1,5 @@
-"""What ``LinkKinematics`` derives from a model once: the route, the tree, the origin of the
-sums' world frame, and the packed tables of the kernels (``vmpin/kernels/layout.py``).
+"""What ``LinkKinematics`` derives from a model once: the route (``routes.choose``), the tree, the
+origin of the sums' world frame, and the packed tables every route works on (``layout.py``).
 """
 
 from __future__ import annotations
@@ -9,14 +9,10 @@ from dataclasses import dataclass
 import numpy as np
 import pinocchio as pin
 
-from .. import kernels
 from ..joints import kind_of
-from ..kernels import layout
-from ..kernels.kinematics import joint_code, motion_subspace, origin_link
+from . import layout, routes
+from .compiled_kinematics import joint_code, motion_subspace, origin_link
 from ..state import ROUND_OFF, UNIT_TOLERANCE, StateSpace
-
-ROUTES = ("auto", "compiled", "pinocchio", "numpy")
-
 
 @dataclass
 class LinkModel:
@@ -44,8 +40,7 @@ def build(model: pin.Model, data: pin.Data, space: StateSpace, armature: np.ndar
     n, nv = len(links), model.nv
     pin.forwardKinematics(model, data, pin.neutral(model))          # data.joints[i].S: some joint axes
     codes = [joint_code(model.joints[i], lambda i=i: data.joints[i].S) for i in links]
-    known = all(code >= 0 for code, _ in codes)
-    route = _route(route, known, {model.joints[i].shortname() for i, (c, _) in zip(links, codes) if c < 0})
+    route = routes.choose(route, {model.joints[i].shortname() for i, (c, _) in zip(links, codes) if c < 0})
     origin = origin_link([model.parents[i] - 1 for i in links], [c for c, _ in codes])
     owner, support_t = _tree(model, links)
     # joints the compiled kinematics do not know whose S is constant in their own frame (helical:
@@ -66,20 +61,6 @@ def build(model: pin.Model, data: pin.Data, space: StateSpace, armature: np.ndar
                             np.array([a for _, a in codes]).reshape(n, 3), subspaces, groups, UNIT_TOLERANCE, ROUND_OFF,
                             not constant, rigid=True, origin=origin, j_from_subspaces=j_from_subspaces)
     return LinkModel(route, origin, not constant, j_from_subspaces, owner, support_t, armature, ints, buf)
-
-
-def _route(route: str, known: bool, unknown: set[str]) -> str:
-    """The route taken for ``route`` (``"auto"`` or forced), whether every joint is one the
-    compiled kinematics knows (else the names of those it does not)."""
-    if route not in ROUTES:
-        raise ValueError(f"route must be one of {ROUTES}, got {route!r}")
-    if route == "auto":
-        return ("compiled" if known else "pinocchio") if kernels.ENABLED else "numpy"
-    if route in ("compiled", "pinocchio") and not kernels.ENABLED:
-        raise ValueError(f"route {route!r} needs numba (VMPIN_NO_NUMBA is set, or numba is missing)")
-    if route == "compiled" and not known:
-        raise ValueError("route 'compiled' needs joints the kernel knows; this model has " + ", ".join(sorted(unknown)))
-    return route
 
 
 def _tree(model: pin.Model, links: list[int]) -> tuple[np.ndarray, np.ndarray]:
