@@ -34,8 +34,8 @@ The files, in the order the data flows:
 Velocity changes (``T_b`` of the mixed, inertial and euler-zyx formulations) and the state
 check's unit-group kernel are compiled in ``vmpin/kernels/`` (``velocity_change.py``,
 ``euler_zyx.py``, ``states.py``) and inlined here; numba's disk cache of this folder is
-stamped with its compiled files and those of ``vmpin/kernels`` (:data:`COMPILED_SOURCES`,
-``vmpin.kernels._invalidate_stale_cache``).
+stamped with its compiled files and those of ``vmpin/kernels`` they inline
+(:data:`COMPILED_SOURCES`, :data:`KERNEL_SOURCES`, ``vmpin.kernels._invalidate_stale_cache``).
 """
 
 from __future__ import annotations
@@ -44,14 +44,17 @@ from pathlib import Path
 
 from .. import kernels
 
-#: the files numba compiles here (and what they inline from ``vmpin/kernels``): their cache is kept
-#: while these are unchanged; editing the Python-only files (engine, routes, the twin) keeps it
+#: the files numba compiles here, and those of ``vmpin/kernels`` they inline (the njit switch, the
+#: velocity changes, the unit-group check): their cache is kept while these are unchanged; editing
+#: the Python-only files (engine, routes, the twin) or another kernel (spectrum) keeps it
 COMPILED_SOURCES = ("layout.py", "compiled_kinematics.py", "compiled_inertias.py", "compiled_sums.py",
                     "entry_points.py")
+KERNEL_SOURCES = ("__init__.py", "velocity_change.py", "euler_zyx.py", "states.py")
 
 if kernels.ENABLED:
     _here, _kernels = Path(__file__).resolve().parent, Path(kernels.__file__).resolve().parent
-    kernels._invalidate_stale_cache(_here, [_here / name for name in COMPILED_SOURCES] + sorted(_kernels.glob("*.py")))
+    kernels._invalidate_stale_cache(_here, [_here / name for name in COMPILED_SOURCES]
+                                    + [_kernels / name for name in KERNEL_SOURCES])
 
 from .engine import ROUTES, LinkKinematics, LinkState, rigid_inertias  # noqa: E402
 from .layout import BODY, MDOT_HALF, NEWTON_EULER  # noqa: E402
