@@ -391,7 +391,8 @@ def test_numba_cache_is_emptied_when_any_kernel_source_changes(tmp_path):
     (other / "inlined.py").write_text("def h(): return 1\n")
     (tmp_path / "python_only.py").write_text("x = 1\n")
     sources = [tmp_path / "entry.py", tmp_path / "callee.py", other / "inlined.py"]
-    assert _invalidate_stale_cache(tmp_path, sources)          # another set of sources: a new stamp
+    (cache / "entry.f-1.py311.nbi").write_bytes(b"index")
+    assert _invalidate_stale_cache(tmp_path, sources)          # another set of sources: a new stamp, emptied
     (cache / "entry.f-1.py311.nbi").write_bytes(b"index")
     (tmp_path / "python_only.py").write_text("x = 2\n")
     assert not _invalidate_stale_cache(tmp_path, sources)
