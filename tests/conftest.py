@@ -17,6 +17,15 @@ FORMULATIONS = list(vmpin.FORMULATIONS)
 SEEDS = [0, 1, 2]
 
 
+@pytest.fixture(scope="session", autouse=True)
+def _kernels_compiled_once():
+    """What the first ``vmpin`` command of an installation does (``commands/first_run.py``), done
+    before the tests, so no command test sees its one-time progress line."""
+    from vmpin.commands.first_run import ensure_compiled
+
+    ensure_compiled("check")
+
+
 @functools.lru_cache(maxsize=None)
 def robot(name: str) -> vmpin.Robot:
     """The rigid body in vacuum: the references here (RNEA, CRBA, MuJoCo) know no fluid. The

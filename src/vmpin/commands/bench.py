@@ -12,6 +12,7 @@ import argparse
 import json
 import sys
 
+from .first_run import ensure_compiled
 from .. import bench
 from ..errors import InvalidOption
 from . import ExitCode
@@ -38,6 +39,7 @@ def run(args: argparse.Namespace) -> int:
         raise InvalidOption(f"--repeat and --states must be positive, got {args.repeat} and {args.states}")
     seed(args.seed)
     plot_file(args.plot)                     # before the run, not after it
+    ensure_compiled("bench")                 # the first command of an installation: every kernel, once
     show = args.progress or sys.stderr.isatty()
     doc = bench.run(args.models, repeat=args.repeat, states=args.states, seed=args.seed,
                     peers=not args.no_peers, progress=(lambda m: print(m, file=sys.stderr)) if show else None)

@@ -6,6 +6,7 @@ import argparse
 import json
 import sys
 
+from .first_run import ensure_compiled
 from ..certification import certify
 from ..errors import InvalidOption
 from ..models.loading import load
@@ -37,6 +38,7 @@ def run(args: argparse.Namespace) -> int:
         raise InvalidOption(f"--time-limit must be positive, got {args.time_limit:g}", option="--time-limit",
                             value=args.time_limit)
     robot = load(args.model, root=args.root, hydrodynamics=not args.no_hydrodynamics, **model_options(args))
+    ensure_compiled("certify")  # the first command of an installation: every kernel, once
     result = certify(robot, args.formulation, gap=args.gap, time_limit=args.time_limit, scaled=args.scaled)
     if args.json:
         json.dump({"model": robot.name, **result.to_dict()}, sys.stdout, indent=1, allow_nan=False)

@@ -6,6 +6,7 @@ import argparse
 import json
 import sys
 
+from .first_run import ensure_compiled
 from ..checks import DEFAULT_SAMPLES, check
 from ..models.loading import load
 from . import ExitCode
@@ -46,6 +47,7 @@ def run(args: argparse.Namespace) -> int:
     plot_file(args.plot)                     # before the run, not after it
     robot = load(args.model, root=args.root, massless=args.massless,
                  hydrodynamics=not args.no_hydrodynamics, **model_options(args))
+    ensure_compiled("check")  # the first command of an installation: every kernel, once
     show = args.progress or sys.stderr.isatty()
     if args.certify and not (0 < args.certify_gap < 1 and args.certify_time_limit > 0):
         raise_bad(f"--certify-gap must be in (0, 1) and --certify-time-limit positive, got {args.certify_gap:g} and "

@@ -26,6 +26,7 @@ from typing import Any
 import numpy as np
 import pinocchio as pin
 
+from .first_run import ensure_compiled
 from ..checks.report import _finite as strict_json
 from ..errors import InvalidOption, InvalidState, ReferenceUnavailable, SingularConfiguration, StepTooLarge
 from ..models.loading import load
@@ -84,6 +85,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 def run(args: argparse.Namespace) -> int:
     robot = load(args.model, massless=args.massless, hydrodynamics=not args.no_hydrodynamics,
                  **model_options(args))
+    ensure_compiled("simulate")  # the first command of an installation: every kernel, once
     if args.no_gravity:
         robot.model.gravity.setZero()            # the environment reads it at every call
     if args.reference == "aba" and fluid_terms(robot):

@@ -11,6 +11,7 @@ import threading
 from collections.abc import Iterator
 from types import FrameType
 
+from .first_run import ensure_compiled
 from ..errors import InvalidOption
 from . import ExitCode
 from .arguments import add_model_options, model_options, output_file, seed
@@ -56,6 +57,7 @@ def run(args: argparse.Namespace) -> int:
     output_file(args.static, "--static")
     serve = not args.no_wait and not (args.static and args.port is None)
     robot = load(args.model, hydrodynamics=not args.no_hydrodynamics, **model_options(args))
+    ensure_compiled("view")  # the first command of an installation: every kernel, once
     viewer = view(robot, formulation=args.formulation, animate=args.animate, static=args.static,
                   port=args.port, geometry=args.geometry, frames=args.frames, seed=args.seed,
                   momenta="both" if args.momenta_angular else args.momenta)
