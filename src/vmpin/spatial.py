@@ -16,6 +16,7 @@ exactly skew-symmetric.
 from __future__ import annotations
 
 import numpy as np
+import pinocchio as pin
 
 # Index pairs of the skew matrix hat(x): hat(x)[r, c] = sign * x[k].
 _HAT = ((0, 1, 2, -1.0), (0, 2, 1, 1.0), (1, 0, 2, 1.0), (1, 2, 0, -1.0), (2, 0, 1, -1.0), (2, 1, 0, 1.0))
@@ -76,3 +77,33 @@ def momentum_skew(h: np.ndarray) -> np.ndarray:
     product), so ``-W(I nu) nu`` is the gyroscopic bias of a rigid body.
     """
     return _apply(h, MOMENTUM_SKEW_MAP, 6)
+
+
+def quaternion_rotations(quaternions: np.ndarray) -> np.ndarray:
+    """Rotation matrices (..., 3, 3) of unit quaternions (..., 4) in Pinocchio's order ``x y z w``
+    (Eigen's ``toRotationMatrix``, for stacks)."""
+    x, y, z, w = np.moveaxis(np.asarray(quaternions, dtype=float), -1, 0)
+    return np.stack([np.stack([1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)], -1),
+                     np.stack([2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)], -1),
+                     np.stack([2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)], -1)], -2)
+
+
+def rpy_rotations(rpy: np.ndarray) -> np.ndarray:
+    """``Rz(yaw) Ry(pitch) Rx(roll)`` (..., 3, 3) of ZYX Euler angles (..., 3) (``pin.rpy.rpyToMatrix``)."""
+    r, p, y = np.moveaxis(np.asarray(rpy, dtype=float), -1, 0)
+    cr, sr, cp, sp, cy, sy = np.cos(r), np.sin(r), np.cos(p), np.sin(p), np.cos(y), np.sin(y)
+    return np.stack([np.stack([cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr], -1),
+                     np.stack([sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr], -1),
+                     np.stack([-sp, cp * sr, cp * cr], -1)], -2)
+
+
+def rotation_rpy(R: np.ndarray) -> np.ndarray:
+    """ZYX Euler angles (n, 3) of rotations (n, 3, 3), as ``pin.rpy.matrixToRpy`` gives them: away from
+    pitch = +-pi/2 in closed form, within 1e-3 of it by Pinocchio's own function (its branch there)."""
+    R = np.asarray(R, dtype=float)
+    m = np.hypot(R[:, 2, 1], R[:, 2, 2])
+    out = np.stack([np.arctan2(R[:, 2, 1], R[:, 2, 2]), np.arctan2(-R[:, 2, 0], m),
+                    np.arctan2(R[:, 1, 0], R[:, 0, 0])], axis=1)
+    for k in np.flatnonzero(np.abs(np.abs(out[:, 1]) - np.pi / 2) < 1e-3):
+        out[k] = pin.rpy.matrixToRpy(R[k])
+    return out

@@ -35,6 +35,7 @@ from .search.sampling import SearchBox, latin_hypercube
 from .search.descent import Extreme, gradient_search, line_search
 from .search.space import SearchSpace
 from .search.spectrum import extremes, sample_extremes, stack_extremes
+from .state_stack import part_length
 from .tolerances import SHARED_SPECTRUM_TOL, SINGULAR_TOL
 from .why import pose_dependence, reason_for
 
@@ -110,7 +111,9 @@ def shared_search(rep, robot, box: SearchBox, rng: np.random.Generator, samples:
     space = SearchSpace(rep, robot, box)
     floors = space.floors
     q_pins = box.configurations(latin_hypercube(rng, max(samples, 2), box.model.nv))
-    lams = stack_extremes(np.array([space.inertia(q) for q in q_pins]), floors)
+    size = part_length(space.nv)
+    lams = np.concatenate([stack_extremes(space.inertia_stack(q_pins[k:k + size]), floors)
+                           for k in range(0, len(q_pins), size)])
     unbounded = rep.unbounded_coordinates()
     free = np.ones(rep.nv, dtype=bool)
     if box.free_flyer_root:
@@ -142,13 +145,20 @@ def own_search(f, run) -> Boundedness:
     """The search of a formulation whose M is its own (euler-zyx, inertial, user)."""
     robot, box = run.robot, run.box
     qs = [q for q, _ in run.states] or [f.random_state(run.generator(1))[0]]
-    Ms = []
-    for q in qs:
-        try:
-            Ms.append(finite(f.inertia(q), f"{f.name}: inertia"))
-        except OUTPUT_FAILURES as exc:
-            return _failure(exc, q)
-    lams = stack_extremes(np.array(Ms), exact=False)     # only its extremes are used
+    stacked = getattr(run, "stack", None)
+    lams = None
+    if stacked is not None:                          # by parts (state_stack.py), each part's M in one call
+        parts = [part.inertia for part in stacked.parts()]
+        if all(np.isfinite(Ms).all() for Ms in parts):
+            lams = np.concatenate([stack_extremes(Ms, exact=False) for Ms in parts])   # only its extremes are used
+    if lams is None:                                 # one state at a time: a failure names its state
+        Ms = []
+        for q in qs:
+            try:
+                Ms.append(finite(f.inertia(q), f"{f.name}: inertia"))
+            except OUTPUT_FAILURES as exc:
+                return _failure(exc, q)
+        lams = stack_extremes(np.array(Ms), exact=False)     # only its extremes are used
     unbounded = f.unbounded_coordinates()
     admissible = _admissible(f, box)
     i, j = int(np.argmin(lams[:, 0])), int(np.argmax(lams[:, 1]))

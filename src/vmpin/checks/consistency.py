@@ -27,6 +27,7 @@ from ..formulations.base import Formulation
 from .protocol import OUTPUT_FAILURES, finite
 from .report import state_record
 from .rows import judged_rows, row_floors, scaling
+from .state_stack import all_finite, judged_rows_stack, last_argmax, scaling_stack
 from .tolerances import CONSISTENCY_TOL, CONSISTENCY_TOL_FD, FD_STEP
 
 
@@ -53,8 +54,12 @@ def consistency(f, run) -> Consistency:
     method = ("per equation; analytic T, Tdot" if analytic else
               "per equation; T from to_pinocchio, Tdot v by central differences; speeds over four decades, "
               f"and C(q, {HOMOGENEITY_FACTOR:g} v) = {HOMOGENEITY_FACTOR:g} C(q, v)")
-    worst, worst_state, worst_k = 0.0, {}, None
     floors = row_floors(f, run)
+    if getattr(run, "stack", None) is not None and analytic:
+        stacked = _stacked(run.stack, floors, tol, method, run.coverage)
+        if stacked is not None:
+            return stacked
+    worst, worst_state, worst_k = 0.0, {}, None
     for (q, v), a in zip(run.states, run.accelerations):
         try:
             q_pin, v_pin = f.to_pinocchio(q, v)
@@ -93,6 +98,37 @@ def consistency(f, run) -> Consistency:
         if e[k] >= worst:
             worst, worst_state, worst_k = float(e[k]), {**state_record(q, v), "a": a.tolist()}, k
     return Consistency(bool(worst <= tol), worst, tol, method, worst_state, worst_k, run.coverage)
+
+
+def _stacked(stack, floors, tol: float, method: str, covered: dict[str, Any]) -> Consistency | None:
+    """The loop of :func:`consistency` on a :class:`~vmpin.checks.state_stack.StateStack` (a built-in
+    formulation): the same residuals, M and C of all states of a part in one call each; None when
+    anything is not finite (the loop then names the state)."""
+    worst, where = -1.0, None
+    for part in stack.parts():
+        M, C = part.inertia, part.coriolis
+        tau = part.to_formulation(part.reference_torques())
+        A, V = part.accelerations, part.vs
+        if not all_finite(M, C, tau):
+            return None
+        Ma, Cv = M * A[:, None, :], C * V[:, None, :]
+        lhs = Ma.sum(axis=2) + Cv.sum(axis=2)
+        terms = np.abs(Ma).sum(axis=2) + np.abs(Cv).sum(axis=2) + np.abs(tau)
+        empty = ~(np.diagonal(M, axis1=1, axis2=2) > floors)
+        e = judged_rows_stack(lhs - tau, terms, empty, scaling_stack(M, floors))
+        e = np.where(np.isnan(e), np.inf, e)
+        rows = np.argmax(e, axis=1)
+        per_state = e[np.arange(part.n), rows]
+        bad = np.flatnonzero(~np.isfinite(per_state))
+        if len(bad):
+            i, k = int(bad[0]), int(rows[bad[0]])
+            return Consistency(False, float("inf"), tol, method, {**state_record(part.qs[i], V[i]), "a": A[i].tolist()},
+                               k, covered, {"reason": f"equation {k} has a residual {lhs[i, k] - tau[i, k]:.3g} "
+                                            "where all its terms vanish"})
+        i = last_argmax(per_state)
+        if per_state[i] >= worst:
+            worst, where = float(per_state[i]), ({**state_record(part.qs[i], V[i]), "a": A[i].tolist()}, int(rows[i]))
+    return Consistency(bool(worst <= tol), max(worst, 0.0), tol, method, where[0], where[1], covered)
 
 
 #: The speed factor of the homogeneity test of a user's C.

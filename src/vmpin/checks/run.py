@@ -27,14 +27,15 @@ from .prediction import expected_for
 from .protocol import adapt
 from .report import FormulationReport, Report
 from .potential import restoring
-from .search.sampling import SearchBox, sample_states
+from .search.sampling import SearchBox, sample_stack
 from .skew import skew
 
 #: States per check (consistency, skew; the boundedness search's samples): with Latin
-#: hypercube sampling every interval of width 2 * range / 160 of each joint coordinate
-#: holds a state, 0.079 rad for a full turn (a C wrong only within 0.05 rad of one
-#: angle is found for every seed).
-DEFAULT_SAMPLES = 160
+#: hypercube sampling every interval of width 2 * range / 512 of each joint coordinate
+#: holds a state, 0.025 rad for a full turn (a C wrong only within 0.05 rad of one angle is
+#: found for every seed; 160 states, 0.079 rad, sufficed for that). The states of vmpin's own
+#: formulations are evaluated in stacks (``state_stack.py``): 512 cost about what 160 did before.
+DEFAULT_SAMPLES = 512
 
 
 @dataclass
@@ -53,6 +54,8 @@ class Run:
     refine: bool
     box: SearchBox
     shared: dict[str, Any] = field(default_factory=dict)
+    #: the states as stacks (``state_stack.py``) for vmpin's own formulations, else None
+    stack: Any = None
 
     def generator(self, k: int) -> np.random.Generator:
         """A generator of a check's own (``k`` >= 1): adding a check changes no other's numbers."""
@@ -88,8 +91,8 @@ def check(robot: Robot | str, formulations: Iterable[str | Any] | None = None, *
         start = time.perf_counter()
         # One generator per formulation and purpose: adding a formulation changes no other's numbers.
         rng = np.random.default_rng([seed, index])
-        states, accelerations, coverage = sample_states(f, robot, box, samples, rng)
-        run = Run(robot, states, accelerations, coverage, seed, index, samples, refine, box, shared)
+        states, accelerations, coverage, stack = sample_stack(f, robot, box, samples, rng)
+        run = Run(robot, states, accelerations, coverage, seed, index, samples, refine, box, shared, stack)
         checks = {name: fn(f, run) for name, fn in CHECKS.items()}
         expected, why = expected_for(f, robot)
         results[f.name] = FormulationReport(f.name, getattr(f, "section", "user"), getattr(f, "summary", ""),

@@ -26,6 +26,7 @@ from typing import Any
 import numpy as np
 
 from .rows import judged_rows, row_floors, scaling
+from .state_stack import all_finite, judged_rows_stack, last_argmax, scaling_stack
 from .protocol import OUTPUT_FAILURES, finite
 from .report import state_record
 from .tolerances import FD_NOISE, FD_STEP, SKEW_TOL
@@ -58,6 +59,10 @@ def skew(f, run) -> Skew:
     has_analytic = getattr(f, "has_inertia_dot", True)
     worst, worst_state, worst_k, mdot_err = 0.0, {}, None, 0.0
     floors = row_floors(f, run)
+    if getattr(run, "stack", None) is not None:
+        stacked = _stacked(run.stack, run.box, floors, has_analytic, run.coverage)
+        if stacked is not None:
+            return stacked
     for q, v in run.states:
         try:
             T = finite(f.velocity_transform(q), f"{f.name}: velocity_transform")
@@ -89,3 +94,42 @@ def skew(f, run) -> Skew:
             mdot_err = max(mdot_err, float(np.linalg.norm(Ma - Md) / (np.linalg.norm(Md) + 1e-300)))
     return Skew(bool(worst <= SKEW_TOL), worst, SKEW_TOL, worst_state, mdot_err if has_analytic else None, worst_k,
                 coverage=run.coverage)
+
+
+def _stacked(stack, box, floors, has_analytic: bool, covered) -> Skew | None:
+    """The loop of :func:`skew` on a :class:`~vmpin.checks.state_stack.StateStack` (a built-in
+    formulation): the same residuals, ``M`` at ``q`` and at ``q +- h v`` and ``C`` of all states of a
+    part in one call each; None when anything is not finite (the loop then names the state)."""
+    worst, where, mdot_err = -1.0, None, 0.0 if has_analytic else None
+    for part in stack.parts():
+        speeds = box.speeds(part.pinocchio_velocities.T)
+        h = FD_STEP / np.maximum(speeds, 1e-300)
+        ahead, behind = part.moved(h), part.moved(-h)
+        if not all_finite(ahead, behind):
+            return None
+        M, C = part.inertia, part.coriolis
+        Md = (part.inertia_at(ahead) - part.inertia_at(behind)) / (2 * h)[:, None, None]
+        if not all_finite(M, C, Md):
+            return None
+        s = scaling_stack(M, floors)
+        S = s[:, :, None] * s[:, None, :]
+        N, Ds, Cs = (Md - 2 * C) * S, Md * S, C * S
+        terms = (np.linalg.norm(Ds, axis=2) + 2 * np.linalg.norm(Cs, axis=2) + 2 * np.linalg.norm(Cs, axis=1)
+                 + (FD_NOISE / (h * SKEW_TOL))[:, None] * np.linalg.norm(M * S, axis=2))
+        res = judged_rows_stack(np.linalg.norm(N + N.transpose(0, 2, 1), axis=2), terms,
+                                ~(np.diagonal(M, axis1=1, axis2=2) > floors))
+        rows = np.argmax(res, axis=1)
+        per_state = res[np.arange(part.n), rows]
+        i = last_argmax(per_state)
+        if per_state[i] >= worst:
+            worst, where = float(per_state[i]), (state_record(part.qs[i], part.vs[i]), int(rows[i]))
+        if mdot_err is not None:
+            try:
+                Ma = part.f.inertia_dot_stack(part.qs, part.vs)
+            except NotImplementedError:
+                mdot_err = None
+                continue
+            mdot_err = max(mdot_err, float(np.max(np.linalg.norm(Ma - Md, axis=(1, 2)) /
+                                                  (np.linalg.norm(Md, axis=(1, 2)) + 1e-300)))
+                           if np.isfinite(Ma).all() else float("inf"))
+    return Skew(bool(worst <= SKEW_TOL), max(worst, 0.0), SKEW_TOL, where[0], mdot_err, where[1], coverage=covered)

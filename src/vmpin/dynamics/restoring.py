@@ -72,19 +72,33 @@ class Restoring:
         model, data = self.model, self.data
         pin.forwardKinematics(model, data, q)
         g = np.asarray(model.gravity.linear, dtype=float)
-        up = -g / max(np.linalg.norm(g), 1e-300)
-        weights, points = [], []
-        for j in range(1, model.njoints):
-            inertia = model.inertias[j]
-            if inertia.mass != 0:
-                weights.append(inertia.mass * np.linalg.norm(g))
-                points.append(data.oMi[j].act(inertia.lever))
-        for b in self.bodies:
-            weights.append(-self.rho * b.volume * np.linalg.norm(g))
-            points.append(data.oMi[b.joint].act(b.center))
-        if not points:
+        norm = np.linalg.norm(g)
+        up = -g / max(norm, 1e-300)
+        joints, weights, points = self._acting_points()
+        if not len(joints):
             return np.zeros(0), np.zeros(0)
-        return np.array(weights), np.array(points) @ up
+        every = data.oMi.tolist()                  # one conversion (indexing data.oMi costs ~7 us a call)
+        H = np.array([every[j].homogeneous for j in joints])
+        # the height of R c + p along up
+        return weights * norm, np.einsum("nij,i,nj->n", H[:, :3, :3], up, points) + H[:, :3, 3] @ up
+
+    def _acting_points(self) -> tuple[list[int], np.ndarray, np.ndarray]:
+        """The joints whose frames carry a weight or a buoyancy, the weight per unit gravity (mass,
+        or minus rho V) and the point in the joint frame; read from the model at each call (a
+        user may edit ``model.inertias``), cheap beside the kinematics."""
+        joints, weights, points = [], [], []
+        inertias = self.model.inertias.tolist()
+        for j in range(1, self.model.njoints):
+            inertia = inertias[j]
+            if inertia.mass != 0:
+                joints.append(j)
+                weights.append(inertia.mass)
+                points.append(inertia.lever)
+        for b in self.bodies:
+            joints.append(b.joint)
+            weights.append(-self.rho * b.volume)
+            points.append(b.center)
+        return joints, np.array(weights, dtype=float), np.array(points, dtype=float).reshape(len(points), 3)
 
     def potential(self, q: np.ndarray) -> float:
         """``U(q)`` (J): the placements' route (module docstring)."""

@@ -139,6 +139,12 @@ class Formulation:
         q = self.space.check_q(q)
         return q, None if v is None else self.space.check_v(v)
 
+    def configurations_from_pinocchio(self, qs_pin: np.ndarray) -> np.ndarray:
+        """This formulation's ``q`` (n, nq) of valid Pinocchio configurations (n, nq_pin), e.g. the
+        checks' own samples: ``from_pinocchio(q, None)[0]`` of each, without checking them again
+        (Pinocchio's coordinates here; a formulation with coordinates of its own maps them)."""
+        return np.array(qs_pin, dtype=float)
+
     def integrate(self, q: np.ndarray, v: np.ndarray, dt: float) -> np.ndarray:
         """The configuration reached from ``q`` along velocity ``v`` after ``dt`` (to first
         order in ``dt``; exact on the manifold for Pinocchio coordinates). Finite
@@ -174,6 +180,17 @@ class Formulation:
         """``(k, nv, nv)``: :meth:`inertia` at each configuration of ``qs`` (the boundedness check
         samples in stacks; the body-based formulations do it in one compiled call)."""
         return np.array([self.inertia(q) for q in qs]).reshape(len(qs), self.nv, self.nv)
+
+    def coriolis_stack(self, qs, vs) -> np.ndarray:
+        """``(k, nv, nv)``: :meth:`coriolis` at each state ``(qs[k], vs[k])`` (the checks evaluate their
+        sampled states in stacks; the link-sum formulations do it in one compiled call)."""
+        return np.array([self.coriolis(q, v) for q, v in zip(qs, vs, strict=True)]).reshape(
+            len(qs), self.nv, self.nv)
+
+    def inertia_dot_stack(self, qs, vs) -> np.ndarray:
+        """``(k, nv, nv)``: :meth:`inertia_dot` at each state (one compiled call where it can be)."""
+        return np.array([self.inertia_dot(q, v) for q, v in zip(qs, vs, strict=True)]).reshape(
+            len(qs), self.nv, self.nv)
 
     def bias(self, q: np.ndarray, v: np.ndarray) -> np.ndarray:
         """``C(q, v) v``: the Coriolis and centrifugal forces (gravity is not in vmpin's C)."""

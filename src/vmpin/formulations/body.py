@@ -108,6 +108,17 @@ class BodyFormulation(Formulation):
         """:meth:`inertia` at each configuration of ``qs``, (k, nv, nv), in one compiled call."""
         return self.link_sums().inertia_batch(qs)
 
+    def coriolis_stack(self, qs, vs) -> np.ndarray:
+        """:meth:`coriolis` at each state, in one compiled call when C is this class's link sum."""
+        if self._own_sums:
+            return self.link_sums().sums_batch(qs, vs, self.link_kind)
+        return super().coriolis_stack(qs, vs)
+
+    def inertia_dot_stack(self, qs, vs) -> np.ndarray:
+        """:meth:`inertia_dot` (``A + A^T``, eq. 20's sums) at each state, in one compiled call."""
+        A = self.link_sums().sums_batch(qs, vs, layout.MDOT_HALF)
+        return A + A.transpose(0, 2, 1)
+
     def inertia_from_links(self, q: np.ndarray) -> np.ndarray:
         """eq. (6) summed explicitly over links (the fluid's ``M_A`` from its own per-link sum)."""
         links = self.kinematics.compute(self.check_q(q))

@@ -25,7 +25,7 @@ import numpy as np
 import pinocchio as pin
 
 from ..errors import SingularConfiguration
-from ..spatial import hat
+from ..spatial import hat, quaternion_rotations, rotation_rpy, rpy_rotations
 from ..state import as_vector, base_placement, rpy_quaternion
 from .base import Expected
 from .velocity_change import VelocityChange
@@ -112,6 +112,44 @@ class EulerZYXFormulation(VelocityChange):
         Td[3:, 3:] = pin.rpy.computeRpyJacobianTimeDerivative(q[3:6], v[3:6], pin.LOCAL)
         return Td
 
+    def base_transform_stack(self, qs: np.ndarray) -> np.ndarray:
+        """``blockdiag(R^T, T_Theta^-1)`` of each configuration (``T_Theta^-1`` as in the module docstring)."""
+        Tb = np.zeros((len(qs), 6, 6))
+        Tb[:, :3, :3] = rpy_rotations(qs[:, 3:6]).transpose(0, 2, 1)
+        Tb[:, 3:, 3:] = _rate_map(qs[:, 3], qs[:, 4])
+        return Tb
+
+    def base_transform_dot_stack(self, qs: np.ndarray, vs: np.ndarray) -> np.ndarray:
+        """``d/dt`` of :meth:`base_transform_stack` along each velocity."""
+        Rt = rpy_rotations(qs[:, 3:6]).transpose(0, 2, 1)
+        roll, pitch = qs[:, 3], qs[:, 4]
+        omega_b = np.einsum("nij,nj->ni", _rate_map(roll, pitch), vs[:, 3:6])
+        cr, sr, cp, sp = np.cos(roll), np.sin(roll), np.cos(pitch), np.sin(pitch)
+        dr, dp = vs[:, 3], vs[:, 4]
+        zero = np.zeros(len(qs))
+        dE = np.stack([np.stack([zero, zero, -cp * dp], -1),
+                       np.stack([zero, -sr * dr, cr * cp * dr - sr * sp * dp], -1),
+                       np.stack([zero, -cr * dr, -sr * cp * dr - cr * sp * dp], -1)], -2)
+        Td = np.zeros((len(qs), 6, 6))
+        Td[:, :3, :3] = -hat(omega_b) @ Rt
+        Td[:, 3:, 3:] = dE
+        return Td
+
+    def configurations_from_pinocchio(self, qs_pin: np.ndarray) -> np.ndarray:
+        """``[position, roll, pitch, yaw, joints]`` of valid Pinocchio configurations (``matrixToRpy``'s angles)."""
+        qs_pin = np.asarray(qs_pin, dtype=float)
+        return np.concatenate([qs_pin[:, :3], rotation_rpy(quaternion_rotations(qs_pin[:, 3:7])), qs_pin[:, 7:]],
+                              axis=1)
+
+    def pinocchio_configuration_stack(self, qs: np.ndarray) -> np.ndarray:
+        """Pinocchio's q of each configuration: the quaternion of ``Rz Ry Rx`` from the half angles (the
+        same rotation as :meth:`pinocchio_configuration`'s, whose sign may be the opposite one)."""
+        r, p, y = (0.5 * qs[:, 3], 0.5 * qs[:, 4], 0.5 * qs[:, 5])
+        cr, sr, cp, sp, cy, sy = np.cos(r), np.sin(r), np.cos(p), np.sin(p), np.cos(y), np.sin(y)
+        quat = np.stack([sr * cp * cy - cr * sp * sy, cr * sp * cy + sr * cp * sy, cr * cp * sy - sr * sp * cy,
+                         cr * cp * cy + sr * sp * sy], -1)
+        return np.concatenate([qs[:, :3], quat, qs[:, 6:]], axis=1)
+
     def from_pinocchio(self, q, v):
         q_pin = self.space.check_q(q)
         R = base_placement(q_pin).rotation
@@ -122,3 +160,11 @@ class EulerZYXFormulation(VelocityChange):
         v[:3] = R @ v[:3]
         v[3:6] = self.T_theta(q_out) @ v[3:6]
         return q_out, v
+
+
+def _rate_map(roll: np.ndarray, pitch: np.ndarray) -> np.ndarray:
+    """``T_Theta^-1`` (n, 3, 3): Euler-angle rates -> body angular velocity (``computeRpyJacobian``, LOCAL)."""
+    cr, sr, cp, sp = np.cos(roll), np.sin(roll), np.cos(pitch), np.sin(pitch)
+    one, zero = np.ones_like(roll), np.zeros_like(roll)
+    return np.stack([np.stack([one, zero, -sp], -1), np.stack([zero, cr, sr * cp], -1),
+                     np.stack([zero, -sr, cr * cp], -1)], -2)

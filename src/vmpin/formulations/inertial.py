@@ -13,7 +13,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..spatial import motion_cross
+from ..spatial import hat, motion_cross, quaternion_rotations
 from ..state import base_placement
 from .base import Expected
 from .velocity_change import VelocityChange
@@ -32,6 +32,18 @@ class InertialFormulation(VelocityChange):
     def base_transform_dot(self, q: np.ndarray, v: np.ndarray) -> np.ndarray:
         Tb = self.base_transform(q)
         return -motion_cross(Tb @ v[:6]) @ Tb             # d/dt Ad(g^-1) = -ad(nu_b) Ad(g^-1)
+
+    def base_transform_stack(self, qs: np.ndarray) -> np.ndarray:
+        """``Ad(g^-1) = [[R^T, -R^T hat(p)], [0, R^T]]`` of each configuration."""
+        Rt = quaternion_rotations(qs[:, 3:7]).transpose(0, 2, 1)
+        Tb = np.zeros((len(qs), 6, 6))
+        Tb[:, :3, :3] = Tb[:, 3:, 3:] = Rt
+        Tb[:, :3, 3:] = -Rt @ hat(qs[:, :3])
+        return Tb
+
+    def base_transform_dot_stack(self, qs: np.ndarray, vs: np.ndarray) -> np.ndarray:
+        Tb = self.base_transform_stack(qs)
+        return -motion_cross(np.einsum("nij,nj->ni", Tb, vs[:, :6])) @ Tb
 
     def from_pinocchio(self, q, v):
         q = self.space.check_q(q)

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..spatial import hat
+from ..spatial import hat, quaternion_rotations
 from ..state import base_rotation
 from .base import Expected
 from .velocity_change import VelocityChange
@@ -36,6 +36,19 @@ class MixedFormulation(VelocityChange):
         Td = np.zeros((6, 6))
         Td[:3, :3] = Rt_dot
         Td[3:, 3:] = Rt_dot
+        return Td
+
+    def base_transform_stack(self, qs: np.ndarray) -> np.ndarray:
+        Rt = quaternion_rotations(qs[:, 3:7]).transpose(0, 2, 1)
+        Tb = np.zeros((len(qs), 6, 6))
+        Tb[:, :3, :3] = Tb[:, 3:, 3:] = Rt
+        return Tb
+
+    def base_transform_dot_stack(self, qs: np.ndarray, vs: np.ndarray) -> np.ndarray:
+        Rt = quaternion_rotations(qs[:, 3:7]).transpose(0, 2, 1)
+        Rt_dot = -hat(np.einsum("nij,nj->ni", Rt, vs[:, 3:6])) @ Rt
+        Td = np.zeros((len(qs), 6, 6))
+        Td[:, :3, :3] = Td[:, 3:, 3:] = Rt_dot
         return Td
 
     def from_pinocchio(self, q, v):

@@ -69,6 +69,9 @@ class MimicReduced(Formulation):
     def to_pinocchio(self, q: np.ndarray, v: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         return self.inner.to_pinocchio(self.full_q(q), self.full_v(v))
 
+    def configurations_from_pinocchio(self, qs_pin: np.ndarray) -> np.ndarray:
+        return np.array([self.from_pinocchio(q, None)[0] for q in qs_pin]).reshape(len(qs_pin), self.nq)
+
     def from_pinocchio(self, q: np.ndarray, v: np.ndarray | None) -> tuple[np.ndarray, np.ndarray | None]:
         self.robot.mimic.check_state(self.space.check_q(q), None if v is None else self.space.check_v(v))
         q_f, v_f = self.inner.from_pinocchio(q, v)

@@ -58,6 +58,19 @@ class VelocityChange(Formulation):
         """Pinocchio's q of this formulation's (checked) q."""
         return q
 
+    def base_transform_stack(self, qs: np.ndarray) -> np.ndarray:
+        """:meth:`base_transform` (n, 6, 6) at each (checked) configuration of ``qs`` (n, nq); the
+        subclasses give it in numpy for the whole stack (tests compare both)."""
+        return np.array([self.base_transform(q) for q in qs]).reshape(len(qs), 6, 6)
+
+    def base_transform_dot_stack(self, qs: np.ndarray, vs: np.ndarray) -> np.ndarray:
+        """:meth:`base_transform_dot` (n, 6, 6) at each (checked) state."""
+        return np.array([self.base_transform_dot(q, v) for q, v in zip(qs, vs)]).reshape(len(qs), 6, 6)
+
+    def pinocchio_configuration_stack(self, qs: np.ndarray) -> np.ndarray:
+        """:meth:`pinocchio_configuration` (n, nq_pin) of each (checked) configuration."""
+        return np.asarray(qs, dtype=float)
+
     # --- maps -------------------------------------------------------------------------
     def velocity_transform(self, q: np.ndarray) -> np.ndarray:
         T = np.eye(self.nv)
@@ -123,6 +136,24 @@ class VelocityChange(Formulation):
             if Ms is not None:
                 return Ms
         return super().inertia_stack(qs)
+
+    def coriolis_stack(self, qs, vs) -> np.ndarray:
+        """:meth:`coriolis` at each state, one compiled call when it can."""
+        sums = self._compiled()
+        if sums is not None:
+            Cs = sums.sums_batch(qs, vs, self._kind, self.change_code)
+            if Cs is not None:
+                return Cs
+        return super().coriolis_stack(qs, vs)
+
+    def inertia_dot_stack(self, qs, vs) -> np.ndarray:
+        """:meth:`inertia_dot` at each state, one compiled call when it can."""
+        sums = self._compiled()
+        if sums is not None:
+            A = sums.sums_batch(qs, vs, MDOT_HALF, self.change_code)
+            if A is not None:
+                return A + A.transpose(0, 2, 1)
+        return super().inertia_dot_stack(qs, vs)
 
     def inertia_from_links(self, q: np.ndarray) -> np.ndarray:
         q = self.check_q(q)

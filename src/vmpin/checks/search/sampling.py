@@ -121,18 +121,18 @@ class SearchBox:
         """Pinocchio configurations of points ``u`` in [0, 1)^nv of the box (for a free-flyer
         root, u[:, 0:3] place the vehicle in its box and u[:, 3:6] orient it uniformly)."""
         xi = self.lo + (self.hi - self.lo) * u
-        neutral = pin.neutral(self.model)
+        neutral, model = pin.neutral(self.model), self.model
+        steps = np.array(xi, dtype=float)
+        if self.free_flyer_root:
+            steps[:, :6] = 0.0
+            poses = np.concatenate([xi[:, :3], shoemake(u[:, 3:6])], axis=1)
         out = []
-        for row, urow in zip(xi, u):
-            step = row.copy()
+        for k, step in enumerate(steps):
+            q = pin.integrate(model, neutral, step)
             if self.free_flyer_root:
-                step[:6] = 0.0
-            q = pin.integrate(self.model, neutral, step)
-            if self.free_flyer_root:
-                q[:3] = row[:3]
-                q[3:7] = shoemake(urow[3:6])
-            out.append(self.constrained(q))
-        return out
+                q[:7] = poses[k]
+            out.append(q)
+        return out if self.reduction is None else [self.constrained(q) for q in out]
 
     def clip(self, q: np.ndarray) -> np.ndarray:
         """``q`` with every limited joint inside its limits (the projection of a search step)."""
@@ -204,12 +204,28 @@ def sample_states(f, robot, box: SearchBox, n: int, rng: np.random.Generator) \
     ``from_pinocchio``) unless ``f`` brings its own sampler (a user's ``random_state``) or
     ``from_pinocchio`` does not map back to the same physical configuration; velocities
     and accelerations are physical (:func:`physical_rates`)."""
+    return sample_stack(f, robot, box, n, rng)[:3]
+
+
+def sample_stack(f, robot, box: SearchBox, n: int, rng: np.random.Generator) \
+        -> tuple[list[tuple[np.ndarray, np.ndarray]], list[np.ndarray], dict[str, Any], Any]:
+    """:func:`sample_states` and, for vmpin's own formulations (``state_stack.stacks_states``), the
+    states as a :class:`~vmpin.checks.state_stack.StateStack` (else None): the same numbers, the
+    physical M of all states in one compiled call."""
+    from ..state_stack import stacks_states
+
     stratified = _stratifies(f, robot, box, rng)
     if stratified:
         q_pins = box.configurations(latin_hypercube(rng, n, box.model.nv))
-        qs = [f.from_pinocchio(q, None)[0] for q in q_pins]
+        stacked = stacks_states(f, robot)
+        if stacked:                         # valid by construction: mapped without checking them again
+            qs = list(f.configurations_from_pinocchio(np.array(q_pins)))
+        else:
+            qs = [f.from_pinocchio(q, None)[0] for q in q_pins]
         how = "Latin hypercube over the joint limits (Pinocchio coordinates)" + \
             (", vehicle pose uniform" if box.free_flyer_root else "")
+        if stacked:
+            return _stacked_states(f, robot, box, q_pins, qs, rng, coverage(n, how, box))
     else:
         qs = [f.random_state(rng)[0] for _ in range(n)]
         how = "the formulation's own random_state (not stratified)"
@@ -233,7 +249,49 @@ def sample_states(f, robot, box: SearchBox, n: int, rng: np.random.Generator) \
     if not isinstance(f, Formulation):                 # a user's C: speeds over decades
         states = [(q, v * USER_SPEEDS[i % len(USER_SPEEDS)]) for i, (q, v) in enumerate(states)]
         covered["speeds"] = f"configuration speeds {USER_SPEEDS[0]:g} .. {USER_SPEEDS[-1]:g} (cycled over the states)"
-    return states, accelerations, covered
+    return states, accelerations, covered, None
+
+
+def _stacked_states(f, robot, box: SearchBox, q_pins: list[np.ndarray], qs: list[np.ndarray],
+                    rng: np.random.Generator, covered: dict[str, Any]):
+    """The loop of :func:`sample_stack` for all states at once (a built-in formulation): the physical
+    M of every configuration in one call (the body formulation's link sums: Pinocchio's CRBA with the
+    fluid's added mass, as :func:`~vmpin.structure.pinocchio_inertia`), then :func:`physical_rates`
+    row by row in numpy. The generator is drawn in the loop's order (z, w per state)."""
+    from ...formulations.body import BodyFormulation
+    from ..state_stack import StateStack, apply, base_transform_stack, congruence_diagonal, part_length
+
+    n, nv = len(qs), f.nv
+    draws = rng.normal(size=(n, 2, nv))
+    body = robot.formulation("body")
+    Tb = base_transform_stack(f, np.array(qs))
+    size, Q = part_length(nv), np.array(q_pins)
+    M_pin = body.inertia_stack(Q) if n <= size else None         # kept for the checks when it is one part
+    d = congruence_diagonal(Tb, M_pin) if M_pin is not None else np.concatenate(
+        [congruence_diagonal(None if Tb is None else Tb[k:k + size], body.inertia_stack(Q[k:k + size]))
+         for k in range(0, n, size)])
+    unit = np.tile(np.where(box.angular, 1.0, 1.0 / box.length), (n, 1))   # speeds of T's columns
+    if Tb is not None:
+        top = np.abs(Tb)
+        angles = np.max(top[:, box.angular[:6], :], axis=1, initial=0.0)
+        unit[:, :6] = np.maximum(angles, np.max(top[:, ~box.angular[:6], :], axis=1, initial=0.0) / box.length)
+    unit = np.maximum(unit, 1e-300)
+    good = np.isfinite(d).all(axis=1)
+    jacobi = (np.arange(n) % 2 == 0)[:, None]          # every other state: equal energies, then equal speeds
+    rates = []
+    for z in (draws[:, 0], draws[:, 1]):
+        v = z / unit
+        massive = jacobi & (d > 0)
+        v = np.where(massive, z / np.sqrt(np.where(massive, d, 1.0)), v)
+        speed = box.speeds(apply(Tb, v).T)
+        rates.append(np.where(good[:, None], np.where((speed > 0)[:, None], v / np.where(speed > 0, speed, 1.0)[:, None],
+                                                      v), z))
+    states = [(q, rates[0][k]) for k, q in enumerate(qs)]
+    accelerations = list(rates[1])
+    same = (M_pin is not None and Tb is None and type(f).inertia_stack is BodyFormulation.inertia_stack
+            and f.nq == robot.model.nq)
+    stack = StateStack(f, robot, states, accelerations, inertia=M_pin if same else None, base_transforms=Tb)
+    return states, accelerations, covered, stack
 
 
 def _stratifies(f, robot, box: SearchBox, rng: np.random.Generator) -> bool:

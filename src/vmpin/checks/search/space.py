@@ -89,6 +89,12 @@ class SearchSpace:
     def inertia(self, q: np.ndarray) -> np.ndarray:
         return self.rep.inertia(self.to_rep(q))
 
+    def inertia_stack(self, qs: list[np.ndarray]) -> np.ndarray:
+        """(k, nv, nv) :meth:`inertia` at each configuration (one compiled call without mimic joints)."""
+        if self.box.reduction is None:
+            return self.rep.inertia_stack(np.array(qs))
+        return np.array([self.inertia(q) for q in qs])
+
     def eigenpair(self, q: np.ndarray, sign: float) -> tuple[float, np.ndarray]:
         """The smallest (``sign`` +1) or largest (-1) eigenvalue at ``q`` and its eigenvector."""
         self.evaluations += 1

@@ -34,22 +34,39 @@ from ...structure import jacobi_scaled
 
 
 def _sigma_extremes(good: np.ndarray, exact: bool) -> np.ndarray:
-    """(k, 2) sigma_min, sigma_max of a finite stack (module docstring for ``exact``)."""
-    if not exact and kernels.ENABLED and good.shape[-1]:
+    """(k, 2) sigma_min, sigma_max of a finite stack (module docstring for ``exact``): with numba
+    the compiled kernel (exact: every row; certified: the extremes of the stack), else LAPACK."""
+    if kernels.ENABLED and good.shape[-1]:
         from ...kernels.spectrum import stack_extremes as compiled
 
         out = np.empty((len(good), 2))
-        compiled(np.ascontiguousarray(good), True, out)
+        compiled(np.ascontiguousarray(good), not exact, out)
         return out
     sigma = np.abs(np.linalg.eigvalsh(good))
     return np.stack([sigma.min(axis=1), sigma.max(axis=1)], axis=1)
+
+
+def _scaled_minima(S: np.ndarray) -> np.ndarray:
+    """The smallest eigenvalue of each Jacobi-scaled matrix of a finite stack, signed; exact at the
+    stack's smallest. With numba, when a Cholesky factorization of every matrix succeeds (all
+    positive definite: the smallest eigenvalue is sigma_min), the certified kernel, whose other rows
+    hold that smallest value as a lower bound; else (or without numba) LAPACK's eigenvalues."""
+    if kernels.ENABLED and S.shape[-1] and len(S):
+        try:
+            np.linalg.cholesky(S)
+        except np.linalg.LinAlgError:
+            pass
+        else:
+            return _sigma_extremes(S, exact=False)[:, 0]
+    return np.linalg.eigvalsh(S)[:, 0]
 
 
 def stack_extremes(Ms: np.ndarray, floors: np.ndarray | None = None, *, exact: bool = True,
                    scaled: bool = True) -> np.ndarray:
     """(n, 3): sigma_min, sigma_max and the Jacobi-scaled lambda_min of each M of the stack
     ``Ms`` (n, nv, nv) (NaN in the third column with ``scaled=False``); ``exact=False``: see the
-    module docstring. NaN or inf in an M gives NaN in its row (the callers treat that as a
+    module docstring. The third column is exact at its smallest entry (the only one the checks
+    read); other rows may hold that smallest value as a bound of theirs (:func:`_scaled_minima`). NaN or inf in an M gives NaN in its row (the callers treat that as a
     failure, never as a skipped sample)."""
     Ms = np.asarray(Ms, dtype=float)
     if Ms.ndim != 3 or Ms.shape[1] != Ms.shape[2] or Ms.shape[1] == 0:
@@ -62,7 +79,11 @@ def stack_extremes(Ms: np.ndarray, floors: np.ndarray | None = None, *, exact: b
     out[finite, :2] = _sigma_extremes(good, exact)
     if scaled:
         S, zero = jacobi_scaled(good, floors)
-        out[finite, 2] = np.where(zero.any(axis=1), 0.0, np.linalg.eigvalsh(S)[:, 0])
+        column = np.zeros(len(good))
+        regular = ~zero.any(axis=1)
+        if regular.any():
+            column[regular] = _scaled_minima(S[regular])
+        out[finite, 2] = column
     return out
 
 
