@@ -153,7 +153,7 @@ def test_searches_stay_inside_the_joint_limits():
 
 
 def test_extreme_eigenpairs_by_inverse_iteration():
-    """The descents' eigenpairs (eigvalsh, then inverse iteration): talos's two smallest
+    """The descents' eigenpairs (the extreme eigenvalue, then inverse iteration): talos's two smallest
     eigenvalues are 2e-6 apart out of a spectrum of width 90, and a repeated one has a whole
     eigenspace. Judged by the residual |M u - lambda u| (round-off: a few eps |M| / gap ~ 1e-12)."""
     from vmpin.checks.search.spectrum import max_eigenpair, min_eigenpair
@@ -167,5 +167,7 @@ def test_extreme_eigenpairs_by_inverse_iteration():
         w = np.linalg.eigvalsh(M)
         for pair, lam in ((min_eigenpair, w[0]), (max_eigenpair, w[-1])):
             value, u = pair(M)
-            assert value == lam and np.linalg.norm(u) == pytest.approx(1.0, abs=1e-12)
+            # the compiled route's value is the exact stack route's: a few eps |M| from LAPACK's
+            assert abs(value - lam) <= 64 * np.finfo(float).eps * abs(w).max()
+            assert np.linalg.norm(u) == pytest.approx(1.0, abs=1e-12)
             assert np.linalg.norm(M @ u - value * u) <= 1e-9 * abs(w).max()

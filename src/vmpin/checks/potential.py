@@ -44,18 +44,16 @@ def potential_gradient(f, robot, q: np.ndarray, h: float = FD_STEP) -> tuple[np.
     """``dU/dq`` by central differences along each coordinate, each equation's gross term, and
     the round-off of a difference (``ROUND_OFF sum_i |w_i z_i| / h``: the heights are absolute)."""
     terms = robot.environment.restoring_terms
-    grad, gross = np.zeros(f.nv), np.zeros(f.nv)
     zero = np.zeros(f.nv)
-    w, z = terms.heights(f.to_pinocchio(q, zero)[0])
-    noise = ROUND_OFF * float(np.abs(w * z).sum() + np.abs(w).sum()) / h
+    moved = [q]
     for k in range(f.nv):
         e = np.zeros(f.nv)
         e[k] = 1.0
-        w, z_plus = terms.heights(f.to_pinocchio(f.integrate(q, e, h), zero)[0])
-        _, z_minus = terms.heights(f.to_pinocchio(f.integrate(q, e, -h), zero)[0])
-        change = w * (z_plus - z_minus) / (2 * h)
-        grad[k], gross[k] = change.sum(), np.abs(change).sum()
-    return grad, gross, noise
+        moved += [f.integrate(q, e, h), f.integrate(q, e, -h)]
+    w, Z = terms.heights_at([f.to_pinocchio(x, zero)[0] for x in moved])
+    noise = ROUND_OFF * float(np.abs(w * Z[0]).sum() + np.abs(w).sum()) / h
+    change = w * (Z[1::2] - Z[2::2]) / (2 * h)          # (nv, N): each height differenced before the sum
+    return change.sum(axis=1), np.abs(change).sum(axis=1), noise
 
 
 def restoring(f, robot, rng: np.random.Generator) -> RestoringCheck:

@@ -69,18 +69,25 @@ class Restoring:
     def heights(self, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Weights ``w`` (N, signed: gravity positive, buoyancy negative) and the positions
         along ``-g`` of the points they act at, so that ``U = w . heights``."""
+        w, Z = self.heights_at([q])
+        return w, Z[0]
+
+    def heights_at(self, qs) -> tuple[np.ndarray, np.ndarray]:
+        """:meth:`heights` at each configuration of ``qs``: the weights (N,) and the heights (k, N)."""
         model, data = self.model, self.data
-        pin.forwardKinematics(model, data, q)
         g = np.asarray(model.gravity.linear, dtype=float)
         norm = np.linalg.norm(g)
         up = -g / max(norm, 1e-300)
         joints, weights, points = self._acting_points()
         if not len(joints):
-            return np.zeros(0), np.zeros(0)
-        every = data.oMi.tolist()                  # one conversion (indexing data.oMi costs ~7 us a call)
-        H = np.array([every[j].homogeneous for j in joints])
+            return np.zeros(0), np.zeros((len(qs), 0))
+        H = np.empty((len(qs), len(joints), 4, 4))
+        for k, q in enumerate(qs):
+            pin.forwardKinematics(model, data, q)
+            every = data.oMi.tolist()              # one conversion (indexing data.oMi costs ~7 us a call)
+            H[k] = [every[j].homogeneous for j in joints]
         # the height of R c + p along up
-        return weights * norm, np.einsum("nij,i,nj->n", H[:, :3, :3], up, points) + H[:, :3, 3] @ up
+        return weights * norm, np.einsum("knij,i,nj->kn", H[:, :, :3, :3], up, points) + H[:, :, :3, 3] @ up
 
     def _acting_points(self) -> tuple[list[int], np.ndarray, np.ndarray]:
         """The joints whose frames carry a weight or a buoyancy, the weight per unit gravity (mass,

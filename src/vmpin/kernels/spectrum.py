@@ -201,6 +201,69 @@ if ENABLED:
         out[row, 0] = nearest
         out[row, 1] = max(abs(first), abs(last))
 
+    @njit(**_OPTIONS)
+    def extreme_pair(M, largest, x, want_vector):  # pragma: no cover - compiled
+        """The smallest (or ``largest``) eigenvalue of the symmetric ``M``, signed, as :func:`_exact`
+        finds it (Householder tridiagonal, Laguerre from the Gershgorin end); with ``want_vector`` a
+        unit eigenvector in ``x`` by inverse iteration on ``M`` itself: three solves with the Cholesky
+        factor of ``+-(M - sigma I)``, ``sigma`` just outside the spectrum (1e-10 of its width; retried
+        further out when round-off makes the factorization fail). NaN when M is not finite or no
+        factorization succeeds (the caller then takes LAPACK's route)."""
+        n = M.shape[0]
+        A = np.empty((n, n))
+        d, e, e2, v, p = np.empty(n), np.empty(n), np.empty(n), np.empty(n), np.empty(n)
+        for i in range(n):
+            for j in range(n):
+                if not np.isfinite(M[i, j]):
+                    return np.nan
+                A[i, j] = M[i, j] if i >= j else M[j, i]
+        _tridiagonalize(A, d, e, v, p)
+        lo, hi, emax = d[0], d[0], 0.0
+        for i in range(n):
+            r = (abs(e[i - 1]) if i > 0 else 0.0) + (abs(e[i]) if i < n - 1 else 0.0)
+            lo = min(lo, d[i] - r)
+            hi = max(hi, d[i] + r)
+        for i in range(n - 1):
+            e2[i] = e[i] * e[i]
+            emax = max(emax, e2[i])
+        pivmin = 1e-300 * max(1.0, emax)
+        span = hi - lo
+        lo -= 2.0 * _UNIT_ROUNDOFF * span + pivmin
+        hi += 2.0 * _UNIT_ROUNDOFF * span + pivmin
+        lam = _outer_eigenvalue(d, e2, hi if largest else lo, pivmin)
+        if not want_vector:
+            return lam
+        sign = -1.0 if largest else 1.0
+        width = max(span, abs(lam), 1e-300)
+        shift = 1e-10 * width
+        for _ in range(8):
+            sigma = lam + shift if largest else lam - shift
+            if _cholesky_succeeds(M, sign, sigma, A):
+                for i in range(n):
+                    x[i] = 1.0 + 0.5 * np.sin(1.0 + 1.618 * i)     # a fixed start, in no eigenspace's complement
+                for _ in range(3):
+                    for i in range(n):                               # A A^T y = x: forward, then back
+                        acc = x[i]
+                        for k in range(i):
+                            acc -= A[i, k] * x[k]
+                        x[i] = acc / A[i, i]
+                    for i in range(n - 1, -1, -1):
+                        acc = x[i]
+                        for k in range(i + 1, n):
+                            acc -= A[k, i] * x[k]
+                        x[i] = acc / A[i, i]
+                    norm = 0.0
+                    for i in range(n):
+                        norm += x[i] * x[i]
+                    norm = np.sqrt(norm)
+                    if not (norm > 0.0 and np.isfinite(norm)):
+                        return np.nan
+                    for i in range(n):
+                        x[i] /= norm
+                return lam
+            shift *= 100.0
+        return np.nan
+
     @njit(inline="always", **_OPTIONS)
     def _cholesky_succeeds(M, sign, s, A):  # pragma: no cover - compiled
         """Whether the Cholesky factorization of ``sign (M - s I)`` completes (A: scratch)."""

@@ -29,7 +29,7 @@ import pinocchio as pin
 from ...joints import kind_of
 from ...structure import added_mass_of, diagonal_floors
 from .sampling import SearchBox
-from .spectrum import max_eigenpair, min_eigenpair
+from .spectrum import extreme_eigenvalue, max_eigenpair, min_eigenpair
 
 FD_GRADIENT_STEP = 1e-6
 
@@ -103,8 +103,7 @@ class SearchSpace:
     def eigenvalue(self, q: np.ndarray, sign: float) -> float:
         """The extreme eigenvalue alone (a trial point of a line search)."""
         self.evaluations += 1
-        w = np.linalg.eigvalsh(self.inertia(q))
-        return float(w[0] if sign > 0 else w[-1])
+        return extreme_eigenvalue(self.inertia(q), largest=sign < 0)
 
     def gradient(self, q: np.ndarray, u: np.ndarray, sign: float, free: np.ndarray) -> np.ndarray:
         """``d lambda / d q`` (tangent coordinates, zero where not ``free``) of the eigenvalue

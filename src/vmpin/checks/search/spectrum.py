@@ -101,14 +101,23 @@ _START = np.random.default_rng(12345)
 
 
 def _extreme_eigenpair(M: np.ndarray, largest: bool) -> tuple[float, np.ndarray]:
-    """The extreme eigenvalue of symmetric M (``eigvalsh``) and a unit eigenvector by inverse
-    iteration with a shift just outside the spectrum (three ``solve`` of ``M - sigma I``).
+    """The extreme eigenvalue of symmetric M and a unit eigenvector by inverse iteration with a shift
+    just outside the spectrum: with numba one compiled call (``kernels/spectrum.extreme_pair``: the
+    value as the exact stack route finds it, three solves with a Cholesky factor), else
+    ``eigvalsh`` and three ``solve`` of ``M - sigma I``.
 
     Measured on 38 x 38 matrices with OpenBLAS on two busy cores: ``eigh`` (all eigenvectors)
     1.6 to 16 ms per call, ``eigvalsh`` plus three solves 0.1 to 0.2 ms. Where the extreme
     eigenvalue is (nearly) repeated the vector is one of its eigenspace, all a gradient of the
     extreme eigenvalue can use there."""
     M = np.asarray(M, dtype=float)
+    if kernels.ENABLED and len(M):
+        from ...kernels.spectrum import extreme_pair
+
+        x = np.empty(len(M))
+        lam = extreme_pair(np.ascontiguousarray(M), largest, x, True)
+        if np.isfinite(lam):
+            return float(lam), x
     w = np.linalg.eigvalsh(M)
     lam = float(w[-1] if largest else w[0])
     width = float(w[-1] - w[0]) or abs(lam) or 1.0
@@ -119,6 +128,20 @@ def _extreme_eigenpair(M: np.ndarray, largest: bool) -> tuple[float, np.ndarray]
         x = np.linalg.solve(A, x)
         x /= np.linalg.norm(x)
     return lam, x
+
+
+def extreme_eigenvalue(M: np.ndarray, largest: bool) -> float:
+    """The smallest (or ``largest``) eigenvalue of symmetric M, signed: one compiled call with numba
+    (``kernels/spectrum.extreme_pair``), else LAPACK's ``eigvalsh``."""
+    M = np.asarray(M, dtype=float)
+    if kernels.ENABLED and len(M):
+        from ...kernels.spectrum import extreme_pair
+
+        lam = extreme_pair(np.ascontiguousarray(M), largest, np.empty(0), False)
+        if np.isfinite(lam):
+            return float(lam)
+    w = np.linalg.eigvalsh(M)
+    return float(w[-1] if largest else w[0])
 
 
 def min_eigenpair(M: np.ndarray) -> tuple[float, np.ndarray]:
