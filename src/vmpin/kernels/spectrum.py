@@ -161,15 +161,16 @@ if ENABLED:
         return x
 
     @njit(**_OPTIONS)
-    def _exact(M, A, d, e, e2, v, p, out, row):  # pragma: no cover - compiled
-        """``out[row] = (sigma_min, sigma_max)`` of the symmetric ``M``; NaN when not finite."""
+    def _tridiagonal_of(M, A, d, e, e2, v, p):  # pragma: no cover - compiled
+        """The tridiagonal (``d``, ``e``, ``e2 = e^2``) of the symmetric ``M`` (its lower triangle, as
+        eigvalsh reads it, copied into ``A``) and its Gershgorin interval widened by the rounding:
+        ``(finite, lo, hi, span, pivmin)``; ``finite`` False (nothing computed) when M is not."""
         n = M.shape[0]
         for i in range(n):
             for j in range(n):
                 if not np.isfinite(M[i, j]):
-                    out[row, 0] = out[row, 1] = np.nan
-                    return
-                A[i, j] = M[i, j] if i >= j else M[j, i]         # the lower triangle, as eigvalsh reads
+                    return False, 0.0, 0.0, 0.0, 0.0
+                A[i, j] = M[i, j] if i >= j else M[j, i]
         _tridiagonalize(A, d, e, v, p)
         lo, hi, emax = d[0], d[0], 0.0
         for i in range(n):                                        # Gershgorin interval of T
@@ -181,8 +182,16 @@ if ENABLED:
             emax = max(emax, e2[i])
         pivmin = 1e-300 * max(1.0, emax)
         span = hi - lo
-        lo -= 2.0 * _UNIT_ROUNDOFF * span + pivmin
-        hi += 2.0 * _UNIT_ROUNDOFF * span + pivmin
+        return True, lo - 2.0 * _UNIT_ROUNDOFF * span - pivmin, hi + 2.0 * _UNIT_ROUNDOFF * span + pivmin, span, pivmin
+
+    @njit(**_OPTIONS)
+    def _exact(M, A, d, e, e2, v, p, out, row):  # pragma: no cover - compiled
+        """``out[row] = (sigma_min, sigma_max)`` of the symmetric ``M``; NaN when not finite."""
+        n = M.shape[0]
+        finite, lo, hi, span, pivmin = _tridiagonal_of(M, A, d, e, e2, v, p)
+        if not finite:
+            out[row, 0] = out[row, 1] = np.nan
+            return
         negative = _sturm(d, e2, 0.0, pivmin)[0]      # eigenvalues <= 0
         if negative == 0:                             # positive definite: 0 is below the spectrum
             first = _outer_eigenvalue(d, e2, 0.0, pivmin)
@@ -212,24 +221,9 @@ if ENABLED:
         n = M.shape[0]
         A = np.empty((n, n))
         d, e, e2, v, p = np.empty(n), np.empty(n), np.empty(n), np.empty(n), np.empty(n)
-        for i in range(n):
-            for j in range(n):
-                if not np.isfinite(M[i, j]):
-                    return np.nan
-                A[i, j] = M[i, j] if i >= j else M[j, i]
-        _tridiagonalize(A, d, e, v, p)
-        lo, hi, emax = d[0], d[0], 0.0
-        for i in range(n):
-            r = (abs(e[i - 1]) if i > 0 else 0.0) + (abs(e[i]) if i < n - 1 else 0.0)
-            lo = min(lo, d[i] - r)
-            hi = max(hi, d[i] + r)
-        for i in range(n - 1):
-            e2[i] = e[i] * e[i]
-            emax = max(emax, e2[i])
-        pivmin = 1e-300 * max(1.0, emax)
-        span = hi - lo
-        lo -= 2.0 * _UNIT_ROUNDOFF * span + pivmin
-        hi += 2.0 * _UNIT_ROUNDOFF * span + pivmin
+        finite, lo, hi, span, pivmin = _tridiagonal_of(M, A, d, e, e2, v, p)
+        if not finite:
+            return np.nan
         lam = _outer_eigenvalue(d, e2, hi if largest else lo, pivmin)
         if not want_vector:
             return lam
