@@ -150,3 +150,15 @@ def test_states_in_parts_give_the_same_figures(monkeypatch):
         assert a.consistency.max_rel_error == pytest.approx(b.consistency.max_rel_error, rel=1e-9, abs=1e-15)
         assert a.skew.max_rel_residual == pytest.approx(b.skew.max_rel_residual, rel=1e-6, abs=1e-13)
         assert a.bounded.d1 == pytest.approx(b.bounded.d1, rel=1e-9) and a.bounded.holds == b.bounded.holds
+
+
+@pytest.mark.parametrize("fname", ["euler-zyx", "body", "mixed"])
+def test_integrate_stack_equals_integrate(fname):
+    f = vmpin.load("falcon_bravo7_no_ee").formulation(fname)
+    rng = np.random.default_rng(8)
+    states = [f.random_state(rng) for _ in range(6)]
+    qs, vs = np.array([q for q, _ in states]), np.array([v for _, v in states])
+    dt = rng.uniform(-1e-3, 1e-3, size=6)
+    moved = f.integrate_stack(qs, vs, dt)
+    for k, (q, v) in enumerate(states):
+        assert np.abs(moved[k] - f.integrate(q, v, dt[k])).max() < 1e-14

@@ -21,7 +21,6 @@ import numpy as np
 import pinocchio as pin
 
 from ..formulations.base import Formulation
-from ..formulations.euler_zyx import EulerZYXFormulation
 from ..formulations.reduced import MimicReduced
 from ..formulations.velocity_change import VelocityChange
 
@@ -127,18 +126,7 @@ class StateStack:
             V = self.pinocchio_velocities
             return np.array([pin.integrate(model, q, t * v) for q, v, t in zip(self.qs, V, dt)]).reshape(
                 self.n, f.nq)
-        if isinstance(f, EulerZYXFormulation):          # EulerZYXFormulation.integrate for the stack
-            out = self.qs.copy()
-            out[:, :6] += dt[:, None] * self.vs[:, :6]  # positions and angles move linearly, ...
-            if _vector_space_joints(model):             # ... and so do 1-DoF joints; others on their manifold
-                out[:, 6:] += dt[:, None] * self.vs[:, 6:]
-            else:
-                step = np.zeros(model.nv)
-                for k, (q_pin, v, t) in enumerate(zip(self.pinocchio_configurations, self.vs, dt)):
-                    step[6:] = t * v[6:]
-                    out[k, 6:] = pin.integrate(model, q_pin, step)[7:]
-            return out
-        return np.array([f.integrate(q, v, t) for q, v, t in zip(self.qs, self.vs, dt)]).reshape(self.n, f.nq)
+        return f.integrate_stack(self.qs, self.vs, dt)
 
     def reference_torques(self) -> np.ndarray:
         """Pinocchio's ``rnea(q_pin, T v, T a + Tdot v)`` with gravity off (n, nv), the fluid's
@@ -158,12 +146,6 @@ class StateStack:
                 self.n, self.f.nv)
         finally:
             model.gravity = gravity
-
-
-def _vector_space_joints(model: pin.Model) -> bool:
-    """Whether every joint after the vehicle's has one coordinate and one velocity (revolute with
-    limits, prismatic, helical: Pinocchio integrates ``q + v dt`` there)."""
-    return all(model.joints[j].nq == 1 and model.joints[j].nv == 1 for j in range(2, model.njoints))
 
 
 def _changes_velocity(f: Any) -> bool:

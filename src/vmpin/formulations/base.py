@@ -152,6 +152,10 @@ class Formulation:
         q = self.check_q(q)
         return pin.integrate(self.model, q, dt * (self.velocity_transform(q) @ self.check_v(v)))
 
+    def integrate_stack(self, qs: np.ndarray, vs: np.ndarray, dt: np.ndarray) -> np.ndarray:
+        """:meth:`integrate` of each (valid) state ``(qs[k], vs[k])`` for ``dt[k]`` (n, nq)."""
+        return np.array([self.integrate(q, v, t) for q, v, t in zip(qs, vs, dt)]).reshape(len(qs), self.nq)
+
     def velocity_transform(self, q: np.ndarray) -> np.ndarray:
         """``T(q)`` with ``v_pin = T(q) v``."""
         return np.eye(self.nv)

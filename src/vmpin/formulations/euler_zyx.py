@@ -84,6 +84,22 @@ class EulerZYXFormulation(VelocityChange):
         joints = pin.integrate(self.model, self.pinocchio_configuration(q), step)[7:]
         return np.concatenate([q[:6] + dt * v[:6], joints])
 
+    def integrate_stack(self, qs: np.ndarray, vs: np.ndarray, dt: np.ndarray) -> np.ndarray:
+        """:meth:`integrate` of each (valid) state: positions and angles linearly, and the joints too
+        when each has one coordinate and one velocity (Pinocchio's ``q + v dt`` there), else on
+        their manifold one ``pin.integrate`` each."""
+        model = self.model
+        out = np.array(qs, dtype=float)
+        out[:, :6] += dt[:, None] * vs[:, :6]
+        if all(model.joints[j].nq == 1 and model.joints[j].nv == 1 for j in range(2, model.njoints)):
+            out[:, 6:] += dt[:, None] * vs[:, 6:]
+            return out
+        step = np.zeros(model.nv)
+        for k, (q_pin, v, t) in enumerate(zip(self.pinocchio_configuration_stack(out), vs, dt)):
+            step[6:] = t * v[6:]
+            out[k, 6:] = pin.integrate(model, q_pin, step)[7:]
+        return out
+
     def singular_configurations(self, q: np.ndarray) -> list[tuple[str, np.ndarray]]:
         """``q`` moved onto the singular set pitch = +-pi/2 (where M is singular, Sec. 3.4)."""
         q = self.check_q(q)
