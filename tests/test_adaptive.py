@@ -71,10 +71,38 @@ def test_cli_adaptive(capsys):
     doc = json.loads(capsys.readouterr().out)
     assert code == ExitCode.OK and doc["checks"]["lyapunov"]["holds"]
     assert doc["summary"]["parameter_error"][0] == pytest.approx(0.3) and "tracking_error" in doc["summary"]
-    # a wet robot: the fluid's terms are not in the regressor yet, said in one line
-    assert main(["simulate", "bluerov2_heavy_arm4", "--controller", "adaptive-slotine-li", "--duration", "0.1"]) \
-        == ExitCode.BAD_INPUT
-    err = capsys.readouterr().err
-    assert "fluid" in err and "Traceback" not in err
+    # a wet robot: the fluid's parameters are in theta (added mass, damping, buoyancy)
+    assert main(["simulate", "bluerov2_heavy_arm4", "--controller", "adaptive-slotine-li", "--parameter-error", "0.3",
+                 "--rate", "2", "--duration", "0.1", "--json"]) == ExitCode.OK
+    doc = json.loads(capsys.readouterr().out)
+    assert doc["checks"]["lyapunov"]["holds"] and doc["summary"]["parameter_error"][0] == pytest.approx(0.3)
     assert main(["simulate", "falcon_bravo7_no_ee", "--controller", "slotine-li", "--parameter-error", "0.3",
                  "--duration", "0.01"]) == ExitCode.BAD_INPUT
+
+
+@pytest.mark.parametrize("current", [False, True], ids=["still", "current"])
+def test_wet_rov_v_never_rises(current):
+    """bluerov2_heavy_arm4 with its added mass, damping and buoyancy in theta, 30 % off: the recorded
+    V (with the fluid's parameters' part) falls at every step, at the formula's rate; the
+    fixed-parameter law with the same start tracks worse. In a current the
+    regressor is that of the equations relative to the water."""
+    robot = vmpin.load("bluerov2_heavy_arm4")
+    if current:
+        robot.hydrodynamics.current = [0.3, -0.2, 0.1]
+    names = robot.parameters().names
+    assert any(".Ma_" in n for n in names) and any(".D_" in n for n in names) and any(".rhoV" in n for n in names)
+    desired = screw_motion(robot, omega=1.0, joint_omega=1.5)
+    q0, v0, _ = desired(0.0)
+    theta0 = wrong_parameters(robot.parameters().values, 0.3, seed=0)
+    f = robot.formulation("body")
+    dt, runs = 0.004, {}
+    for label, adaptation in (("adaptive", 0.5), ("fixed", 0.0)):
+        controller = AdaptiveSlotineLi(robot, f, desired, theta0=theta0, rate=2.0, adaptation=adaptation)
+        runs[label] = vmpin.simulate(robot, f, *f.from_pinocchio(q0, v0 + 0.1), 1.0, dt, controller)
+    V = np.asarray(runs["adaptive"].V)
+    assert decrease(runs["adaptive"]).holds and np.all(np.diff(V) < 0)
+    rate = (V[2:] - V[:-2]) / (2 * dt)
+    formula = np.asarray(runs["adaptive"].records["V_dot"])[1:-1]
+    assert np.abs(rate - formula).max() <= 1e-2 * np.abs(formula).max()
+    # measured at 1 s: 0.064 against 1.45 (still), 0.079 against 1.56 (current)
+    assert runs["adaptive"].tracking_error[-1] < 0.2 * runs["fixed"].tracking_error[-1]

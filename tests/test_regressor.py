@@ -90,13 +90,16 @@ def test_rotor_inertias_are_parameters_too(tmp_path):
     np.testing.assert_allclose(f.regressor(q, v, v_r, a_r) @ params.values, ref, atol=1e-12 * np.abs(ref).max())
 
 
-def test_base_parameters_explain_every_torque(falcon):
+@pytest.mark.parametrize("wet", [False, True], ids=["falcon dry", "bluerov2_heavy_arm4 wet"])
+def test_base_parameters_explain_every_torque(falcon, wet):
     """beta = theta_b + K theta_d: Y_b beta = Y theta at fresh states (not those of the QR), and
-    moving the dependent parameters anywhere while keeping beta changes no torque."""
-    base = falcon.base_parameters("body", seed=0)
-    params = falcon.parameters()
+    moving the dependent parameters anywhere while keeping beta changes no torque (in water with
+    the fluid's parameters: added mass, damping, buoyancy)."""
+    robot = vmpin.load("bluerov2_heavy_arm4") if wet else falcon
+    base = robot.base_parameters("body", seed=0)
+    params = robot.parameters()
     assert 0 < base.rank < len(params) and len(base.names) == base.rank
-    f = falcon.formulation("body")
+    f = robot.formulation("body")
     rng = np.random.default_rng(99)
     theta = params.values
     moved = theta.copy()
@@ -129,11 +132,6 @@ def test_identification_recovers_the_base_parameters(falcon):
 
 
 def test_refusals():
-    wet = vmpin.load("bluerov2_heavy_arm4")
-    f = wet.formulation("body")
-    q, v = f.random_state(np.random.default_rng(0))
-    with pytest.raises(vmpin.InvalidFormulation, match="fluid"):
-        f.regressor(q, v, v, v)
     dry = vmpin.load("bluerov2_heavy_arm4", hydrodynamics=False)
     with pytest.raises(vmpin.InvalidOption, match="same number of rows"):
         vmpin.identify(dry, (np.zeros((2, dry.model.nq)), np.zeros((1, dry.nv)), np.zeros((2, dry.nv)),

@@ -1,20 +1,24 @@
 """Adaptive Slotine-Li (Slotine and Li, 1987): tracking with unknown parameters, by Property 3.
 
 With the regressor of the formulation (``identification/link_regressor.py``),
-``Y(q, v, v_r, a_r) theta = M a_r + C(q, v) v_r + g``, the law is
+``Y(q, v, v_r, a_r) theta = M a_r + C(q, v) v_r + D(q, v) v_r + g`` (in water ``theta`` holds the
+fluid's added mass, damping and buoyancy too: ``identification/fluid_parameters.py``), the law is
 
     tau = Y(q, v, v_r, a_r) theta_hat - K s,        theta_hat' = -Gamma Y^T s,       s = v - v_r
 
 and with ``V = 1/2 s^T M s + 1/2 theta~^T Gamma^-1 theta~`` (``theta~ = theta_hat - theta``):
 
-    V_dot = s^T (Y theta~ - K s - C s) + 1/2 s^T Mdot s + theta~^T Gamma^-1 theta_hat'
-          = -s^T K s + 1/2 s^T (Mdot - 2C) s
+    V_dot = s^T (Y theta~ - K s - C s - D s) + 1/2 s^T Mdot s + theta~^T Gamma^-1 theta_hat'
+          = -s^T (K + D) s + 1/2 s^T (Mdot - 2C) s
 
 so V never increases only when ``Mdot - 2C`` is skew **in the coordinates of Y, M and C**
 (Properties 1 to 3 in one formulation): with newton-euler's C the skew term stays and V can
 rise (shown in the tests). ``theta_hat`` is a state of the controller that ``vmpin.simulate``
-integrates with the plant (``state0``, ``state_rate``). Dry robots only for now (the fluid's
-parameters are not in the regressor yet).
+integrates with the plant (``state0``, ``state_rate``). With a current ``v_c`` the regressor is
+that of the equations relative to the water (``link_regressor.water_regressor``:
+``M (a_r - vc_dot) + C(q, w) (v_r - v_c) + D (v_r - v_c) + g``, ``w = v - v_c``), the law of
+``slotine_li.py`` written with ``theta_hat``: the closed loop is again
+``M s_dot = -(C(q, w) + D + K) s + Y theta~``.
 """
 
 from __future__ import annotations
@@ -24,6 +28,7 @@ from typing import Any
 import numpy as np
 
 from ..errors import InvalidOption
+from ..identification.link_regressor import water_regressor
 from .base import gain
 from .desired import Desired
 from .slotine_li import SlotineLi
@@ -74,11 +79,11 @@ class AdaptiveSlotineLi(SlotineLi):
         #: theta_hat: set by the simulation before each call (its integrated state).
         self.state = theta0.copy()
         q_d, v_d, a_d = self.desired(0.0)
-        self.formulation.regressor(q_d, v_d, v_d, a_d)       # refuses now what it could not do later
+        water_regressor(self.formulation, q_d, v_d, v_d, a_d)   # refuses now what it could not do later
 
     def _regressor(self, t: float, q: np.ndarray, v: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         v_r, a_r, _ = self.reference(t, q, v)
-        return self.formulation.regressor(q, v, v_r, a_r), v - v_r
+        return water_regressor(self.formulation, q, v, v_r, a_r), v - v_r
 
     def torque(self, t: float, q: np.ndarray, v: np.ndarray) -> np.ndarray:
         Y, s = self._regressor(t, q, v)

@@ -3,8 +3,10 @@
 ``identify(robot, samples, formulation="body")`` takes ``samples = (q, v, a, tau)`` (arrays with
 one row per sample, in the formulation's coordinates) and returns an
 :class:`~vmpin.identification.least_squares.Identification`. ``simulated_samples`` makes such
-data from the robot's own model (random states and torques, ``a = M^-1 (tau - C v - g)``), with
-an optional Gaussian noise on tau (relative to its RMS), seeded.
+data from the robot's own model (random states and torques, ``a = M^-1 (tau - C v - D v - g)``;
+with a current ``v_c``, ``a = vc_dot + M^-1 (tau - C(q, w) w - D w - g)``, ``w = v - v_c``: the
+plant of ``simulation/forward.py``), with an optional Gaussian noise on tau (relative to its RMS),
+seeded. In water the regressor is that of the same equations (``link_regressor.water_regressor``).
 """
 
 from __future__ import annotations
@@ -16,6 +18,7 @@ import numpy as np
 from ..errors import InvalidOption
 from ..options import seed as valid_seed
 from .least_squares import Identification, estimate
+from .link_regressor import water_regressor
 
 
 def simulated_samples(robot: Any, formulation: str = "body", count: int = 200, *, noise: float = 0.0,
@@ -28,7 +31,10 @@ def simulated_samples(robot: Any, formulation: str = "body", count: int = 200, *
     for _ in range(count):
         q, v = f.random_state(rng)
         tau = rng.normal(size=f.nv) * np.sqrt(np.diag(f.inertia(q)))       # a torque of each coordinate's scale
-        a = np.linalg.solve(f.inertia(q), tau - f.coriolis(q, v) @ v - f.restoring(q))
+        w, vc_dot = v, np.zeros(f.nv)
+        if f.robot.hydrodynamics is not None and np.any(f.robot.environment.current):
+            w, vc_dot = v - f.current_velocity(q), f.current_acceleration(q, v)
+        a = vc_dot + np.linalg.solve(f.inertia(q), tau - (f.coriolis(q, w) + f.damping(q, v)) @ w - f.restoring(q))
         qs.append(q), vs.append(v), accs.append(a), taus.append(tau)
     taus = np.array(taus)
     if noise:
@@ -45,7 +51,7 @@ def identify(robot: Any, samples: tuple, formulation: str = "body", *, prior: np
         raise InvalidOption(f"samples must be (q, v, a, tau) arrays: {exc}", option="samples") from None
     if not (len(qs) == len(vs) == len(accs) == len(taus)) or len(qs) == 0:
         raise InvalidOption("samples: q, v, a and tau need the same number of rows (at least one)", option="samples")
-    Y = np.vstack([f.regressor(q, v, v, a) for q, v, a in zip(qs, vs, accs)])
+    Y = np.vstack([water_regressor(f, q, v, v, a) for q, v, a in zip(qs, vs, accs)])
     base = robot.base_parameters(f)
     theta = robot.parameters()
     return estimate(Y, taus.reshape(-1), base, theta.values if prior is None else np.asarray(prior, float),

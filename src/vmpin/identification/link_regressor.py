@@ -22,13 +22,19 @@ one parameter per joint: ``armature_k a_r,k`` on its own row.
 
 from __future__ import annotations
 
+from weakref import WeakKeyDictionary
+
 import numpy as np
 import pinocchio as pin
 
 from ..errors import InvalidFormulation
-from .parameters import armature_joints
+from .fluid_parameters import FluidLayout, fluid_layout
+from .fluid_regressor import added_mass_block, buoyancy_block, damping_columns
+from .parameters import armature_joints, body_names, rigid_count
 
 BODY, NEWTON_EULER, PINOCCHIO = "body", "newton-euler", "pinocchio"
+#: The fluid's layout of each environment (a robot's environment is rebuilt when its fluid changes).
+_LAYOUTS: WeakKeyDictionary = WeakKeyDictionary()
 _FORM_OF_NAME = {"body": BODY, "newton-euler": NEWTON_EULER, "pinocchio": PINOCCHIO}
 
 
@@ -41,20 +47,37 @@ def _A(x: np.ndarray) -> np.ndarray:
     return pin.bodyRegressor(pin.Motion.Zero(), pin.Motion(x))
 
 
+def layout_of(robot) -> FluidLayout | None:
+    """The fluid's parameter layout of ``robot``'s environment (None when dry), one per environment."""
+    env = robot.environment
+    if env.hydrodynamics is None:
+        return None
+    layout = _LAYOUTS.get(env)
+    if layout is None:
+        layout = _LAYOUTS[env] = fluid_layout(env, body_names(robot.model), rigid_count(robot.model))
+    return layout
+
+
 def pinocchio_regressor(model: pin.Model, data: pin.Data, q: np.ndarray, v: np.ndarray, v_r: np.ndarray,
-                        a_r: np.ndarray, form: str) -> np.ndarray:
-    """``Y`` (nv x p) in Pinocchio's coordinates for the factorization ``form``."""
+                        a_r: np.ndarray, form: str, fluid: FluidLayout | None = None,
+                        w: np.ndarray | None = None) -> np.ndarray:
+    """``Y`` (nv x p) in Pinocchio's coordinates for the factorization ``form``; with ``fluid``, the
+    fluid's columns too, the damping taken at the velocity ``w`` relative to the water."""
     pin.computeJointJacobians(model, data, q)
     pin.computeJointJacobiansTimeVariation(model, data, q, v)
     g = np.asarray(model.gravity.linear, dtype=float)
     extra = armature_joints(model)
-    Y = np.zeros((model.nv, 10 * (model.njoints - 1) + len(extra)))
+    rigid = 10 * (model.njoints - 1) + len(extra)
+    Y = np.zeros((model.nv, rigid + (0 if fluid is None else fluid.count)))
+    P_of = {}
     for j in range(1, model.njoints):
         P = pin.getJointJacobian(model, data, j, pin.LOCAL)
         Pdot = pin.getJointJacobianTimeVariation(model, data, j, pin.LOCAL)
+        P_of[j] = P
         nu, nu_r = P @ v, P @ v_r
         gravity = np.concatenate([-data.oMi[j].rotation.T @ g, np.zeros(3)])
-        block = _A(P @ a_r + Pdot @ v_r + gravity)
+        alpha = P @ a_r + Pdot @ v_r
+        block = _A(alpha + gravity)
         if form == BODY:
             block += _force_cross(nu_r) @ _A(nu)
         elif form == NEWTON_EULER:
@@ -63,30 +86,69 @@ def pinocchio_regressor(model: pin.Model, data: pin.Data, q: np.ndarray, v: np.n
             block += 0.5 * (_force_cross(nu) @ _A(nu_r) + _A(pin.Motion(nu).action @ nu_r)
                             + _force_cross(nu_r) @ _A(nu))
         Y[:, 10 * (j - 1):10 * j] = P.T @ block
+        if fluid is not None:
+            where = np.flatnonzero(fluid.added_joints == j)
+            if where.size:
+                c = fluid.added_start + 21 * int(where[0])
+                Y[:, c:c + 21] = P.T @ added_mass_block(alpha, nu, nu_r, skew=form != NEWTON_EULER)
+            where = np.flatnonzero(fluid.buoyant_joints == j)
+            if where.size:
+                c = fluid.buoyancy_start + 4 * int(where[0])
+                Y[:, c:c + 4] = P.T @ buoyancy_block(data.oMi[j].rotation, g)
     for c, k in enumerate(extra):
         Y[k, 10 * (model.njoints - 1) + c] = a_r[k]
+    if fluid is not None:
+        c = fluid.damping_start
+        w = v if w is None else w
+        for body, entries in zip(fluid.damped, fluid.damping):
+            Pb = P_of[body.joint] if body.X is None else body.X @ P_of[body.joint]
+            Y[:, c:c + entries.count] = damping_columns(Pb, Pb @ w, Pb @ v_r, entries)
+            c += entries.count
     return Y
 
 
-def regressor(f, q: np.ndarray, v: np.ndarray, v_r: np.ndarray, a_r: np.ndarray) -> np.ndarray:
-    """``Y`` (f.nv x p) of a built-in formulation ``f`` at its own ``(q, v)``, for ``(v_r, a_r)``."""
+def regressor(f, q: np.ndarray, v: np.ndarray, v_r: np.ndarray, a_r: np.ndarray, *,
+              water: np.ndarray | None = None) -> np.ndarray:
+    """``Y`` (f.nv x p) of a built-in formulation ``f`` at its own ``(q, v)``, for ``(v_r, a_r)``:
+    ``Y theta = M a_r + C(q, v) v_r + D(q, v) v_r + g``. ``D(q, v)`` is taken, as the formulation's
+    ``damping(q, v)`` takes it, at the velocity relative to the water ``v - v_c``, or at ``water``
+    (f's coordinates) when given."""
     robot = f.robot
-    if robot.hydrodynamics is not None:
-        raise InvalidFormulation(f"{f.name}: the regressor of the fluid's terms (added mass, damping, buoyancy) is "
-                                 "not built yet; load the robot with hydrodynamics=False for its rigid-body regressor")
     if hasattr(f, "inner") and hasattr(f, "G"):                           # mimic joints: G^T Y G
         G = f.G
         inner = f.inner
-        return G.T @ regressor(inner, f.full_q(q), G @ v, G @ v_r, G @ a_r)
+        q, v = f.check_q(q), f.check_v(v)
+        if water is None and robot.hydrodynamics is not None:
+            water = v - f.current_velocity(q)
+        return G.T @ regressor(inner, f.full_q(q), G @ v, G @ f.check_v(v_r, "v_r"), G @ f.check_v(a_r, "a_r"),
+                               water=None if water is None else G @ water)
     q, v = f.check_q(q), f.check_v(v)
     v_r, a_r = f.check_v(v_r, "v_r"), f.check_v(a_r, "a_r")
+    fluid = layout_of(robot)
+    if fluid is not None and water is None:
+        water = v - f.current_velocity(q) if np.any(robot.environment.current) else v
     data = robot.data
     if hasattr(f, "base_transform"):                                      # v_pin = T v
         q_pin, _ = f.to_pinocchio(q, v)
         T, Tdot = f.velocity_transform(q), f.velocity_transform_dot(q, v)
-        return T.T @ pinocchio_regressor(robot.model, data, q_pin, T @ v, T @ v_r, T @ a_r + Tdot @ v_r, BODY)
+        return T.T @ pinocchio_regressor(robot.model, data, q_pin, T @ v, T @ v_r, T @ a_r + Tdot @ v_r, BODY,
+                                         fluid, None if water is None else T @ water)
     form = _FORM_OF_NAME.get(f.name)
     if form is None or not getattr(f, "pinocchio_coordinates", True):
         raise InvalidFormulation(f"{f.name}: vmpin knows the link sums of the built-in formulations only; a user "
                                  "formulation's regressor is not derived")
-    return pinocchio_regressor(robot.model, data, q, v, v_r, a_r, form)
+    return pinocchio_regressor(robot.model, data, q, v, v_r, a_r, form, fluid, water)
+
+
+def water_regressor(f, q: np.ndarray, v: np.ndarray, v_r: np.ndarray, a_r: np.ndarray) -> np.ndarray:
+    """``Y`` of the equations relative to the water (``docs/control.md``, with a current ``v_c``):
+    ``Y theta = M (a_r - vc_dot) + C(q, w) (v_r - v_c) + D(q, v) (v_r - v_c) + g``, ``w = v - v_c``;
+    in still water (or dry) the plain :func:`regressor`."""
+    robot = f.robot
+    if robot.hydrodynamics is None or not np.any(robot.environment.current):
+        return regressor(f, q, v, v_r, a_r)
+    q, v = f.check_q(q), f.check_v(v)
+    v_c = f.current_velocity(q)
+    w = v - v_c
+    return regressor(f, q, w, f.check_v(v_r, "v_r") - v_c, f.check_v(a_r, "a_r") - f.current_acceleration(q, v),
+                     water=w)

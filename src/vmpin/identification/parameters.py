@@ -6,6 +6,10 @@ numbers: ``m``, the first moments ``m c_x, m c_y, m c_z`` and the inertia about 
 ``M a_r + C v_r + g`` is linear in them (:mod:`.link_regressor`). Mimic joints and the simple
 joints a composite joint is split into keep the parameters of the bodies they move (massless
 intermediate bodies have zeros).
+
+A robot in water has the fluid's parameters after these (added mass, damping, buoyancy:
+``fluid_parameters.py``, names like ``"base_link.Ma_11"``, ``"base_link.D_quad_111"``,
+``"base_link.rhoV"``), so that ``Y theta`` holds its damping and buoyancy too.
 """
 
 from __future__ import annotations
@@ -56,8 +60,14 @@ def velocity_names(model: pin.Model) -> list[str]:
     return out
 
 
-def parameters_of(model: pin.Model) -> Parameters:
-    """Ten per body, then one rotor inertia per joint that has one (``model.armature``)."""
+def rigid_count(model: pin.Model) -> int:
+    """How many of the parameters are the rigid bodies' (ten per body, then the rotor inertias)."""
+    return 10 * (model.njoints - 1) + len(armature_joints(model))
+
+
+def parameters_of(model: pin.Model, environment=None) -> Parameters:
+    """Ten per body, then one rotor inertia per joint that has one (``model.armature``), then the
+    fluid's parameters when ``environment`` has hydrodynamics (:func:`fluid_layout`)."""
     extra = armature_joints(model)
     armature = np.asarray(model.armature, dtype=float).reshape(-1)
     values = np.concatenate([model.inertias[j].toDynamicParameters() for j in range(1, model.njoints)]
@@ -65,6 +75,11 @@ def parameters_of(model: pin.Model) -> Parameters:
     joint = velocity_names(model)
     names = tuple(f"{link}.{p}" for link in body_names(model) for p in PER_BODY) + \
         tuple(f"{joint[k]}.armature" for k in extra)
+    if environment is not None and environment.hydrodynamics is not None:
+        from .fluid_parameters import fluid_layout
+
+        fluid = fluid_layout(environment, body_names(model), len(names))
+        values, names = np.concatenate([values, fluid.values]), names + fluid.names
     return Parameters(values, names)
 
 

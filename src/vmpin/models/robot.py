@@ -104,11 +104,12 @@ class Robot:
         return [first_body.get(j, self.model.names[j]) for j in range(1, self.model.njoints)]
 
     def parameters(self) -> "Parameters":  # noqa: F821 - vmpin.identification.parameters.Parameters
-        """The inertial parameters ``theta`` (ten per body, Pinocchio's order; rotor inertias),
-        named: ``Y theta = M a_r + C v_r + g`` for every formulation's :meth:`regressor`."""
+        """The parameters ``theta`` (ten per body, Pinocchio's order; rotor inertias; in water the
+        fluid's added mass, damping and buoyancy: ``identification/fluid_parameters.py``), named:
+        ``Y theta = M a_r + C v_r + D v_r + g`` for every formulation's :meth:`regressor`."""
         from ..identification.parameters import parameters_of
 
-        return parameters_of(self.model)
+        return parameters_of(self.model, self.environment)
 
     def base_parameters(self, formulation: str = "body", *, samples: int | None = None, seed: int = 0):
         """The identifiable combinations of :meth:`parameters` in the equations of motion
