@@ -21,7 +21,8 @@ from kirchhoff import inverse_dynamics
 from test_hydro_dynamics import MODELS as HYDRO_MODELS
 from test_hydro_dynamics import water_links
 from vmpin.identification.identify import simulated_samples
-from vmpin.identification.link_regressor import water_regressor
+from vmpin.identification.link_regressor import layout_of, numpy_regressor, pinocchio_regressor, water_regressor
+from vmpin.kernels import ENABLED
 
 FORMULATIONS = ("body", "pinocchio", "newton-euler", "euler-zyx", "mixed", "inertial")
 CURRENT = np.array([0.3, -0.2, 0.1])
@@ -190,3 +191,24 @@ def test_identification_recovers_the_wet_base_parameters(current):
     result = vmpin.identify(robot, simulated_samples(robot, "body", 120, seed=1))
     assert np.abs(result.beta - truth).max() <= 1e-8 * np.abs(truth).max()
     assert result.consistent and result.residual < 1e-10
+
+
+@pytest.mark.skipif(not ENABLED, reason="numba off: the numpy route is the only one")
+@pytest.mark.parametrize("model", ["rich_fluid", "falcon_bravo7_no_ee dry", "talos dry"])
+def test_compiled_regressor_is_its_numpy_twin(model):
+    """The kernel (WORLD Jacobians mapped to LOCAL, one call) against the numpy route (Pinocchio's LOCAL
+    P_j and Pdot_j, joint by joint) in the three factorizations, at ``w != v``: the same sums in
+    another order, 1e-13 of the largest entry."""
+    if model == "rich_fluid":
+        robot = rich_fluid()
+    else:
+        robot = vmpin.load(model.split()[0], hydrodynamics=False)
+    fluid = layout_of(robot)
+    rng = np.random.default_rng(4)
+    for form in ("body", "newton-euler", "pinocchio"):
+        for _ in range(2):
+            q, v = robot.random_state(rng)
+            v_r, a_r, w = (rng.normal(size=robot.model.nv) for _ in range(3))
+            mine = pinocchio_regressor(robot, q, v, v_r, a_r, form, w)
+            twin = numpy_regressor(robot.model, robot.model.createData(), q, v, v_r, a_r, form, fluid, w)
+            np.testing.assert_allclose(mine, twin, rtol=0, atol=1e-13 * np.abs(twin).max(), err_msg=form)

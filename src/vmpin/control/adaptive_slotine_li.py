@@ -78,12 +78,20 @@ class AdaptiveSlotineLi(SlotineLi):
         self.state0 = theta0.copy()
         #: theta_hat: set by the simulation before each call (its integrated state).
         self.state = theta0.copy()
+        self._last: tuple | None = None
         q_d, v_d, a_d = self.desired(0.0)
         water_regressor(self.formulation, q_d, v_d, v_d, a_d)   # refuses now what it could not do later
 
     def _regressor(self, t: float, q: np.ndarray, v: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """``(Y, s)`` at a state; the last state's are reused (an integrator stage asks for the torque
+        and the rate of theta_hat at the same state)."""
+        key = (float(t), np.asarray(q, dtype=float).tobytes(), np.asarray(v, dtype=float).tobytes())
+        if self._last is not None and self._last[0] == key:
+            return self._last[1]
         v_r, a_r, _ = self.reference(t, q, v)
-        return water_regressor(self.formulation, q, v, v_r, a_r), v - v_r
+        out = water_regressor(self.formulation, q, v, v_r, a_r), v - v_r
+        self._last = (key, out)
+        return out
 
     def torque(self, t: float, q: np.ndarray, v: np.ndarray) -> np.ndarray:
         Y, s = self._regressor(t, q, v)

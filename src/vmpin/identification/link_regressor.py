@@ -28,6 +28,9 @@ import numpy as np
 import pinocchio as pin
 
 from ..errors import InvalidFormulation
+from ..kernels import ENABLED
+from .compiled_regressor import regressor as compiled
+from .compiled_regressor import tables
 from .fluid_parameters import FluidLayout, fluid_layout
 from .fluid_regressor import added_mass_block, buoyancy_block, damping_columns
 from .parameters import armature_joints, body_names, rigid_count
@@ -58,11 +61,22 @@ def layout_of(robot) -> FluidLayout | None:
     return layout
 
 
-def pinocchio_regressor(model: pin.Model, data: pin.Data, q: np.ndarray, v: np.ndarray, v_r: np.ndarray,
-                        a_r: np.ndarray, form: str, fluid: FluidLayout | None = None,
+def pinocchio_regressor(robot, q: np.ndarray, v: np.ndarray, v_r: np.ndarray, a_r: np.ndarray, form: str,
                         w: np.ndarray | None = None) -> np.ndarray:
-    """``Y`` (nv x p) in Pinocchio's coordinates for the factorization ``form``; with ``fluid``, the
-    fluid's columns too, the damping taken at the velocity ``w`` relative to the water."""
+    """``Y`` (nv x p) in Pinocchio's coordinates for the factorization ``form`` (the fluid's columns
+    too in water, the damping taken at the velocity ``w`` relative to the water): one compiled call
+    (``compiled_regressor.py``) when the kernels are on, else :func:`numpy_regressor`."""
+    model, fluid = robot.model, layout_of(robot)
+    if not ENABLED:
+        return numpy_regressor(model, robot.data, q, v, v_r, a_r, form, fluid, w)
+    t = tables(robot.environment, fluid, rigid_count(model), armature_joints(model))
+    return compiled(model, robot.data, t, q, v, v_r, a_r, w, form)
+
+
+def numpy_regressor(model: pin.Model, data: pin.Data, q: np.ndarray, v: np.ndarray, v_r: np.ndarray,
+                    a_r: np.ndarray, form: str, fluid: FluidLayout | None = None,
+                    w: np.ndarray | None = None) -> np.ndarray:
+    """The numpy route of :func:`pinocchio_regressor` (Pinocchio's LOCAL ``P_j``, ``Pdot_j`` joint by joint)."""
     pin.computeJointJacobians(model, data, q)
     pin.computeJointJacobiansTimeVariation(model, data, q, v)
     g = np.asarray(model.gravity.linear, dtype=float)
@@ -124,20 +138,18 @@ def regressor(f, q: np.ndarray, v: np.ndarray, v_r: np.ndarray, a_r: np.ndarray,
                                water=None if water is None else G @ water)
     q, v = f.check_q(q), f.check_v(v)
     v_r, a_r = f.check_v(v_r, "v_r"), f.check_v(a_r, "a_r")
-    fluid = layout_of(robot)
-    if fluid is not None and water is None:
-        water = v - f.current_velocity(q) if np.any(robot.environment.current) else v
-    data = robot.data
+    if water is None and robot.hydrodynamics is not None and np.any(robot.environment.current):
+        water = v - f.current_velocity(q)
     if hasattr(f, "base_transform"):                                      # v_pin = T v
         q_pin, _ = f.to_pinocchio(q, v)
         T, Tdot = f.velocity_transform(q), f.velocity_transform_dot(q, v)
-        return T.T @ pinocchio_regressor(robot.model, data, q_pin, T @ v, T @ v_r, T @ a_r + Tdot @ v_r, BODY,
-                                         fluid, None if water is None else T @ water)
+        return T.T @ pinocchio_regressor(robot, q_pin, T @ v, T @ v_r, T @ a_r + Tdot @ v_r, BODY,
+                                         None if water is None else T @ water)
     form = _FORM_OF_NAME.get(f.name)
     if form is None or not getattr(f, "pinocchio_coordinates", True):
         raise InvalidFormulation(f"{f.name}: vmpin knows the link sums of the built-in formulations only; a user "
                                  "formulation's regressor is not derived")
-    return pinocchio_regressor(robot.model, data, q, v, v_r, a_r, form, fluid, water)
+    return pinocchio_regressor(robot, q, v, v_r, a_r, form, water)
 
 
 def water_regressor(f, q: np.ndarray, v: np.ndarray, v_r: np.ndarray, a_r: np.ndarray) -> np.ndarray:
