@@ -2,8 +2,9 @@
 
 The numpy route calls Pinocchio for each joint's LOCAL ``P_j`` and ``Pdot_j`` and builds each
 block with a few numpy calls: ~50 calls of 1-3 us each at nv 12. Here one Pinocchio pass
-(``computeJointJacobiansTimeVariation``: the WORLD Jacobian ``J`` and its rate ``dJ``) and one
-kernel do it all, with the same formulas:
+(``computeJointJacobiansTimeVariation``: the WORLD Jacobian ``J`` and its rate ``dJ``, and the
+placements, all read in place through the link-sum engine's ``PinocchioBinding``) and one kernel
+do it all, with the same formulas:
 
     P_j = Ad(oMj^-1) J S_j,    Pdot_j = Ad(oMj^-1) dJ S_j - nu_j x P_j     (S_j: j's support columns)
 
@@ -23,6 +24,7 @@ import numpy as np
 import pinocchio as pin
 
 from ..kernels import ENABLED, njit
+from ..linksums.pinocchio_binding import PinocchioBinding
 from .fluid_parameters import UPPER
 
 FORMS = {"body": 0, "newton-euler": 1, "pinocchio": 2}
@@ -47,9 +49,15 @@ class Tables:
     entry_kind: np.ndarray    #: 0 linear, 1 |nu_l|, 2 nu_l
     damp_start: int
     columns: int
+    binding: PinocchioBinding | None = None   #: the robot's Data read in place (``linksums/pinocchio_binding.py``)
 
 
 _TABLES: WeakKeyDictionary = WeakKeyDictionary()
+
+
+def cached_tables(environment) -> Tables | None:
+    """The tables of ``environment`` when :func:`tables` has built them."""
+    return _TABLES.get(environment)
 
 
 def tables(environment, fluid, rigid: int, armature: list[int]) -> Tables:
@@ -85,23 +93,17 @@ def tables(environment, fluid, rigid: int, armature: list[int]) -> Tables:
     ints = (lambda x: np.array(x, dtype=np.int64))
     out = Tables(mask, ints(armature), added, buoyant, ints(joints),
                  np.array(Xs, dtype=float).reshape(-1, 6, 6), ints(body), ints(row), ints(col), ints(speed),
-                 ints(kind), damp_start, columns)
+                 ints(kind), damp_start, columns, PinocchioBinding(model, environment.data))
     _TABLES[environment] = out
     return out
 
 
 def regressor(model: pin.Model, data: pin.Data, t: Tables, q, v, v_r, a_r, w, form: str) -> np.ndarray:
     """``Y`` in Pinocchio's coordinates (as ``link_regressor.numpy_regressor``), in one kernel."""
-    pin.computeJointJacobiansTimeVariation(model, data, q, v)
-    n = model.njoints - 1
-    R = np.empty((n, 3, 3))
-    p = np.empty((n, 3))
-    for j in range(n):
-        placement = data.oMi[j + 1]
-        R[j], p[j] = placement.rotation, placement.translation
-    return _kernel(np.ascontiguousarray(data.J), np.ascontiguousarray(data.dJ), R, p, t.mask, v, v_r, a_r,
-                   v if w is None else w, np.asarray(model.gravity.linear, dtype=float), FORMS[form],
-                   10 * n, t.armature, t.added, t.buoyant, t.damp_joint, t.damp_X, t.entry_body, t.entry_row,
+    binding = t.binding if t.binding is not None and t.binding.data is data else PinocchioBinding(model, data)
+    binding.update(q, v)                  # computeJointJacobiansTimeVariation; placements read in place
+    return _kernel(binding.J, binding.dJ, binding.placements(), t.mask, v, v_r, a_r, v if w is None else w,
+                   model.gravity.linear, FORMS[form], 10 * (model.njoints - 1), t.armature, t.added, t.buoyant, t.damp_joint, t.damp_X, t.entry_body, t.entry_row,
                    t.entry_col, t.entry_l, t.entry_kind, t.damp_start, t.columns)
 
 
@@ -184,17 +186,20 @@ if ENABLED:
                         Y[k, start + c] += P[r, k] * value
 
     @njit(cache=True, nogil=True)
-    def _kernel(J, dJ, R, p, mask, v, v_r, a_r, w, g, form, rigid_bodies, armature, added, buoyant,
+    def _kernel(J, dJ, rows, mask, v, v_r, a_r, w, g, form, rigid_bodies, armature, added, buoyant,
                 damp_joint, damp_X, entry_body, entry_row, entry_col, entry_l, entry_kind, damp_start, columns):
-        n, nv = R.shape[0], J.shape[1]
+        n, nv = rows.shape[0] - 1, J.shape[1]
         Y = np.zeros((nv, columns))
         Ps = np.zeros((n, 6, nv))
         rigid, fluid = np.empty((6, 10)), np.empty((6, 21))
         nu, nu_r, alpha, acc, t6 = np.empty(6), np.empty(6), np.empty(6), np.empty(6), np.empty(6)
-        lin, ang, tmp = np.empty(3), np.empty(3), np.empty(3)
+        lin, tmp, pj, Rj = np.empty(3), np.empty(3), np.empty(3), np.empty((3, 3))
         for j in range(n):
             P = Ps[j]
-            Rj, pj = R[j], p[j]
+            for a in range(3):                          # the rotation is stored column-major
+                for b in range(3):
+                    Rj[a, b] = rows[j + 1, a + 3 * b]
+                pj[a] = rows[j + 1, 9 + a]
             alpha[:] = 0.0
             for c in range(nv):
                 if mask[j, c] == 0.0:

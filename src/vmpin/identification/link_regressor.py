@@ -30,7 +30,7 @@ import pinocchio as pin
 from ..errors import InvalidFormulation
 from ..kernels import ENABLED
 from .compiled_regressor import regressor as compiled
-from .compiled_regressor import tables
+from .compiled_regressor import cached_tables, tables
 from .fluid_parameters import FluidLayout, fluid_layout
 from .fluid_regressor import added_mass_block, buoyancy_block, damping_columns
 from .parameters import armature_joints, body_names, rigid_count
@@ -66,10 +66,13 @@ def pinocchio_regressor(robot, q: np.ndarray, v: np.ndarray, v_r: np.ndarray, a_
     """``Y`` (nv x p) in Pinocchio's coordinates for the factorization ``form`` (the fluid's columns
     too in water, the damping taken at the velocity ``w`` relative to the water): one compiled call
     (``compiled_regressor.py``) when the kernels are on, else :func:`numpy_regressor`."""
-    model, fluid = robot.model, layout_of(robot)
+    model = robot.model
     if not ENABLED:
-        return numpy_regressor(model, robot.data, q, v, v_r, a_r, form, fluid, w)
-    t = tables(robot.environment, fluid, rigid_count(model), armature_joints(model))
+        return numpy_regressor(model, robot.data, q, v, v_r, a_r, form, layout_of(robot), w)
+    env = robot.environment
+    t = cached_tables(env)
+    if t is None:
+        t = tables(env, layout_of(robot), rigid_count(model), armature_joints(model))
     return compiled(model, robot.data, t, q, v, v_r, a_r, w, form)
 
 
