@@ -36,6 +36,12 @@ from .fluid_regressor import added_mass_block, buoyancy_block, damping_columns
 from .parameters import armature_joints, body_names, rigid_count
 
 BODY, NEWTON_EULER, PINOCCHIO = "body", "newton-euler", "pinocchio"
+if ENABLED:
+    from ..kernels.euler_zyx import euler_zyx_state
+    from ..kernels.velocity_change import EULER_ZYX, INERTIAL, MIXED, inertial_state, mixed_state
+
+    #: the compiled ``(q_pin, T_b, d/dt T_b, T v)`` of each velocity change, by ``CHANGES`` code
+    _STATE = {MIXED: mixed_state, INERTIAL: inertial_state, EULER_ZYX: euler_zyx_state}
 #: The fluid's layout of each environment (a robot's environment is rebuilt when its fluid changes).
 _LAYOUTS: WeakKeyDictionary = WeakKeyDictionary()
 _FORM_OF_NAME = {"body": BODY, "newton-euler": NEWTON_EULER, "pinocchio": PINOCCHIO}
@@ -144,6 +150,9 @@ def regressor(f, q: np.ndarray, v: np.ndarray, v_r: np.ndarray, a_r: np.ndarray,
     if water is None and robot.hydrodynamics is not None and np.any(robot.environment.current):
         water = v - f.current_velocity(q)
     if hasattr(f, "base_transform"):                                      # v_pin = T v
+        fast = _changed(f, q, v, v_r, a_r, water)
+        if fast is not None:
+            return fast
         q_pin, _ = f.to_pinocchio(q, v)
         T, Tdot = f.velocity_transform(q), f.velocity_transform_dot(q, v)
         return T.T @ pinocchio_regressor(robot, q_pin, T @ v, T @ v_r, T @ a_r + Tdot @ v_r, BODY,
@@ -153,6 +162,32 @@ def regressor(f, q: np.ndarray, v: np.ndarray, v_r: np.ndarray, a_r: np.ndarray,
         raise InvalidFormulation(f"{f.name}: vmpin knows the link sums of the built-in formulations only; a user "
                                  "formulation's regressor is not derived")
     return pinocchio_regressor(robot, q, v, v_r, a_r, form, water)
+
+
+def _changed(f, q: np.ndarray, v: np.ndarray, v_r: np.ndarray, a_r: np.ndarray, water: np.ndarray | None):
+    """``T^T Y(q_pin, T v, T v_r, T a_r + Tdot v_r)`` with ``T_b``, ``d/dt T_b`` and Pinocchio's q from the
+    compiled twins the link sums use (``kernels/velocity_change.py``, ``kernels/euler_zyx.py``); only
+    the vehicle's six rows and velocities change. None without them (or at a non-finite state: the
+    numpy route then says what is wrong)."""
+    code = getattr(f, "change_code", None)
+    if not ENABLED or code is None:
+        return None
+    model = f.robot.model
+    T, v_pin = np.empty((2, 6, 6)), np.empty(model.nv)
+    q_pin = np.empty(model.nq) if code == EULER_ZYX else q          # mixed and inertial keep Pinocchio's q
+    if not _STATE[code](q, v, q_pin, T, v_pin, True):
+        return None
+    Tb, Tb_dot = T[0], T[1]
+    v_r_pin, a_r_pin = v_r.copy(), a_r.copy()
+    v_r_pin[:6] = Tb @ v_r[:6]
+    a_r_pin[:6] = Tb @ a_r[:6] + Tb_dot @ v_r[:6]
+    w_pin = None
+    if water is not None:
+        w_pin = water.copy()
+        w_pin[:6] = Tb @ water[:6]
+    Y = pinocchio_regressor(f.robot, q_pin, v_pin, v_r_pin, a_r_pin, BODY, w_pin)
+    Y[:6] = Tb.T @ Y[:6]
+    return Y
 
 
 def water_regressor(f, q: np.ndarray, v: np.ndarray, v_r: np.ndarray, a_r: np.ndarray) -> np.ndarray:
