@@ -124,15 +124,6 @@ if ENABLED:
         _cross(x[3:], y[3:], out[3:])
 
     @njit(cache=True, nogil=True)
-    def _force_cross(y, f, out):
-        """``y x* f`` of a twist ``y = [v; w]`` and a force ``f = [f; n]``: ``[w x f; v x f + w x n]``."""
-        t = np.empty(3)
-        _cross(y[3:], f[:3], out[:3])
-        _cross(y[:3], f[:3], out[3:])
-        _cross(y[3:], f[3:], t)
-        out[3:] += t
-
-    @njit(cache=True, nogil=True)
     def _inertia_block(x, out):
         """``I x`` in the ten parameters (m, m c, I about the origin: xx xy yy xz yz zz), 6 x 10."""
         a0, a1, a2, w0, w1, w2 = x[0], x[1], x[2], x[3], x[4], x[5]
@@ -160,30 +151,43 @@ if ENABLED:
                 out[k, c] += x[i]
 
     @njit(cache=True, nogil=True)
-    def _accumulate(Y, P, block, start, with_cross, y, z, scale):
-        """``Y[:, start:] += P^T (block + scale * (y x*) B(z))`` where B is the same kind of block as ``block``
-        (``with_cross`` 1 rigid, 2 added mass, 0 none)."""
-        nv, width = P.shape[1], block.shape[1]
-        total = block.copy()
-        if with_cross:
-            other = np.empty_like(block)
-            if with_cross == 1:
-                _inertia_block(z, other)
-            else:
-                _symmetric_block(z, other)
-            f, out = np.empty(6), np.empty(6)
-            for c in range(width):
-                for r in range(6):
-                    f[r] = other[r, c]
-                _force_cross(y, f, out)
-                for r in range(6):
-                    total[r, c] += scale * out[r]
+    def _skew_into(X, r0, c0, a):
+        """``X[r0:r0+3, c0:c0+3] = [a]x``."""
+        X[r0, c0 + 1], X[r0, c0 + 2] = -a[2], a[1]
+        X[r0 + 1, c0], X[r0 + 1, c0 + 2] = a[2], -a[0]
+        X[r0 + 2, c0], X[r0 + 2, c0 + 1] = -a[1], a[0]
+        X[r0, c0] = X[r0 + 1, c0 + 1] = X[r0 + 2, c0 + 2] = 0.0
+
+    @njit(cache=True, nogil=True)
+    def _force_cross_matrix(y, X):
+        """``y x*`` (6 x 6) of a twist ``y = [v; w]`` on a force ``[f; n]``: ``[[w x, 0], [v x, w x]]``."""
+        for r in range(3):
+            for c in range(3):
+                X[r, 3 + c] = 0.0
+        _skew_into(X, 0, 0, y[3:])
+        _skew_into(X, 3, 0, y[:3])
+        _skew_into(X, 3, 3, y[3:])
+
+    @njit(cache=True, nogil=True)
+    def _accumulate(Y, P, block, width, start, X, other, scale, total):
+        """``Y[:, start:start + width] += P^T (block + scale X other)`` (``X`` a 6 x 6 force cross,
+        ``other`` a block of the same kind; ``scale`` 0 for none)."""
+        nv = P.shape[1]
         for c in range(width):
             for r in range(6):
-                value = total[r, c]
-                if value != 0.0:
-                    for k in range(nv):
-                        Y[k, start + c] += P[r, k] * value
+                value = block[r, c]
+                if scale != 0.0:
+                    acc = 0.0
+                    for m in range(6):
+                        acc += X[r, m] * other[m, c]
+                    value += scale * acc
+                total[r, c] = value
+        for k in range(nv):
+            for r in range(6):
+                pk = P[r, k]
+                if pk != 0.0:
+                    for c in range(width):
+                        Y[k, start + c] += pk * total[r, c]
 
     @njit(cache=True, nogil=True)
     def _kernel(J, dJ, rows, mask, v, v_r, a_r, w, g, form, rigid_bodies, armature, added, buoyant,
@@ -192,6 +196,8 @@ if ENABLED:
         Y = np.zeros((nv, columns))
         Ps = np.zeros((n, 6, nv))
         rigid, fluid = np.empty((6, 10)), np.empty((6, 21))
+        rigid_other, fluid_other, total = np.empty((6, 10)), np.empty((6, 21)), np.empty((6, 21))
+        X, buoy = np.empty((6, 6)), np.zeros((6, 4))
         nu, nu_r, alpha, acc, t6 = np.empty(6), np.empty(6), np.empty(6), np.empty(6), np.empty(6)
         lin, tmp, pj, Rj = np.empty(3), np.empty(3), np.empty(3), np.empty((3, 3))
         for j in range(n):
@@ -237,32 +243,45 @@ if ENABLED:
                 acc[r], acc[3 + r] = alpha[r] - s, alpha[3 + r]
             _inertia_block(acc, rigid)
             start = 10 * j
-            if form == 0:
-                _accumulate(Y, P, rigid, start, 1, nu_r, nu, 1.0)
-            elif form == 1:
-                _accumulate(Y, P, rigid, start, 1, nu, nu_r, 1.0)
+            if form == 0:                            # nu_r x* I nu
+                _force_cross_matrix(nu_r, X)
+                _inertia_block(nu, rigid_other)
+                _accumulate(Y, P, rigid, 10, start, X, rigid_other, 1.0, total)
+            elif form == 1:                          # nu x* I nu_r
+                _force_cross_matrix(nu, X)
+                _inertia_block(nu_r, rigid_other)
+                _accumulate(Y, P, rigid, 10, start, X, rigid_other, 1.0, total)
             else:                                    # 1/2 (nu x* I nu_r + I (nu x nu_r) + nu_r x* I nu)
-                _accumulate(Y, P, rigid, start, 1, nu, nu_r, 0.5)
+                _force_cross_matrix(nu, X)
+                _inertia_block(nu_r, rigid_other)
+                _accumulate(Y, P, rigid, 10, start, X, rigid_other, 0.5, total)
                 _inertia_block(t6, rigid)
-                _accumulate(Y, P, 0.5 * rigid, start, 1, nu_r, nu, 0.5)
+                for r in range(6):
+                    for c in range(10):
+                        rigid[r, c] *= 0.5
+                _force_cross_matrix(nu_r, X)
+                _inertia_block(nu, rigid_other)
+                _accumulate(Y, P, rigid, 10, start, X, rigid_other, 0.5, total)
             if added[j] >= 0:                        # added mass: the skew C_A unless newton-euler
                 _symmetric_block(alpha, fluid)
                 if form == 1:
-                    _accumulate(Y, P, fluid, added[j], 2, nu, nu_r, 1.0)
+                    _force_cross_matrix(nu, X)
+                    _symmetric_block(nu_r, fluid_other)
                 else:
-                    _accumulate(Y, P, fluid, added[j], 2, nu_r, nu, 1.0)
+                    _force_cross_matrix(nu_r, X)
+                    _symmetric_block(nu, fluid_other)
+                _accumulate(Y, P, fluid, 21, added[j], X, fluid_other, 1.0, total)
             if buoyant[j] >= 0:                      # [R^T g; 0] and [0; e_k x R^T g]
-                block = np.zeros((6, 4))
                 for r in range(3):
                     s = 0.0
                     for m in range(3):
                         s += Rj[m, r] * g[m]
                     tmp[r] = s
-                block[0, 0], block[1, 0], block[2, 0] = tmp[0], tmp[1], tmp[2]
-                block[3, 2], block[3, 3] = tmp[2], -tmp[1]
-                block[4, 1], block[4, 3] = -tmp[2], tmp[0]
-                block[5, 1], block[5, 2] = tmp[1], -tmp[0]
-                _accumulate(Y, P, block, buoyant[j], 0, nu, nu, 0.0)
+                buoy[0, 0], buoy[1, 0], buoy[2, 0] = tmp[0], tmp[1], tmp[2]
+                buoy[3, 2], buoy[3, 3] = tmp[2], -tmp[1]
+                buoy[4, 1], buoy[4, 3] = -tmp[2], tmp[0]
+                buoy[5, 1], buoy[5, 2] = tmp[1], -tmp[0]
+                _accumulate(Y, P, buoy, 4, buoyant[j], X, buoy, 0.0, total)
         for c in range(armature.size):
             Y[armature[c], rigid_bodies + c] = a_r[armature[c]]
         nb = damp_joint.size

@@ -147,7 +147,7 @@ def regressor(f, q: np.ndarray, v: np.ndarray, v_r: np.ndarray, a_r: np.ndarray,
                                water=None if water is None else G @ water)
     q, v = f.check_q(q), f.check_v(v)
     v_r, a_r = f.check_v(v_r, "v_r"), f.check_v(a_r, "a_r")
-    if water is None and robot.hydrodynamics is not None and np.any(robot.environment.current):
+    if water is None and robot.hydrodynamics is not None and robot.environment.current.any():
         water = v - f.current_velocity(q)
     if hasattr(f, "base_transform"):                                      # v_pin = T v
         fast = _changed(f, q, v, v_r, a_r, water)
@@ -195,7 +195,7 @@ def water_regressor(f, q: np.ndarray, v: np.ndarray, v_r: np.ndarray, a_r: np.nd
     ``Y theta = M (a_r - vc_dot) + C(q, w) (v_r - v_c) + D(q, v) (v_r - v_c) + g``, ``w = v - v_c``;
     in still water (or dry) the plain :func:`regressor`."""
     robot = f.robot
-    if robot.hydrodynamics is None or not np.any(robot.environment.current):
+    if robot.hydrodynamics is None or not robot.environment.current.any():
         return regressor(f, q, v, v_r, a_r)
     q, v = f.check_q(q), f.check_v(v)
     v_c = f.current_velocity(q)
