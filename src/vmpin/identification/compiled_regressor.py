@@ -98,11 +98,19 @@ def tables(environment, fluid, rigid: int, armature: list[int]) -> Tables:
     return out
 
 
-def regressor(model: pin.Model, data: pin.Data, t: Tables, q, v, v_r, a_r, w, form: str) -> np.ndarray:
-    """``Y`` in Pinocchio's coordinates (as ``link_regressor.numpy_regressor``), in one kernel."""
+#: ``(T_b, d/dt T_b)`` of no velocity change
+_NO_CHANGE = np.zeros((2, 6, 6))
+
+
+def regressor(model: pin.Model, data: pin.Data, t: Tables, q, v, v_r, a_r, w, form: str,
+              change: np.ndarray | None = None) -> np.ndarray:
+    """``Y`` in Pinocchio's coordinates (as ``link_regressor.numpy_regressor``), in one kernel. With
+    ``change = (T_b, d/dt T_b)`` (2 x 6 x 6), ``q``, ``v`` are Pinocchio's and ``v_r``, ``a_r``, ``w``
+    the formulation's: ``T^T Y(q, v, T v_r, T a_r + Tdot v_r)`` with the damping at ``T w``."""
     binding = t.binding if t.binding is not None and t.binding.data is data else PinocchioBinding(model, data)
     binding.update(q, v)                  # computeJointJacobiansTimeVariation; placements read in place
     return _kernel(binding.J, binding.dJ, binding.placements(), t.mask, v, v_r, a_r, v if w is None else w,
+                   _NO_CHANGE if change is None else change, change is not None,
                    model.gravity.linear, FORMS[form], 10 * (model.njoints - 1), t.armature, t.added, t.buoyant, t.damp_joint, t.damp_X, t.entry_body, t.entry_row,
                    t.entry_col, t.entry_l, t.entry_kind, t.damp_start, t.columns)
 
@@ -190,15 +198,26 @@ if ENABLED:
                         Y[k, start + c] += pk * total[r, c]
 
     @njit(cache=True, nogil=True)
-    def _kernel(J, dJ, rows, mask, v, v_r, a_r, w, g, form, rigid_bodies, armature, added, buoyant,
+    def _kernel(J, dJ, rows, mask, v, v_r, a_r, w, change, changed, g, form, rigid_bodies, armature, added, buoyant,
                 damp_joint, damp_X, entry_body, entry_row, entry_col, entry_l, entry_kind, damp_start, columns):
         n, nv = rows.shape[0] - 1, J.shape[1]
+        nu, nu_r, alpha, acc, t6, tmp6 = np.empty(6), np.empty(6), np.empty(6), np.empty(6), np.empty(6), np.empty(6)
+        if changed:                                  # the vehicle's six velocities: T v_r, T a_r + Tdot v_r, T w
+            v_r, a_r, w = v_r.copy(), a_r.copy(), w.copy()
+            for r in range(6):
+                x, y, z = 0.0, 0.0, 0.0
+                for m in range(6):
+                    x += change[0, r, m] * v_r[m]
+                    y += change[0, r, m] * a_r[m] + change[1, r, m] * v_r[m]
+                    z += change[0, r, m] * w[m]
+                tmp6[r], acc[r], t6[r] = x, y, z
+            for r in range(6):
+                v_r[r], a_r[r], w[r] = tmp6[r], acc[r], t6[r]
         Y = np.zeros((nv, columns))
         Ps = np.zeros((n, 6, nv))
         rigid, fluid = np.empty((6, 10)), np.empty((6, 21))
         rigid_other, fluid_other, total = np.empty((6, 10)), np.empty((6, 21)), np.empty((6, 21))
         X, buoy = np.empty((6, 6)), np.zeros((6, 4))
-        nu, nu_r, alpha, acc, t6 = np.empty(6), np.empty(6), np.empty(6), np.empty(6), np.empty(6)
         lin, tmp, pj, Rj = np.empty(3), np.empty(3), np.empty(3), np.empty((3, 3))
         for j in range(n):
             P = Ps[j]
@@ -310,4 +329,14 @@ if ENABLED:
                     coefficient *= nub[b, entry_l[e]]
                 for c in range(nv):
                     Y[c, damp_start + e] = Pb[b, entry_row[e], c] * coefficient
+        if changed:                                  # T^T Y: only the vehicle's six rows
+            head = np.empty(6)
+            for c in range(columns):
+                for r in range(6):
+                    x = 0.0
+                    for m in range(6):
+                        x += change[0, m, r] * Y[m, c]
+                    head[r] = x
+                for r in range(6):
+                    Y[r, c] = head[r]
         return Y

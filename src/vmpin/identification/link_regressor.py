@@ -68,10 +68,11 @@ def layout_of(robot) -> FluidLayout | None:
 
 
 def pinocchio_regressor(robot, q: np.ndarray, v: np.ndarray, v_r: np.ndarray, a_r: np.ndarray, form: str,
-                        w: np.ndarray | None = None) -> np.ndarray:
+                        w: np.ndarray | None = None, change: np.ndarray | None = None) -> np.ndarray:
     """``Y`` (nv x p) in Pinocchio's coordinates for the factorization ``form`` (the fluid's columns
     too in water, the damping taken at the velocity ``w`` relative to the water): one compiled call
-    (``compiled_regressor.py``) when the kernels are on, else :func:`numpy_regressor`."""
+    (``compiled_regressor.py``) when the kernels are on, else :func:`numpy_regressor`. ``change``:
+    the compiled route's velocity change (``compiled_regressor.regressor``)."""
     model = robot.model
     if not ENABLED:
         return numpy_regressor(model, robot.data, q, v, v_r, a_r, form, layout_of(robot), w)
@@ -79,7 +80,7 @@ def pinocchio_regressor(robot, q: np.ndarray, v: np.ndarray, v_r: np.ndarray, a_
     t = cached_tables(env)
     if t is None:
         t = tables(env, layout_of(robot), rigid_count(model), armature_joints(model))
-    return compiled(model, robot.data, t, q, v, v_r, a_r, w, form)
+    return compiled(model, robot.data, t, q, v, v_r, a_r, w, form, change)
 
 
 def numpy_regressor(model: pin.Model, data: pin.Data, q: np.ndarray, v: np.ndarray, v_r: np.ndarray,
@@ -177,17 +178,7 @@ def _changed(f, q: np.ndarray, v: np.ndarray, v_r: np.ndarray, a_r: np.ndarray, 
     q_pin = np.empty(model.nq) if code == EULER_ZYX else q          # mixed and inertial keep Pinocchio's q
     if not _STATE[code](q, v, q_pin, T, v_pin, True):
         return None
-    Tb, Tb_dot = T[0], T[1]
-    v_r_pin, a_r_pin = v_r.copy(), a_r.copy()
-    v_r_pin[:6] = Tb @ v_r[:6]
-    a_r_pin[:6] = Tb @ a_r[:6] + Tb_dot @ v_r[:6]
-    w_pin = None
-    if water is not None:
-        w_pin = water.copy()
-        w_pin[:6] = Tb @ water[:6]
-    Y = pinocchio_regressor(f.robot, q_pin, v_pin, v_r_pin, a_r_pin, BODY, w_pin)
-    Y[:6] = Tb.T @ Y[:6]
-    return Y
+    return pinocchio_regressor(f.robot, q_pin, v_pin, v_r, a_r, BODY, v if water is None else water, change=T)
 
 
 def water_regressor(f, q: np.ndarray, v: np.ndarray, v_r: np.ndarray, a_r: np.ndarray) -> np.ndarray:
