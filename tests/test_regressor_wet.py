@@ -12,6 +12,7 @@ for identification.
 from __future__ import annotations
 
 import warnings
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -212,3 +213,26 @@ def test_compiled_regressor_is_its_numpy_twin(model):
             mine = pinocchio_regressor(robot, q, v, v_r, a_r, form, w)
             twin = numpy_regressor(robot.model, robot.model.createData(), q, v, v_r, a_r, form, fluid, w)
             np.testing.assert_allclose(mine, twin, rtol=0, atol=1e-13 * np.abs(twin).max(), err_msg=form)
+
+
+@pytest.mark.parametrize("current", [False, True], ids=["still", "current"])
+def test_mimic_joints_in_water(current):
+    """Mimic joints (``G^T Y G``) with the fluid on a mimicking finger, the vehicle and the wrist."""
+    spec = {"fluid_density": 1000.0, "current": list(CURRENT) if current else [0, 0, 0], "links": {
+        "hull": {"added_mass": [8.0, 9, 10, 0.4, 0.5, 0.6], "linear_damping": [5.0, 5, 6, 0.3, 0.3, 0.3],
+                 "quadratic_damping": [20.0, 25, 30, 1, 1, 1], "volume": 0.01, "center_of_buoyancy": [0, 0, 0.02]},
+        "wrist": {"added_mass": [0.2, 0.2, 0.3, 0.01, 0.01, 0.01], "quadratic_damping": [2.0, 2, 2, 0, 0, 0],
+                  "volume": 0.0004},
+        "finger_right": {"added_mass": [0.05, 0.05, 0.05, 0, 0, 0], "volume": 0.0001,
+                         "center_of_buoyancy": [0.01, 0, 0]}}}
+    robot = vmpin.load(Path(__file__).parent / "data" / "models" / "urdf_mimic_elbow.urdf", hydrodynamics=spec)
+    assert robot.mimic
+    theta = robot.parameters().values
+    rng = np.random.default_rng(8)
+    for name in ("body", "newton-euler", "euler-zyx"):
+        f = robot.formulation(name)
+        q, v = f.random_state(rng)
+        v_r, a_r = rng.normal(size=f.nv), rng.normal(size=f.nv)
+        terms = _terms(f, q, v, v_r, a_r)
+        np.testing.assert_allclose(f.regressor(q, v, v_r, a_r) @ theta, sum(terms), rtol=0,
+                                   atol=1e-12 * max(np.abs(t).max() for t in terms), err_msg=name)

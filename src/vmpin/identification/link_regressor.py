@@ -1,4 +1,4 @@
-"""The regressor ``Y(q, v, v_r, a_r)`` with ``Y theta = M a_r + C(q, v) v_r + g(q)``, as link sums.
+"""The regressor ``Y(q, v, v_r, a_r)`` with ``Y theta = M a_r + C(q, v) v_r + D(q, v) v_r + g(q)``, as link sums.
 
 The paper's sums (eqs. 6, 8) are sums over links of terms linear in each link's spatial inertia
 ``I_i``; with ``nu_i = P_i v``, ``nu_r = P_i v_r`` and ``alpha_i = P_i a_r + Pdot_i v_r`` (body
@@ -17,7 +17,8 @@ with mimic joints ``Y_red = G^T Y(q, G v, G v_r, G a_r)``. ``I_i x = A(x) theta_
 ``A(x) = pin.bodyRegressor(0, x)`` (6 x 10), so every block is ``P_i^T [A(alpha_i) + X(nu) A(...)]``:
 built from the geometry only, never from the masses (another model with the same joints and
 other masses has the same Y). Rotor inertias (``model.armature``), when the model has any, add
-one parameter per joint: ``armature_k a_r,k`` on its own row.
+one parameter per joint: ``armature_k a_r,k`` on its own row. In water the fluid's added mass,
+damping and buoyancy add their columns (``fluid_regressor.py``, parameters ``fluid_parameters.py``).
 """
 
 from __future__ import annotations
