@@ -84,7 +84,8 @@ def parameters_of(model: pin.Model, environment=None) -> Parameters:
 
 
 def with_parameters(model: pin.Model, values: np.ndarray) -> pin.Model:
-    """A copy of ``model`` whose bodies have the parameters ``values`` (may be non-physical)."""
+    """A copy of ``model`` whose bodies have the parameters ``values`` (may be non-physical; a wet
+    robot's fluid parameters after the rigid ones are not read: they belong to ``robot.hydrodynamics``)."""
     out = model.copy()
     values = np.asarray(values, dtype=float)
     for j in range(1, model.njoints):
@@ -92,6 +93,6 @@ def with_parameters(model: pin.Model, values: np.ndarray) -> pin.Model:
     extra = armature_joints(model)
     if extra:
         armature = np.array(model.armature, dtype=float).reshape(-1)
-        armature[extra] = values[10 * (model.njoints - 1):]
+        armature[extra] = values[10 * (model.njoints - 1):10 * (model.njoints - 1) + len(extra)]
         out.armature = armature
     return out
