@@ -79,3 +79,16 @@ def test_a_world_file_says_one_model_is_read(tmp_path):
     path.write_text('<sdf version="1.9"><world name="w"/></sdf>')
     with pytest.raises(vmpin.InvalidModel, match="one <model> is read; this one has a <world>"):
         vmpin.load(path)
+
+
+def test_the_written_urdf_is_removed_when_the_process_ends():
+    import subprocess
+    import sys
+
+    code = ("import vmpin, warnings; warnings.simplefilter('ignore'); "
+            f"r = vmpin.load({str(ROV)!r}, package_dirs=[{str(MODELS)!r}]); print(r.path)")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=300)
+    assert out.returncode == 0, out.stderr
+    written = Path(out.stdout.strip().splitlines()[-1])
+    assert written.name.endswith(".urdf") and "vmpin-sdf-" in str(written)
+    assert not written.exists() and not written.parent.exists()

@@ -31,7 +31,6 @@ are written as URDF shapes, so the Buoyancy reader finds their volumes.
 from __future__ import annotations
 
 import os
-import tempfile
 import xml.etree.ElementTree as ET
 from collections.abc import Iterable
 from dataclasses import dataclass, field
@@ -40,6 +39,7 @@ from pathlib import Path
 import numpy as np
 import pinocchio as pin
 
+from .scratch import scratch_folder
 from ..errors import InvalidModel
 
 RESOURCE_PATHS = ("GZ_SIM_RESOURCE_PATH", "IGN_GAZEBO_RESOURCE_PATH", "GAZEBO_MODEL_PATH")
@@ -244,7 +244,7 @@ def to_urdf(path: Path, package_dirs: Iterable[str] = ()) -> tuple[Path, list[st
         gazebo.extend(model.plugins)
     if model.static:
         notes.append("the model is <static>: a free-flyer root still makes it a vehicle (root='fixed' keeps it fixed)")
-    out = Path(tempfile.mkdtemp(prefix="vmpin-sdf-")) / f"{path.stem}.urdf"
+    out = scratch_folder("vmpin-sdf-") / f"{path.stem}.urdf"
     ET.indent(robot)
     out.write_text('<?xml version="1.0"?>\n' + ET.tostring(robot, encoding="unicode") + "\n", encoding="utf-8")
     return out, notes

@@ -15,12 +15,12 @@ from __future__ import annotations
 
 import difflib
 import os
-import tempfile
 from dataclasses import dataclass, field
 from pathlib import Path
 
 from collections.abc import Iterable, Mapping
 
+from .scratch import scratch_folder
 from ..errors import InvalidModel, ModelNotFound
 from .validate.limits import MAX_FILE_BYTES
 from .sdf_files import to_urdf
@@ -116,7 +116,7 @@ def _from_file(path: Path, package_dirs: tuple[str, ...], xacro_args: Mapping[st
                            notes=(f"SDF read into a URDF (sdf_files.py): {urdf.name}", *notes))
     cleaned, quirks = _without_quirks(data)
     if quirks:
-        copy = Path(tempfile.mkdtemp(prefix="vmpin-urdf-")) / path.name
+        copy = scratch_folder("vmpin-urdf-") / path.name
         copy.write_bytes(cleaned)
         return ModelSource(path.stem, copy, fmt, "file", package_dirs=dirs, given=path,
                            notes=(f"read without {' and '.join(quirks)}, as pybullet and ROS read it",))

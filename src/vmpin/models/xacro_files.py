@@ -20,11 +20,11 @@ from __future__ import annotations
 import io
 import os
 import re
-import tempfile
 from collections.abc import Iterable, Mapping
 from contextlib import contextmanager, redirect_stderr
 from pathlib import Path
 
+from .scratch import scratch_folder
 from ..errors import InvalidModel
 
 #: What marks an unexpanded xacro file: its namespace or an element of it.
@@ -117,7 +117,7 @@ def expand(path: Path, package_dirs: Iterable[str] = (), args: Mapping[str, str]
             name = (inner or exc).args[0] if (inner or exc).args else reason.split()[-1]
             reason = f"$(arg {name}) has no value: give xacro_args={{'{name}': ...}} / --xacro-arg {name}:=VALUE"
         raise InvalidModel(f"xacro could not expand it: {reason}", file=str(path)) from None
-    out = Path(tempfile.mkdtemp(prefix="vmpin-xacro-")) / (path.name.removesuffix(".xacro").removesuffix(".urdf")
+    out = scratch_folder("vmpin-xacro-") / (path.name.removesuffix(".xacro").removesuffix(".urdf")
                                                            + ".urdf")
     out.write_text(text, encoding="utf-8")
     warned = [line.strip() for line in said.getvalue().splitlines() if line.strip().startswith("warning")]
