@@ -75,3 +75,20 @@ def test_euler_at_pitch_half_pi_returns_M_and_refuses_T_theta():
     q[4] = np.pi / 2 - 1e-3
     T = f.J(q)[3:6, 3:6]
     np.testing.assert_allclose(T @ f.velocity_transform(q)[3:6, 3:6], np.eye(3), atol=1e-9)
+
+
+def test_a_stack_of_configurations_is_checked_as_each_one_is():
+    import vmpin
+    from vmpin.errors import InvalidState
+
+    r = vmpin.load("falcon_bravo7_no_ee")
+    space, rng = r.state_space, np.random.default_rng(0)
+    Q = np.array([r.random_state(rng)[0] for _ in range(12)])
+    Q[3, 3:7] *= 1 + 1e-9                                  # round-off: renormalized, as check_q does
+    assert np.array_equal(space.check_q_stack(Q), np.array([space.check_q(q) for q in Q]))
+    Q[5, 3:7] *= 1.1                                        # not round-off: refused, naming the joint
+    with pytest.raises(InvalidState, match="quaternion of joint"):
+        space.check_q_stack(Q)
+    Q[5] = np.nan
+    with pytest.raises(InvalidState):
+        space.check_q_stack(Q)

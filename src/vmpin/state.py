@@ -189,6 +189,25 @@ class StateSpace:
         self._last_key, self._last_q = key, out.copy()
         return out
 
+    def check_q_stack(self, qs: object, what: str = "q") -> np.ndarray:
+        """:meth:`check_q` of each row of ``qs`` (k, nq) in a few numpy calls over the stack; a row
+        that is not valid is checked alone, which says what is wrong."""
+        Q = np.array(qs, dtype=float) if isinstance(qs, np.ndarray) or len(qs) else np.zeros((0, self.model.nq))
+        if Q.ndim != 2 or Q.shape[1] != self.model.nq:
+            return np.array([self.check_q(q, what) for q in qs])
+        n2 = (Q * Q) @ self._unit_groups.T                 # unit groups' squared norms, all of q last
+        bad = ~np.isfinite(n2[:, -1])
+        norms = np.sqrt(n2[:, :-1])
+        if norms.shape[1]:
+            bad |= np.abs(norms - 1.0).max(axis=1) > UNIT_TOLERANCE
+        if bad.any():
+            self._check_q_slow(Q[np.flatnonzero(bad)[0]], what)        # raises, naming the joint
+        if norms.shape[1]:
+            spread = np.concatenate([norms, np.ones((len(Q), 1))], axis=1) @ self._unit_spread
+            off = np.abs(norms - 1.0).max(axis=1) > ROUND_OFF
+            Q[off] /= spread[off]
+        return Q
+
     def _check_q_slow(self, q: object, what: str) -> np.ndarray:
         """Group by group, with the message naming the joint and the norm."""
         q = as_vector(q, self.model.nq, what).copy()
