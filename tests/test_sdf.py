@@ -59,8 +59,8 @@ def _model(tmp_path, inner: str, name: str = "m.sdf") -> Path:
 
 
 @pytest.mark.parametrize("inner, words", [
-    ('<link name="b"/><joint name="j" type="ball"><parent>a</parent><child>b</child></joint>',
-     "joint 'j' is a ball joint"),
+    ('<link name="b"/><joint name="j" type="gearbox"><parent>a</parent><child>b</child></joint>',
+     "joint 'j' has type 'gearbox'"),
     ('<link name="b"/><joint name="j" type="screw"><parent>a</parent><child>b</child></joint>',
      "joint 'j' has type 'screw'"),
     ('<include><uri>model://nowhere</uri></include>', "no model 'nowhere' in package_dirs"),
@@ -92,3 +92,51 @@ def test_the_written_urdf_is_removed_when_the_process_ends():
     written = Path(out.stdout.strip().splitlines()[-1])
     assert written.name.endswith(".urdf") and "vmpin-sdf-" in str(written)
     assert not written.exists() and not written.parent.exists()
+
+
+def _ball_wrist_by_hand() -> "pin.Model":
+    """ball_wrist/model.sdf built joint by joint in Pinocchio from the file's numbers: the shoulder
+    frame is the arm link's pose, the ball joint's frame 0.02 m back along the wrist link's x (its
+    pose is relative to its child), the finger hinge 0.1 m on from the wrist link."""
+    import pinocchio as pin
+
+    def inertia(m, c, ixx, iyy, izz, ixy=0.0):
+        return pin.Inertia(m, np.array(c), np.array([[ixx, ixy, 0], [ixy, iyy, 0], [0, 0, izz]]))
+
+    def pose(xyz, rpy=(0.0, 0.0, 0.0)):
+        return pin.SE3(pin.rpy.rpyToMatrix(*rpy), np.array(xyz, dtype=float))
+
+    model = pin.Model()
+    root = model.addJoint(0, pin.JointModelFreeFlyer(), pin.SE3.Identity(), "root_joint")
+    model.appendBodyToJoint(root, inertia(20, [0, 0, 0], 0.8, 1.5, 1.7), pin.SE3.Identity())
+    shoulder = model.addJoint(root, pin.JointModelRY(), pose([0.4, 0, -0.1], (0, 0.3, 0)), "shoulder")
+    model.appendBodyToJoint(shoulder, inertia(1.5, [0.15, 0, 0], 0.002, 0.012, 0.012), pin.SE3.Identity())
+    ball = model.addJoint(shoulder, pin.JointModelSpherical(), pose([0.3, 0, 0], (0.2, 0, 0.1)) * pose([-0.02, 0, 0]),
+                          "wrist_ball")
+    model.appendBodyToJoint(ball, inertia(0.4, [0.06, 0.01, 0], 0.0006, 0.0009, 0.0011, 0.0001), pin.SE3.Identity())
+    hinge = model.addJoint(ball, pin.JointModelRZ(), pose([0.12, 0, 0]), "finger_hinge")
+    model.appendBodyToJoint(hinge, inertia(0.1, [0.03, 0, 0], 0.00002, 0.00005, 0.00005), pin.SE3.Identity())
+    return model
+
+
+def test_an_sdf_ball_joint_is_a_spherical_joint():
+    import pinocchio as pin
+
+    r = vmpin.load(DATA / "ball_wrist" / "model.sdf")
+    kinds = [r.model.joints[j].shortname() for j in range(1, r.model.njoints)]
+    assert kinds == ["JointModelFreeFlyer", "JointModelRY", "JointModelSpherical", "JointModelRZ"]
+    assert any("ball joint 'wrist_ball'" in note for note in r.notes)
+    ref = _ball_wrist_by_hand()
+    data, ref_data = r.model.createData(), ref.createData()
+    rng = np.random.default_rng(0)
+    body = r.formulation("body")
+    for _ in range(10):
+        q, v = r.random_state(rng)
+        M = pin.crba(ref, ref_data, q)
+        assert rel(pin.crba(r.model, data, q), M) < 1e-13
+        assert rel(body.inertia(q), M) < 1e-12
+        assert rel(body.bias(q, v), pin.rnea(ref, ref_data, q, v, np.zeros(r.nv))
+                   - pin.computeGeneralizedGravity(ref, ref_data, q)) < 1e-12
+    report = vmpin.check(r, ["body", "euler-zyx"], samples=40)
+    assert report.ok                                    # a ball joint is compact: body bounded, by proof
+    assert report.formulations["body"].bounded.argument == "proof"

@@ -83,7 +83,7 @@ def split_composite_joints(model: pin.Model,
     for j in range(1, model.njoints):
         joint, parent = model.joints[j], chain[model.parents[j]][-1]
         if not is_composite(model, j):
-            chain[j] = [_add_joint(out, model, parent, joint, model.jointPlacements[j], model.names[j],
+            chain[j] = [add_joint_like(out, model, parent, joint, model.jointPlacements[j], model.names[j],
                                    joint.idx_q, joint.idx_v)]
         else:
             composite = joint.extract()
@@ -94,20 +94,20 @@ def split_composite_joints(model: pin.Model,
             iq, iv, chain[j] = joint.idx_q, joint.idx_v, []
             for k, (part, placement) in enumerate(zip(composite.joints, composite.jointPlacements)):
                 where = model.jointPlacements[j] * placement if k == 0 else placement
-                parent = _add_joint(out, model, parent, part, where, labels[k], iq, iv)
+                parent = add_joint_like(out, model, parent, part, where, labels[k], iq, iv)
                 chain[j].append(parent)
                 iq, iv = iq + part.nq, iv + part.nv
             splits.append(Split(model.names[j], body, tuple(labels[:count]),
                                 tuple(p.shortname() for p in composite.joints)))
         out.appendBodyToJoint(chain[j][-1], model.inertias[j], pin.SE3.Identity())
-    _copy_frames(out, model, chain)
+    copy_frames(out, model, chain)
     for name in ("armature", "rotorInertia", "rotorGearRatio"):
         setattr(out, name, np.array(getattr(model, name), dtype=float))
     check_split(model, out, {j: ids[-1] for j, ids in chain.items()})
     return out, splits
 
 
-def _add_joint(out: pin.Model, model: pin.Model, parent: int, joint, placement: pin.SE3, name: str,
+def add_joint_like(out: pin.Model, model: pin.Model, parent: int, joint, placement: pin.SE3, name: str,
                iq: int, iv: int) -> int:
     """Add ``joint`` with the limits, friction and damping that ``model`` has at ``iq``, ``iv``."""
     q, v = slice(iq, iq + joint.nq), slice(iv, iv + joint.nv)
@@ -119,7 +119,7 @@ def _add_joint(out: pin.Model, model: pin.Model, parent: int, joint, placement: 
                         model.lowerDryFrictionLimit[v], model.upperDryFrictionLimit[v], model.damping[v])
 
 
-def _copy_frames(out: pin.Model, model: pin.Model, chain: dict[int, list[int]]) -> None:
+def copy_frames(out: pin.Model, model: pin.Model, chain: dict[int, list[int]]) -> None:
     """Frames of ``model`` on their new joints; a joint frame becomes one joint frame per
     component, each the parent of the next (frames hung on it go on the last one)."""
     new_frame = {0: 0}

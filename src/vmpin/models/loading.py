@@ -35,6 +35,7 @@ import numpy as np
 import pinocchio as pin
 
 from . import validate
+from .ball_joints import ball_joint_names, with_ball_joints
 from .composite import Split
 from ..dynamics.readers import read as read_hydrodynamics
 from ..dynamics.readers.registry import read_thrusters
@@ -154,7 +155,9 @@ def _urdf_model(src: ModelSource, free_flyer: bool) -> Built:
             else pin.buildModelFromUrdf(path)
     if src.srdf is not None and src.rotor_parameters:
         _load_armature(model, src)
-    axes = planar_axes(_xml(src))
+    xml = _xml(src)
+    model = with_ball_joints(model, ball_joint_names(xml))       # an SDF's ball joints (sdf_files.py)
+    axes = planar_axes(xml)
     turned = orient_planar_joints(model, axes)
     notes = [f"planar joint '{n}' moves in the plane normal to its axis {np.round(axes[n], 6).tolist()} (Pinocchio's "
              "URDF parser reads every planar joint as the xy plane; urdf_planar.py)" for n in turned]

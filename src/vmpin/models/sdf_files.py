@@ -22,7 +22,8 @@ URDF puts the child link's frame at the joint frame, so each link's inertial, co
 visuals are written relative to the frame of the joint that carries it (the link frame for the
 root link). Joint types: ``revolute``, ``continuous``, ``prismatic``, ``fixed`` as in URDF;
 ``universal`` as two revolute joints (``axis``, then ``axis2``) with a massless link between,
-which is the same mechanism; ``ball`` is refused (URDF has no ball joint). The model's
+which is the same mechanism; ``ball`` as a URDF ``floating`` joint marked ``vmpin_ball`` that
+the loader makes a spherical joint (``ball_joints.py``: URDF has no ball joint). The model's
 ``<plugin>`` elements (gz-sim ``Hydrodynamics``, ``Buoyancy``, thrusters...) go into one
 ``<gazebo>`` block, where the URDF readers find them; collision boxes, cylinders and spheres
 are written as URDF shapes, so the Buoyancy reader finds their volumes.
@@ -339,11 +340,15 @@ def _urdf_joint(name: str, e: _Entity, kind: str, parent: str, child: str, origi
         return [ET.Element("link", name=middle),
                 _simple_joint(name, "revolute", parent, middle, origin, a1, el1),
                 _simple_joint(f"{name}_2", "revolute", middle, child, pin.SE3.Identity(), a2, el2)]
-    if kind == "ball":
-        raise _fail(f"joint '{name}' is a ball joint, which vmpin's SDF reader does not model yet (URDF has none)",
-                    path)
+    if kind == "ball":                      # a spherical joint after parsing (ball_joints.py)
+        joint = ET.Element("joint", name=name, type="floating", vmpin_ball="true")
+        joint.append(_origin(origin))
+        ET.SubElement(joint, "parent", link=parent)
+        ET.SubElement(joint, "child", link=child)
+        notes.append(f"ball joint '{name}': a spherical joint (a unit quaternion, the angular velocity)")
+        return [joint]
     raise _fail(f"joint '{name}' has type '{kind}'; SDF joints read: revolute, continuous, prismatic, fixed, "
-                "universal", path)
+                "universal, ball", path)
 
 
 def _simple_joint(name: str, kind: str, parent: str, child: str, origin: pin.SE3, axis: np.ndarray,
