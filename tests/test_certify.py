@@ -24,7 +24,7 @@ from scipy.optimize import minimize
 
 import vmpin
 from vmpin import certify
-from vmpin.certification.affine import SINCOS_ERROR
+from vmpin.certification.taylor import SINCOS_ERROR
 from vmpin.certification.enclosure import InertiaEnclosure
 from vmpin.checks.search.sampling import latin_hypercube
 from vmpin.errors import InvalidOption
@@ -86,9 +86,10 @@ def violations(certificate, found) -> list[str]:
 
 # --- the enclosure contains Pinocchio's M ---------------------------------------------------------
 
-def worst_excess(robot, radii=(0.0, 0.01, 0.3), shrink: float = 1.0) -> float:
+def worst_excess(robot, radii=(0.0, 0.01, 0.3), shrink: float = 1.0, curvature: float = 1.0) -> float:
     """The largest amount, relative to |M|, by which Pinocchio's M leaves the enclosure (its
-    remainder multiplied by ``shrink``) at random points of random boxes, vertices included."""
+    remainder multiplied by ``shrink``, its quadratic part by ``curvature``) at random points of
+    random boxes, vertices included."""
     enclosure = InertiaEnclosure(robot)
     inertia = pinocchio_inertia(robot)
     G = robot.mimic.reduction().G if robot.mimic is not None else None
@@ -106,8 +107,9 @@ def worst_excess(robot, radii=(0.0, 0.01, 0.3), shrink: float = 1.0) -> float:
                 ref = inertia(enclosure.configuration(centres[b] + delta))
                 if G is not None:
                     ref = G.T @ ref @ G
-                affine = M.c[b] + np.einsum("kij,k->ij", M.g[b], delta)
-                worst = max(worst, float(np.max(np.abs(ref - affine) - shrink * M.e[b]) / np.abs(ref).max()))
+                taylor = (M.c[b] + np.einsum("kij,k->ij", M.g[b], delta)
+                          + curvature * np.einsum("klij,k,l->ij", M.h[b], delta, delta))
+                worst = max(worst, float(np.max(np.abs(ref - taylor) - shrink * M.e[b]) / np.abs(ref).max()))
     return worst
 
 
@@ -132,6 +134,42 @@ def test_a_shrunk_remainder_is_caught_by_the_enclosure_test():
     # mutation: the remainder is within a factor ~2 of what M does over a box (rov_arm3's worst
     # |M - affine| / e was 0.73), so a quarter of it must be caught
     assert worst_excess(vmpin.load(DATA / "good" / "rov_arm3.urdf"), radii=(0.3,), shrink=0.25) > REFERENCE_ROUNDOFF
+
+
+def test_a_wrong_curvature_is_caught_by_the_enclosure_test():
+    # mutation of the second-order part: the quadratic terms are M's exact second derivatives, and
+    # the remainder (degree three) is much smaller than they are on boxes of 0.1 rad, so halving them
+    # must leave Pinocchio's M outside
+    robot = vmpin.load(DATA / "good" / "rov_arm3.urdf")
+    assert worst_excess(robot, radii=(0.1,)) <= REFERENCE_ROUNDOFF
+    assert worst_excess(robot, radii=(0.1,), curvature=0.5) > REFERENCE_ROUNDOFF
+
+
+def test_a_symmetric_leaf_is_left_out_of_the_box_and_M_does_not_depend_on_it():
+    # bluerov2_heavy_arm4's wrist roll: a leaf link (and its added mass) exactly symmetric about its
+    # axis. Pinocchio's M, at random configurations of the other joints, must not move with it
+    robot = vmpin.load("bluerov2_heavy_arm4")
+    enclosure = InertiaEnclosure(robot)
+    assert enclosure.invariant == ["arm_wrist_roll"]
+    assert "arm_wrist_roll" not in [c.name for c in enclosure.coordinates]
+    inertia = pinocchio_inertia(robot)
+    model = robot.model
+    jm = model.joints[model.getJointId("arm_wrist_roll")]
+    rng = np.random.default_rng(2)
+    for _ in range(20):
+        q = enclosure.configuration(enclosure.lo + (enclosure.hi - enclosure.lo) * rng.random(len(enclosure.lo)))
+        M0 = inertia(q)
+        t = rng.uniform(-np.pi, np.pi)
+        q[jm.idx_q] = t
+        assert np.max(np.abs(inertia(q) - M0)) <= REFERENCE_ROUNDOFF * np.abs(M0).max()
+    # the test is exact: an inertia symmetric to one part in 1e9 only keeps its coordinate (and M
+    # does move with it, a little)
+    j = model.getJointId("arm_wrist_roll")
+    I = model.inertias[j]
+    inertia_matrix = I.inertia.copy()
+    inertia_matrix[1, 1] *= 1 + 1e-9
+    model.inertias[j] = type(I)(I.mass, I.lever, inertia_matrix)
+    assert InertiaEnclosure(robot).invariant == []
 
 
 def test_numpy_sine_and_cosine_are_within_the_assumed_error():

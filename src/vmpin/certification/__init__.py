@@ -3,7 +3,7 @@
 - ``certificate.py``: :func:`certify` (``vmpin.certify``) and :class:`Certificate` (what is certified, what refused);
 - ``branch_and_bound.py``: the search over the joint box;
 - ``enclosure.py``: M over a box of joint coordinates (composite-rigid-body recursion on forms);
-- ``affine.py``: the first-order forms with rigorous remainders the enclosure computes with;
+- ``taylor.py``: the second-order Taylor forms with rigorous remainders the enclosure computes with;
 - ``eigen_bounds.py``: a box's enclosure of M turned into eigenvalue bounds (vertices, Weyl,
   Ostrowski, Gershgorin).
 """

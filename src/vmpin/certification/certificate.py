@@ -8,7 +8,7 @@ both ends of each:
     d1_lower <= inf lambda_min(M) <= d1_upper,        d2_lower <= sup lambda_max(M) <= d2_upper
 
 over every configuration within the joint limits, by branch and bound (``branch_and_bound.py``) on
-rigorous enclosures of M over boxes (``enclosure.py``, ``affine.py``) turned into eigenvalue
+rigorous enclosures of M over boxes (``enclosure.py``, ``taylor.py``) turned into eigenvalue
 bounds (``eigen_bounds.py``), round-off included. ``certified`` when both relative gaps
 (``(d1_upper - d1_lower) / d1_upper``, ``(d2_upper - d2_lower) / d2_lower``) are within ``gap``.
 
@@ -69,6 +69,8 @@ class Certificate:
     coordinates: list[dict[str, Any]] = field(default_factory=list)   #: the box: name, lo, hi, unit
     scaled: bool = False
     margin: str = MARGIN
+    #: joints M provably does not depend on (a leaf link symmetric about its axis): not in the box
+    invariant: list[str] = field(default_factory=list)
 
     def to_dict(self) -> dict[str, Any]:
         out = dict(vars(self))
@@ -129,6 +131,9 @@ def _certificate(f, robot, enclosure: InertiaEnclosure, found: SearchResult, gap
     if certified:
         reason = (f"both gaps within {gap:g} by branch and bound over {len(enclosure.coordinates)} joint coordinates "
                   f"within their limits")
+        if enclosure.invariant:
+            reason += (f" (M does not depend on {', '.join(enclosure.invariant)}: a leaf link symmetric about its "
+                       "axis, exactly)")
     elif found.singular:
         reason = found.notes[0]
     else:
@@ -145,7 +150,7 @@ def _certificate(f, robot, enclosure: InertiaEnclosure, found: SearchResult, gap
            for c in enclosure.coordinates]
     return Certificate(f.name, found.d1_lower, found.d1_upper.value, found.d2_lower.value, found.d2_upper, certified,
                        gap, g1, g2, found.boxes, found.seconds, reason, state(found.d1_upper.x),
-                       state(found.d2_lower.x), box, scaled)
+                       state(found.d2_lower.x), box, scaled, invariant=list(enclosure.invariant))
 
 
 def _nothing(name: str, gap: float, reason: str, scaled: bool) -> Certificate:

@@ -1,7 +1,8 @@
-"""Rigorous bounds of the extreme eigenvalues of M over a box, from its first-order enclosure.
+"""Rigorous bounds of the extreme eigenvalues of M over a box, from its second-order enclosure.
 
-Input: a :class:`~vmpin.certification.affine.Form` ``M(delta) in M0 + sum_k M_k delta_k + [-E, E]``
-(``|delta_k| <= r_k``) of a symmetric matrix, per box of a batch. Output (:class:`BoxBounds`), per box:
+Input: a :class:`~vmpin.certification.taylor.Form`
+``M(delta) in M0 + sum_k M_k delta_k + sum_kl H_kl delta_k delta_l + [-E, E]`` (``|delta_k| <= r_k``) of a
+symmetric matrix, per box of a batch. Output (:class:`BoxBounds`), per box:
 
 - ``lower_min <= lambda_min(M(q))`` and ``lambda_max(M(q)) <= upper_max`` for *every* q of the box;
 - at one vertex of the box (an actual configuration), ``lambda_min <= point_min`` and
@@ -9,27 +10,33 @@ Input: a :class:`~vmpin.certification.affine.Form` ``M(delta) in M0 + sum_k M_k 
 
 The argument, step by step (no step trusts a floating-point eigenvalue):
 
-1. **Vertices.** For every ``delta`` of the box, ``M(delta)`` lies in the set ``{X : |X - A(delta)| <= E}``
-   with ``A(delta) = M0 + sum_k M_k delta_k``. The smallest ``lambda_min`` over that set,
+0. **The quadratic part as an interval** (:func:`quadratic_spread`): ``sum_kl H_kl delta_k delta_l`` lies
+   within ``T`` of ``sum_k H_kk r_k^2 / 2`` (``T = sum_k |H_kk| r_k^2 / 2 + sum_{k != l} |H_kl| r_k r_l``),
+   so ``M(delta) in A(delta) + Y + [-E, E]`` with ``A(delta) = M0 + sum_k H_kk r_k^2 / 2 + sum_k M_k delta_k``
+   and ``|Y| <= T``, ``Y`` ranging over a set that does not depend on ``delta``. ``T`` is the exact second
+   derivative times ``r^2`` (the forms keep it; cancellations such as a vehicle's constant mass block
+   included) and ``E`` is ``O(r^3)``; ``T + E`` is called ``E`` below.
+1. **Vertices.** For every ``delta`` of the box, ``M(delta)`` lies in the set ``{X : |X - A(delta)| <= E}``.
+   The smallest ``lambda_min`` over that set,
    ``phi(delta) = min_x (x^T A(delta) x - |x|^T E |x|)`` (unit ``x``, Rayleigh), is a minimum of affine
    functions of ``delta``: concave, so its minimum over the box is at one of the ``2^d`` vertices
    (and the largest ``lambda_max``, convex, has its maximum at one). Exact for the affine part: the
-   only slack is the remainder ``E``, ``O(r^2)``, so the bounds converge quadratically as the boxes
-   shrink. The vertex matrices ``A_v`` are computed in floating point; their round-off
-   (``gamma_{d+2} (|M0| + sum_k |M_k| r_k)``) is added to ``E``.
+   only slack is ``E``, ``O(r^2)`` with the exact curvature as its leading term, so the bounds converge
+   quadratically as the boxes shrink. The vertex matrices ``A_v`` are computed in floating point;
+   their round-off (``gamma_{d+2} (|A_0| + sum_k |M_k| r_k)``) is added to ``E``.
 2. **One vertex** (:func:`set_bounds`): ``W`` the eigenvectors LAPACK returns for ``A_v`` (any matrix;
    nothing is assumed of it), ``eta >= ||W^T W - I||_2`` (the Gram matrix's round-off bounded);
    Ostrowski's theorem (Horn & Johnson, *Matrix Analysis*, 2nd ed., Thm. 4.5.9) gives
    ``lambda_k(W^T X W) = theta_k lambda_k(X)``, ``theta_k in [1 - eta, 1 + eta]``. ``S = W^T X W`` is
    within ``R`` of ``diag(D)`` (``D`` the computed diagonal of ``W^T A_v W``; ``R`` its off-diagonal,
-   the products' round-off and ``|W|^T E |W|``), and the comparison matrix ``diag(D) - R`` bounds
-   ``lambda_min(S)`` from below to second order in the couplings (:func:`_comparison`): a heavy
-   vehicle's large remainders barely move a light link's eigenvalue, where Weyl's ``- rho(E)`` would
-   swamp it. Weyl's bound ``min D - rho(R)`` is taken too (the larger counts); ``lambda_min(S) <=
-   S_ii`` (Rayleigh) gives the other side.
+   the products' round-off and ``|W|^T E |W|``, made symmetric by ``max(R, R^T)``), and the comparison
+   matrix ``diag(D) - R`` bounds ``lambda_min(S)`` from below to second order in the couplings
+   (:func:`_comparison`): a heavy vehicle's large remainders barely move a light link's eigenvalue,
+   where Weyl's ``- rho(E)`` would swamp it. Weyl's bound ``min D - rho(R)`` is taken too (the larger
+   counts); ``lambda_min(S) <= S_ii`` (Rayleigh) gives the other side.
 
-Floating point: the products' round-off by ``gamma_n`` (``affine.gamma``), every computed bound
-passed through ``affine.up``/``affine.down`` (``affine``'s module docstring says why that suffices).
+Floating point: the products' round-off by ``gamma_n`` (``taylor.gamma``), every computed bound
+passed through ``taylor.up``/``taylor.down`` (``taylor``'s module docstring says why that suffices).
 """
 
 from __future__ import annotations
@@ -39,7 +46,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .affine import Form, U, down, gamma, up
+from .taylor import Form, U, down, gamma, up
 
 #: Power iterations towards the Perron vector before Collatz-Wielandt's bound.
 POWER_STEPS = 6
@@ -95,6 +102,7 @@ def set_bounds(A: np.ndarray, E: np.ndarray) -> tuple[np.ndarray, np.ndarray, np
     off = np.abs(B)
     off[:, idx, idx] = 0.0
     R = up(off + err + spread)                    # |S - diag(D)| <= R, elementwise (diagonal included)
+    R = _symmetric_bound(R)     # S - diag(D) is symmetric: max(R, R^T) bounds it too, and the comparison needs it so
     G = Wt @ W
     eta = perron_bound(up(np.abs(G - np.eye(n)) + gamma(n) * (absWt @ absW)))   # G_ii - 1 exact (Sterbenz)
     rho = perron_bound(R)
@@ -124,13 +132,50 @@ def _comparison(D: np.ndarray, R: np.ndarray) -> np.ndarray:
     nothing is assumed of it for the bound to hold, only for it to be tight. Near a simple lowest eigenvalue
     this is ``D_i - R_ii - sum_j R_ij^2 / (D_j - D_i) + ...``: the couplings count squared, so a heavy
     vehicle's large entries barely move a light link's eigenvalue (unlike Weyl's ``- rho(R)``)."""
-    z = _lowest_vector(D, R)
     finite = np.all(np.isfinite(R), axis=(-2, -1)) & np.all(np.isfinite(D), axis=-1)
     n = D.shape[-1]
-    coupling = up(np.einsum("bij,bj->bi", R, z) * (1 + gamma(n)))     # (R z)_i, includes R_ii z_i
-    ratio = up(coupling / z)
-    bound = np.min(down(D - ratio, np.abs(D) + ratio), axis=-1)
+    Rs = np.where(finite[:, None, None], R, 0.0)
+    Ds = np.where(finite[:, None], D, 0.0)
+
+    def collatz(Dz: np.ndarray, Rz: np.ndarray, z: np.ndarray) -> np.ndarray:
+        coupling = up(np.einsum("bij,bj->bi", Rz, z) * (1 + gamma(n)))     # (R z)_i, includes R_ii z_i
+        ratio = up(coupling / z)
+        return np.min(down(Dz - ratio, np.abs(Dz) + ratio), axis=-1)
+
+    bound = collatz(Ds, Rs, _lowest_vector(Ds, Rs))
+    # where the fixed point missed (its bound more than 1e-3 below min_i D_i - R_ii, which the exact
+    # lambda_min(C) is within second order of), LAPACK's vector of C on those matrices only
+    target = np.min(Ds - np.diagonal(Rs, axis1=-2, axis2=-1), axis=-1)
+    poor = np.flatnonzero(bound < target - 1e-3 * np.abs(target))
+    if len(poor):
+        bound[poor] = np.maximum(bound[poor], collatz(Ds[poor], Rs[poor], _eigenvector(Ds[poor], Rs[poor])))
     return np.where(finite, bound, -np.inf)
+
+
+def _eigenvector(D: np.ndarray, R: np.ndarray, steps: int = 2) -> np.ndarray:
+    """A positive approximation of the lowest eigenvector of ``diag(D) - R`` from LAPACK (its absolute
+    values: a Z-matrix's lowest eigenvector can be taken non-negative), refined by ``steps`` of the
+    fixed point of :func:`_lowest_vector` on the entries much smaller than the largest (LAPACK gets
+    those only to ``u`` absolutely, and their ratio ``(R z)_j / z_j`` needs them to a few digits).
+    Where couplings chain through several modes (a heavy vehicle's) the fixed point from ``e_i``
+    alone can diverge when this one holds (bluerov2_heavy_arm4 at radius 0.2: -0.38 against
+    4.98e-5). Any positive vector gives a valid bound."""
+    batch, n = D.shape
+    C = np.zeros_like(R)
+    idx = np.arange(n)
+    C -= R
+    C[:, idx, idx] += D
+    w, V = np.linalg.eigh(C)
+    z = np.abs(V[:, :, 0])
+    top = np.max(z, axis=-1, keepdims=True)
+    z = z / np.where(top > 0, top, 1.0)
+    for _ in range(steps):
+        Rz = np.einsum("bij,bj->bi", R, z)
+        mu = w[:, :1]
+        split = D - mu
+        usable = (split > 2.0 * np.diagonal(R, axis1=-2, axis2=-1) + 1e-300) & (z < 1e-3)
+        z = np.where(usable, Rz / np.where(usable, split, 1.0), z)
+    return np.maximum(z, 1e-12)
 
 
 def _lowest_vector(D: np.ndarray, R: np.ndarray, steps: int = 12) -> np.ndarray:
@@ -176,18 +221,43 @@ def box_bounds(M: Form) -> BoxBounds:
     if not np.any(M.r):
         signs = signs[:1] * 0.0                                   # points: the one vertex is the centre
     V = len(signs)
+    centre, spread = quadratic_spread(M)
     steps = signs[None] * M.r[:, None, :]                         # (B, V, d), exact (sign changes)
-    A = M.c[:, None] + np.einsum("bvk,bkij->bvij", steps, M.g)
+    A = centre[:, None] + np.einsum("bvk,bkij->bvij", steps, M.g)
     A = 0.5 * (A + np.swapaxes(A, -1, -2))                        # exact M is symmetric; halving exact
     # |fl(A_v) - A(delta_v)| at every vertex; the larger of each pair (i, j), (j, i) bounds the average's
-    rounding = _symmetric_bound(up(gamma(d + 2) * (np.abs(M.c) + M.lin())))
-    E = up(rounding + _symmetric_bound(M.e))
+    rounding = _symmetric_bound(up(gamma(d + 2) * (np.abs(centre) + M.lin())))
+    E = up(rounding + _symmetric_bound(up(M.e + spread)))
     E = np.broadcast_to(E[:, None], A.shape).reshape(-1, n, n)
     lo_min, hi_min, lo_max, hi_max = (x.reshape(batch, V) for x in set_bounds(A.reshape(-1, n, n), E))
     i, j = np.argmin(hi_min, axis=1), np.argmax(lo_max, axis=1)
     rows = np.arange(batch)
     return BoxBounds(np.min(lo_min, axis=1), np.max(hi_max, axis=1), hi_min[rows, i], lo_max[rows, j],
                      signs[i], signs[j])
+
+
+def quadratic_spread(M: Form) -> tuple[np.ndarray, np.ndarray]:
+    """``(centre, spread)``: over the box, ``|sum_kl h_kl delta_k delta_l - (centre - c)| <= spread``.
+
+    The quadratic part joins the remainder as an interval, so that what is left is affine in
+    ``delta`` (step 1's concavity). Its square terms ``h_kk delta_k^2`` range over ``h_kk [0, r_k^2]``:
+    their midpoint ``h_kk r_k^2 / 2`` moves into the centre and ``|h_kk| r_k^2 / 2`` into the spread
+    (half of ``|h_kk| r_k^2``); the cross terms ``h_kl delta_k delta_l`` (``k != l``) count
+    ``|h_kl| r_k r_l``. The centre's round-off (``d + 2`` roundings per element) is in the spread."""
+    d = M.r.shape[1]
+    tail = (1,) * len(M.shape)
+    half = (0.5 * M.r * M.r).reshape(M.r.shape + tail)             # r_k^2 / 2, within 2u
+    diagonal = np.diagonal(M.h, axis1=1, axis2=2)                  # (B, *shape, d)
+    diagonal = np.moveaxis(diagonal, -1, 1)                        # (B, d, *shape)
+    shift = np.sum(diagonal * half, axis=1)
+    centre = M.c + shift
+    square = np.sum(np.abs(diagonal) * half, axis=1)
+    off = ~np.eye(d, dtype=bool)
+    rr = (M.r[:, :, None] * M.r[:, None, :]).reshape((M.r.shape[0], d, d) + tail)
+    cross = up(np.sum(np.abs(M.h) * rr * off.reshape((1, d, d) + tail), axis=(1, 2)))
+    # the centre's error (shift: d products and sums; the sum with c) and the computed square's
+    rounding = gamma(d + 4) * (np.abs(M.c) + 2.0 * square + np.abs(centre))
+    return centre, up(square + cross + rounding)
 
 
 def _symmetric_bound(E: np.ndarray) -> np.ndarray:

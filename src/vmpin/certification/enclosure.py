@@ -11,7 +11,7 @@ Algorithms*, 2008, Sec. 6.2, which is the same sum regrouped):
 with ``X_k`` the force transform from joint k's frame to its parent's, ``[[R, 0], [p^ R, R]]``
 for Pinocchio's ``liMi = placement_k * motion_k(q_k)``, and ``S_k`` the joint's motion subspace
 in its own frame (constant for the joints handled here). Every quantity is a
-:class:`~vmpin.certification.affine.Form` over the box, so the result encloses M(q) for every q of the box.
+:class:`~vmpin.certification.taylor.Form` over the box, so the result encloses M(q) for every q of the box.
 
 What M depends on (the reason the box has only these coordinates): the transform of a joint
 whose parent is the universe (the vehicle's free-flyer, a fixed base's first joint) is never used,
@@ -21,7 +21,9 @@ rotating them relative to each other (they are held at 0). The box coordinates a
 angles and limited prismatic positions, within the limits as the checks use them
 (:class:`~vmpin.checks.search.sampling.SearchBox`: one turn of a revolute joint whose limits are wider, ``[-pi, pi]``
 for a continuous one). With mimic joints M is ``G^T M G`` and a mimic joint's coordinate is
-``k q_a + c`` of the joint it mimics. Joints of any other kind inside the chain (spherical,
+``k q_a + c`` of the joint it mimics. A leaf joint whose link (with its added mass) is exactly
+symmetric about its axis is left out too (:func:`symmetric_leaf`: M provably does not depend on it;
+bluerov2_heavy_arm4's wrist roll), held at 0. Joints of any other kind inside the chain (spherical,
 free-flyer, planar, translation, helical, universal) are not handled: :attr:`InertiaEnclosure.unsupported`.
 """
 
@@ -36,7 +38,7 @@ from ..checks.search.sampling import SearchBox
 from ..formulations.base import limitless, pinocchio_rigid_translations
 from ..joints import PRISMATIC, REVOLUTE, REVOLUTE_UNBOUNDED, joint_kind
 from ..structure import added_mass_of, link_inertia
-from .affine import Form, U, cos_sin, stack_blocks, up
+from .taylor import Form, U, cos_sin, stack_blocks, up
 
 
 def _role(model: pin.Model, joint: int) -> str | None:
@@ -80,10 +82,12 @@ def _cross_form(p: Form) -> Form:
     """``p^`` of a vector form ``(B, 3, 1)``: an exact rearrangement."""
     c = np.zeros(p.c.shape[:1] + (3, 3))
     g = np.zeros(p.g.shape[:2] + (3, 3))
+    h = np.zeros(p.h.shape[:3] + (3, 3))
     e = np.zeros_like(c)
     for (i, j, k, sign) in ((0, 1, 2, -1), (0, 2, 1, 1), (1, 0, 2, 1), (1, 2, 0, -1), (2, 0, 1, -1), (2, 1, 0, 1)):
         c[:, i, j], g[:, :, i, j], e[:, i, j] = sign * p.c[:, k, 0], sign * p.g[:, :, k, 0], p.e[:, k, 0]
-    return Form(c, g, e, p.r)
+        h[:, :, :, i, j] = sign * p.h[:, :, :, k, 0]
+    return Form(c, g, h, e, p.r)
 
 
 class InertiaEnclosure:
@@ -105,6 +109,9 @@ class InertiaEnclosure:
                 mimics[_joint_of(model, int(m))] = (_joint_of(model, int(a)), float(k), float(c))
         self.unsupported: list[str] = []
         self.unbounded: list[str] = []
+        #: joints M does not depend on (:func:`symmetric_leaf`): held at 0, not in the box
+        self.invariant: list[str] = []
+        mimicked = {a for a, _, _ in mimics.values()}
         needed: set[int] = set()                   # joints whose coordinate enters M
         for j in range(1, model.njoints):
             kind, role = model.joints[j].shortname(), _role(model, j)
@@ -121,6 +128,9 @@ class InertiaEnclosure:
                 continue
             if role == "prismatic" and limitless(model, j, box.length):
                 self.unbounded.append(f"joint '{model.names[j]}' (prismatic, no limits)")
+            if j not in mimics and j not in mimicked and symmetric_leaf(model, j, link_inertia(model, j, added)):
+                self.invariant.append(model.names[j])
+                continue
             needed.add(mimics[j][0] if j in mimics else j)
         order = sorted(needed)
         self.coordinates = [Coordinate(model.names[j], j, float(box.lo[model.joints[j].idx_v]),
@@ -222,8 +232,10 @@ class InertiaEnclosure:
                 X = transforms[jt.id]
                 composite[jt.parent] = composite[jt.parent] + (X @ composite[jt.id]) @ X.T
         nv = self.model.nv
+        d = r.shape[1]
         c = np.zeros((batch, nv, nv))
-        g = np.zeros((batch, r.shape[1], nv, nv))
+        g = np.zeros((batch, d, nv, nv))
+        h = np.zeros((batch, d, d, nv, nv))
         e = np.zeros_like(c)
         joints = {jt.id: jt for jt in self.joints}
         for jt in self.joints:
@@ -236,11 +248,13 @@ class InertiaEnclosure:
                 blocks.append((joints[k].rows, F.left_constant(joints[k].S.T)))
             for rows, block in blocks:               # block: rows of joint k, columns of jt
                 c[:, rows, jt.rows], g[:, :, rows, jt.rows], e[:, rows, jt.rows] = block.c, block.g, block.e
+                h[:, :, :, rows, jt.rows] = block.h
                 if rows != jt.rows:
                     c[:, jt.rows, rows] = np.swapaxes(block.c, -1, -2)
                     g[:, :, jt.rows, rows] = np.swapaxes(block.g, -1, -2)
+                    h[:, :, :, jt.rows, rows] = np.swapaxes(block.h, -1, -2)
                     e[:, jt.rows, rows] = np.swapaxes(block.e, -1, -2)
-        M = Form(c, g, e, r)
+        M = Form(c, g, h, e, r)
         if np.any(self.armature):
             M = M.add_constant(np.diag(self.armature))
         if self.G is not None:
@@ -264,7 +278,7 @@ class InertiaEnclosure:
             cos, sin = cos_sin(t)
             Rm = (cos.outer_constant(np.eye(3) - outer, exact) + sin.outer_constant(_cross(a))).add_constant(outer)
             if not jt.aligned:
-                Rm = Form(Rm.c, Rm.g, up(Rm.e + exact), r)
+                Rm = Form(Rm.c, Rm.g, Rm.h, up(Rm.e + exact), r)
             R = Rm.left_constant(jt.R0)
             P = R.left_constant(_cross(jt.p0))
         else:
@@ -275,6 +289,34 @@ class InertiaEnclosure:
                 jt.p0[:, None])
             P = _cross_form(p).right_constant(jt.R0)
         return stack_blocks([[R, None], [P, R]], r, ([3, 3], [3, 3]))
+
+
+def symmetric_leaf(model: pin.Model, joint: int, inertia: np.ndarray) -> bool:
+    """Whether M does not depend on the angle of revolute ``joint``, exactly: a leaf of the tree
+    (no joint below it) about a basis axis ``a`` of its frame, whose spatial inertia ``K`` (the
+    link's, plus its added mass) commutes with ``B = diag(a^, a^)``.
+
+    Why that suffices: the joint's motion is ``Rot(a, t)`` at its frame's origin, whose force
+    transform is ``X(t) = diag(R, R) = exp(t B)``; ``B K = K B`` gives ``X(t) K X(t)^T = K``, so its
+    composite inertia in the parent's frame, ``X_0 X(t) K X(t)^T X_0^T``, is ``X_0 K X_0^T``; its column
+    ``X_0 X(t) K S`` is ``X_0 K X(t) S = X_0 K S`` (``X(t) S = S``, ``S = (0, a)``). Nothing else sees ``t``.
+    ``B`` has one entry ``+-1`` per row and column, so ``B K`` and ``K B`` are computed exactly (signed
+    copies of K's entries) and compared for equality: a test of the model's numbers as stored, with
+    no tolerance (an inertia symmetric only to its last digit keeps its coordinate)."""
+    if _role(model, joint) != "revolute" or joint_kind(model, joint).axis is None:
+        return False
+    if any(model.parents[k] == joint for k in range(1, model.njoints)):
+        return False
+    jm = model.joints[joint]
+    data = jm.createData()
+    jm.calc(data, pin.neutral(model))
+    a = np.asarray(data.S, dtype=float).reshape(6)[3:]
+    if sorted(np.abs(a).tolist()) != [0.0, 0.0, 1.0]:
+        return False
+    B = np.zeros((6, 6))
+    B[:3, :3] = B[3:, 3:] = _cross(a)
+    K = np.asarray(inertia, dtype=float)
+    return bool(np.array_equal(B @ K, K @ B))
 
 
 def _joint_of(model: pin.Model, iv: int) -> int:
