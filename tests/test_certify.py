@@ -114,7 +114,8 @@ def worst_excess(robot, radii=(0.0, 0.01, 0.3), shrink: float = 1.0, curvature: 
 
 
 @pytest.mark.parametrize("source", [CERT / "arm2_vehicle.urdf", CERT / "dip_arm.urdf", DATA / "good" / "rov_arm3.urdf",
-                                    DATA / "models" / "urdf_mimic_elbow.urdf", "bluerov2_heavy_arm4"])
+                                    DATA / "models" / "urdf_mimic_elbow.urdf", "bluerov2_heavy_arm4",
+                                    CERT / "wet_arm3.urdf"])
 def test_the_enclosure_contains_pinocchios_M_over_boxes(source):
     assert worst_excess(vmpin.load(source)) <= REFERENCE_ROUNDOFF, source
 
@@ -172,6 +173,47 @@ def test_a_symmetric_leaf_is_left_out_of_the_box_and_M_does_not_depend_on_it():
     assert InertiaEnclosure(robot).invariant == []
 
 
+def box_bound_excess(robot, radius: float, spread: float = 1.0, boxes: int = 24, points: int = 24) -> float:
+    """The largest amount, relative to lambda_max, by which Pinocchio's M has an eigenvalue outside a
+    box's bounds (``eigen_bounds.box_bounds``, its quadratic spread ``T`` multiplied by ``spread``) at
+    vertices and random points of random boxes."""
+    from vmpin.certification import eigen_bounds
+
+    enclosure = InertiaEnclosure(robot)
+    eig = _reference(robot, enclosure)
+    rng = np.random.default_rng(11)
+    d = len(enclosure.coordinates)
+    lo, hi = enclosure.lo, enclosure.hi
+    centres = lo + (hi - lo) * rng.random((boxes, d))
+    R = np.full((boxes, d), radius)
+    M = enclosure.enclose(centres, R)
+    original = eigen_bounds.quadratic_spread
+    try:
+        eigen_bounds.quadratic_spread = lambda form: (lambda c, t: (c, spread * t))(*original(form))
+        b = eigen_bounds.box_bounds(M)
+    finally:
+        eigen_bounds.quadratic_spread = original
+    worst = -np.inf
+    for i in range(boxes):
+        for k in range(points):
+            delta = R[i] * (rng.choice([-1.0, 1.0], d) if k < 8 else rng.uniform(-1, 1, d))
+            lam = eig(centres[i] + delta)
+            worst = max(worst, (b.lower_min[i] - lam[0]) / lam[-1], (lam[-1] - b.upper_max[i]) / lam[-1])
+    return worst
+
+
+def test_the_box_bounds_hold_and_need_the_quadratic_spread():
+    # the eigenvalue bounds of single boxes against Pinocchio's M at points inside them; mutation:
+    # without the interval T of the quadratic part (only its midpoint kept), or with half of it, they
+    # must fail on small boxes, where T dominates the degree-three remainder (on wide ones that
+    # remainder's slack hides it: measured, wet_arm3 at 0.1 rad)
+    robot = vmpin.load(CERT / "wet_arm3.urdf")
+    for radius in (0.02, 0.05, 0.2):
+        assert box_bound_excess(robot, radius) <= REFERENCE_ROUNDOFF, radius
+    assert box_bound_excess(robot, 0.05, spread=0.0) > REFERENCE_ROUNDOFF
+    assert box_bound_excess(robot, 0.02, spread=0.5) > REFERENCE_ROUNDOFF
+
+
 def test_numpy_sine_and_cosine_are_within_the_assumed_error():
     # the one assumption of the floating-point account: measured against the 64-bit-mantissa
     # long double sin/cos (error ~1e-19, far below the 2^-50 assumed) on the arguments the
@@ -191,7 +233,9 @@ def test_numpy_sine_and_cosine_are_within_the_assumed_error():
     (CERT / "dip_arm.urdf", 0.1, 8),             # the dip: ~0.04 rad wide in the elbow, a 0.01 rad tool joint
     (DATA / "good" / "rov_arm3.urdf", 0.1, 8),    # revolute, prismatic, continuous
     (DATA / "models" / "urdf_mimic_elbow.urdf", 0.1, 5),
-    ("bluerov2_heavy_arm4", 0.1, 5),             # added mass; the time limit ends first: bounds still valid
+    ("bluerov2_heavy_arm4", 0.1, 5),             # added mass; the wrist roll left out (symmetric leaf)
+    (CERT / "wet_arm3.urdf", 0.01, 20),          # added mass on the links too, an unaligned axis, a 0.02 rad tool
+    (DATA / "soundness" / "rov_arm4.urdf", 0.1, 3),   # the time limit ends first: bounds still valid
 ])
 def test_no_sampled_state_lies_outside_the_certificate(source, gap, limit):
     robot = vmpin.load(source)
@@ -221,11 +265,12 @@ def test_the_narrow_dip_is_inside_the_certificate():
     assert c.d1_lower <= lowest + REFERENCE_ROUNDOFF * scale
 
 
-@pytest.mark.parametrize("factor", [1.05, 1.5])
-def test_a_shrunk_certificate_is_caught_by_the_sampling_test(factor):
-    # mutation: the same test must fail on bounds moved inwards by a factor (the 1 % certificate
-    # of arm2: d1_lower * 1.05 is above d1_upper, a value M takes)
-    robot = vmpin.load(CERT / "arm2_vehicle.urdf")
+@pytest.mark.parametrize("name, factor", [("arm2_vehicle.urdf", 1.05), ("arm2_vehicle.urdf", 1.5),
+                                          ("wet_arm3.urdf", 1.05)])
+def test_a_shrunk_certificate_is_caught_by_the_sampling_test(name, factor):
+    # mutation: the same test must fail on bounds moved inwards by a factor (a 1 % certificate:
+    # d1_lower * 1.05 is above d1_upper, a value M takes)
+    robot = vmpin.load(CERT / name)
     c = certify(robot, gap=0.01, time_limit=30)
     assert c.certified
     found = search_extremes(robot)

@@ -29,7 +29,7 @@ free-flyer, planar, translation, helical, universal) are not handled: :attr:`Ine
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 import pinocchio as pin
@@ -227,10 +227,19 @@ class InertiaEnclosure:
             if jt.kind in ("revolute", "prismatic", "fixed") and jt.parent != 0:
                 transforms[jt.id] = self._transform(jt, center, r)
         composite: dict[int, Form] = {j: Form.constant(K, r) for j, K in self.inertias.items()}
+        split: dict[int, tuple[Form, Form, Form]] = {}      # joint -> (placement transform, axial part, rest)
         for jt in reversed(self.joints):
             if jt.parent != 0:
                 X = transforms[jt.id]
-                composite[jt.parent] = composite[jt.parent] + (X @ composite[jt.id]) @ X.T
+                if jt.kind == "revolute" and jt.aligned:
+                    axial = axial_average(composite[jt.id], int(np.argmax(np.abs(jt.axis))))
+                    rest = composite[jt.id] - axial
+                    X0 = self._transform(replace(jt, variable=None), center, r)
+                    split[jt.id] = (X0, axial, rest)
+                    carried = (X0 @ axial) @ X0.T + (X @ rest) @ X.T
+                else:
+                    carried = (X @ composite[jt.id]) @ X.T
+                composite[jt.parent] = composite[jt.parent] + carried
         nv = self.model.nv
         d = r.shape[1]
         c = np.zeros((batch, nv, nv))
@@ -243,7 +252,11 @@ class InertiaEnclosure:
             blocks = [(jt.rows, F.left_constant(jt.S.T))]
             k = jt.id
             while joints[k].parent != 0:
-                F = transforms[k] @ F
+                if k == jt.id and k in split:             # X(t) Ic S = X0 (axial S) + X(t) (rest S)
+                    X0, axial, rest = split[k]
+                    F = X0 @ axial.right_constant(jt.S) + transforms[k] @ rest.right_constant(jt.S)
+                else:
+                    F = transforms[k] @ F
                 k = joints[k].parent
                 blocks.append((joints[k].rows, F.left_constant(joints[k].S.T)))
             for rows, block in blocks:               # block: rows of joint k, columns of jt
@@ -289,6 +302,45 @@ class InertiaEnclosure:
                 jt.p0[:, None])
             P = _cross_form(p).right_constant(jt.R0)
         return stack_blocks([[R, None], [P, R]], r, ([3, 3], [3, 3]))
+
+
+def axial_average(K: Form, m: int) -> Form:
+    """The part of a 6 x 6 inertia form that rotations about basis axis ``m`` leave unchanged: the
+    average of ``X(t) K X(t)^T`` over ``t``, ``X(t) = diag(R(t), R(t))``, taken block by block.
+
+    For a 3 x 3 block ``Y`` and ``(i, j)`` the other two axes, the average keeps ``Y_mm``, zeroes
+    ``Y_mi, Y_mj, Y_im, Y_jm`` and turns the ``(i, j)`` block ``Z`` into ``tr(Z) / 2 I + (Z - Z^T) / 2``
+    (the average of ``R Z R^T`` over plane rotations). It commutes with ``X(t)``, so
+    ``X0 X(t) axial X(t)^T X0^T = X0 axial X0^T`` exactly: the recursion carries it without the
+    joint's angle (no remainder from it), and only the rest, ``K - axial``, through ``X(t)``: a mass
+    block ``m I`` and a link symmetric about the axis are all axial. Linear in ``K`` with coefficients
+    ``0, 1/2, 1``: applied to the centre, slopes and curvature, the remainder bounded by the same
+    average of ``|e|``, its round-off (``2u`` of the result) added."""
+    i, j = [k for k in range(3) if k != m]
+    out = []
+    for part in (K.c, K.g, K.h):
+        a = np.zeros_like(part)
+        for r0 in (0, 3):
+            for c0 in (0, 3):
+                Y = part[..., r0:r0 + 3, c0:c0 + 3]
+                A = a[..., r0:r0 + 3, c0:c0 + 3]
+                A[..., m, m] = Y[..., m, m]
+                trace = 0.5 * (Y[..., i, i] + Y[..., j, j])
+                skew = 0.5 * (Y[..., i, j] - Y[..., j, i])
+                A[..., i, i] = A[..., j, j] = trace
+                A[..., i, j], A[..., j, i] = skew, -skew
+        out.append(a)
+    e = np.zeros_like(K.e)
+    for r0 in (0, 3):
+        for c0 in (0, 3):
+            Y = K.e[..., r0:r0 + 3, c0:c0 + 3]
+            A = e[..., r0:r0 + 3, c0:c0 + 3]
+            A[..., m, m] = Y[..., m, m]
+            A[..., i, i] = A[..., j, j] = 0.5 * (Y[..., i, i] + Y[..., j, j])
+            A[..., i, j] = A[..., j, i] = 0.5 * (Y[..., i, j] + Y[..., j, i])
+    c, g, h = out
+    averaged = Form(c, g, h, e, K.r)
+    return Form(c, g, h, up(e + 2 * U * averaged.poly()), K.r)
 
 
 def symmetric_leaf(model: pin.Model, joint: int, inertia: np.ndarray) -> bool:
