@@ -35,12 +35,30 @@ DATA = HERE.parent / "tests" / "data"
 #: (label, source, gap, time limit)
 TARGETS = (("2-joint arm on a vehicle (arm2_vehicle)", DATA / "certify" / "arm2_vehicle.urdf", 0.01, 120.0),
            ("bluerov2_heavy_arm4 (4 joints, added mass)", "bluerov2_heavy_arm4", 0.1, 120.0),
-           ("rov_arm4 (4 joints, soundness set)", DATA / "soundness" / "rov_arm4.urdf", 0.1, 120.0),
-           ("chain_12 (6 revolute joints, robot_set)", "chain_12", 0.1, 120.0))
+           ("bluerov2_heavy_arm4, wrist symmetry broken by 1e-9 (4 coordinates)", "bluerov2_heavy_arm4:asymmetric",
+            0.1, 120.0),
+           ("rov_arm4 (4 joints, soundness set)", DATA / "soundness" / "rov_arm4.urdf", 0.1, 120.0))
+#: the 4-6 joint arms of the targets are chain_10, chain_11, chain_12 of the growth sweep below
 
 
 def load(source):
-    return chain(int(str(source).split("_")[1])) if str(source).startswith("chain_") else vmpin.load(source)
+    """A model by name or path; ``chain_N`` from the robot set; ``NAME:asymmetric``: its leaf links' rotational
+    inertia ``I_yy`` times ``1 + 1e-9``, so that no leaf is exactly symmetric about its axis and every joint
+    stays in the box (the second-order enclosure's reach on the full 4-coordinate box of bluerov2_heavy_arm4)."""
+    source = str(source)
+    if source.startswith("chain_"):
+        return chain(int(source.split("_")[1]))
+    if source.endswith(":asymmetric"):
+        robot = vmpin.load(source.split(":")[0])
+        model = robot.model
+        for j in range(1, model.njoints):
+            if not any(model.parents[k] == j for k in range(1, model.njoints)):
+                I = model.inertias[j]
+                inertia = I.inertia.copy()
+                inertia[1, 1] *= 1 + 1e-9
+                model.inertias[j] = pin.Inertia(I.mass, I.lever, inertia)
+        return robot
+    return vmpin.load(source)
 
 
 def crba_seconds(robot, repeat: int = 2000) -> float:
@@ -71,9 +89,12 @@ def box_seconds(robot, batch: int = 256) -> float:
 
 
 def row(label: str, robot, gap: float, limit: float) -> dict:
+    load_before = os.getloadavg()
     c = certify(robot, gap=gap, time_limit=limit)
+    load_after = os.getloadavg()
     per_box, crba = box_seconds(robot), crba_seconds(robot)
     out = {"label": label, "model": robot.name, "joints": len(InertiaEnclosure(robot).coordinates), "nv": robot.nv,
+           "invariant": c.invariant, "load_average_1min": [load_before[0], load_after[0]],
            "target_gap": gap, "time_limit_s": limit, **{k: getattr(c, k) for k in (
                "certified", "d1_lower", "d1_upper", "d2_lower", "d2_upper", "d1_gap", "d2_gap", "boxes", "seconds",
                "reason")},
