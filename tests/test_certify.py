@@ -214,6 +214,23 @@ def test_the_box_bounds_hold_and_need_the_quadratic_spread():
     assert box_bound_excess(robot, 0.02, spread=0.5) > REFERENCE_ROUNDOFF
 
 
+def test_a_nearly_symmetric_wrist_stays_in_the_box_and_the_certificate_holds_over_it():
+    # the wrist roll's I_yy moved by 1e-9: all four coordinates are in the box; the axial part carries
+    # the symmetric 1 - 1e-9 of the link without the angle, so the certificate is reached, and the
+    # sampling over all four (the wrist's full turn included) finds nothing outside it
+    robot = vmpin.load("bluerov2_heavy_arm4")
+    model = robot.model
+    j = model.getJointId("arm_wrist_roll")
+    I = model.inertias[j]
+    inertia_matrix = I.inertia.copy()
+    inertia_matrix[1, 1] *= 1 + 1e-9
+    model.inertias[j] = type(I)(I.mass, I.lever, inertia_matrix)
+    c = certify(robot, gap=0.1, time_limit=60)
+    assert [x["joint"] for x in c.coordinates][-1] == "arm_wrist_roll" and c.invariant == []
+    assert c.certified, c.reason
+    assert violations(c, search_extremes(robot)) == []
+
+
 def test_numpy_sine_and_cosine_are_within_the_assumed_error():
     # the one assumption of the floating-point account: measured against the 64-bit-mantissa
     # long double sin/cos (error ~1e-19, far below the 2^-50 assumed) on the arguments the

@@ -90,6 +90,7 @@ def branch_and_bound(enclosure: InertiaEnclosure, gap: float, time_limit: float,
         seeds = np.concatenate([seeds, np.asarray(start, dtype=float).reshape(-1, d)])
     best1, best2 = _points(enclosure, seeds)
     evaluated = len(seeds)
+    unit = unit * _relevance(enclosure, seeds)
     centre = 0.5 * (lo + hi)
     radius = up(0.5 * (hi - lo) + U * (np.abs(lo) + np.abs(hi)))
 
@@ -164,6 +165,33 @@ def _improve(enclosure, bounds: BoxBounds, C, R, best1: Extreme, best2: Extreme,
     X = np.concatenate([C[i] + bounds.point_min_vertex[i] * R[i], C[j] + bounds.point_max_vertex[j] * R[j]])
     p1, p2 = _points(enclosure, np.clip(X, lo, hi))
     return (p1 if p1.value < best1.value else best1), (p2 if p2.value > best2.value else best2)
+
+
+#: A coordinate whose Jacobi-scaled first and second derivatives of M stay below this fraction of the
+#: largest coordinate's at every seed configuration is split last (its unit multiplied by 1e3).
+IRRELEVANT = 1e-6
+
+
+def _relevance(enclosure: InertiaEnclosure, X: np.ndarray) -> np.ndarray:
+    """Per coordinate, 1 or 1e3: the divisor of its radius in the split score (:func:`_scores`).
+
+    The exact derivatives at the configurations ``X`` (the forms at radius 0 carry them): a coordinate
+    M barely depends on (a leaf link symmetric about its axis to 1e-9, bluerov2_heavy_arm4's wrist with
+    its symmetry broken) adds next to nothing to a box's remainder once the axial part is carried apart
+    (``enclosure.axial_average``), and halving it would only double the boxes. Only the order of the
+    splits changes: the bounds' validity does not depend on it."""
+    d = X.shape[1]
+    if d == 0:
+        return np.ones(0)
+    M = enclosure.enclose(X, np.zeros_like(X))
+    diag = np.abs(np.diagonal(M.c, axis1=-2, axis2=-1))
+    scale = np.sqrt(diag[:, :, None] * diag[:, None, :])
+    scale = np.where(scale > 0, scale, np.inf)[:, None]
+    curvature = np.abs(np.diagonal(M.h, axis1=1, axis2=2))            # (B, n, n, d)
+    size = np.abs(M.g) + np.moveaxis(curvature, -1, 1)
+    rel = np.max(size / scale, axis=(0, 2, 3))
+    top = np.max(rel)
+    return np.where(rel >= IRRELEVANT * top, 1.0, 1e3) if top > 0 else np.ones(d)
 
 
 def _lowest(values: np.ndarray, k: int) -> np.ndarray:
