@@ -15,7 +15,9 @@ of ``d1_upper`` (it cannot hold a point that would widen the gap; its bound stay
 likewise for d2; the search ends when no sub-box is left (both gaps reached) or at the time limit
 (the bounds reached are still valid). Best first: each round splits the sub-boxes with the
 lowest ``lower_min`` and the highest ``upper_max``, halving their two widest coordinates
-(:func:`_scores`, :func:`_split`: four children; dip_arm to 10 % in 1,105 boxes, 2,805 halving one).
+(:func:`_scores`, :func:`_split`: four children; with the first-order enclosure dip_arm took 1,105
+boxes to 10 % this way, 2,805 halving one); a coordinate M barely depends on is split last
+(:func:`_relevance`).
 """
 
 from __future__ import annotations
