@@ -11,7 +11,7 @@ Algorithms*, 2008, Sec. 6.2, which is the same sum regrouped):
 with ``X_k`` the force transform from joint k's frame to its parent's, ``[[R, 0], [p^ R, R]]``
 for Pinocchio's ``liMi = placement_k * motion_k(q_k)``, and ``S_k`` the joint's motion subspace
 in its own frame (constant for the joints handled here). Every quantity is a
-:class:`~vmpin.certification.affine.Form` over the box, so the result encloses M(q) for every q of the box.
+:class:`~vmpin.certification.taylor.Form` over the box, so the result encloses M(q) for every q of the box.
 
 What M depends on (the reason the box has only these coordinates): the transform of a joint
 whose parent is the universe (the vehicle's free-flyer, a fixed base's first joint) is never used,
@@ -21,13 +21,15 @@ rotating them relative to each other (they are held at 0). The box coordinates a
 angles and limited prismatic positions, within the limits as the checks use them
 (:class:`~vmpin.checks.search.sampling.SearchBox`: one turn of a revolute joint whose limits are wider, ``[-pi, pi]``
 for a continuous one). With mimic joints M is ``G^T M G`` and a mimic joint's coordinate is
-``k q_a + c`` of the joint it mimics. Joints of any other kind inside the chain (spherical,
+``k q_a + c`` of the joint it mimics. A leaf joint whose link (with its added mass) is exactly
+symmetric about its axis is left out too (:func:`symmetric_leaf`: M provably does not depend on it;
+bluerov2_heavy_arm4's wrist roll), held at 0. Joints of any other kind inside the chain (spherical,
 free-flyer, planar, translation, helical, universal) are not handled: :attr:`InertiaEnclosure.unsupported`.
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 import pinocchio as pin
@@ -36,7 +38,7 @@ from ..checks.search.sampling import SearchBox
 from ..formulations.base import limitless, pinocchio_rigid_translations
 from ..joints import PRISMATIC, REVOLUTE, REVOLUTE_UNBOUNDED, joint_kind
 from ..structure import added_mass_of, link_inertia
-from .affine import Form, U, cos_sin, stack_blocks, up
+from .taylor import Form, U, cos_sin, stack_blocks, up
 
 
 def _role(model: pin.Model, joint: int) -> str | None:
@@ -80,10 +82,12 @@ def _cross_form(p: Form) -> Form:
     """``p^`` of a vector form ``(B, 3, 1)``: an exact rearrangement."""
     c = np.zeros(p.c.shape[:1] + (3, 3))
     g = np.zeros(p.g.shape[:2] + (3, 3))
+    h = np.zeros(p.h.shape[:3] + (3, 3))
     e = np.zeros_like(c)
     for (i, j, k, sign) in ((0, 1, 2, -1), (0, 2, 1, 1), (1, 0, 2, 1), (1, 2, 0, -1), (2, 0, 1, -1), (2, 1, 0, 1)):
         c[:, i, j], g[:, :, i, j], e[:, i, j] = sign * p.c[:, k, 0], sign * p.g[:, :, k, 0], p.e[:, k, 0]
-    return Form(c, g, e, p.r)
+        h[:, :, :, i, j] = sign * p.h[:, :, :, k, 0]
+    return Form(c, g, h, e, p.r)
 
 
 class InertiaEnclosure:
@@ -105,6 +109,9 @@ class InertiaEnclosure:
                 mimics[_joint_of(model, int(m))] = (_joint_of(model, int(a)), float(k), float(c))
         self.unsupported: list[str] = []
         self.unbounded: list[str] = []
+        #: joints M does not depend on (:func:`symmetric_leaf`): held at 0, not in the box
+        self.invariant: list[str] = []
+        mimicked = {a for a, _, _ in mimics.values()}
         needed: set[int] = set()                   # joints whose coordinate enters M
         for j in range(1, model.njoints):
             kind, role = model.joints[j].shortname(), _role(model, j)
@@ -121,6 +128,9 @@ class InertiaEnclosure:
                 continue
             if role == "prismatic" and limitless(model, j, box.length):
                 self.unbounded.append(f"joint '{model.names[j]}' (prismatic, no limits)")
+            if j not in mimics and j not in mimicked and symmetric_leaf(model, j, link_inertia(model, j, added)):
+                self.invariant.append(model.names[j])
+                continue
             needed.add(mimics[j][0] if j in mimics else j)
         order = sorted(needed)
         self.coordinates = [Coordinate(model.names[j], j, float(box.lo[model.joints[j].idx_v]),
@@ -217,13 +227,24 @@ class InertiaEnclosure:
             if jt.kind in ("revolute", "prismatic", "fixed") and jt.parent != 0:
                 transforms[jt.id] = self._transform(jt, center, r)
         composite: dict[int, Form] = {j: Form.constant(K, r) for j, K in self.inertias.items()}
+        split: dict[int, tuple[Form, Form, Form]] = {}      # joint -> (placement transform, axial part, rest)
         for jt in reversed(self.joints):
             if jt.parent != 0:
                 X = transforms[jt.id]
-                composite[jt.parent] = composite[jt.parent] + (X @ composite[jt.id]) @ X.T
+                if jt.kind == "revolute" and jt.aligned:
+                    axial = axial_average(composite[jt.id], int(np.argmax(np.abs(jt.axis))))
+                    rest = composite[jt.id] - axial
+                    X0 = self._transform(replace(jt, variable=None), center, r)
+                    split[jt.id] = (X0, axial, rest)
+                    carried = (X0 @ axial) @ X0.T + (X @ rest) @ X.T
+                else:
+                    carried = (X @ composite[jt.id]) @ X.T
+                composite[jt.parent] = composite[jt.parent] + carried
         nv = self.model.nv
+        d = r.shape[1]
         c = np.zeros((batch, nv, nv))
-        g = np.zeros((batch, r.shape[1], nv, nv))
+        g = np.zeros((batch, d, nv, nv))
+        h = np.zeros((batch, d, d, nv, nv))
         e = np.zeros_like(c)
         joints = {jt.id: jt for jt in self.joints}
         for jt in self.joints:
@@ -231,16 +252,22 @@ class InertiaEnclosure:
             blocks = [(jt.rows, F.left_constant(jt.S.T))]
             k = jt.id
             while joints[k].parent != 0:
-                F = transforms[k] @ F
+                if k == jt.id and k in split:             # X(t) Ic S = X0 (axial S) + X(t) (rest S)
+                    X0, axial, rest = split[k]
+                    F = X0 @ axial.right_constant(jt.S) + transforms[k] @ rest.right_constant(jt.S)
+                else:
+                    F = transforms[k] @ F
                 k = joints[k].parent
                 blocks.append((joints[k].rows, F.left_constant(joints[k].S.T)))
             for rows, block in blocks:               # block: rows of joint k, columns of jt
                 c[:, rows, jt.rows], g[:, :, rows, jt.rows], e[:, rows, jt.rows] = block.c, block.g, block.e
+                h[:, :, :, rows, jt.rows] = block.h
                 if rows != jt.rows:
                     c[:, jt.rows, rows] = np.swapaxes(block.c, -1, -2)
                     g[:, :, jt.rows, rows] = np.swapaxes(block.g, -1, -2)
+                    h[:, :, :, jt.rows, rows] = np.swapaxes(block.h, -1, -2)
                     e[:, jt.rows, rows] = np.swapaxes(block.e, -1, -2)
-        M = Form(c, g, e, r)
+        M = Form(c, g, h, e, r)
         if np.any(self.armature):
             M = M.add_constant(np.diag(self.armature))
         if self.G is not None:
@@ -264,7 +291,7 @@ class InertiaEnclosure:
             cos, sin = cos_sin(t)
             Rm = (cos.outer_constant(np.eye(3) - outer, exact) + sin.outer_constant(_cross(a))).add_constant(outer)
             if not jt.aligned:
-                Rm = Form(Rm.c, Rm.g, up(Rm.e + exact), r)
+                Rm = Form(Rm.c, Rm.g, Rm.h, up(Rm.e + exact), r)
             R = Rm.left_constant(jt.R0)
             P = R.left_constant(_cross(jt.p0))
         else:
@@ -275,6 +302,73 @@ class InertiaEnclosure:
                 jt.p0[:, None])
             P = _cross_form(p).right_constant(jt.R0)
         return stack_blocks([[R, None], [P, R]], r, ([3, 3], [3, 3]))
+
+
+def axial_average(K: Form, m: int) -> Form:
+    """The part of a 6 x 6 inertia form that rotations about basis axis ``m`` leave unchanged: the
+    average of ``X(t) K X(t)^T`` over ``t``, ``X(t) = diag(R(t), R(t))``, taken block by block.
+
+    For a 3 x 3 block ``Y`` and ``(i, j)`` the other two axes, the average keeps ``Y_mm``, zeroes
+    ``Y_mi, Y_mj, Y_im, Y_jm`` and turns the ``(i, j)`` block ``Z`` into ``tr(Z) / 2 I + (Z - Z^T) / 2``
+    (the average of ``R Z R^T`` over plane rotations). It commutes with ``X(t)``, so
+    ``X0 X(t) axial X(t)^T X0^T = X0 axial X0^T`` exactly: the recursion carries it without the
+    joint's angle (no remainder from it), and only the rest, ``K - axial``, through ``X(t)``: a mass
+    block ``m I`` and a link symmetric about the axis are all axial. Linear in ``K`` with coefficients
+    ``0, 1/2, 1``: applied to the centre, slopes and curvature, the remainder bounded by the same
+    average of ``|e|``, its round-off (``2u`` of the result) added."""
+    i, j = [k for k in range(3) if k != m]
+    out = []
+    for part in (K.c, K.g, K.h):
+        a = np.zeros_like(part)
+        for r0 in (0, 3):
+            for c0 in (0, 3):
+                Y = part[..., r0:r0 + 3, c0:c0 + 3]
+                A = a[..., r0:r0 + 3, c0:c0 + 3]
+                A[..., m, m] = Y[..., m, m]
+                trace = 0.5 * (Y[..., i, i] + Y[..., j, j])
+                skew = 0.5 * (Y[..., i, j] - Y[..., j, i])
+                A[..., i, i] = A[..., j, j] = trace
+                A[..., i, j], A[..., j, i] = skew, -skew
+        out.append(a)
+    e = np.zeros_like(K.e)
+    for r0 in (0, 3):
+        for c0 in (0, 3):
+            Y = K.e[..., r0:r0 + 3, c0:c0 + 3]
+            A = e[..., r0:r0 + 3, c0:c0 + 3]
+            A[..., m, m] = Y[..., m, m]
+            A[..., i, i] = A[..., j, j] = 0.5 * (Y[..., i, i] + Y[..., j, j])
+            A[..., i, j] = A[..., j, i] = 0.5 * (Y[..., i, j] + Y[..., j, i])
+    c, g, h = out
+    averaged = Form(c, g, h, e, K.r)
+    return Form(c, g, h, up(e + 2 * U * averaged.poly()), K.r)
+
+
+def symmetric_leaf(model: pin.Model, joint: int, inertia: np.ndarray) -> bool:
+    """Whether M does not depend on the angle of revolute ``joint``, exactly: a leaf of the tree
+    (no joint below it) about a basis axis ``a`` of its frame, whose spatial inertia ``K`` (the
+    link's, plus its added mass) commutes with ``B = diag(a^, a^)``.
+
+    Why that suffices: the joint's motion is ``Rot(a, t)`` at its frame's origin, whose force
+    transform is ``X(t) = diag(R, R) = exp(t B)``; ``B K = K B`` gives ``X(t) K X(t)^T = K``, so its
+    composite inertia in the parent's frame, ``X_0 X(t) K X(t)^T X_0^T``, is ``X_0 K X_0^T``; its column
+    ``X_0 X(t) K S`` is ``X_0 K X(t) S = X_0 K S`` (``X(t) S = S``, ``S = (0, a)``). Nothing else sees ``t``.
+    ``B`` has one entry ``+-1`` per row and column, so ``B K`` and ``K B`` are computed exactly (signed
+    copies of K's entries) and compared for equality: a test of the model's numbers as stored, with
+    no tolerance (an inertia symmetric only to its last digit keeps its coordinate)."""
+    if _role(model, joint) != "revolute" or joint_kind(model, joint).axis is None:
+        return False
+    if any(model.parents[k] == joint for k in range(1, model.njoints)):
+        return False
+    jm = model.joints[joint]
+    data = jm.createData()
+    jm.calc(data, pin.neutral(model))
+    a = np.asarray(data.S, dtype=float).reshape(6)[3:]
+    if sorted(np.abs(a).tolist()) != [0.0, 0.0, 1.0]:
+        return False
+    B = np.zeros((6, 6))
+    B[:3, :3] = B[3:, 3:] = _cross(a)
+    K = np.asarray(inertia, dtype=float)
+    return bool(np.array_equal(B @ K, K @ B))
 
 
 def _joint_of(model: pin.Model, iv: int) -> int:
