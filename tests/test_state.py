@@ -92,3 +92,25 @@ def test_a_stack_of_configurations_is_checked_as_each_one_is():
     Q[5] = np.nan
     with pytest.raises(InvalidState):
         space.check_q_stack(Q)
+
+
+@pytest.mark.parametrize("name", ["falcon_bravo7_no_ee", "ball_wrist_rov", "talos"])
+def test_integrate_stack_is_pinocchios_integrate(name):
+    import pinocchio as pin
+
+    from vmpin.state import integrate_stack
+
+    r = vmpin.load(name)
+    rng = np.random.default_rng(1)
+    Q = np.array([r.random_state(rng)[0] for _ in range(40)])
+    steps = rng.normal(size=(40, r.nv)) * np.r_[[1e-5] * 20, [0.7] * 20][:, None]   # FD steps and large ones
+    moved = integrate_stack(r.model, Q, steps)
+    ref = np.array([pin.integrate(r.model, q, d) for q, d in zip(Q, steps)])
+    assert np.abs(moved - ref).max() < 1e-14
+
+
+def test_integrate_stack_declines_joints_it_does_not_know():
+    from vmpin.state import integrate_stack
+
+    r = vmpin.load("planar_floating")
+    assert integrate_stack(r.model, np.array([r.neutral()]), np.zeros((1, r.nv))) is None

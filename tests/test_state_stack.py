@@ -46,8 +46,11 @@ def test_the_stacked_route_gives_the_loops_verdicts_and_figures(pair):
         # residuals are round-off or a property's failure: equal to a few ulps of their terms
         ca, cb = a.consistency.max_rel_error, b.consistency.max_rel_error
         assert abs(ca - cb) <= 1e-12 + 1e-9 * abs(cb), name
+        # skew: the stack moves q along v with numpy's exponential maps (state.integrate_stack), the
+        # loop with pin.integrate: q +- h v differ by round-off, which the difference quotient turns
+        # into ~1e-10 of its terms; the property's verdict stands 100 times above that (SKEW_TOL 1e-6)
         sa, sb = a.skew.max_rel_residual, b.skew.max_rel_residual
-        assert abs(sa - sb) <= 1e-12 + 1e-6 * abs(sb), name
+        assert abs(sa - sb) <= 1e-8 + 1e-6 * abs(sb), name
         if sb > 1e-3:       # a property that fails: the same worst state (at round-off either may be)
             assert a.skew.worst_state["q"] == pytest.approx(b.skew.worst_state["q"], abs=1e-12)
         assert a.bounded.d1 == pytest.approx(b.bounded.d1, rel=1e-9, abs=1e-13 * max(1.0, a.bounded.d2))
@@ -148,7 +151,7 @@ def test_states_in_parts_give_the_same_figures(monkeypatch):
     for name, a in whole.formulations.items():
         b = parts.formulations[name]
         assert a.consistency.max_rel_error == pytest.approx(b.consistency.max_rel_error, rel=1e-9, abs=1e-15)
-        assert a.skew.max_rel_residual == pytest.approx(b.skew.max_rel_residual, rel=1e-6, abs=1e-13)
+        assert a.skew.max_rel_residual == pytest.approx(b.skew.max_rel_residual, rel=1e-6, abs=1e-8)
         assert a.bounded.d1 == pytest.approx(b.bounded.d1, rel=1e-9) and a.bounded.holds == b.bounded.holds
 
 

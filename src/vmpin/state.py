@@ -24,6 +24,7 @@ import pinocchio as pin
 
 from .errors import InvalidState
 from .joints import is_free_flyer, kind_of
+from .spatial import quaternion_rotations
 
 #: Largest | |quaternion| - 1 | that is silently renormalized.
 UNIT_TOLERANCE = 1e-6
@@ -253,3 +254,66 @@ class StateSpace:
 
 def _unit(x: np.ndarray) -> np.ndarray:
     return x / np.linalg.norm(x)
+
+
+# --- integrating stacks of states --------------------------------------------------------
+def integrate_stack(model: pin.Model, qs: np.ndarray, steps: np.ndarray) -> np.ndarray | None:
+    """``pin.integrate(model, qs[k], steps[k])`` for every row (k, nq), in numpy over the stack, for
+    models whose joints are free-flyers, spherical joints, (cos, sin) revolute joints and joints
+    with one coordinate per velocity (revolute with limits, prismatic, helical, translation): the
+    exponential maps Pinocchio uses (``M exp6(nu)`` in the joint's frame, ``quat * exp3(omega)``, an
+    added angle), to round-off. None for a model with another joint (the caller loops)."""
+    Q = np.array(qs, dtype=float)
+    D = np.asarray(steps, dtype=float)
+    for j in range(1, model.njoints):
+        joint = model.joints[j]
+        kind = kind_of(joint)
+        iq, iv, nq, nv = joint.idx_q, joint.idx_v, joint.nq, joint.nv
+        if kind.shortname == "JointModelFreeFlyer":
+            nu = D[:, iv:iv + 6]
+            R = quaternion_rotations(Q[:, iq + 3:iq + 7])
+            Q[:, iq:iq + 3] += np.einsum("nij,nj->ni", R, _exp_translation(nu[:, 3:], nu[:, :3]))
+            Q[:, iq + 3:iq + 7] = _quaternion_product(Q[:, iq + 3:iq + 7], _exp_quaternion(nu[:, 3:]))
+        elif kind.shortname == "JointModelSpherical":
+            Q[:, iq:iq + 4] = _quaternion_product(Q[:, iq:iq + 4], _exp_quaternion(D[:, iv:iv + 3]))
+        elif kind.circle is not None and nq == 2 and nv == 1:
+            c, s, d = Q[:, iq], Q[:, iq + 1], D[:, iv]
+            Q[:, iq], Q[:, iq + 1] = c * np.cos(d) - s * np.sin(d), s * np.cos(d) + c * np.sin(d)
+        elif nq == nv and kind.quaternion is None and kind.circle is None and kind.shortname in _VECTOR_SPACES:
+            Q[:, iq:iq + nq] += D[:, iv:iv + nv]
+        else:
+            return None
+    return Q
+
+
+#: Joints whose configuration space is a vector space (Pinocchio integrates ``q + v``).
+_VECTOR_SPACES = {"JointModelRX", "JointModelRY", "JointModelRZ", "JointModelRevoluteUnaligned", "JointModelPX",
+                  "JointModelPY", "JointModelPZ", "JointModelPrismaticUnaligned", "JointModelTranslation",
+                  "JointModelHX", "JointModelHY", "JointModelHZ", "JointModelHelicalUnaligned"}
+
+
+def _exp_quaternion(omega: np.ndarray) -> np.ndarray:
+    """The unit quaternion (x y z w) of the rotation ``exp3(omega)``."""
+    theta = np.linalg.norm(omega, axis=1)
+    small = theta < 1e-4
+    half = np.where(small, 0.5 - theta * theta / 48.0, np.sin(0.5 * theta) / np.where(small, 1.0, theta))
+    return np.concatenate([half[:, None] * omega, np.cos(0.5 * theta)[:, None]], axis=1)
+
+
+def _exp_translation(omega: np.ndarray, v: np.ndarray) -> np.ndarray:
+    """``V(omega) v`` of SE(3)'s exponential: ``(I + (1 - cos t)/t^2 W + (t - sin t)/t^3 W^2) v``."""
+    theta = np.linalg.norm(omega, axis=1)
+    small = theta < 1e-4
+    t = np.where(small, 1.0, theta)
+    a = np.where(small, 0.5 - theta * theta / 24.0, (1 - np.cos(theta)) / (t * t))
+    b = np.where(small, 1.0 / 6.0 - theta * theta / 120.0, (theta - np.sin(theta)) / (t * t * t))
+    wv = np.cross(omega, v)
+    return v + a[:, None] * wv + b[:, None] * np.cross(omega, wv)
+
+
+def _quaternion_product(p: np.ndarray, q: np.ndarray) -> np.ndarray:
+    """``p * q`` of unit quaternions (x y z w), renormalized as Pinocchio keeps them."""
+    pv, pw, qv, qw = p[:, :3], p[:, 3:], q[:, :3], q[:, 3:]
+    out = np.concatenate([pw * qv + qw * pv + np.cross(pv, qv), pw * qw - np.sum(pv * qv, axis=1, keepdims=True)],
+                         axis=1)
+    return out / np.linalg.norm(out, axis=1)[:, None]

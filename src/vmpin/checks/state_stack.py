@@ -23,6 +23,7 @@ import pinocchio as pin
 from ..formulations.base import Formulation
 from ..formulations.reduced import MimicReduced
 from ..formulations.velocity_change import VelocityChange
+from ..state import integrate_stack
 
 
 #: Bytes of one stack of nv x nv matrices a check holds at a time: states are taken in parts of
@@ -124,6 +125,9 @@ class StateStack:
         f, model = self.f, self.model
         if type(f).integrate is Formulation.integrate:        # q is Pinocchio's: integrate T v there
             V = self.pinocchio_velocities
+            moved = integrate_stack(model, self.qs, dt[:, None] * V)
+            if moved is not None:
+                return moved
             return np.array([pin.integrate(model, q, t * v) for q, v, t in zip(self.qs, V, dt)]).reshape(
                 self.n, f.nq)
         return f.integrate_stack(self.qs, self.vs, dt)
