@@ -111,9 +111,9 @@ def _stacked(stack, floors, tol: float, method: str, covered: dict[str, Any]) ->
         A, V = part.accelerations, part.vs
         if not all_finite(M, C, tau):
             return None
-        Ma, Cv = M * A[:, None, :], C * V[:, None, :]
-        lhs = Ma.sum(axis=2) + Cv.sum(axis=2)
-        terms = np.abs(Ma).sum(axis=2) + np.abs(Cv).sum(axis=2) + np.abs(tau)
+        lhs = np.einsum("nkj,nj->nk", M, A) + np.einsum("nkj,nj->nk", C, V)
+        terms = (np.einsum("nkj,nj->nk", np.abs(M), np.abs(A)) + np.einsum("nkj,nj->nk", np.abs(C), np.abs(V))
+                 + np.abs(tau))
         empty = ~(np.diagonal(M, axis1=1, axis2=2) > floors)
         e = judged_rows_stack(lhs - tau, terms, empty, scaling_stack(M, floors))
         e = np.where(np.isnan(e), np.inf, e)

@@ -112,12 +112,18 @@ def _stacked(stack, box, floors, has_analytic: bool, covered) -> Skew | None:
         if not all_finite(M, C, Md):
             return None
         s = scaling_stack(M, floors)
-        S = s[:, :, None] * s[:, None, :]
-        N, Ds, Cs = (Md - 2 * C) * S, Md * S, C * S
-        terms = (np.linalg.norm(Ds, axis=2) + 2 * np.linalg.norm(Cs, axis=2) + 2 * np.linalg.norm(Cs, axis=1)
-                 + (FD_NOISE / (h * SKEW_TOL))[:, None] * np.linalg.norm(M * S, axis=2))
-        res = judged_rows_stack(np.linalg.norm(N + N.transpose(0, 2, 1), axis=2), terms,
-                                ~(np.diagonal(M, axis1=1, axis2=2) > floors))
+        s2 = s * s
+        # norms of the rows (and of C's columns) of X~ = D^-1/2 X D^-1/2, without forming X~:
+        # |X~_k| = s_k sqrt(sum_j X_kj^2 s_j^2)
+        K = Md - 2 * C
+        K += K.transpose(0, 2, 1)
+
+        def rows(X):
+            return s * np.sqrt(np.einsum("nkj,nkj,nj->nk", X, X, s2))
+
+        columns = s * np.sqrt(np.einsum("njk,njk,nj->nk", C, C, s2))
+        terms = rows(Md) + 2 * rows(C) + 2 * columns + (FD_NOISE / (h * SKEW_TOL))[:, None] * rows(M)
+        res = judged_rows_stack(rows(K), terms, ~(np.diagonal(M, axis1=1, axis2=2) > floors))
         rows = np.argmax(res, axis=1)
         per_state = res[np.arange(part.n), rows]
         i = last_argmax(per_state)
