@@ -364,3 +364,17 @@ def test_euler_zyx_slotine_li_tracks_across_yaw_pi_and_v_is_judged_as_recorded()
     verdict = decrease(leap)
     assert not verdict.holds and verdict.increasing_steps == 0 and verdict.recorded_increases == 1
     assert verdict.max_V_rise == pytest.approx(12.0) and verdict.rise_time == 2.0
+
+
+@pytest.mark.parametrize("ratio", [1e9, 1e10])
+def test_huge_added_mass_on_a_light_link_keeps_property_2(ratio):
+    """Issue 25: translational added mass 1e9-1e10 times a 0.1 kg link's mass beside a 1e5 kg hull.
+    Property 2 holds exactly for every formulation but newton-euler; the first difference step left
+    1.5e-6 to 1.8e-6 of round-off in euler-zyx's light rows (a false "fails"); the second step keeps
+    it below the tolerance, and newton-euler's C still fails at both."""
+    added = (np.diag([1.0, 1.0, 1.0, 0.0, 0.0, 0.0]) * 0.1 * ratio).tolist()
+    r = vmpin.load(DATA / "heavy_rov_light_arm.urdf", hydrodynamics={"links": {"a3": {"added_mass": added}}})
+    report = vmpin.check(r, samples=160, refine=False)
+    for name, row in report.formulations.items():
+        assert row.skew.holds == row.expected.skew, (name, row.skew.max_rel_residual)
+    assert report.formulations["newton-euler"].skew.max_rel_residual > 0.1

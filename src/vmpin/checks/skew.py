@@ -25,11 +25,19 @@ from typing import Any
 
 import numpy as np
 
-from .rows import judged_rows, row_floors, scaling
+from .rows import row_floors
 from .state_stack import all_finite, judged_rows_stack, last_argmax, scaling_stack
 from .protocol import OUTPUT_FAILURES, finite
 from .report import state_record
 from .tolerances import FD_NOISE, FD_STEP, SKEW_TOL
+
+#: A state whose residual is above this is measured again with a step :data:`RETRY_FACTOR` times
+#: longer, and the smaller residual kept: the round-off of the difference quotient (``~1/h``) then
+#: shrinks tenfold while its truncation (``~h^2``, 1e-10 at the first step) stays far below
+#: ``SKEW_TOL``, and a C that breaks Property 2 gives the same residual at both steps (issue 25:
+#: 1e9 kg of added mass on a 0.1 kg link measured 1.8e-6 at the first step, 5e-7 at the second).
+RETRY_ABOVE = 0.1 * SKEW_TOL
+RETRY_FACTOR = 10.0
 
 
 @dataclass
@@ -73,12 +81,14 @@ def skew(f, run) -> Skew:
         except OUTPUT_FAILURES as exc:
             return Skew(False, float("inf"), SKEW_TOL, state_record(q, v), None, None, coverage=run.coverage,
                         failure={"reason": f"{exc}: a failure, not a skipped sample", "what": getattr(exc, "what", None)})
-        s = scaling(M, floors)
-        S = s[:, None] * s[None, :]
-        N, Ds, Cs = (Md - 2 * C) * S, Md * S, C * S
-        terms = (np.linalg.norm(Ds, axis=1) + 2 * np.linalg.norm(Cs, axis=1) + 2 * np.linalg.norm(Cs, axis=0)
-                 + FD_NOISE / (h * SKEW_TOL) * np.linalg.norm(M * S, axis=1))
-        res = judged_rows(np.linalg.norm(N + N.T, axis=1), terms, ~(np.diagonal(M) > floors))
+        res = row_residuals(M[None], C[None], Md[None], np.array([h]), floors)[0]
+        if res.max() > RETRY_ABOVE:                # again with a longer step: round-off shrinks, an error stays
+            try:
+                longer = row_residuals(M[None], C[None], inertia_dot_fd(f, q, v, RETRY_FACTOR * h)[None],
+                                       np.array([RETRY_FACTOR * h]), floors)[0]
+            except OUTPUT_FAILURES:
+                longer = res
+            res = longer if longer.max() < res.max() else res
         k = int(np.argmax(res))
         if res[k] >= worst:
             worst, worst_state, worst_k = float(res[k]), state_record(q, v), k
@@ -96,6 +106,23 @@ def skew(f, run) -> Skew:
                 coverage=run.coverage)
 
 
+def row_residuals(M: np.ndarray, C: np.ndarray, Md: np.ndarray, h: np.ndarray, floors) -> np.ndarray:
+    """``s_k`` of the module docstring for each state of stacks (n, nv, nv) and each row (n, nv): the
+    norms of the rows (and of C's columns) of ``X~ = D^-1/2 X D^-1/2`` without forming ``X~``,
+    ``|X~_k| = s_k sqrt(sum_j X_kj^2 s_j^2)``."""
+    s = scaling_stack(M, floors)
+    s2 = s * s
+    K = Md - 2 * C
+    K += K.transpose(0, 2, 1)
+
+    def rows(X):
+        return s * np.sqrt(np.einsum("nkj,nkj,nj->nk", X, X, s2))
+
+    columns = s * np.sqrt(np.einsum("njk,njk,nj->nk", C, C, s2))
+    terms = rows(Md) + 2 * rows(C) + 2 * columns + (FD_NOISE / (h * SKEW_TOL))[:, None] * rows(M)
+    return judged_rows_stack(rows(K), terms, ~(np.diagonal(M, axis1=1, axis2=2) > floors))
+
+
 def _stacked(stack, box, floors, has_analytic: bool, covered) -> Skew | None:
     """The loop of :func:`skew` on a :class:`~vmpin.checks.state_stack.StateStack` (a built-in
     formulation): the same residuals, ``M`` at ``q`` and at ``q +- h v`` and ``C`` of all states of a
@@ -104,26 +131,19 @@ def _stacked(stack, box, floors, has_analytic: bool, covered) -> Skew | None:
     for part in stack.parts():
         speeds = box.speeds(part.pinocchio_velocities.T)
         h = FD_STEP / np.maximum(speeds, 1e-300)
-        ahead, behind = part.moved(h), part.moved(-h)
-        if not all_finite(ahead, behind):
-            return None
         M, C = part.inertia, part.coriolis
-        Md = (part.inertia_at(ahead) - part.inertia_at(behind)) / (2 * h)[:, None, None]
-        if not all_finite(M, C, Md):
+        Md = _difference_quotient(part, h)
+        if Md is None or not all_finite(M, C, Md):
             return None
-        s = scaling_stack(M, floors)
-        s2 = s * s
-        # norms of the rows (and of C's columns) of X~ = D^-1/2 X D^-1/2, without forming X~:
-        # |X~_k| = s_k sqrt(sum_j X_kj^2 s_j^2)
-        K = Md - 2 * C
-        K += K.transpose(0, 2, 1)
-
-        def rows(X):
-            return s * np.sqrt(np.einsum("nkj,nkj,nj->nk", X, X, s2))
-
-        columns = s * np.sqrt(np.einsum("njk,njk,nj->nk", C, C, s2))
-        terms = rows(Md) + 2 * rows(C) + 2 * columns + (FD_NOISE / (h * SKEW_TOL))[:, None] * rows(M)
-        res = judged_rows_stack(rows(K), terms, ~(np.diagonal(M, axis1=1, axis2=2) > floors))
+        res = row_residuals(M, C, Md, h, floors)
+        again = np.flatnonzero(res.max(axis=1) > RETRY_ABOVE)
+        if len(again):                             # again with a longer step: round-off shrinks, an error stays
+            sub = part.subset(again)
+            longer = _difference_quotient(sub, RETRY_FACTOR * h[again])
+            if longer is not None and all_finite(longer):
+                res_longer = row_residuals(M[again], C[again], longer, RETRY_FACTOR * h[again], floors)
+                better = res_longer.max(axis=1) < res[again].max(axis=1)
+                res[again[better]] = res_longer[better]
         rows = np.argmax(res, axis=1)
         per_state = res[np.arange(part.n), rows]
         i = last_argmax(per_state)
@@ -139,3 +159,11 @@ def _stacked(stack, box, floors, has_analytic: bool, covered) -> Skew | None:
                                                   (np.linalg.norm(Md, axis=(1, 2)) + 1e-300)))
                            if np.isfinite(Ma).all() else float("inf"))
     return Skew(bool(worst <= SKEW_TOL), max(worst, 0.0), SKEW_TOL, where[0], mdot_err, where[1], coverage=covered)
+
+
+def _difference_quotient(part, h: np.ndarray) -> np.ndarray | None:
+    """Central differences of M along each state's motion, step ``h[k]`` (None when a moved state is not finite)."""
+    ahead, behind = part.moved(h), part.moved(-h)
+    if not all_finite(ahead, behind):
+        return None
+    return (part.inertia_at(ahead) - part.inertia_at(behind)) / (2 * h)[:, None, None]

@@ -75,6 +75,13 @@ class StateStack:
                                   base_transforms=None if Tb is None else Tb[part]))
         return out
 
+    def subset(self, indices: np.ndarray) -> "StateStack":
+        """The states at ``indices`` as a stack of their own."""
+        Tb = self.__dict__.get("base_transforms")
+        return StateStack(self.f, self.robot, [self._states[i] for i in indices],
+                          [self._accelerations[i] for i in indices],
+                          base_transforms=None if Tb is None else Tb[indices])
+
     # --- the maps to Pinocchio's coordinates --------------------------------------------
     @cached_property
     def base_transforms(self) -> np.ndarray | None:
