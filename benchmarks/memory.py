@@ -56,7 +56,7 @@ def _models():
 
     import vmpin.bench
 
-    path = Path(__file__).resolve().parent.parent / "src" / "vmpin" / "bench" / "models.py"
+    path = Path(__file__).resolve().parent.parent / "src" / "vmpin" / "bench" / "robot_set.py"
     spec = importlib.util.spec_from_file_location("vmpin.bench.robot_set", path)
     module = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(module)
