@@ -29,6 +29,7 @@ velocity coordinates: ``e = T(q)^-1 difference(q, q_d)``.
 
 from __future__ import annotations
 
+import weakref
 from typing import Any
 
 import numpy as np
@@ -39,6 +40,8 @@ from ..formulations.euler_zyx import EulerZYXFormulation
 from ..formulations.reduced import MimicReduced
 
 ARG0, ARG1 = pin.ArgumentPosition.ARG0, pin.ArgumentPosition.ARG1
+#: Coordinates by formulation (``Coordinates.of``), forgotten with the formulation.
+_MADE: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
 
 
 class Coordinates:
@@ -58,6 +61,21 @@ class Coordinates:
         own = self.reduction is None and (self.euler or not self.pinocchio)     # the tangent is v itself
         self.identity = own or all(np.allclose(self.transform(q), np.eye(self.nv), rtol=0, atol=1e-14)
                                    for q in samples)
+
+    @classmethod
+    def of(cls, formulation: Any, model: pin.Model) -> Coordinates:
+        """The :class:`Coordinates` of ``formulation`` on ``model``, made once per pair (the kind of
+        coordinates is decided from sampled states, which costs more than a short run's steps) and
+        kept while the formulation lives."""
+        try:
+            known = _MADE.get(formulation)
+        except TypeError:                        # not weakly referenceable: made afresh
+            return cls(formulation, model)
+        if known is not None and known.model is model:
+            return known
+        made = cls(formulation, model)
+        _MADE[formulation] = made
+        return made
 
     # --- the velocity map -------------------------------------------------------------
     def transform(self, q: np.ndarray) -> np.ndarray:
@@ -140,6 +158,11 @@ class Coordinates:
             J1 = pin.dDifference(self.model, p0, p1, ARG1)[6:, 6:]
             return np.concatenate([xi1[:6] - xi0[:6], J0 @ xi0[6:] + J1 @ xi1[6:]])
         return xi1 - xi0
+
+    def position_error(self, q: np.ndarray, q_d: np.ndarray) -> np.ndarray:
+        """The ``e`` of :meth:`error` alone (a set-point law needs no ``e_dot``)."""
+        diff = self.difference(q, q_d)
+        return diff if self.identity else np.linalg.solve(self.transform(q), diff)
 
     def error(self, q: np.ndarray, v: np.ndarray, q_d: np.ndarray, v_d: np.ndarray
               ) -> tuple[np.ndarray, np.ndarray]:

@@ -52,16 +52,24 @@ class Diverged(Exception):
 class ForwardDynamics:
     """``v_dot`` of a formulation at ``(q, v)`` under a generalized force ``tau``."""
 
-    def __init__(self, formulation: Any, *, max_condition: float = MAX_CONDITION) -> None:
+    def __init__(self, formulation: Any, *, max_condition: float = MAX_CONDITION,
+                 fixed_environment: bool = False) -> None:
+        """``fixed_environment``: the robot's gravity and fluid stay as they are now while this
+        object is used (one run of ``simulate``): the terms they make zero are then left out
+        (:func:`absent_terms`) instead of computed as zeros at every stage."""
         if not max_condition > 1:
             raise ValueError(f"max_condition must be > 1, got {max_condition}")
         self.f = formulation
         self.max_condition = float(max_condition)
-        self.restoring = getattr(formulation, "restoring", None)
-        self.damping = getattr(formulation, "damping", None)
-        self.relative_velocity = getattr(formulation, "relative_velocity", None)
-        self.current_velocity = getattr(formulation, "current_velocity", None)
-        self.current_acceleration = getattr(formulation, "current_acceleration", None)
+        absent = absent_terms(formulation) if fixed_environment else frozenset()
+        self.restoring = None if "restoring" in absent else getattr(formulation, "restoring", None)
+        self.damping = None if "damping" in absent else getattr(formulation, "damping", None)
+        no_current = "current" in absent
+        self.relative_velocity = None if no_current else getattr(formulation, "relative_velocity", None)
+        self.current_velocity = None if no_current else getattr(formulation, "current_velocity", None)
+        self.current_acceleration = None if no_current else getattr(formulation, "current_acceleration", None)
+        #: U(q) is zero everywhere (gravity off, a built-in formulation): no need to compute it
+        self.no_potential = "restoring" in absent
         self.time = 0.0                 # of the state being solved, for the error's message
 
     # --- the water ---------------------------------------------------------------------
@@ -136,6 +144,14 @@ class ForwardDynamics:
             raise self._singular("M is singular to working precision", M, q, v)
         return w * np.linalg.solve(S, w * rhs)
 
+    def scaled_condition(self, M: np.ndarray) -> float:
+        """The condition of the Jacobi-scaled M (exact, from its eigenvalues): the guard's number."""
+        diag = M.diagonal()
+        if not np.all(np.isfinite(M)) or diag.min() <= 0:
+            return float("inf")
+        w = 1.0 / np.sqrt(diag)
+        return _ratio(np.linalg.eigvalsh(M * np.outer(w, w)))
+
     def numbers(self, M: np.ndarray) -> Numbers:
         """``sigma_min(M)``, ``cond(M)`` and the condition of the Jacobi-scaled M (one state)."""
         if not np.all(np.isfinite(M)):
@@ -161,3 +177,69 @@ class ForwardDynamics:
 def _ratio(eig: np.ndarray) -> float:
     """``largest / smallest`` of eigenvalues (inf when the smallest is not positive)."""
     return float(eig[-1] / eig[0]) if eig[0] > 0 else float("inf")
+
+
+def absent_terms(f: Any) -> frozenset[str]:
+    """The terms of the equation that are zero for ``f`` with its robot as it is now:
+    ``"restoring"`` (and U) when the model's gravity is zero (buoyancy scales with it), ``"damping"``
+    when the robot has no damped link, ``"current"`` without a current; only for the methods a
+    built-in formulation inherits from :class:`~vmpin.formulations.base.Formulation` (a user's
+    own ``restoring`` or ``damping`` is always called)."""
+    from ..formulations.base import Formulation
+
+    robot = getattr(f, "robot", None)
+    if not isinstance(f, Formulation) or robot is None:
+        return frozenset()
+    kind = type(f)
+    out = set()
+    if kind.restoring is Formulation.restoring and kind.potential is Formulation.potential \
+            and not np.any(np.asarray(robot.model.gravity.linear)):
+        out.add("restoring")
+    dry = getattr(robot, "hydrodynamics", None) is None
+    env = None if dry else robot.environment
+    if kind.damping is Formulation.damping and (dry or not env.has_damping):
+        out.add("damping")
+    inherited = all(getattr(kind, name) is getattr(Formulation, name)
+                    for name in ("current_velocity", "relative_velocity", "current_acceleration"))
+    from ..formulations.velocity_change import VelocityChange
+
+    moving = not dry and np.any(env.current)
+    if not moving and (inherited or isinstance(f, VelocityChange)):
+        out.add("current")
+    return frozenset(out)
+
+
+def stack_numbers(Ms: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """``sigma_min``, ``cond`` of each ``M`` of the stack ``Ms`` (k, n, n) and the condition of its
+    Jacobi-scaled M, in one call (the per-state :meth:`ForwardDynamics.numbers` of a whole run):
+    the compiled extreme eigenvalues (``kernels/spectrum.py``) with numba, else ``eigvalsh`` of the
+    stack. The rows are matrices the guard accepted (positive definite)."""
+    from .. import kernels
+
+    Ms = np.ascontiguousarray(Ms, dtype=float)
+    if len(Ms) == 0:
+        empty = np.zeros(0)
+        return empty, empty.copy(), empty.copy()
+    diag = np.einsum("kii->ki", Ms)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        w = 1.0 / np.sqrt(diag)
+        Ss = Ms * w[:, :, None] * w[:, None, :]
+    if kernels.ENABLED:
+        from ..kernels.spectrum import stack_extremes
+
+        out = np.empty((len(Ms), 2))
+        stack_extremes(Ms, False, out)
+        scaled = np.empty((len(Ms), 2))
+        stack_extremes(np.ascontiguousarray(Ss), False, scaled)
+        sigma_min, sigma_max = out[:, 0], out[:, 1]
+        scaled_min, scaled_max = scaled[:, 0], scaled[:, 1]
+    else:
+        eig = np.linalg.eigvalsh(Ms)
+        sigma_min, sigma_max = eig[:, 0], eig[:, -1]
+        seig = np.linalg.eigvalsh(np.nan_to_num(Ss))
+        scaled_min, scaled_max = seig[:, 0], seig[:, -1]
+    with np.errstate(divide="ignore", invalid="ignore"):
+        cond = np.where(sigma_min > 0, sigma_max / sigma_min, np.inf)
+        scaled_cond = np.where(scaled_min > 0, scaled_max / scaled_min, np.inf)
+    scaled_cond = np.where(np.all(diag > 0, axis=1), scaled_cond, np.inf)
+    return sigma_min, cond, scaled_cond

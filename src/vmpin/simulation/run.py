@@ -26,7 +26,8 @@ import numpy as np
 from ..errors import InvalidFormulation, InvalidOption, InvalidState, SingularConfiguration, StepTooLarge
 from ..state import as_vector
 from .coordinates import Coordinates
-from .forward import MAX_CONDITION, Diverged, ForwardDynamics
+from . import compiled_run
+from .forward import MAX_CONDITION, Diverged, ForwardDynamics, absent_terms
 from .integrators import INTEGRATORS
 from .trajectory import Recorder, Trajectory
 
@@ -73,12 +74,12 @@ def simulate(robot: Any, formulation: Any, q0: Any, v0: Any, duration: float, dt
     steps = _step_count(duration, dt)
     if not step_tolerance > 0:
         raise InvalidOption(f"step_tolerance must be positive, got {step_tolerance}")
-    space = Coordinates(f, robot.model)
+    space = Coordinates.of(f, robot.model)
     q = as_vector(q0, f.nq, "q0")
     v = as_vector(v0, f.nv, "v0").copy()
     f.to_pinocchio(q, v)                                   # InvalidState for a bad quaternion, etc.
     q = space.normalized(q)                                # round-off only, once checked
-    dynamics = ForwardDynamics(f, max_condition=max_condition)
+    dynamics = ForwardDynamics(f, max_condition=max_condition, fixed_environment=True)
     if dynamics.current(q, v) is not None and not getattr(f, "exact_with_current", True):
         raise InvalidFormulation(f"{f.name}: its equations are not exact with a current (M depends on the "
                                  "vehicle's position, which the water's frame does not share); simulate in body, "
@@ -86,9 +87,10 @@ def simulate(robot: Any, formulation: Any, q0: Any, v0: Any, duration: float, dt
     torque, controller = _torque(tau, f)
     run = _Run(f, space, dynamics, torque, controller,
                Recorder(robot.name, f.name, integrator, dt, None if controller is None else controller.name))
+    fast = compiled_run.plan(robot, f, integrator, tau, absent_terms(f))
     with np.errstate(over="ignore", invalid="ignore"):     # a blow-up is detected, not warned about
         try:
-            run.loop(q, v, dt, steps, INTEGRATORS[integrator][0], step_tolerance, progress)
+            run.loop(q, v, dt, steps, INTEGRATORS[integrator][0], step_tolerance, progress, fast)
         except (SingularConfiguration, StepTooLarge) as exc:
             exc.trajectory = run.recorder.trajectory(str(exc)) if len(run.recorder) else None
             raise
@@ -126,6 +128,8 @@ class _Run:
         self.f, self.space, self.dynamics = f, space, dynamics
         self.torque, self.controller, self.recorder = torque, controller, recorder
         self.potential = getattr(f, "potential", None)      # U(q) where known (built-in formulations)
+        if dynamics.no_potential:                           # gravity off: U = 0 (forward.absent_terms)
+            self.potential = lambda q: 0.0
         state0 = getattr(controller, "state0", None)
         self.nz = 0 if state0 is None else int(np.size(state0))
         self.nv = f.nv
@@ -166,20 +170,20 @@ class _Run:
         """One row (with the exact guard on M's condition); returns the weights of the next error
         (``diag(M)^1/2`` on v; 0 on a controller's state, which the guard does not judge)."""
         v = self._split(w)
-        numbers = self.dynamics.numbers(M)
-        if not numbers.scaled_cond <= self.dynamics.max_condition:
+        if not self.dynamics.scaled_condition(M) <= self.dynamics.max_condition:
             raise self.dynamics._singular("M is singular to working precision", M, q, v)
         q_pin, v_pin = self.f.to_pinocchio(q, v)
         records = None if self.controller is None else self.controller.record(t, q, v)
         self.recorder.add(records, t=t, q=q, v=v, q_pinocchio=q_pin, v_pinocchio=v_pin, tau=applied,
                           kinetic_energy=0.5 * v @ M @ v,
                           potential_energy=np.nan if self.potential is None else self.potential(q),
-                          sigma_min=numbers.sigma_min, cond=numbers.cond,
-                          scaled_cond=numbers.scaled_cond, step_error=error)
+                          step_error=error, inertia=M)
         return np.concatenate([np.sqrt(np.diag(M)), np.zeros(self.nz)])
 
     def loop(self, q: np.ndarray, v: np.ndarray, dt: float, steps: int, step_fn: Callable, tolerance: float,
-             progress: Callable[[str, int, int], None] | None) -> None:
+             progress: Callable[[str, int, int], None] | None, fast: compiled_run.Plan | None = None) -> None:
+        """The run's steps; with ``fast`` (``compiled_run.plan``) the compiled loop takes them as long
+        as it accepts them, and this loop redoes the step it stopped at (and the rest)."""
         space = self.space
         if self.nz:
             v = np.concatenate([v, np.asarray(self.controller.state0, dtype=float)])
@@ -189,8 +193,17 @@ class _Run:
         except _Diverged as exc:
             raise InvalidState(f"at the initial state: {exc}") from None
         w = self.record(0.0, q, v, M, applied, 0.0)
-        every, t = max(1, steps // 100), 0.0
-        for k in range(steps):
+        every, t, first = max(1, steps // 100), 0.0, 0
+        if fast is not None:
+            first = compiled_run.run_steps(fast, self.f, q, v, a, M, applied, dt, 0, steps, tolerance,
+                                           self.dynamics.max_condition, self.recorder, progress)
+            if first == steps:
+                return
+            rows = self.recorder.rows
+            q, v, t = rows["q"][-1][-1].copy(), rows["v"][-1][-1].copy(), first * dt
+            a, M, applied = self.evaluate(t, q, v)          # the Python loop redoes the next step
+            w = np.sqrt(np.diag(M))
+        for k in range(first, steps):
             t_next = (k + 1) * dt
             error, why = np.inf, ""
             try:

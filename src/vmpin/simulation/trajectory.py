@@ -46,16 +46,45 @@ class Trajectory:
     tau: np.ndarray                   #: generalized force applied at each step (formulation coordinates)
     kinetic_energy: np.ndarray        #: 1/2 v^T M v
     potential_energy: np.ndarray      #: U(q) of the restoring forces (NaN where the formulation does not say)
-    sigma_min: np.ndarray             #: of M
-    cond: np.ndarray                  #: of M
-    scaled_cond: np.ndarray           #: of the Jacobi-scaled M (the solve's guard)
     step_error: np.ndarray            #: the integrator's estimate for the step ending here (0 at the start)
     controller: str | None = None
     records: dict[str, np.ndarray] = field(default_factory=dict)   #: the controller's, by name
     stopped: str | None = None
+    #: M at every step (k, nv, nv), as the run computed it (None for a trajectory read from JSON)
+    inertia: np.ndarray | None = field(default=None, repr=False, compare=False)
+    #: ``(sigma_min, cond, scaled_cond)`` when given (JSON), else computed from :attr:`inertia` when
+    #: first read (``forward.stack_numbers``: one call for the whole run, not one per step)
+    spectra: tuple[np.ndarray, np.ndarray, np.ndarray] | None = field(default=None, repr=False, compare=False)
 
     def __len__(self) -> int:
         return len(self.t)
+
+    # --- what the solve saw of M, per step ---------------------------------------------------
+    def _spectra(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        if self.spectra is None:
+            from .forward import stack_numbers
+
+            if self.inertia is None:
+                nan = np.full(len(self.t), np.nan)
+                self.spectra = (nan, nan.copy(), nan.copy())
+            else:
+                self.spectra = stack_numbers(self.inertia)
+        return self.spectra
+
+    @property
+    def sigma_min(self) -> np.ndarray:
+        """``sigma_min(M)`` at each step."""
+        return self._spectra()[0]
+
+    @property
+    def cond(self) -> np.ndarray:
+        """``cond(M)`` at each step (as on the viewer's panel)."""
+        return self._spectra()[1]
+
+    @property
+    def scaled_cond(self) -> np.ndarray:
+        """The condition of the Jacobi-scaled M at each step (the solve's guard's number)."""
+        return self._spectra()[2]
 
     def __repr__(self) -> str:
         end = f", stopped: {self.stopped}" if self.stopped else ""
@@ -120,6 +149,7 @@ class Trajectory:
         for key in ("q_formulation", "v_formulation", "tau"):
             arrays[key] = _array(raw, key, where, 2, n) if key in raw else np.zeros((n, 0))
         series = {name: _array(raw, name, where, 1, n) if name in raw else np.full(n, np.nan) for name in _SERIES}
+        spectra = tuple(series.pop(name) for name in ("sigma_min", "cond", "scaled_cond"))
         known = {"format", "model", "formulation", "integrator", "dt", "t", "q", "v", "q_formulation",
                  "v_formulation", "tau", "controller", "stopped", *_SERIES}
         records = {k: _array(raw, k, where, 1, n) for k, x in raw.items() if k not in known and isinstance(x, list)}
@@ -127,7 +157,7 @@ class Trajectory:
                    integrator=str(raw.get("integrator", "")), dt=float(raw.get("dt") or math.nan), t=t,
                    q=arrays["q_formulation"], v=arrays["v_formulation"], q_pinocchio=arrays["q_pinocchio"],
                    v_pinocchio=arrays["v_pinocchio"], tau=arrays["tau"], controller=raw.get("controller"),
-                   records=records, stopped=raw.get("stopped"), **series)
+                   records=records, stopped=raw.get("stopped"), spectra=spectra, **series)
 
     @classmethod
     def load(cls, path: str | os.PathLike) -> Trajectory:
@@ -147,29 +177,53 @@ def read_json(path: str | os.PathLike, what: str) -> Any:
 
 
 class Recorder:
-    """Collects a run's rows step by step and makes the :class:`Trajectory` of them."""
+    """Collects a run's rows, one step at a time (``add``) or in blocks of steps (``add_block``: the
+    compiled loop's preallocated arrays), and makes the :class:`Trajectory` of them. ``sigma_min``,
+    ``cond`` and ``scaled_cond`` are not computed step by step: the trajectory keeps every row's ``M``
+    and computes them in one call when they are first read (``forward.stack_numbers``)."""
+
+    _KEYS = ("t", "q", "v", "q_pinocchio", "v_pinocchio", "tau", "kinetic_energy", "potential_energy",
+             "step_error", "inertia")
 
     def __init__(self, model: str, formulation: str, integrator: str, dt: float, controller: str | None) -> None:
         self.head = {"model": model, "formulation": formulation, "integrator": integrator, "dt": float(dt),
                      "controller": controller}
-        self.rows: dict[str, list] = {k: [] for k in ("t", "q", "v", "q_pinocchio", "v_pinocchio", "tau",
-                                                        *_SERIES)}
+        self.rows: dict[str, list] = {k: [] for k in self._KEYS}     # blocks of rows (leading axis: steps)
         self.records: dict[str, list] = {}
+        self.count = 0
 
     def __len__(self) -> int:
-        return len(self.rows["t"])
+        return self.count
 
     def last(self, name: str) -> float:
-        return float(self.rows[name][-1])
+        """The last row's ``name`` (a series of ``_SERIES``)."""
+        if name in ("sigma_min", "cond", "scaled_cond"):
+            from .forward import stack_numbers
 
-    def add(self, records: dict[str, float] | None = None, **row: Any) -> None:
+            numbers = stack_numbers(self.rows["inertia"][-1][-1:])
+            return float(numbers[("sigma_min", "cond", "scaled_cond").index(name)][0])
+        return float(self.rows[name][-1][-1])
+
+    def add(self, records: dict[str, float] | None = None, *, inertia: np.ndarray, **row: Any) -> None:
+        """One row: the state's values by key (``Recorder._KEYS``) and its ``M`` (``inertia``)."""
         for key, value in row.items():
-            self.rows[key].append(np.array(value, dtype=float))
+            self.rows[key].append(np.array(value, dtype=float)[None])
+        self.rows["inertia"].append(np.array(inertia, dtype=float)[None])
         for key, value in (records or {}).items():
             self.records.setdefault(key, []).append(float(value))
+        self.count += 1
+
+    def add_block(self, **blocks: np.ndarray) -> None:
+        """Several rows at once: every key of ``Recorder._KEYS`` as an array with one row per step."""
+        sizes = {len(x) for x in blocks.values()}
+        if len(sizes) != 1 or set(blocks) != set(self._KEYS):
+            raise ValueError("a block needs every key, with one row per step each")
+        for key, value in blocks.items():
+            self.rows[key].append(np.asarray(value, dtype=float))
+        self.count += sizes.pop()
 
     def trajectory(self, stopped: str | None = None) -> Trajectory:
-        arrays = {k: np.array(x) for k, x in self.rows.items()}
+        arrays = {k: np.concatenate(x) for k, x in self.rows.items()}
         return Trajectory(**self.head, **arrays, records={k: np.array(x) for k, x in self.records.items()},
                           stopped=stopped)
 
