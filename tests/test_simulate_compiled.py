@@ -3,7 +3,8 @@ Python loop it is the twin of, and its parts against Pinocchio and numpy:
 
 - its exponential steps against ``pin.integrate`` / ``pin.normalize`` (and euler-zyx's own
   ``integrate``) on every joint type of the simulation test models;
-- whole runs, compiled and Python, equal to round-off in every recorded series;
+- whole runs, compiled and Python, with gravity and without, equal to round-off in every
+  recorded series (the potential energy too);
 - its guard: the Cholesky-based bound of the Jacobi-scaled condition is never below the exact one
   (``eigvalsh``), a near-singular M that the pivots miss is still refused, and a run that stops
   stops at the same step with the same error and rows on both loops;
@@ -19,7 +20,7 @@ import pinocchio as pin
 import pytest
 
 import vmpin
-from conftest import weightless
+from conftest import robot, weightless
 from test_simulate import LOOP_ROV, SIM_ROBOTS, start
 from vmpin import kernels
 from vmpin.errors import SingularConfiguration, StepTooLarge
@@ -91,8 +92,9 @@ def test_euler_zyx_steps_are_its_integrate(source):
 @compiled
 @pytest.mark.parametrize("source", SIM_ROBOTS)
 @pytest.mark.parametrize("name", FORMULATIONS)
-def test_compiled_run_equals_python_run(source, name, monkeypatch):
-    r = weightless(source)
+@pytest.mark.parametrize("gravity", [False, True])
+def test_compiled_run_equals_python_run(source, name, gravity, monkeypatch):
+    r = robot(source) if gravity else weightless(source)
     if name not in r.formulations():
         pytest.skip(f"{name} needs a free-flyer")
     f = r.formulation(name)
@@ -107,10 +109,13 @@ def test_compiled_run_equals_python_run(source, name, monkeypatch):
     assert_same(fast, slow)
 
 
-def test_runs_with_gravity_or_forces_take_the_python_loop():
-    heavy = vmpin.load("falcon_bravo7_no_ee", hydrodynamics=False)
-    f = heavy.formulation("body")
-    assert compiled_run.plan(heavy, f, "rk4", None, absent_terms(f)) is None          # gravity on
+@compiled
+def test_runs_in_water_or_with_forces_take_the_python_loop():
+    wet = vmpin.load("uvms_rov_arm6")
+    f = wet.formulation("body")
+    assert compiled_run.plan(wet, f, "rk4", None, absent_terms(f)) is None             # a fluid
+    wet.model.gravity.setZero()
+    assert compiled_run.plan(wet, f, "rk4", None, absent_terms(f)) is None             # its damping
     light = weightless("falcon_bravo7_no_ee")
     g = light.formulation("body")
     assert compiled_run.plan(light, g, "rk4", lambda t, q, v: np.zeros(g.nv), absent_terms(g)) is None

@@ -4,7 +4,8 @@ One file per concept: ``coordinates`` (a formulation's configuration space: tang
 exponential steps, differences), ``forward`` (``v_dot`` with a solve that refuses a singular
 M), ``integrators`` (commutator-free RK4 on the manifold, semi-implicit Euler), ``run``
 (:func:`simulate` and its guards), ``trajectory`` (:class:`Trajectory` and its JSON),
-``reference`` (an independent run with Pinocchio's ``aba``).
+``reference`` (an independent run with Pinocchio's ``aba``), ``compiled_stepping`` (the RK4 loop
+in numba, the twin of ``run``/``integrators``/``forward``) and ``compiled_run`` (which runs take it).
 
 The package is ``simulation`` and the function ``simulate``: a package named like the function
 that ``vmpin/__init__`` exports would be shadowed by it (``import vmpin.simulate.run as r``

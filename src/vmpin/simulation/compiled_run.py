@@ -8,8 +8,10 @@ kernel knows the formulation's ``M`` and ``C`` at once:
 - the formulation is ``body`` or ``newton-euler`` (their M and C are the link sums of their
   ``link_kind``; Pinocchio coordinates, ``T = I``) or ``euler-zyx`` (the same sums after the
   kernel's velocity change ``EULER_ZYX``; its own coordinates, ``T = I``), on the compiled route;
-- the robot is dry (no hydrodynamics) and its gravity is zero (``forward.absent_terms``: no
-  ``restoring``, no ``damping``, no current; ``U = 0``).
+- the robot is dry (no hydrodynamics: ``forward.absent_terms`` has no ``damping``, no current),
+  its tree has one root (link 1), and the formulation's ``restoring`` and ``potential`` are the built-in
+  ones: gravity alone, the model's ``model.gravity`` as it is at the start of the run, which the
+  loop applies from the link kernel's own state (``compiled_stepping._weight``, ``potential``).
 
 Every other run, and every step the kernel does not accept (``compiled_stepping.py``), runs the
 Python loop, which is also the reference the tests compare the kernel with.
@@ -23,6 +25,7 @@ from typing import Any
 import numpy as np
 
 from .. import kernels
+from ..joints import FREE_FLYER
 
 
 @dataclass
@@ -37,21 +40,25 @@ class Plan:
     change: int
     joints: np.ndarray
     euler: bool
+    gravity: np.ndarray                 #: the model's gravity (world, 3) at the start of the run
 
 
 def plan(robot: Any, f: Any, integrator: str, tau: Any, absent: frozenset[str]) -> Plan | None:
     """The :class:`Plan` of a run of ``f``, or None when it takes the Python loop (module docstring).
     ``absent``: the terms that are zero (``forward.absent_terms``)."""
-    if not kernels.ENABLED or integrator != "rk4" or not {"restoring", "damping", "current"} <= absent:
+    if not kernels.ENABLED or integrator != "rk4" or not {"damping", "current"} <= absent:
         return None
     if tau is not None and (callable(tau) or hasattr(tau, "torque")):
         return None
+    from ..formulations.base import Formulation
     from ..formulations.body import BodyFormulation
     from ..formulations.euler_zyx import EulerZYXFormulation
     from ..kernels.velocity_change import NONE
     from ..linksums import layout
 
-    if getattr(robot, "in_fluid", True) is not False:
+    if getattr(robot, "in_fluid", True) is not False or getattr(robot, "hydrodynamics", None) is not None:
+        return None
+    if type(f).restoring is not Formulation.restoring or type(f).potential is not Formulation.potential:
         return None
     if isinstance(f, BodyFormulation) and getattr(f, "_own_sums", False):
         sums, change, euler = f.kinematics, NONE, False
@@ -63,10 +70,11 @@ def plan(robot: Any, f: Any, integrator: str, tau: Any, absent: frozenset[str]) 
         return None
     li = layout.link_ints(sums._ints)
     joints = np.ascontiguousarray(li[:, [layout.JTYPE, layout.IDX_Q, layout.IDX_V]], dtype=np.int64)
-    if np.any(joints[:, 0] < 0) or (euler and joints[0, 0] != 0):
+    if np.any(joints[:, 0] < 0) or (euler and joints[0, 0] != FREE_FLYER) or np.any(li[1:, layout.PARENT] < 0):
         return None
     kind = f.body.link_kind if euler else f.link_kind
-    return Plan(sums._ints, sums._buf, int(kind), int(change), joints, euler)
+    gravity = np.array(robot.model.gravity.linear, dtype=float)
+    return Plan(sums._ints, sums._buf, int(kind), int(change), joints, euler, gravity)
 
 
 def run_steps(p: Plan, f: Any, q: np.ndarray, v: np.ndarray, a: np.ndarray, M: np.ndarray, tau: np.ndarray,
@@ -83,7 +91,7 @@ def run_steps(p: Plan, f: Any, q: np.ndarray, v: np.ndarray, a: np.ndarray, M: n
     total = steps - first
     Q, V, A = np.empty((total + 1, nq)), np.empty((total + 1, nv)), np.empty((total + 1, nv))
     Ms = np.empty((total + 1, nv, nv))
-    KE, ERR = np.empty(total + 1), np.empty(total + 1)
+    KE, PE, ERR = np.empty(total + 1), np.empty(total + 1), np.empty(total + 1)
     QP, VP = (np.empty((total + 1, nq_pin)), np.empty((total + 1, nv))) if p.euler else (Q, V)
     Q[0], V[0], A[0], Ms[0] = q, v, a, M
     tau = np.ascontiguousarray(tau, dtype=float)
@@ -91,9 +99,9 @@ def run_steps(p: Plan, f: Any, q: np.ndarray, v: np.ndarray, a: np.ndarray, M: n
     done = 0
     while done < total:
         chunk = min(total, done + every)
-        status, k = rk4_steps(Q, V, A, Ms, KE, ERR, QP, VP, done, chunk, tau, float(dt), float(tolerance),
+        status, k = rk4_steps(Q, V, A, Ms, KE, PE, ERR, QP, VP, done, chunk, tau, p.gravity, float(dt), float(tolerance),
                               float(max_condition), p.ints, p.buf, p.kind, p.change, p.joints, p.euler)
-        _record(recorder, Q, V, Ms, KE, ERR, QP, VP, tau, dt, first, done + 1, k + 1)
+        _record(recorder, Q, V, Ms, KE, PE, ERR, QP, VP, tau, dt, first, done + 1, k + 1)
         done = k
         if status != DONE:
             break
@@ -102,7 +110,7 @@ def run_steps(p: Plan, f: Any, q: np.ndarray, v: np.ndarray, a: np.ndarray, M: n
     return first + done
 
 
-def _record(recorder: Any, Q, V, Ms, KE, ERR, QP, VP, tau: np.ndarray, dt: float, first: int, lo: int,
+def _record(recorder: Any, Q, V, Ms, KE, PE, ERR, QP, VP, tau: np.ndarray, dt: float, first: int, lo: int,
             hi: int) -> None:
     """Rows ``lo .. hi - 1`` of the kernel's arrays (steps ``first + lo ..``) into ``recorder``."""
     if hi <= lo:
@@ -111,4 +119,4 @@ def _record(recorder: Any, Q, V, Ms, KE, ERR, QP, VP, tau: np.ndarray, dt: float
     recorder.add_block(t=(first + np.arange(lo, hi)) * dt, q=Q[lo:hi].copy(), v=V[lo:hi].copy(),
                        q_pinocchio=QP[lo:hi].copy(), v_pinocchio=VP[lo:hi].copy(),
                        tau=np.broadcast_to(tau, (n, len(tau))).copy(), kinetic_energy=KE[lo:hi].copy(),
-                       potential_energy=np.zeros(n), step_error=ERR[lo:hi].copy(), inertia=Ms[lo:hi].copy())
+                       potential_energy=PE[lo:hi].copy(), step_error=ERR[lo:hi].copy(), inertia=Ms[lo:hi].copy())

@@ -1,8 +1,10 @@
 """The compiled stepping loop (numba): :func:`rk4_steps` runs the commutator-free RK4 of
 ``integrators.py`` step after step in one call, over the link-sum kernel's ``M`` and ``C``
 (``linksums/entry_points.inertia_and_sums``), for the runs whose every term but ``M v_dot + C v``
-is known to be zero or constant (``compiled_run.py`` decides which: a dry robot, gravity off, a
-constant or no force, body-like or euler-zyx coordinates on the compiled route).
+and gravity is known to be zero or constant (``compiled_run.py`` decides which: a dry robot, a
+constant or no force, body-like or euler-zyx coordinates on the compiled route). Gravity is taken
+from the kernel's own state: ``g(q) = -J'^T Ic [g_o; 0]`` from the wrench columns ``Ic J'`` its
+inertia sum leaves (:func:`_weight`), ``U`` from the root's composite inertia (:func:`potential`).
 
 It is the twin of the Python loop (``run.py``, ``forward.py``, ``integrators.py``,
 ``coordinates.py``), which stays the reference (``VMPIN_NO_NUMBA=1`` runs it, and the tests
@@ -46,6 +48,7 @@ if ENABLED:
     from ..linksums import COMPILED_SOURCES, KERNEL_SOURCES
     from ..kernels.spectrum import _cholesky_succeeds
     from ..linksums.entry_points import inertia_and_sums
+    from ..linksums import layout as L
     from ..linksums.layout import CHANGE, COMPILED_KINEMATICS
 
     _here = Path(__file__).resolve().parent
@@ -242,9 +245,44 @@ if ENABLED:
         return gersh * trace
 
     @njit(inline="always", **_OPTIONS)
-    def _stage(q, v, tau, ints, buf, kind, change, max_condition, M, C, S, w, rhs, a):  # pragma: no cover
-        """``a = v_dot`` at ``(q, v)`` (``M``, ``C`` there; ``S`` holds the Cholesky factor); False
-        where the Python loop would stop (a refused state or a refused solve)."""
+    def _weight(ints, buf, g, i):  # pragma: no cover - compiled
+        """Row ``i`` of ``g(q)``, the generalized gravity on the left-hand side, at the state the link
+        kernel has just computed: ``-J'_i^T Ic [g_o; 0] = -(Ic J'_i)[:3] . g_o`` with the wrench column
+        ``F_i = Ic J'_i`` the inertia sum leaves (about its joint, in the origin link's frame) and
+        ``g_o = R_o^T g`` (``R_o`` column-major in ``layout.ORIGIN_PLACEMENT``)."""
+        t = L.tables(ints, buf)
+        cs, sc, o = t.cs, t.sc, L.ORIGIN_PLACEMENT
+        acc = 0.0
+        for c in range(3):
+            g_c = sc[o + 3 * c] * g[0] + sc[o + 3 * c + 1] * g[1] + sc[o + 3 * c + 2] * g[2]
+            acc += cs[i, L.F + c] * g_c
+        return -acc
+
+    @njit(**_OPTIONS)
+    def potential(ints, buf, g):  # pragma: no cover - compiled
+        """``U = -g . sum_i m_i c_i`` (world) at the state the link kernel has just computed, from the
+        root's composite inertia ``Ic_0`` (about link 0's joint, in the origin link's frame: its
+        mass ``Ic_0[0, 0]`` and first moment ``m c``, from its block ``m [c]x``) and the origin
+        link's world placement."""
+        t = L.tables(ints, buf)
+        ls, sc, o = t.ls, t.sc, L.ORIGIN_PLACEMENT
+        I, P = L.IC, L.OM + 9
+        m = ls[0, I]
+        first = (ls[0, I + 6 * 5 + 1] + m * ls[0, P], ls[0, I + 6 * 3 + 2] + m * ls[0, P + 1],
+                 ls[0, I + 6 * 4 + 0] + m * ls[0, P + 2])              # m (p_0 + c), origin frame
+        U = 0.0
+        for r in range(3):
+            world = m * sc[o + 9 + r]
+            for c in range(3):
+                world += sc[o + 3 * c + r] * first[c]
+            U -= g[r] * world
+        return U
+
+    @njit(inline="always", **_OPTIONS)
+    def _stage(q, v, tau, g, heavy, ints, buf, kind, change, max_condition, M, C, S, w, rhs, a):  # pragma: no cover
+        """``a = v_dot`` at ``(q, v)`` (``M``, ``C`` there; ``S`` holds the Cholesky factor), under the
+        world gravity ``g`` when ``heavy``; False where the Python loop would stop (a refused state
+        or a refused solve)."""
         if inertia_and_sums(q, v, ints, buf, kind, change, COMPILED_KINEMATICS, M, C) != 0:
             return False
         n = v.shape[0]
@@ -252,6 +290,8 @@ if ENABLED:
             acc = tau[i]
             for j in range(n):
                 acc -= C[i, j] * v[j]
+            if heavy:
+                acc -= _weight(ints, buf, g, i)
             rhs[i] = acc
         return guarded_solve(M, rhs, max_condition, S, w, a)
 
@@ -263,13 +303,13 @@ if ENABLED:
         return np.sqrt(s)
 
     @njit(**_OPTIONS)
-    def rk4_steps(Q, V, A, Ms, KE, ERR, QP, VP, first, last, tau, dt, tolerance, max_condition,
+    def rk4_steps(Q, V, A, Ms, KE, PE, ERR, QP, VP, first, last, tau, g, dt, tolerance, max_condition,
                   ints, buf, kind, change, joints, euler):  # pragma: no cover - compiled
         """Steps ``first .. last - 1`` of a run: row ``k`` of ``Q``, ``V`` (formulation coordinates),
         ``A`` (``v_dot``) and ``Ms`` (``M``) holds the state the step starts from; each accepted step
-        writes row ``k + 1`` of them, of ``KE`` (``1/2 v^T M v``), ``ERR`` (the step-error estimate)
-        and, in euler-zyx coordinates, of ``QP``, ``VP`` (Pinocchio's state, from the kernel's
-        velocity change). Returns ``(status, k)``: :data:`DONE` with ``k = last``, or the row of the
+        writes row ``k + 1`` of them, of ``KE`` (``1/2 v^T M v``), ``PE`` (``U``, :func:`potential`),
+        ``ERR`` (the step-error estimate) and, in euler-zyx coordinates, of ``QP``, ``VP`` (Pinocchio's
+        state, from the kernel's velocity change). ``g``: the world gravity (3). Returns ``(status, k)``: :data:`DONE` with ``k = last``, or the row of the
         last accepted step and why the loop stopped there (:data:`STOPPED`, :data:`UNSURE`)."""
         nv = V.shape[1]
         nq = Q.shape[1]
@@ -281,6 +321,7 @@ if ENABLED:
         v2, v3, v4, v1 = np.empty(nv), np.empty(nv), np.empty(nv), np.empty(nv)
         a2, a3, a4, a1 = np.empty(nv), np.empty(nv), np.empty(nv), np.empty(nv)
         d, dv = np.empty(nv), np.empty(nv)
+        heavy = g[0] != 0.0 or g[1] != 0.0 or g[2] != 0.0
         for k in range(first, last):
             q, v, a0 = Q[k], V[k], A[k]
             for i in range(nv):
@@ -288,19 +329,19 @@ if ENABLED:
             integrate(q, v, 0.5 * h, joints, euler, q2)
             for i in range(nv):
                 v2[i] = v[i] + 0.5 * h * a0[i]
-            if not _stage(q2, v2, tau, ints, buf, kind, change, max_condition, M, C, S, w, rhs, a2):
+            if not _stage(q2, v2, tau, g, heavy, ints, buf, kind, change, max_condition, M, C, S, w, rhs, a2):
                 return STOPPED, k
             integrate(q, v2, 0.5 * h, joints, euler, q3)
             for i in range(nv):
                 v3[i] = v[i] + 0.5 * h * a2[i]
-            if not _stage(q3, v3, tau, ints, buf, kind, change, max_condition, M, C, S, w, rhs, a3):
+            if not _stage(q3, v3, tau, g, heavy, ints, buf, kind, change, max_condition, M, C, S, w, rhs, a3):
                 return STOPPED, k
             for i in range(nv):
                 d[i] = v3[i] - 0.5 * v[i]
             integrate(q2, d, h, joints, euler, q4)
             for i in range(nv):
                 v4[i] = v[i] + h * a3[i]
-            if not _stage(q4, v4, tau, ints, buf, kind, change, max_condition, M, C, S, w, rhs, a4):
+            if not _stage(q4, v4, tau, g, heavy, ints, buf, kind, change, max_condition, M, C, S, w, rhs, a4):
                 return STOPPED, k
             for i in range(nv):
                 d[i] = v[i] / 4 + v2[i] / 6 + v3[i] / 6 - v4[i] / 12
@@ -317,7 +358,7 @@ if ENABLED:
                 finite = finite and np.isfinite(q1[i])
             if not finite:
                 return STOPPED, k
-            if not _stage(q1, v1, tau, ints, buf, kind, change, max_condition, M, C, S, w, rhs, a1):
+            if not _stage(q1, v1, tau, g, heavy, ints, buf, kind, change, max_condition, M, C, S, w, rhs, a1):
                 return STOPPED, k
             for i in range(nv):
                 d[i] = (h / 6) * (a1[i] - a4[i])
@@ -335,6 +376,7 @@ if ENABLED:
                 for j in range(nv):
                     row += M[i, j] * v1[j]
                 ke += v1[i] * row
+            PE[k + 1] = potential(ints, buf, g) if heavy else 0.0
             Q[k + 1, :] = q1
             V[k + 1, :] = v1
             A[k + 1, :] = a1
