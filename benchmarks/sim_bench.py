@@ -1,21 +1,29 @@
-"""Simulation steps per second for each formulation, beside MuJoCo's ``mj_step`` and a loop of
-Pinocchio's ``aba`` + ``integrate`` on the same model, and a controller's per-step cost beside
-``pin.rnea``; ratios from one interleaved run (every candidate once per round, medians over rounds).
+"""Simulation steps per second for each formulation, beside MuJoCo's ``mj_step`` (RK4 and Euler)
+on the same model file and a loop of Pinocchio's ``aba`` + ``integrate``, and the controllers'
+per-call cost beside ``pin.rnea``; ratios from one interleaved run (every candidate once per round,
+medians over rounds), the machine's load recorded before and after.
 
     python benchmarks/sim_bench.py [MODEL ...]     # writes benchmarks/results/sim_bench.{json,md}
 
 Candidates, all torque-free with gravity off from the same seeded state (dt = 2 ms), on the
-rigid body in vacuum (``hydrodynamics=False``, ``model.gravity.setZero()``: vmpin's runs still
-evaluate ``restoring``, zero here):
+rigid body in vacuum (``hydrodynamics=False``, ``model.gravity.setZero()``):
 
 - ``vmpin.simulate`` (rk4 and semi-implicit Euler) in each formulation, end to end as a user
-  runs it: the guarded solve, the step-error estimate, and the per-step record (sigma_min and
-  cond of M, the Pinocchio state);
+  runs it (a fresh call per round: set-up, the guarded solve, the step-error estimate, the
+  per-step record with sigma_min and cond of M and the Pinocchio state). Body, newton-euler and
+  euler-zyx rk4 take the compiled stepping loop here (``simulation/compiled_run.py``: gravity off,
+  dry, no force); the others the Python loop. The trajectory's ``sigma_min``, ``cond`` and
+  ``scaled_cond`` are computed when first read: the row "sigma_min/cond read" reads them;
 - ``aba + integrate``: a Python loop of ``pin.aba`` and ``pin.integrate`` (semi-implicit Euler);
 - ``aba RKMK4``: vmpin's reference run (four ``aba``, ``dIntegrate`` solves, per step);
-- MuJoCo ``mj_step`` with its RK4 and its Euler integrator, on the same URDF read by MuJoCo's
-  own parser (``MjSpec.from_string``, visuals and collisions stripped, a free joint added to the
-  root body, gravity 0; the state mapped as in ``vmpin/bench/peers/mujoco.py``).
+- MuJoCo ``mj_step`` with ``mjINT_RK4`` and ``mjINT_EULER``. An MJCF model (``ball_wrist_rov``)
+  is compiled by MuJoCo from the very file vmpin loads (``MjSpec.from_file``, gravity 0); a URDF
+  one is read by MuJoCo's own parser (``MjSpec.from_string``, visuals and collisions stripped, a
+  free joint added to the root body, gravity 0). The state is mapped joint by joint (free joint
+  ``(p, w x y z)`` with the world-frame linear velocity, ball joints ``w x y z``).
+
+Controllers (per call, at the run's initial state): ``pin.rnea``, the ``torque`` of PD+gravity,
+Slotine-Li and adaptive Slotine-Li (all on body), and Slotine-Li's ``record``.
 
 Reported, never asserted (tests never assert times).
 """
@@ -34,7 +42,7 @@ import pinocchio as pin
 
 import vmpin
 from vmpin.bench.machine import machine
-from vmpin.control import PDGravity, SlotineLi, screw_motion
+from vmpin.control import AdaptiveSlotineLi, PDGravity, SlotineLi, screw_motion
 from vmpin.simulation import reference_run, simulate
 from vmpin.state import base_rotation
 
@@ -42,26 +50,64 @@ RESULTS = Path(__file__).resolve().parent / "results"
 DT = 0.002
 
 
-def mujoco_stepper(robot: vmpin.Robot, q: np.ndarray, v: np.ndarray, integrator: str):
+def mujoco_model(robot: vmpin.Robot):
+    """MuJoCo's model of the robot's own file: an MJCF compiled as it is, a URDF through MuJoCo's parser
+    (visuals stripped, a free joint on the root body); gravity 0, dt = DT."""
     import mujoco
 
-    from vmpin.bench.peers.common import joint_coordinates, urdf_text
+    if robot.path is not None and robot.path.suffix.lower() == ".xml":
+        spec = mujoco.MjSpec.from_file(str(robot.path))
+    else:
+        from vmpin.bench.peers.common import urdf_text
 
-    spec = mujoco.MjSpec.from_string(urdf_text(robot))
-    spec.worldbody.first_body().add_freejoint()
+        spec = mujoco.MjSpec.from_string(urdf_text(robot))
+        spec.worldbody.first_body().add_freejoint()
     m = spec.compile()
     m.opt.gravity[:] = 0.0
     m.opt.timestep = DT
+    return m
+
+
+def mujoco_state(robot: vmpin.Robot, m, q: np.ndarray, v: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """MuJoCo's ``(qpos, qvel)`` of a Pinocchio state: joints matched by name, the free joint
+    (Pinocchio's joint 1) to MuJoCo's free joint."""
+    import mujoco
+
+    model = robot.model
+    qpos, qvel = np.zeros(m.nq), np.zeros(m.nv)
+    free = [j for j in range(m.njnt) if m.jnt_type[j] == mujoco.mjtJoint.mjJNT_FREE]
+    for j in range(1, model.njoints):
+        joint = model.joints[j]
+        iq, iv = joint.idx_q, joint.idx_v
+        kind = joint.shortname()
+        mj = free[0] if kind == "JointModelFreeFlyer" else mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_JOINT,
+                                                                             model.names[j])
+        if mj < 0:
+            raise ValueError(f"joint '{model.names[j]}' is not in MuJoCo's model")
+        aq, av = m.jnt_qposadr[mj], m.jnt_dofadr[mj]
+        if kind == "JointModelFreeFlyer":
+            qpos[aq:aq + 3] = q[iq:iq + 3]
+            qpos[aq + 3:aq + 7] = [q[iq + 6], q[iq + 3], q[iq + 4], q[iq + 5]]
+            qvel[av:av + 3] = base_rotation(q) @ v[iv:iv + 3]
+            qvel[av + 3:av + 6] = v[iv + 3:iv + 6]
+        elif kind == "JointModelSpherical":
+            qpos[aq:aq + 4] = [q[iq + 3], q[iq], q[iq + 1], q[iq + 2]]
+            qvel[av:av + 3] = v[iv:iv + 3]
+        elif joint.nq == 2:                                  # continuous: (cos, sin)
+            qpos[aq] = np.arctan2(q[iq + 1], q[iq])
+            qvel[av] = v[iv]
+        else:
+            qpos[aq], qvel[av] = q[iq], v[iv]
+    return qpos, qvel
+
+
+def mujoco_stepper(robot: vmpin.Robot, q: np.ndarray, v: np.ndarray, integrator: str):
+    import mujoco
+
+    m = mujoco_model(robot)
     m.opt.integrator = getattr(mujoco.mjtIntegrator, integrator)
     d = mujoco.MjData(m)
-    names, angles = joint_coordinates(robot)
-    qadr = [m.jnt_qposadr[mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_JOINT, n)] for n in names]
-    dadr = [m.jnt_dofadr[mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_JOINT, n)] for n in names]
-    qpos, qvel = np.zeros(m.nq), np.zeros(m.nv)
-    qpos[:3], qpos[3:7] = q[:3], [q[6], q[3], q[4], q[5]]
-    qpos[qadr] = angles(q)
-    qvel[:3], qvel[3:6] = base_rotation(q) @ v[:3], v[3:6]
-    qvel[dadr] = v[6:]
+    qpos, qvel = mujoco_state(robot, m, q, v)
 
     def run(n: int) -> None:
         d.qpos[:], d.qvel[:] = qpos, qvel
@@ -92,6 +138,7 @@ def candidates(robot: vmpin.Robot, q0: np.ndarray, v0: np.ndarray) -> dict:
         qf, vf = f.from_pinocchio(q0, v0)
         out[f"vmpin {name} rk4"] = (lambda n, f=f, qf=qf, vf=vf: simulate(robot, f, qf, vf, n * DT, DT))
     body = robot.formulation("body")
+    out["vmpin body rk4, sigma_min/cond read"] = lambda n: simulate(robot, body, q0, v0, n * DT, DT).cond
     out["vmpin body semi-implicit-euler"] = lambda n: simulate(robot, body, q0, v0, n * DT, DT,
                                                                integrator="semi-implicit-euler")
     out["aba + integrate (Euler)"] = aba_loop(robot, q0, v0)
@@ -99,7 +146,7 @@ def candidates(robot: vmpin.Robot, q0: np.ndarray, v0: np.ndarray) -> dict:
     try:
         out["MuJoCo mj_step RK4"] = mujoco_stepper(robot, q0, v0, "mjINT_RK4")
         out["MuJoCo mj_step Euler"] = mujoco_stepper(robot, q0, v0, "mjINT_EULER")
-    except (ImportError, ValueError) as exc:
+    except (ImportError, ValueError, KeyError) as exc:
         print(f"{robot.name}: no MuJoCo ({exc})", file=sys.stderr)
     return out
 
@@ -116,11 +163,13 @@ def controller_costs(robot: vmpin.Robot, q: np.ndarray, v: np.ndarray, rounds: i
     data = model.createData()
     zero = np.zeros(robot.nv)
     slotine = SlotineLi(robot, "body", screw_motion(robot), rate=5.0)
+    adaptive = AdaptiveSlotineLi(robot, "body", screw_motion(robot), rate=5.0)
     pd = PDGravity(robot, "body", pin.neutral(robot.model))
     calls = {"pin.rnea": lambda: pin.rnea(model, data, q, v, zero),
+             "pd-gravity torque": lambda: pd.torque(0.1, q, v),
              "slotine-li torque": lambda: slotine.torque(0.1, q, v),
-             "slotine-li record": lambda: slotine.record(0.1, q, v),
-             "pd-gravity torque": lambda: pd.torque(0.1, q, v)}
+             "adaptive slotine-li torque": lambda: adaptive.torque(0.1, q, v),
+             "slotine-li record": lambda: slotine.record(0.1, q, v)}
     times = {k: [] for k in calls}
     for _ in range(rounds):
         for k, fn in calls.items():
@@ -139,6 +188,7 @@ def bench_model(name: str, steps: int, rounds: int) -> dict:
     q0 = vmpin.state.with_base_rpy(q0, 0.3, -0.2, 0.5)
     v0 = 0.5 * rng.normal(size=robot.nv)
     runs = candidates(robot, q0, v0)
+    load_before = machine()["load_average"]
     for fn in runs.values():
         fn(5)                                               # warm up (numba, caches)
     times = {k: [] for k in runs}
@@ -153,20 +203,30 @@ def bench_model(name: str, steps: int, rounds: int) -> dict:
                 "ratio_to_aba_loop": statistics.median(t) / base,
                 "ratio_to_mujoco_rk4": None if mj is None else statistics.median(t) / mj}
             for k, t in times.items()}
-    return {"model": name, "nv": robot.nv, "steps": steps, "rounds": rounds, "dt": DT, "simulation": rows,
-            "controller": controller_costs(robot, q0, v0, rounds)}
+    controllers = controller_costs(robot, q0, v0, rounds)
+    return {"model": name, "file": None if robot.path is None else robot.path.name, "nv": robot.nv, "steps": steps,
+            "rounds": rounds, "dt": DT, "load_average_before": load_before,
+            "load_average_after": machine()["load_average"], "simulation": rows, "controller": controllers}
 
 
 def table(doc: dict) -> str:
     lines = [f"Simulation, dt = {DT * 1e3:g} ms, torque-free, gravity off; medians of {doc['rounds']} interleaved "
-             f"rounds of {doc['steps']} steps ({doc['machine']['cpu']}, load {doc['machine']['load_average']}).", ""]
+             f"rounds of {doc['steps']} steps ({doc['machine']['cpu']}, {doc['machine']['cores']} cores, load "
+             f"{doc['machine']['load_average']} at the start, {doc['machine_after']['load_average']} at the end; "
+             f"commit {doc['machine']['vmpin_commit']}, {doc['machine']['backend']}). `{doc['command']}`", ""]
     for m in doc["models"]:
-        lines += [f"### {m['model']} (nv {m['nv']})", "",
+        lines += [f"### {m['model']} (nv {m['nv']}, {m['file']}; load {m['load_average_before']} before, "
+                  f"{m['load_average_after']} after)", "",
                   "| candidate | us / step | steps / s | x aba loop | x mj_step RK4 |", "| --- | ---: | ---: | ---: | ---: |"]
         for k, r in m["simulation"].items():
             mj = "" if r["ratio_to_mujoco_rk4"] is None else f"{r['ratio_to_mujoco_rk4']:.1f}"
             lines.append(f"| {k} | {r['us_per_step']:.1f} | {r['steps_per_second']:,.0f} | "
                          f"{r['ratio_to_aba_loop']:.1f} | {mj} |")
+        sim = m["simulation"]
+        if "MuJoCo mj_step RK4" in sim:
+            body, euler = sim["vmpin body rk4"]["us_per_step"], sim["vmpin euler-zyx rk4"]["us_per_step"]
+            lines += ["", f"Targets of issue 26 item 3: body rk4 {sim['vmpin body rk4']['ratio_to_mujoco_rk4']:.2f}x "
+                          f"MuJoCo's RK4 (<= 3), euler-zyx {euler / body:.2f}x body (<= 1.3)."]
         lines += ["", "| controller call | us | x pin.rnea |", "| --- | ---: | ---: |"]
         for k, r in m["controller"].items():
             lines.append(f"| {k} | {r['median_us']:.1f} | {r['ratio_to_rnea']:.1f} |")
@@ -176,14 +236,16 @@ def table(doc: dict) -> str:
 
 def main(argv: list[str] | None = None) -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("models", nargs="*", default=["falcon_bravo7_no_ee", "uvms_rov_arm6", "talos"])
+    parser.add_argument("models", nargs="*", default=["ball_wrist_rov", "falcon_bravo7_no_ee", "talos"])
     parser.add_argument("--steps", type=int, default=200)
     parser.add_argument("--rounds", type=int, default=5)
     parser.add_argument("--out", type=Path, default=RESULTS)
     args = parser.parse_args(argv)
-    doc = {"machine": machine(), "steps": args.steps, "rounds": args.rounds,
+    doc = {"command": "python benchmarks/sim_bench.py " + " ".join(sys.argv[1:] if argv is None else argv),
+           "machine": machine(), "steps": args.steps, "rounds": args.rounds,
            "models": [bench_model(name, args.steps, args.rounds) for name in args.models]}
     args.out.mkdir(parents=True, exist_ok=True)
+    doc["machine_after"] = machine()
     (args.out / "sim_bench.json").write_text(json.dumps(doc, indent=1) + "\n")
     (args.out / "sim_bench.md").write_text(table(doc) + "\n")
     print(table(doc))

@@ -53,10 +53,35 @@ class ModelTerms:
 
     def __init__(self, formulation: Any, model: Any) -> None:
         self.f = formulation
-        self.space = Coordinates(formulation, model)
+        self.space = Coordinates.of(formulation, model)
         self.plant = ForwardDynamics(formulation)
         self.damping = self.plant.damping
         self.restoring = self.plant.restoring
+        # Which terms the robot's environment decides (a built-in formulation's inherited methods):
+        # those are skipped at a call where the robot, as it is then, makes them zero (no gravity;
+        # no fluid), read at every call as ``simulation/forward.py`` reads them.
+        from ..formulations.base import Formulation
+        from ..formulations.velocity_change import VelocityChange
+
+        kind = type(formulation)
+        builtin = isinstance(formulation, Formulation) and getattr(formulation, "robot", None) is not None
+        self._robot = formulation.robot if builtin else None
+        self._environment_restoring = builtin and kind.restoring is Formulation.restoring
+        self._environment_damping = builtin and kind.damping is Formulation.damping
+        self._environment_current = builtin and (isinstance(formulation, VelocityChange) or all(
+            getattr(kind, name) is getattr(Formulation, name)
+            for name in ("current_velocity", "relative_velocity", "current_acceleration")))
+
+    def _dry(self) -> bool:
+        return self._robot is not None and getattr(self._robot, "hydrodynamics", None) is None
+
+    def inertia_and_coriolis(self, q: np.ndarray, v: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """``(M(q), C(q, v))`` in one call where the formulation has one (the same numbers)."""
+        both = getattr(self.f, "inertia_and_coriolis", None)
+        if both is None:
+            return self.inertia(q), self.coriolis(q, v)
+        M, C = both(q, v)
+        return np.asarray(M, dtype=float), np.asarray(C, dtype=float)
 
     def inertia(self, q: np.ndarray) -> np.ndarray:
         return np.asarray(self.f.inertia(q), dtype=float)
@@ -65,17 +90,29 @@ class ModelTerms:
         return np.asarray(self.f.coriolis(q, v), dtype=float)
 
     def damping_matrix(self, q: np.ndarray, v: np.ndarray) -> np.ndarray | None:
-        return None if self.damping is None else np.asarray(self.damping(q, v), dtype=float)
+        if self.damping is None or (self._environment_damping and self._dry()):
+            return None
+        return np.asarray(self.damping(q, v), dtype=float)
 
     def current(self, q: np.ndarray, v: np.ndarray) -> tuple[np.ndarray, np.ndarray] | None:
         """``(v_c, d/dt v_c)``: the water's velocity in these coordinates and its rate along ``v``
         (None in still water). The plant is then ``M (v_dot - vc_dot) + C(q, w) w + D w + g = tau``,
         ``w = v - v_c``."""
+        if self._environment_current and self._dry():
+            return None
         v_c = self.plant.current(q, v)
         return None if v_c is None else (v_c, self.plant.current_rate(q, v))
 
     def gravity(self, q: np.ndarray) -> np.ndarray | float:
-        return 0.0 if self.restoring is None else np.asarray(self.restoring(q), dtype=float)
+        """``g(q)``, or 0 without a ``restoring`` (and where the model's gravity is zero: buoyancy
+        scales with it)."""
+        if self.restoring is None:
+            return 0.0
+        if self._environment_restoring:
+            g = self._robot.model.gravity.linear              # three reads: a fraction of ``any()``'s cost
+            if g[0] == 0.0 and g[1] == 0.0 and g[2] == 0.0:
+                return 0.0
+        return np.asarray(self.restoring(q), dtype=float)
 
     def inertia_rate(self, q: np.ndarray, v: np.ndarray) -> np.ndarray:
         """``Mdot`` along ``v`` by central differences of ``M`` on the manifold:

@@ -57,7 +57,7 @@ class PDGravity:
         self._zero = np.zeros(f.nv)
 
     def torque(self, t: float, q: np.ndarray, v: np.ndarray) -> np.ndarray:
-        e, _ = self.terms.space.error(q, v, self.q_d, self._zero)
+        e = self.terms.space.position_error(q, self.q_d)
         return self.Kp @ e - self.Kd @ v + self.terms.gravity(q)
 
     def record(self, t: float, q: np.ndarray, v: np.ndarray) -> dict[str, float]:

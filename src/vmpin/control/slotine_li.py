@@ -79,7 +79,8 @@ class SlotineLi:
         if water is not None:                            # relative to the water
             v_c, vc_dot = water
             w, w_r, b_r = v - v_c, v_r - v_c, a_r - vc_dot
-        out = terms.inertia(q) @ b_r + terms.coriolis(q, w) @ w_r + terms.gravity(q)
+        M, C = terms.inertia_and_coriolis(q, w)
+        out = M @ b_r + C @ w_r + terms.gravity(q)
         D = terms.damping_matrix(q, v)
         if D is not None:
             out = out + D @ w_r
