@@ -22,8 +22,9 @@ rigid body in vacuum (``hydrodynamics=False``, ``model.gravity.setZero()``):
   free joint added to the root body, gravity 0). The state is mapped joint by joint (free joint
   ``(p, w x y z)`` with the world-frame linear velocity, ball joints ``w x y z``).
 
-Controllers (per call, at the run's initial state): ``pin.rnea``, the ``torque`` of PD+gravity,
-Slotine-Li and adaptive Slotine-Li (all on body), and Slotine-Li's ``record``.
+Controllers (per call, cycling through 8 states near the run's initial state, so that no call
+meets a cache of the call before): ``pin.rnea``, the ``torque`` of PD+gravity, Slotine-Li and
+adaptive Slotine-Li (all on body), and Slotine-Li's ``record``.
 
 Reported, never asserted (tests never assert times).
 """
@@ -159,21 +160,25 @@ def per_call(fn, calls: int) -> float:
 
 
 def controller_costs(robot: vmpin.Robot, q: np.ndarray, v: np.ndarray, rounds: int) -> dict:
+    """Per-call cost of each controller call, cycling through 8 states and times near the run's
+    initial state (a call at the state of the call before would measure a law's cache: the
+    adaptive law keeps the last state's regressor, the desired motions the last 4 times)."""
     model = robot.model.copy()
     data = model.createData()
     zero = np.zeros(robot.nv)
+    rng = np.random.default_rng(1)
+    states = [(0.1 + 0.013 * k, pin.integrate(model, q, 0.01 * rng.normal(size=robot.nv)),
+               v + 0.01 * rng.normal(size=robot.nv)) for k in range(8)]
     slotine = SlotineLi(robot, "body", screw_motion(robot), rate=5.0)
     adaptive = AdaptiveSlotineLi(robot, "body", screw_motion(robot), rate=5.0)
     pd = PDGravity(robot, "body", pin.neutral(robot.model))
-    calls = {"pin.rnea": lambda: pin.rnea(model, data, q, v, zero),
-             "pd-gravity torque": lambda: pd.torque(0.1, q, v),
-             "slotine-li torque": lambda: slotine.torque(0.1, q, v),
-             "adaptive slotine-li torque": lambda: adaptive.torque(0.1, q, v),
-             "slotine-li record": lambda: slotine.record(0.1, q, v)}
-    times = {k: [] for k in calls}
+    laws = {"pin.rnea": lambda t, q, v: pin.rnea(model, data, q, v, zero),
+            "pd-gravity torque": pd.torque, "slotine-li torque": slotine.torque,
+            "adaptive slotine-li torque": adaptive.torque, "slotine-li record": slotine.record}
+    times = {k: [] for k in laws}
     for _ in range(rounds):
-        for k, fn in calls.items():
-            times[k].append(per_call(fn, 200))
+        for k, law in laws.items():
+            times[k].append(per_call(lambda law=law: [law(*s) for s in states], 25) / len(states))
     base = statistics.median(times["pin.rnea"])
     return {k: {"median_us": 1e6 * statistics.median(t), "ratio_to_rnea": statistics.median(t) / base}
             for k, t in times.items()}
