@@ -9,7 +9,8 @@ of any kind that computes (``check``, ``certify``, ``bench``, ``view``, ``simula
 :func:`compile_kernels`: a small workload on two bundled robots (a dry aerial arm and an ROV with
 an arm in water) through the same public calls the commands make, so the same signatures get
 compiled, with a progress line on stderr. A stamp beside numba's cache (the sources' digests that
-``vmpin.kernels`` and ``vmpin.linksums`` stamp their caches with) records that it ran: an edit of
+``vmpin.kernels``, ``vmpin.linksums`` and ``vmpin.simulation.compiled_stepping`` stamp their caches
+with) records that it ran: an edit of
 a kernel empties those caches and the stamp no longer matches, so the next command compiles again.
 
 Nothing happens on the numpy route (``VMPIN_NO_NUMBA=1``) or when the cache folder cannot be
@@ -29,10 +30,12 @@ COMPUTING = ("check", "certify", "bench", "view", "simulate")
 
 
 def _cache_folders() -> list[Path]:
+    """The folders of numba's caches, each stamped by its package when imported (``vmpin.kernels``,
+    ``vmpin.linksums``, the compiled stepping loop of ``vmpin.simulation``)."""
     from .. import kernels, linksums
+    from ..simulation import compiled_stepping
 
-    return [Path(kernels.__file__).resolve().parent / "__pycache__",
-            Path(linksums.__file__).resolve().parent / "__pycache__"]
+    return [Path(module.__file__).resolve().parent / "__pycache__" for module in (kernels, linksums, compiled_stepping)]
 
 
 def _fingerprint() -> str | None:
@@ -92,9 +95,7 @@ def ensure_compiled(command: str) -> None:
     if command not in COMPUTING or not kernels.ENABLED:
         return
     try:
-        from .. import linksums  # noqa: F401 - stamps (or empties) the link kernels' cache on import
-
-        if compiled():
+        if compiled():                                 # (importing the kernels' packages stamps their caches)
             return
         folder = _cache_folders()[0]
         folder.mkdir(exist_ok=True)
