@@ -114,3 +114,26 @@ def test_integrate_stack_declines_joints_it_does_not_know():
 
     r = vmpin.load("planar_floating")
     assert integrate_stack(r.model, np.array([r.neutral()]), np.zeros((1, r.nv))) is None
+
+
+@pytest.mark.parametrize("joint", ["joint1", "joint4", "joint6"])     # falcon's continuous joints
+def test_euler_zyx_checks_every_arm_cos_sin_pair_of_its_own_q(joint):
+    """euler-zyx's q is Pinocchio's with the quaternion replaced by three angles: every arm unit
+    group sits one place earlier, and each is measured there (the quaternion of finite angles is
+    unit by construction)."""
+    f = robot("falcon_bravo7_no_ee").formulation("euler-zyx")
+    q, _ = f.random_state(np.random.default_rng(2))
+    i = f.model.joints[f.model.getJointId(joint)].idx_q - 1          # this q's index of the pair
+    M = f.inertia(q)
+    close = q.copy()
+    close[i:i + 2] *= 1 + 0.5 * UNIT_TOLERANCE
+    assert np.array_equal(f.check_q(close), close)                   # accepted as given
+    np.testing.assert_allclose(f.inertia(close), M, rtol=0, atol=1e-5 * np.abs(M).max())
+    far = q.copy()
+    far[i:i + 2] *= 1.01
+    for call in (f.check_q, f.inertia):
+        with pytest.raises(vmpin.InvalidState, match=rf"\(cos, sin\) pair of joint '{joint}' and has norm 1\.01"):
+            call(far)
+    far[i:i + 2] = np.nan
+    with pytest.raises(vmpin.InvalidState, match=rf"q\[{i}\] is"):
+        f.inertia(far)

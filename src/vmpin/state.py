@@ -190,6 +190,12 @@ class StateSpace:
         self._last_key, self._last_q = key, out.copy()
         return out
 
+    def units_after(self, start: int) -> list[np.ndarray]:
+        """The unit groups (quaternions, (cos, sin) pairs) lying in ``q[start:]``, each as its indices
+        counted from ``start``: for coordinates that keep Pinocchio's tail of q after a head of their
+        own (euler-zyx's vehicle)."""
+        return [np.flatnonzero(row[start:]) for row in self._unit_groups[:-1] if not row[:start].any()]
+
     def check_q_stack(self, qs: object, what: str = "q") -> np.ndarray:
         """:meth:`check_q` of each row of ``qs`` (k, nq) in a few numpy calls over the stack; a row
         that is not valid is checked alone, which says what is wrong."""

@@ -25,10 +25,14 @@ import numpy as np
 import pinocchio as pin
 
 from ..errors import SingularConfiguration
+from ..kernels import states as compiled_states
 from ..spatial import hat, quaternion_rotations, rotation_rpy, rpy_rotations
-from ..state import as_vector, base_placement, rpy_quaternion
+from ..state import UNIT_TOLERANCE, as_vector, base_placement, rpy_quaternion
 from .base import Expected
 from .velocity_change import VelocityChange
+
+#: the compiled unit-norm check (``kernels/states.py``), None on the numpy route
+_normalize = compiled_states.normalize_units if compiled_states.ENABLED else None
 
 #: |cos(pitch)| below which T_Theta (eq. 5) is refused.
 SINGULAR_COS = 1e-9
@@ -40,14 +44,28 @@ class EulerZYXFormulation(VelocityChange):
     summary = "position and ZYX Euler angles, their time derivatives"
     expected = Expected(consistent=True, bounded=False, skew=True)
 
+    #: the arm's unit groups at their places in this q, for the compiled check (:func:`_unit_check`)
+    _arm_units: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None
+
     @property
     def nq(self) -> int:
         return self.model.nq - 1
 
     def check_q(self, q: object) -> np.ndarray:
-        """A finite copy of ``q`` whose Pinocchio q passes Pinocchio's checks (the joints' unit norms)."""
+        """A finite copy of ``q`` whose Pinocchio q passes Pinocchio's checks (the joints' unit norms).
+
+        The quaternion made of finite ``(roll, pitch, yaw)`` is unit by construction, so only the
+        arm's unit groups (Pinocchio's after the vehicle's seven coordinates, here after six) are
+        measured; the Pinocchio q is formed only when one is off, to say which joint."""
+        if self._arm_units is None:
+            self._arm_units = _unit_check(self.space.units_after(7), 6, self.nq)
+        ptr, idx, out = self._arm_units
+        if _normalize is not None and type(q) is np.ndarray and q.dtype == np.float64 and q.shape == out.shape:
+            if _normalize(q, out, ptr, idx, UNIT_TOLERANCE, UNIT_TOLERANCE) == -1:   # checks, never rescales
+                return out.copy()
         q = as_vector(q, self.nq, "q")
-        self.space.check_q(self.pinocchio_configuration(q), "Pinocchio q of this euler-zyx q")
+        if len(ptr) > 1:
+            self.space.check_q(self.pinocchio_configuration(q), "Pinocchio q of this euler-zyx q")
         return q.copy()
 
     def pinocchio_configuration(self, q: np.ndarray) -> np.ndarray:
@@ -176,6 +194,14 @@ class EulerZYXFormulation(VelocityChange):
         v[:3] = R @ v[:3]
         v[3:6] = self.T_theta(q_out) @ v[3:6]
         return q_out, v
+
+
+def _unit_check(groups: list[np.ndarray], offset: int, nq: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """``(group_ptr, group_idx, out)`` of ``kernels.states.normalize_units`` for the unit ``groups``
+    (indices from ``offset``) of a q of ``nq`` entries, and the buffer it writes."""
+    ptr = np.concatenate([[0], np.cumsum([len(g) for g in groups])]).astype(np.int64)
+    idx = np.concatenate([g + offset for g in groups] + [np.zeros(0)]).astype(np.int64)
+    return ptr, idx, np.empty(nq)
 
 
 def _rate_map(roll: np.ndarray, pitch: np.ndarray) -> np.ndarray:
