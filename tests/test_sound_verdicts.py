@@ -169,6 +169,55 @@ def test_the_rank_search_states_its_cost_and_keeps_to_its_bound():
     assert f"{group.coverage['evaluations']} evaluations of M" in group.describe()
 
 
+
+def point_mass_chain(links: int, lo: float, hi: float) -> Robot:
+    """A vehicle (a body) carrying a planar chain of ``links`` point masses (1 kg, each 0.3 m out
+    along its link, every joint about z within [lo, hi]), then a gimbal z-x-z whose three point
+    masses sit on the first z axis: every chain point moves with its own joint (0.3 m from its
+    axis), so only the gimbal can lose rank, where its middle angle is 0 (the two z axes coincide:
+    turning the first and the last z joints oppositely moves no mass: the first two gimbal masses
+    sit on the axis, the last one's link does not turn) or pi."""
+    model = pin.Model()
+    j = model.addJoint(0, pin.JointModelFreeFlyer(), pin.SE3.Identity(), "vehicle")
+    model.appendBodyToJoint(j, pin.Inertia(10.0, np.zeros(3), np.diag([1.0, 2.0, 3.0])), pin.SE3.Identity())
+
+    def add(parent, joint, name, at, mass_at):
+        j = model.addJoint(parent, joint, pin.SE3(np.eye(3), np.array(at)), name,
+                           np.ones(1), np.ones(1), np.array([lo]), np.array([hi]))
+        model.appendBodyToJoint(j, pin.Inertia(1.0, np.array(mass_at), np.zeros((3, 3))), pin.SE3.Identity())
+        return j
+
+    for k in range(links):
+        j = add(j, pin.JointModelRZ(), f"j{k}", [0.3 if k else 0.0, 0.0, 0.0], [0.3, 0.0, 0.0])
+    j = add(j, pin.JointModelRZ(), "gimbal_z1", [0.3, 0.0, 0.0], [0.0, 0.0, 0.05])
+    j = add(j, pin.JointModelRX(), "gimbal_x", [0.0, 0.0, 0.1], [0.0, 0.0, 0.05])
+    add(j, pin.JointModelRZ(), "gimbal_z2", [0.0, 0.0, 0.1], [0.2, 0.0, 0.1])
+    return Robot(model, name=f"point_mass_chain_{links}", source="test")
+
+
+def test_the_rank_search_of_many_internal_joints_keeps_to_its_budget():
+    """Six point masses in a chain and a gimbal: 8 internal joints, a 3-level grid of 6561 points,
+    beyond the 4096 of the budget. The search takes at most 4096 of them, every level of every
+    joint in a third of the draws, and stays within GRID_BUDGET + REFINE_BUDGET evaluations of M (a
+    quadruped of point masses spent 535,538 before); within [0.2, 2] the gimbal cannot align, and
+    the reference (crba at the smallest value found) is regular, as the finding says."""
+    from vmpin.checks.search import rank_loss as rl
+
+    axes = [np.array([-1.0, 0.5, 2.0])] * 8
+    grid, full = rl.grid_points(axes)
+    assert full == 3 ** 8 and len(grid) <= rl.GRID_BUDGET and len(np.unique(grid, axis=0)) == len(grid)
+    for k in range(8):                                       # every level of every joint, about a third
+        counts = np.array([np.sum(grid[:, k] == level) for level in axes[k]])
+        assert counts.sum() == len(grid) and counts.min() > 0.25 * len(grid)
+    r = point_mass_chain(6, 0.2, 2.0)
+    (group,) = rl.analyse(r).groups
+    assert len(group.internal) == 8 and group.coverage["full_grid"] == 3 ** 8
+    assert group.coverage["grid_points"] <= rl.GRID_BUDGET
+    assert group.coverage["evaluations"] <= rl.GRID_BUDGET + rl.REFINE_BUDGET
+    assert not group.rank_loss and "of the 6561 points of a 3-level grid" in group.describe()
+    M = pin.crba(r.model, r.model.createData(), np.array(group.q))
+    assert scaled_min(M) > SINGULAR
+
 # --- Hydrodynamics -------------------------------------------------------------------------------------
 def _cone_damping(w: np.ndarray) -> np.ndarray:
     """Q_0 = 20 (I - 1.01 w w^T): nu^T D nu = |nu_0| 20 (|nu|^2 - 1.01 (w . nu)^2) is negative only

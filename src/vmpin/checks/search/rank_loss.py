@@ -87,8 +87,11 @@ class GroupFinding:
         if not self.internal:
             return (f"joints {joints}: regular, and no angle can change that (no internal joint; "
                     f"scaled lambda_min {self.scaled_min:.3g})")
+        grid = (f"{c['grid_points']} grid points" if c.get("full_grid", 0) <= c["grid_points"] else
+                f"{c['grid_points']} of the {c['full_grid']} points of a {c['per_axis']}-level grid (every level of "
+                f"every joint in 1/{c['per_axis']} of them)")
         return (f"joints {joints}: no rank loss found (smallest scaled lambda_min {self.scaled_min:.3g} at {where}; "
-                f"{c['grid_points']} grid points over {len(self.internal)} internal joint(s) "
+                f"{grid} over {len(self.internal)} internal joint(s) "
                 f"+ compass search from the {c['refine_starts']} best; {c['evaluations']} evaluations of M, "
                 f"{c['seconds']:.2g} s)")
 
@@ -288,7 +291,7 @@ def _search(model, box: SearchBox, block: Block, kinds, floors, inertia, q_gener
     start = time.perf_counter()
     per_axis = int(min(MAX_PER_AXIS, max(3, np.floor(GRID_BUDGET ** (1.0 / moving) + 1e-9))))
     axes = [np.linspace(a, b, per_axis) if b > a else np.array([a]) for a, b in zip(lo, hi)]
-    grid = np.array(list(itertools.product(*axes)))
+    grid, full = grid_points(axes)
     Ms = np.array([part(inertia(configuration(x))) for x in grid])
     vals = np.asarray(scaled_min_eigenvalue(Ms, block_floors))
     order = np.argsort(vals)[:REFINE_STARTS]
@@ -304,10 +307,25 @@ def _search(model, box: SearchBox, block: Block, kinds, floors, inertia, q_gener
         if best <= 1e-3 * SINGULAR_TOL:
             break
     return _finding(model, coords, names, kinds_of, internal, best, best_x, configuration(best_x), False,
-                    {"grid_points": len(grid), "per_axis": per_axis, "refine_starts": len(order),
+                    {"grid_points": len(grid), "per_axis": per_axis, "full_grid": full, "refine_starts": len(order),
                      "evaluations": evaluations, "seconds": time.perf_counter() - start,
                      "bound": GRID_BUDGET + REFINE_BUDGET, "ranges": [[float(a), float(b)] for a, b in zip(lo, hi)]},
                     len(columns))
+
+
+def grid_points(axes: list[np.ndarray]) -> tuple[np.ndarray, int]:
+    """The grid over ``axes`` (one array of values per coordinate) and its size. Past
+    ``GRID_BUDGET`` points (three levels per axis already exceed it from 8 internal joints: 3^12 =
+    531,441 on a quadruped of point masses), ``GRID_BUDGET`` distinct points of it, seeded: each
+    column a shuffle of the axis's levels repeated equally often, so every level of every joint
+    (its limits and middle) appears in a third of the points, in combinations that vary."""
+    full = int(np.prod([len(a) for a in axes]))
+    if full <= GRID_BUDGET:
+        return np.array(list(itertools.product(*axes))).reshape(-1, len(axes)), full
+    rng = np.random.default_rng(0)
+    levels = np.stack([rng.permutation(np.arange(GRID_BUDGET) % len(a)) for a in axes], axis=1)
+    levels = np.unique(levels, axis=0)
+    return np.stack([a[levels[:, k]] for k, a in enumerate(axes)], axis=1), full
 
 
 def _finding(model, coords, names, links, internal, best, x, q, everywhere, coverage, columns) -> GroupFinding:
