@@ -218,6 +218,22 @@ def test_the_rank_search_of_many_internal_joints_keeps_to_its_budget():
     M = pin.crba(r.model, r.model.createData(), np.array(group.q))
     assert scaled_min(M) > SINGULAR
 
+
+@pytest.mark.xfail(strict=True, reason="known miss, left open: the local search of an 8-joint group settles on the "
+                   "straight chain (scaled lambda_min 8e-4) and misses the gimbal's alignment at gimbal_x = 0")
+def test_the_rank_search_finds_a_gimbal_alignment_behind_six_point_masses():
+    """The reference: crba with the gimbal's middle angle at 0 (inside [-1, 2], off the grid's
+    levels) is singular; the search should report it."""
+    from vmpin.checks.search import rank_loss as rl
+
+    r = point_mass_chain(6, -1.0, 2.0)
+    q = pin.neutral(r.model)
+    q[7:] = 0.7
+    q[7 + 7] = 0.0                                            # gimbal_x
+    assert scaled_min(pin.crba(r.model, r.model.createData(), q)) <= SINGULAR
+    (group,) = rl.analyse(r).groups
+    assert group.rank_loss
+
 # --- Hydrodynamics -------------------------------------------------------------------------------------
 def _cone_damping(w: np.ndarray) -> np.ndarray:
     """Q_0 = 20 (I - 1.01 w w^T): nu^T D nu = |nu_0| 20 (|nu|^2 - 1.01 (w . nu)^2) is negative only
