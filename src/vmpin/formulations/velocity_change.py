@@ -32,8 +32,6 @@ class VelocityChange(Formulation):
     def __init__(self, robot) -> None:
         super().__init__(robot)
         self.body = BodyFormulation(robot)
-        self._prepared_key: bytes | None = None
-        self._prepared: tuple[np.ndarray, np.ndarray, np.ndarray] = ()  # type: ignore[assignment]
         #: code of the compiled twin of T_b, d/dt T_b (vmpin.kernels.velocity_change.CHANGES), or None
         self.change_code = CHANGES.get(self.name) if self.body.kinematics.route == "compiled" else None
         #: the body's own link sums while the robot is dry (the common case: read without a call), and
@@ -207,15 +205,10 @@ class VelocityChange(Formulation):
         return self.body.inertia_dot_in(*self._velocity_state(q, v))
 
     def _prepare(self, q: object) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """Checked ``q``, Pinocchio's q and ``T_b``; the last one is reused while the bytes of
-        ``q`` are the same (inertia, coriolis and inertia_dot at one state check it once)."""
-        key = q.tobytes() if type(q) is np.ndarray and q.dtype == np.float64 and q.shape == (self.nq,) else None
-        if key is not None and key == self._prepared_key:
-            return self._prepared
+        """Checked ``q`` (once: ``check_q``), Pinocchio's q and ``T_b``. Nothing is remembered
+        here: the one cache of checked states is the state space's (``StateSpace.check_q``)."""
         qc = self.check_q(q)                            # a copy: never the caller's array
-        prepared = (qc, self.pinocchio_configuration(qc), self.base_transform(qc))
-        self._prepared_key, self._prepared = key, prepared
-        return prepared
+        return qc, self.pinocchio_configuration(qc), self.base_transform(qc)
 
     def _velocity_state(self, q: object, v: object) -> tuple[np.ndarray, np.ndarray | None, np.ndarray]:
         """Pinocchio's q, the body velocity and ``T = [T_b, d/dt T_b]`` of a state (numpy;
