@@ -89,6 +89,7 @@ def in_formulation(formulation: Any, desired: Desired) -> Desired:
     """``desired`` (Pinocchio coordinates) as ``t -> (q, v, a)`` in ``formulation``'s coordinates
     (the last few times are remembered: a Runge-Kutta step asks for ``t + h/2`` twice)."""
     has_dot = hasattr(formulation, "velocity_transform_dot")
+    same = getattr(formulation, "keeps_pinocchio_state", False)     # T = I: Pinocchio's own (q, v, a)
     cache: dict[float, tuple[np.ndarray, np.ndarray, np.ndarray]] = {}
 
     def mapped(t: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -99,6 +100,8 @@ def in_formulation(formulation: Any, desired: Desired) -> Desired:
             q, _ = formulation.from_pinocchio(q_pin, None)
             zero = np.zeros(formulation.nv)
             out = np.asarray(q, dtype=float), zero, zero
+        elif same:
+            out = formulation.check_q(q_pin), formulation.check_v(v_pin), formulation.check_v(a_pin, "a")
         else:
             q, v = formulation.from_pinocchio(q_pin, v_pin)
             T = np.asarray(formulation.velocity_transform(q), dtype=float)

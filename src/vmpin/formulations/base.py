@@ -110,6 +110,14 @@ class Formulation:
         return pinocchio_rigid_translations(self.model)
 
     @property
+    def keeps_pinocchio_state(self) -> bool:
+        """Whether this formulation's ``(q, v)`` is Pinocchio's (``T = I``): true exactly when none of
+        the state maps (``to_pinocchio``, ``from_pinocchio``, ``velocity_transform`` and its rate) is
+        overridden, so the environment's terms need no mapping (body, pinocchio, newton-euler)."""
+        cls = type(self)
+        return all(getattr(cls, name) is getattr(Formulation, name) for name in _STATE_MAPS)
+
+    @property
     def nq(self) -> int:
         return self.model.nq
 
@@ -204,6 +212,8 @@ class Formulation:
     def restoring(self, q: np.ndarray) -> np.ndarray:
         """``g(q) = T^T g_pin``: gravity (the model's, 9.81 m/s^2 down by default) and buoyancy,
         generalized, on the left-hand side (``g = dU/dq``)."""
+        if self.keeps_pinocchio_state:
+            return np.array(self.robot.environment.restoring(self.check_q(q)), dtype=float)
         q_pin, _ = self.to_pinocchio(q, np.zeros(self.nv))
         return self.velocity_transform(q).T @ self.robot.environment.restoring(q_pin)
 
@@ -211,6 +221,8 @@ class Formulation:
         """``D(q, v_r) = T^T D_pin T`` at the velocity ``v`` (the relative one ``v_r = v - v_c`` is
         formed inside): ``D v_r`` is the damping force on the left-hand side."""
         q_pin, v_pin = self.to_pinocchio(q, v)
+        if self.keeps_pinocchio_state:
+            return np.array(self.robot.environment.damping(q_pin, v_pin), dtype=float)
         T = self.velocity_transform(q)
         return T.T @ self.robot.environment.damping(q_pin, v_pin) @ T
 
@@ -341,3 +353,7 @@ def pinocchio_rigid_translations(model: pin.Model) -> set[int]:
         elif kind.leading_translations:
             found.update(range(joint.idx_v, joint.idx_v + kind.leading_translations))
     return found
+
+
+#: the methods that map a formulation's state to Pinocchio's (:attr:`Formulation.keeps_pinocchio_state`)
+_STATE_MAPS = ("to_pinocchio", "from_pinocchio", "velocity_transform", "velocity_transform_dot")
