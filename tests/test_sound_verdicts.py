@@ -198,8 +198,8 @@ def point_mass_chain(links: int, lo: float, hi: float) -> Robot:
 def test_the_rank_search_of_many_internal_joints_keeps_to_its_budget():
     """Six point masses in a chain and a gimbal: 8 internal joints, a 3-level grid of 6561 points,
     beyond the 4096 of the budget. The search takes at most 4096 of them, every level of every
-    joint in a third of the draws, and stays within GRID_BUDGET + REFINE_BUDGET evaluations of M (a
-    quadruped of point masses spent 535,538 before); within [0.2, 2] the gimbal cannot align, and
+    joint in a third of the draws, and stays within GRID_BUDGET + REFINE_BUDGET (+ TAIL_BUDGET for
+    its tails) evaluations of M (a quadruped of point masses spent 535,538 before); within [0.2, 2] the gimbal cannot align, and
     the reference (crba at the smallest value found) is regular, as the finding says."""
     from vmpin.checks.search import rank_loss as rl
 
@@ -213,17 +213,17 @@ def test_the_rank_search_of_many_internal_joints_keeps_to_its_budget():
     (group,) = rl.analyse(r).groups
     assert len(group.internal) == 8 and group.coverage["full_grid"] == 3 ** 8
     assert group.coverage["grid_points"] <= rl.GRID_BUDGET
-    assert group.coverage["evaluations"] <= rl.GRID_BUDGET + rl.REFINE_BUDGET
+    assert group.coverage["evaluations"] <= group.coverage["bound"] == rl.GRID_BUDGET + rl.REFINE_BUDGET + rl.TAIL_BUDGET
     assert not group.rank_loss and "of the 6561 points of a 3-level grid" in group.describe()
     M = pin.crba(r.model, r.model.createData(), np.array(group.q))
     assert scaled_min(M) > SINGULAR
 
 
-@pytest.mark.xfail(strict=True, reason="known miss, left open: the local search of an 8-joint group settles on the "
-                   "straight chain (scaled lambda_min 8e-4) and misses the gimbal's alignment at gimbal_x = 0")
 def test_the_rank_search_finds_a_gimbal_alignment_behind_six_point_masses():
     """The reference: crba with the gimbal's middle angle at 0 (inside [-1, 2], off the grid's
-    levels) is singular; the search should report it."""
+    levels) is singular. The search of the whole group's 8 internal joints settles on the straight
+    chain (scaled lambda_min 8e-4) and misses it; the gimbal's tail (gimbal_z1 and below: 2
+    internal coordinates), searched alone, finds it, and the body verdict says so."""
     from vmpin.checks.search import rank_loss as rl
 
     r = point_mass_chain(6, -1.0, 2.0)
@@ -232,7 +232,10 @@ def test_the_rank_search_finds_a_gimbal_alignment_behind_six_point_masses():
     q[7 + 7] = 0.0                                            # gimbal_x
     assert scaled_min(pin.crba(r.model, r.model.createData(), q)) <= SINGULAR
     (group,) = rl.analyse(r).groups
-    assert group.rank_loss
+    assert group.rank_loss and abs(group.at["gimbal_x"]) < 1e-4 and "tail of the group" in group.describe()
+    assert scaled_min(pin.crba(r.model, r.model.createData(), np.array(group.q))) <= SINGULAR
+    assert group.coverage["evaluations"] <= group.coverage["bound"] == rl.GRID_BUDGET + rl.REFINE_BUDGET + rl.TAIL_BUDGET
+    assert not body_verdict(r).holds
 
 # --- Hydrodynamics -------------------------------------------------------------------------------------
 def _cone_damping(w: np.ndarray) -> np.ndarray:

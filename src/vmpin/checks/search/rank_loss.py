@@ -48,6 +48,16 @@ REFINE_STARTS = 8
 #: (a crba of the whole model and one small eigenvalue problem each), whatever its dimension
 #: (issue 25: without a budget, 8 starts of up to 4000 steps each took 39-58 s on laikago).
 REFINE_BUDGET = 4096
+#: A group of more than ``TAIL_COORDINATES`` internal coordinates is also searched tail by tail:
+#: the block of M on the DoFs of one of its joints and everything below it (``tail_blocks``) with
+#: at most that many internal coordinates, dense and alone. Such a block is singular only if M is
+#: (a null vector of it is one of M), and whether it is depends only on the tail's own internal
+#: angles (the rest moves the tail rigidly), so a narrow rank loss near a leaf, which the search
+#: of the whole group's many coordinates can miss, is found there. A tail's grid also holds the
+#: multiples of pi/2 inside the limits (where joint axes line up). All tails share
+#: ``TAIL_BUDGET`` evaluations of M.
+TAIL_COORDINATES = 3
+TAIL_BUDGET = 4096
 
 
 @dataclass
@@ -92,7 +102,10 @@ class GroupFinding:
                 f"every joint in 1/{c['per_axis']} of them)")
         return (f"joints {joints}: no rank loss found (smallest scaled lambda_min {self.scaled_min:.3g} at {where}; "
                 f"{grid} over {len(self.internal)} internal joint(s) "
-                f"+ compass search from the {c['refine_starts']} best; {c['evaluations']} evaluations of M, "
+                f"+ compass search from the {c['refine_starts']} best"
+                + (f", and {c['tails']} tail(s) of at most {TAIL_COORDINATES} internal coordinates searched alone "
+                   f"({c['tail_evaluations']} evaluations)" if c.get("tails") else "")
+                + f"; {c['evaluations']} evaluations of M, "
                 f"{c['seconds']:.2g} s)")
 
     def to_dict(self) -> dict[str, Any]:
@@ -163,8 +176,16 @@ def analyse(robot: Any) -> RankLoss:
     rng = np.random.default_rng(0)                 # one generic configuration for the other joints
     q_generic = box.configurations(rng.random((1, model.nv)))[0]
     xi_generic = pin.difference(model, pin.neutral(model), q_generic)
-    findings = [_search(model, box, block, kinds, floors, inertia, q_generic, xi_generic)
-                for block in blocks(model, joint_groups(model, deficient), box.reduction)]
+    findings = []
+    for block in blocks(model, joint_groups(model, deficient), box.reduction):
+        finding = _search(model, box, block, kinds, floors, inertia, q_generic, xi_generic)
+        tails = tail_blocks(model, block) if box.reduction is None and not finding.rank_loss else []
+        if tails and len(block.coordinates) > TAIL_COORDINATES:
+            finding = _with_tails(finding, [_search(model, box, tail, kinds, floors, inertia, q_generic, xi_generic,
+                                                    TAIL_BUDGET // (2 * len(tails)), TAIL_BUDGET // (2 * len(tails)),
+                                                    aligned=True)
+                                            for tail in tails])
+        findings.append(finding)
     findings += rate_singularities(model, box, floors, inertia, q_generic)
     return RankLoss(box.length, deficient, findings)
 
@@ -239,7 +260,53 @@ def blocks(model: pin.Model, groups: list[JointGroup], reduction: Any = None) ->
     return out
 
 
-def _search(model, box: SearchBox, block: Block, kinds, floors, inertia, q_generic, xi_generic) -> GroupFinding:
+def tail_blocks(model: pin.Model, block: Block) -> list[Block]:
+    """The tails of a one-group block: for each of its joints, the block on the DoFs of that joint
+    and its descendants in the group, over the group's internal joints strictly below it, when
+    they are 1 to ``TAIL_COORDINATES`` coordinates (and not the whole group)."""
+    (group,) = block.groups
+    members = group.links + group.terminals
+    internal, dofs = set(group.internal), set(block.columns)
+
+    def below(k: int, j: int) -> bool:                    # k is j or a descendant of j
+        while k > j:
+            k = model.parents[k]
+        return k == j
+
+    out, seen = [], set()
+    for j in members:
+        tail = [k for k in members if below(k, j)]
+        inner = [k for k in tail if k != j and k in internal]
+        coords = tuple(model.joints[k].idx_v + i for k in inner for i in range(model.joints[k].nv))
+        columns = tuple(sorted(d for k in tail for d in range(model.joints[k].idx_v, model.joints[k].idx_v
+                                                                  + model.joints[k].nv) if d in dofs))
+        if not 1 <= len(coords) <= TAIL_COORDINATES or len(tail) == len(members) or (columns, coords) in seen:
+            continue
+        seen.add((columns, coords))
+        out.append(Block(block.groups, columns, coords))
+    return out
+
+
+def _with_tails(finding: GroupFinding, tails: list[GroupFinding]) -> GroupFinding:
+    """The group's finding with its tails' searches: the first tail that loses rank (M does there),
+    else the group's own, its coverage counting the tails' evaluations and seconds."""
+    evaluations = sum(t.coverage["evaluations"] for t in tails)
+    seconds = sum(t.coverage["seconds"] for t in tails)
+    lost = [t for t in tails if t.rank_loss]
+    out = min(lost, key=lambda t: t.scaled_min) if lost else finding
+    if lost:
+        out.joints, out.links = finding.joints, finding.links
+        out.because = ("a tail of the group (the block of M on one joint and those below it, searched alone over "
+                       f"{', '.join(out.at)}) is singular there, so M is")
+    out.coverage = dict(finding.coverage, tails=len(tails), tail_evaluations=evaluations,
+                        evaluations=finding.coverage["evaluations"] + evaluations,
+                        seconds=finding.coverage["seconds"] + seconds,
+                        bound=finding.coverage["bound"] + TAIL_BUDGET)
+    return out
+
+
+def _search(model, box: SearchBox, block: Block, kinds, floors, inertia, q_generic, xi_generic,
+            grid_budget: int = GRID_BUDGET, refine_budget: int = REFINE_BUDGET, aligned: bool = False) -> GroupFinding:
     reduction = box.reduction
     columns = np.array(block.columns, dtype=int)
     if reduction is None:
@@ -289,9 +356,12 @@ def _search(model, box: SearchBox, block: Block, kinds, floors, inertia, q_gener
         return finding
     moving = max(int(np.sum(hi > lo)), 1)          # a joint locked by its limits (lo = hi) takes one point
     start = time.perf_counter()
-    per_axis = int(min(MAX_PER_AXIS, max(3, np.floor(GRID_BUDGET ** (1.0 / moving) + 1e-9))))
+    per_axis = int(min(MAX_PER_AXIS, max(3, np.floor(grid_budget ** (1.0 / moving) + 1e-9))))
     axes = [np.linspace(a, b, per_axis) if b > a else np.array([a]) for a, b in zip(lo, hi)]
-    grid, full = grid_points(axes)
+    if aligned:                      # the angles where axes line up: multiples of pi/2 inside the limits
+        axes = [np.union1d(x, [k * np.pi / 2 for k in range(-4, 5) if a < k * np.pi / 2 < b]) if b > a else x
+                for x, a, b in zip(axes, lo, hi)]
+    grid, full = grid_points(axes, grid_budget)
     Ms = np.array([part(inertia(configuration(x))) for x in grid])
     vals = np.asarray(scaled_min_eigenvalue(Ms, block_floors))
     order = np.argsort(vals)[:REFINE_STARTS]
@@ -300,7 +370,7 @@ def _search(model, box: SearchBox, block: Block, kinds, floors, inertia, q_gener
     spacing = (hi - lo) / max(per_axis - 1, 1)
     for i in order:
         x, fx, n = compass_search(value, grid[i], lo, hi, spacing, stop_below=1e-3 * SINGULAR_TOL,
-                                  max_evaluations=REFINE_BUDGET // REFINE_STARTS)
+                                  max_evaluations=refine_budget // REFINE_STARTS)
         evaluations += n
         if fx < best:
             best_x, best = x, fx
@@ -309,21 +379,21 @@ def _search(model, box: SearchBox, block: Block, kinds, floors, inertia, q_gener
     return _finding(model, coords, names, kinds_of, internal, best, best_x, configuration(best_x), False,
                     {"grid_points": len(grid), "per_axis": per_axis, "full_grid": full, "refine_starts": len(order),
                      "evaluations": evaluations, "seconds": time.perf_counter() - start,
-                     "bound": GRID_BUDGET + REFINE_BUDGET, "ranges": [[float(a), float(b)] for a, b in zip(lo, hi)]},
+                     "bound": grid_budget + refine_budget, "ranges": [[float(a), float(b)] for a, b in zip(lo, hi)]},
                     len(columns))
 
 
-def grid_points(axes: list[np.ndarray]) -> tuple[np.ndarray, int]:
+def grid_points(axes: list[np.ndarray], budget: int = GRID_BUDGET) -> tuple[np.ndarray, int]:
     """The grid over ``axes`` (one array of values per coordinate) and its size. Past
     ``GRID_BUDGET`` points (three levels per axis already exceed it from 8 internal joints: 3^12 =
     531,441 on a quadruped of point masses), ``GRID_BUDGET`` distinct points of it, seeded: each
     column a shuffle of the axis's levels repeated equally often, so every level of every joint
     (its limits and middle) appears in a third of the points, in combinations that vary."""
     full = int(np.prod([len(a) for a in axes]))
-    if full <= GRID_BUDGET:
+    if full <= budget:
         return np.array(list(itertools.product(*axes))).reshape(-1, len(axes)), full
     rng = np.random.default_rng(0)
-    levels = np.stack([rng.permutation(np.arange(GRID_BUDGET) % len(a)) for a in axes], axis=1)
+    levels = np.stack([rng.permutation(np.arange(budget) % len(a)) for a in axes], axis=1)
     levels = np.unique(levels, axis=0)
     return np.stack([a[levels[:, k]] for k, a in enumerate(axes)], axis=1), full
 
