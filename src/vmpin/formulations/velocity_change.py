@@ -99,21 +99,6 @@ class VelocityChange(Formulation):
         v_pin[:6] = self.base_transform(q) @ v_pin[:6]
         return self.pinocchio_configuration(q), v_pin
 
-    # --- the environment, through T = blockdiag(T_b, I), q checked once --------------------
-    def restoring(self, q: np.ndarray) -> np.ndarray:
-        """``g(q) = T^T g_pin``: only the vehicle's six rows change (``T_b^T``)."""
-        _, q_pin, Tb = self._prepare(q)
-        g = np.array(self.robot.environment.restoring(q_pin), dtype=float)
-        g[:6] = Tb.T @ g[:6]
-        return g
-
-    def damping(self, q: np.ndarray, v: np.ndarray) -> np.ndarray:
-        """``D = T^T D_pin(q_pin, T v) T``."""
-        _, q_pin, Tb = self._prepare(q)
-        v_pin = self.check_v(v).copy()
-        v_pin[:6] = Tb @ v_pin[:6]
-        return congruence(self.robot.environment.damping(q_pin, v_pin), Tb)
-
     # --- dynamics ---------------------------------------------------------------------
     # Each is one compiled call from this formulation's own (q, v) when the link kernels have a
     # twin of T_b (``change_code``; a fluid's added mass is in the body's link sums); else, or
