@@ -115,7 +115,11 @@ class Formulation:
         the state maps (``to_pinocchio``, ``from_pinocchio``, ``velocity_transform`` and its rate) is
         overridden, so the environment's terms need no mapping (body, pinocchio, newton-euler)."""
         cls = type(self)
-        return all(getattr(cls, name) is getattr(Formulation, name) for name in _STATE_MAPS)
+        keeps = _KEEPS_PINOCCHIO_STATE.get(cls)
+        if keeps is None:                                  # a fact of the class: read once
+            keeps = _KEEPS_PINOCCHIO_STATE[cls] = all(getattr(cls, name) is getattr(Formulation, name)
+                                                      for name in _STATE_MAPS)
+        return keeps
 
     @property
     def nq(self) -> int:
@@ -357,3 +361,4 @@ def pinocchio_rigid_translations(model: pin.Model) -> set[int]:
 
 #: the methods that map a formulation's state to Pinocchio's (:attr:`Formulation.keeps_pinocchio_state`)
 _STATE_MAPS = ("to_pinocchio", "from_pinocchio", "velocity_transform", "velocity_transform_dot")
+_KEEPS_PINOCCHIO_STATE: dict[type, bool] = {}
