@@ -173,26 +173,33 @@ def test_a_symmetric_leaf_is_left_out_of_the_box_and_M_does_not_depend_on_it():
     assert InertiaEnclosure(robot).invariant == []
 
 
-def box_bound_excess(robot, radius: float, spread: float = 1.0, boxes: int = 24, points: int = 24) -> float:
+def box_bound_excess(robot, radius: float, spread: float = 1.0, projected: float = 1.0, boxes: int = 24,
+                     points: int = 24, seed: int = 11) -> float:
     """The largest amount, relative to lambda_max, by which Pinocchio's M has an eigenvalue outside a
-    box's bounds (``eigen_bounds.box_bounds``, its quadratic spread ``T`` multiplied by ``spread``) at
-    vertices and random points of random boxes."""
+    box's bounds (``eigen_bounds.box_bounds``, its elementwise quadratic spread ``T`` multiplied by
+    ``spread``, the spread projected on the vertex eigenvectors, ``basis_spread``, by ``projected``; an
+    infinite factor leaves only the other one) at vertices and random points of random boxes."""
     from vmpin.certification import eigen_bounds
 
     enclosure = InertiaEnclosure(robot)
     eig = _reference(robot, enclosure)
-    rng = np.random.default_rng(11)
+    rng = np.random.default_rng(seed)
     d = len(enclosure.coordinates)
     lo, hi = enclosure.lo, enclosure.hi
     centres = lo + (hi - lo) * rng.random((boxes, d))
     R = np.full((boxes, d), radius)
     M = enclosure.enclose(centres, R)
-    original = eigen_bounds.quadratic_spread
+    original, original_basis = eigen_bounds.quadratic_spread, eigen_bounds.basis_spread
+
+    def scaled(x, factor):
+        return np.full_like(x, np.inf) if factor == np.inf else factor * x
+
     try:
-        eigen_bounds.quadratic_spread = lambda form: (lambda c, t: (c, spread * t))(*original(form))
+        eigen_bounds.quadratic_spread = lambda form: (lambda c, t, e: (c, scaled(t, spread), e))(*original(form))
+        eigen_bounds.basis_spread = lambda form, W: scaled(original_basis(form, W), projected)
         b = eigen_bounds.box_bounds(M)
     finally:
-        eigen_bounds.quadratic_spread = original
+        eigen_bounds.quadratic_spread, eigen_bounds.basis_spread = original, original_basis
     worst = -np.inf
     for i in range(boxes):
         for k in range(points):
@@ -204,14 +211,19 @@ def box_bound_excess(robot, radius: float, spread: float = 1.0, boxes: int = 24,
 
 def test_the_box_bounds_hold_and_need_the_quadratic_spread():
     # the eigenvalue bounds of single boxes against Pinocchio's M at points inside them; mutation:
-    # without the interval T of the quadratic part (only its midpoint kept), or with half of it, they
-    # must fail on small boxes, where T dominates the degree-three remainder (on wide ones that
-    # remainder's slack hides it: measured, wet_arm3 at 0.1 rad)
+    # without the interval of the quadratic part (only its midpoint kept), or with half of it, they
+    # must fail on small boxes, where it dominates the degree-three remainder (on wide ones that
+    # remainder's slack hides it: measured, wet_arm3 at 0.1 rad). The interval is bounded two ways
+    # (elementwise T carried through |W|, and projected on W): each is tested alone, and shrinking
+    # both, or the projected one alone, must be caught
     robot = vmpin.load(CERT / "wet_arm3.urdf")
     for radius in (0.02, 0.05, 0.2):
         assert box_bound_excess(robot, radius) <= REFERENCE_ROUNDOFF, radius
-    assert box_bound_excess(robot, 0.05, spread=0.0) > REFERENCE_ROUNDOFF
-    assert box_bound_excess(robot, 0.02, spread=0.5) > REFERENCE_ROUNDOFF
+        assert box_bound_excess(robot, radius, spread=np.inf) <= REFERENCE_ROUNDOFF, radius
+        assert box_bound_excess(robot, radius, projected=np.inf) <= REFERENCE_ROUNDOFF, radius
+    assert box_bound_excess(robot, 0.05, spread=0.0, projected=0.0) > REFERENCE_ROUNDOFF
+    assert box_bound_excess(robot, 0.02, spread=0.5, projected=0.5) > REFERENCE_ROUNDOFF
+    assert box_bound_excess(robot, 0.02, spread=np.inf, projected=0.5) > REFERENCE_ROUNDOFF
 
 
 def test_a_nearly_symmetric_wrist_stays_in_the_box_and_the_certificate_holds_over_it():

@@ -16,6 +16,13 @@ The argument, step by step (no step trusts a floating-point eigenvalue):
    and ``|Y| <= T``, ``Y`` ranging over a set that does not depend on ``delta``. ``T`` is the exact second
    derivative times ``r^2`` (the forms keep it; cancellations such as a vehicle's constant mass block
    included) and ``E`` is ``O(r^3)``; ``T + E`` is called ``E`` below.
+1b. **The quadratic part in each vertex's eigenbasis** (:func:`basis_spread`). ``Y`` ranges over a fixed
+   set, so at each vertex any enclosure of it may be used: besides ``|W|^T T |W|`` (``T`` carried
+   through the absolute values of that vertex's eigenvectors ``W``), ``|W^T Y W|`` is bounded by
+   ``sum_k |W^T H_kk W| r_k^2 / 2 + sum_{k<l} |W^T (H_kl + H_lk) W| r_k r_l``, which keeps the signs
+   inside each projected curvature matrix (a light mode's projection of the vehicle rows' curvature
+   largely cancels); the smaller of the two, entry by entry, is taken. Only ``E`` (the degree-three
+   remainder and the round-off) stays elementwise.
 1. **Vertices.** For every ``delta`` of the box, ``M(delta)`` lies in the set ``{X : |X - A(delta)| <= E}``.
    The smallest ``lambda_min`` over that set,
    ``phi(delta) = min_x (x^T A(delta) x - |x|^T E |x|)`` (unit ``x``, Rayleigh), is a minimum of affine
@@ -83,20 +90,26 @@ def perron_bound(R: np.ndarray) -> np.ndarray:
     return np.minimum(collatz, frobenius)
 
 
-def set_bounds(A: np.ndarray, E: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+def set_bounds(A: np.ndarray, E: np.ndarray, W: np.ndarray | None = None,
+               basis_spread: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     """``(lower_min, upper_min, lower_max, upper_max)``: ``lower_min <= lambda_min(X) <= upper_min`` and
-    ``lower_max <= lambda_max(X) <= upper_max`` for every symmetric ``X`` with ``|X - A| <= E``
-    (``A`` ``(N, n, n)`` symmetric floating-point matrices, exact as stored; ``E >= 0`` symmetric).
+    ``lower_max <= lambda_max(X) <= upper_max`` for every symmetric ``X = A + Y + Z`` with ``|Z| <= E``
+    and ``|W^T Y W| <= basis_spread`` elementwise (``A`` ``(N, n, n)`` symmetric floating-point matrices,
+    exact as stored; ``E >= 0`` symmetric; ``W``: LAPACK's eigenvectors of ``A``, computed here when not
+    given; ``basis_spread``: a symmetric bound in that basis, or None for ``Y = 0``).
     Steps 2 and 3 of the module docstring."""
     n = A.shape[-1]
-    _, W = np.linalg.eigh(A)
+    if W is None:
+        _, W = np.linalg.eigh(A)
     Wt = np.swapaxes(W, -1, -2)
     absW, absWt = np.abs(W), np.abs(Wt)
     P = A @ W
     B = Wt @ P
-    # S = W^T X W = B + (W^T A W - B) + W^T (X - A) W; |W^T A W - B| <= gamma_n |Wt| (|fl(A W)| + |A| |W|)
+    # S = W^T X W = B + (W^T A W - B) + W^T Y W + W^T Z W; |W^T A W - B| <= gamma_n |Wt| (|fl(A W)| + |A| |W|)
     err = up(gamma(n) * (absWt @ (np.abs(P) + np.abs(A) @ absW)))
     spread = up((absWt @ E @ absW) * (1 + gamma(2 * n)))
+    if basis_spread is not None:
+        spread = up(spread + basis_spread)
     D = np.diagonal(B, axis1=-2, axis2=-1).copy()
     idx = np.arange(n)
     off = np.abs(B)
@@ -208,11 +221,15 @@ def _lowest_vector(D: np.ndarray, R: np.ndarray, steps: int = 12) -> np.ndarray:
 def box_bounds(M: Form) -> BoxBounds:
     """:class:`BoxBounds` of the symmetric matrices enclosed by ``M`` over each box of its batch.
 
-    ``phi(delta) = min { lambda_min(X) : |X - A(delta)| <= E } = min_x (x^T A(delta) x - |x|^T E |x|)``
-    (unit ``x``) is concave in ``delta`` (a minimum of affine functions), so its minimum over the box
-    is at a vertex, where :func:`set_bounds` bounds it from below; likewise the maximum of the convex
-    ``max { lambda_max(X) }``. The vertex bounds of the other sides hold at that vertex's
-    configuration, which lies in the box."""
+    ``phi(delta) = min { lambda_min(A(delta) + Y + Z) : Y in Q, |Z| <= E }`` (``Q`` the set the quadratic
+    part minus its midpoint ranges over, a set that does not depend on ``delta``) is a minimum of
+    ``x^T (A(delta) + Y + Z) x`` over unit ``x``, ``Y`` and ``Z``: of affine functions of ``delta``, so
+    concave, and its minimum over the box is at a vertex, where :func:`set_bounds` bounds it from
+    below; likewise the maximum of the convex ``max { lambda_max }``. At each vertex ``Y`` is bounded
+    in the basis of that vertex's eigenvectors ``W`` (step 1b of the module docstring,
+    :func:`basis_spread`): the set ``Q`` is fixed, only its enclosure is chosen per vertex, which is
+    all the argument needs. The vertex bounds of the other sides hold at that vertex's configuration,
+    which lies in the box."""
     batch, d = M.r.shape
     n = M.shape[-1]
     if d > MAX_VERTEX_DIMENSION:
@@ -221,29 +238,79 @@ def box_bounds(M: Form) -> BoxBounds:
     if not np.any(M.r):
         signs = signs[:1] * 0.0                                   # points: the one vertex is the centre
     V = len(signs)
-    centre, spread = quadratic_spread(M)
+    centre, spread, shift_rounding = quadratic_spread(M)
     steps = signs[None] * M.r[:, None, :]                         # (B, V, d), exact (sign changes)
     A = centre[:, None] + np.einsum("bvk,bkij->bvij", steps, M.g)
     A = 0.5 * (A + np.swapaxes(A, -1, -2))                        # exact M is symmetric; halving exact
     # |fl(A_v) - A(delta_v)| at every vertex; the larger of each pair (i, j), (j, i) bounds the average's
     rounding = _symmetric_bound(up(gamma(d + 2) * (np.abs(centre) + M.lin())))
-    E = up(rounding + _symmetric_bound(up(M.e + spread)))
+    E = up(rounding + _symmetric_bound(up(M.e + shift_rounding)))
     E = np.broadcast_to(E[:, None], A.shape).reshape(-1, n, n)
-    lo_min, hi_min, lo_max, hi_max = (x.reshape(batch, V) for x in set_bounds(A.reshape(-1, n, n), E))
+    A = A.reshape(-1, n, n)
+    _, W = np.linalg.eigh(A)
+    # the quadratic part's spread in each vertex's eigenbasis: the elementwise T carried through |W|,
+    # or the curvature projected on W, whichever is smaller entry by entry (both bound the same entries)
+    absW = np.abs(W)
+    T = np.broadcast_to(_symmetric_bound(spread)[:, None], (batch, V, n, n)).reshape(-1, n, n)
+    carried = up((np.swapaxes(absW, -1, -2) @ T @ absW) * (1 + gamma(2 * n)))
+    Y = np.minimum(carried, basis_spread(M, W.reshape(batch, V, n, n)).reshape(-1, n, n))
+    lo_min, hi_min, lo_max, hi_max = (x.reshape(batch, V) for x in set_bounds(A, E, W, Y))
     i, j = np.argmin(hi_min, axis=1), np.argmax(lo_max, axis=1)
     rows = np.arange(batch)
     return BoxBounds(np.min(lo_min, axis=1), np.max(hi_max, axis=1), hi_min[rows, i], lo_max[rows, j],
                      signs[i], signs[j])
 
 
-def quadratic_spread(M: Form) -> tuple[np.ndarray, np.ndarray]:
-    """``(centre, spread)``: over the box, ``|sum_kl h_kl delta_k delta_l - (centre - c)| <= spread``.
+#: Elements (boxes x vertices x coordinate pairs x n x n) of one chunk of :func:`basis_spread`'s products.
+CHUNK_ELEMENTS = 2 ** 22
+
+
+def basis_spread(M: Form, W: np.ndarray) -> np.ndarray:
+    """``(B, V, n, n)``: for each box and vertex, an elementwise bound of ``|W^T (Q(delta) - Q_0) W|``
+    over the box, ``Q(delta) = sum_kl H_kl delta_k delta_l`` (made symmetric, ``Hs = (H + H^T) / 2``:
+    the exact M is symmetric, so the average of the two triangles' forms encloses it),
+    ``Q_0 = sum_k Hs_kk r_k^2 / 2`` (the midpoint :func:`quadratic_spread` moved into the centre) and
+    ``W`` ``(B, V, n, n)`` any matrices (each vertex's eigenvectors):
+
+        W^T (Q - Q_0) W = sum_k (W^T Hs_kk W) (delta_k^2 - r_k^2 / 2) + sum_{k<l} (W^T (Hs_kl + Hs_lk) W) delta_k delta_l
+
+    with ``|delta_k^2 - r_k^2 / 2| <= r_k^2 / 2`` and ``|delta_k delta_l| <= r_k r_l``. Unlike ``|W|^T T |W|``
+    this keeps the signs inside each ``W^T H W``: a light mode's projection of a heavy vehicle's
+    curvature cancels where its absolute values add. Round-off: ``Hs`` and the pair sums are within
+    ``2u`` of their terms, the products ``W^T P W`` (dot products of ``2n`` terms) within
+    ``gamma_{2n}`` of ``|W|^T |P| |W|``: in all at most ``gamma_{2n+4} |W|^T (sum_kl |H_kl| r_k r_l) |W|``
+    (``(i, j)`` and ``(j, i)`` taken at their larger), added."""
+    batch, d = M.r.shape
+    n = M.shape[-1]
+    V = W.shape[1]
+    h = 0.5 * (M.h + np.swapaxes(M.h, -1, -2))                    # (B, d, d, n, n)
+    pairs = [(k, k) for k in range(d)] + [(k, l) for k in range(d) for l in range(k + 1, d)]
+    H = np.stack([h[:, k, k] if k == l else h[:, k, l] + h[:, l, k] for k, l in pairs], axis=1)   # (B, P, n, n)
+    r = M.r
+    weight = np.stack([0.5 * r[:, k] * r[:, k] if k == l else r[:, k] * r[:, l] for k, l in pairs], axis=1)
+    quad = _symmetric_bound(M.quad())                             # sum_kl |H_kl| r_k r_l, elementwise
+    absW = np.abs(W)
+    Wt = np.swapaxes(W, -1, -2)
+    out = np.empty((batch, V, n, n))
+    step = max(1, CHUNK_ELEMENTS // max(1, V * len(pairs) * n * n))
+    for b0 in range(0, batch, step):
+        sl = slice(b0, b0 + step)
+        projected = Wt[sl, :, None] @ H[sl, None] @ W[sl, :, None]     # (b, V, P, n, n)
+        out[sl] = np.einsum("bvpij,bp->bvij", np.abs(projected), weight[sl])
+    rounding = gamma(2 * n + 4) * (np.swapaxes(absW, -1, -2) @ quad[:, None] @ absW) * (1 + gamma(2 * n))
+    return up(out + rounding)
+
+
+def quadratic_spread(M: Form) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """``(centre, spread, rounding)``: over the box, ``|sum_kl H_kl delta_k delta_l - (centre - c)| <=
+    spread + rounding``.
 
     The quadratic part joins the remainder as an interval, so that what is left is affine in
     ``delta`` (step 1's concavity). Its square terms ``h_kk delta_k^2`` range over ``h_kk [0, r_k^2]``:
     their midpoint ``h_kk r_k^2 / 2`` moves into the centre and ``|h_kk| r_k^2 / 2`` into the spread
     (half of ``|h_kk| r_k^2``); the cross terms ``h_kl delta_k delta_l`` (``k != l``) count
-    ``|h_kl| r_k r_l``. The centre's round-off (``d + 2`` roundings per element) is in the spread."""
+    ``|h_kl| r_k r_l``. ``rounding``: the centre's round-off (``d + 2`` roundings per element), which
+    :func:`basis_spread`'s alternative to ``spread`` does not cover."""
     d = M.r.shape[1]
     tail = (1,) * len(M.shape)
     half = (0.5 * M.r * M.r).reshape(M.r.shape + tail)             # r_k^2 / 2, within 2u
@@ -256,8 +323,8 @@ def quadratic_spread(M: Form) -> tuple[np.ndarray, np.ndarray]:
     rr = (M.r[:, :, None] * M.r[:, None, :]).reshape((M.r.shape[0], d, d) + tail)
     cross = up(np.sum(np.abs(M.h) * rr * off.reshape((1, d, d) + tail), axis=(1, 2)))
     # the centre's error (shift: d products and sums; the sum with c) and the computed square's
-    rounding = gamma(d + 4) * (np.abs(M.c) + 2.0 * square + np.abs(centre))
-    return centre, up(square + cross + rounding)
+    rounding = up(gamma(d + 4) * (np.abs(M.c) + 2.0 * square + np.abs(centre)))
+    return centre, up(square + cross), rounding
 
 
 def _symmetric_bound(E: np.ndarray) -> np.ndarray:
