@@ -2,6 +2,8 @@
 
     python benchmarks/certify.py                    # writes benchmarks/results/certify.json
     python benchmarks/certify.py --time-limit 30 --out /tmp/c     # a quick look elsewhere
+    python benchmarks/certify.py --box-loss chain_10              # one box's d1 loss, with and without
+                                                                  # the projected quadratic spread
 
 Targets (issue 28): a 2-joint arm on a vehicle to 1 % in seconds; bluerov2_heavy_arm4 (4 joints,
 added mass) and a 4-6 joint arm to 10 % within 120 s. For each model: ``vmpin.certify`` with the
@@ -88,6 +90,36 @@ def box_seconds(robot, batch: int = 256) -> float:
     return best / batch
 
 
+def box_loss(source, radii=(0.1, 0.2), boxes: int = 16, samples: int = 232) -> None:
+    """Print, per radius, the median over random boxes of ``(sampled min lambda_min - lower_min) /
+    sampled min``: what a box's d1 bound loses, with the quadratic part's spread bounded both ways
+    (``eigen_bounds.basis_spread`` and ``|W|^T T |W|``) and with the elementwise ``T`` alone."""
+    from vmpin.certification import eigen_bounds
+    from vmpin.structure import pinocchio_inertia
+
+    robot = load(source)
+    enclosure = InertiaEnclosure(robot)
+    inertia = pinocchio_inertia(robot)
+    d = len(enclosure.coordinates)
+    rng = np.random.default_rng(0)
+    original = eigen_bounds.basis_spread
+    for radius in radii:
+        centres = enclosure.lo + (enclosure.hi - enclosure.lo) * rng.random((boxes, d))
+        M = enclosure.enclose(centres, np.full((boxes, d), radius))
+        lowest = np.array([min(np.linalg.eigvalsh(inertia(enclosure.configuration(c + radius * u)))[0]
+                               for u in np.concatenate([rng.choice([-1.0, 1.0], (32, d)),
+                                                        rng.uniform(-1, 1, (samples - 32, d))]))
+                           for c in centres])
+        both = box_bounds(M).lower_min
+        try:
+            eigen_bounds.basis_spread = lambda form, W: np.full(W.shape, np.inf)
+            elementwise = box_bounds(M).lower_min
+        finally:
+            eigen_bounds.basis_spread = original
+        print(f"{robot.name} radius {radius:g}: median d1 loss of {boxes} boxes: {np.median((lowest - both) / lowest):.3g} "
+              f"(projected and elementwise), {np.median((lowest - elementwise) / lowest):.3g} (elementwise alone)")
+
+
 def row(label: str, robot, gap: float, limit: float) -> dict:
     load_before = os.getloadavg()
     c = certify(robot, gap=gap, time_limit=limit)
@@ -113,7 +145,11 @@ def main(argv=None) -> int:
     parser.add_argument("--time-limit", type=float, default=None, help="override every time limit (s)")
     parser.add_argument("--joints", type=int, default=6, help="largest chain of the growth sweep")
     parser.add_argument("--out", type=Path, default=HERE / "results", help="directory of certify.json")
+    parser.add_argument("--box-loss", metavar="MODEL", help="only print one box's d1 loss on MODEL (box_loss)")
     args = parser.parse_args(argv)
+    if args.box_loss:
+        box_loss(args.box_loss)
+        return 0
     began = time.time()
     load_before = os.getloadavg()
     targets = [row(label, load(src), gap, args.time_limit or limit) for label, src, gap, limit in TARGETS]

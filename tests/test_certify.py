@@ -226,6 +226,17 @@ def test_the_box_bounds_hold_and_need_the_quadratic_spread():
     assert box_bound_excess(robot, 0.02, spread=np.inf, projected=0.5) > REFERENCE_ROUNDOFF
 
 
+def test_the_projected_spread_holds_on_a_heavy_vehicle_with_a_four_joint_arm():
+    # chain_10 (a 120 kg vehicle, four revolute joints, lambda_min / lambda_max ~ 1e-4): where the
+    # projection on the vertex eigenvectors is what gains (the light modes' share of the vehicle rows'
+    # curvature cancels), its bound alone must hold at vertices and inside boxes of 0.05 and 0.2 rad
+    from vmpin.bench.robot_set import chain
+
+    robot = chain(10)
+    for radius in (0.05, 0.2):
+        assert box_bound_excess(robot, radius, spread=np.inf, boxes=12, points=16) <= REFERENCE_ROUNDOFF, radius
+
+
 def test_a_nearly_symmetric_wrist_stays_in_the_box_and_the_certificate_holds_over_it():
     # the wrist roll's I_yy moved by 1e-9: all four coordinates are in the box; the axial part carries
     # the symmetric 1 - 1e-9 of the link without the angle, so the certificate is reached, and the

@@ -16,7 +16,7 @@ The argument, step by step (no step trusts a floating-point eigenvalue):
    and ``|Y| <= T``, ``Y`` ranging over a set that does not depend on ``delta``. ``T`` is the exact second
    derivative times ``r^2`` (the forms keep it; cancellations such as a vehicle's constant mass block
    included) and ``E`` is ``O(r^3)``; ``T + E`` is called ``E`` below.
-1b. **The quadratic part in each vertex's eigenbasis** (:func:`basis_spread`). ``Y`` ranges over a fixed
+0b. **The quadratic part in each vertex's eigenbasis** (:func:`basis_spread`). ``Y`` ranges over a fixed
    set, so at each vertex any enclosure of it may be used: besides ``|W|^T T |W|`` (``T`` carried
    through the absolute values of that vertex's eigenvectors ``W``), ``|W^T Y W|`` is bounded by
    ``sum_k |W^T H_kk W| r_k^2 / 2 + sum_{k<l} |W^T (H_kl + H_lk) W| r_k r_l``, which keeps the signs
@@ -226,7 +226,7 @@ def box_bounds(M: Form) -> BoxBounds:
     ``x^T (A(delta) + Y + Z) x`` over unit ``x``, ``Y`` and ``Z``: of affine functions of ``delta``, so
     concave, and its minimum over the box is at a vertex, where :func:`set_bounds` bounds it from
     below; likewise the maximum of the convex ``max { lambda_max }``. At each vertex ``Y`` is bounded
-    in the basis of that vertex's eigenvectors ``W`` (step 1b of the module docstring,
+    in the basis of that vertex's eigenvectors ``W`` (step 0b of the module docstring,
     :func:`basis_spread`): the set ``Q`` is fixed, only its enclosure is chosen per vertex, which is
     all the argument needs. The vertex bounds of the other sides hold at that vertex's configuration,
     which lies in the box."""
@@ -283,6 +283,8 @@ def basis_spread(M: Form, W: np.ndarray) -> np.ndarray:
     batch, d = M.r.shape
     n = M.shape[-1]
     V = W.shape[1]
+    if d == 0:
+        return np.zeros((batch, V, n, n))                         # no coordinates: no quadratic part
     h = 0.5 * (M.h + np.swapaxes(M.h, -1, -2))                    # (B, d, d, n, n)
     pairs = [(k, k) for k in range(d)] + [(k, l) for k in range(d) for l in range(k + 1, d)]
     H = np.stack([h[:, k, k] if k == l else h[:, k, l] + h[:, l, k] for k, l in pairs], axis=1)   # (B, P, n, n)
