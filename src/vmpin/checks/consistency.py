@@ -22,6 +22,7 @@ from typing import Any
 
 import numpy as np
 
+from .. import kernels
 from ..dynamics import Reference
 from ..formulations.base import Formulation
 from .protocol import OUTPUT_FAILURES, finite
@@ -111,11 +112,9 @@ def _stacked(stack, floors, tol: float, method: str, covered: dict[str, Any]) ->
         A, V = part.accelerations, part.vs
         if not all_finite(M, C, tau):
             return None
-        lhs = np.einsum("nkj,nj->nk", M, A) + np.einsum("nkj,nj->nk", C, V)
-        terms = (np.einsum("nkj,nj->nk", np.abs(M), np.abs(A)) + np.einsum("nkj,nj->nk", np.abs(C), np.abs(V))
-                 + np.abs(tau))
+        residual, terms = residual_rows(M, C, A, V, tau)
         empty = ~(np.diagonal(M, axis1=1, axis2=2) > floors)
-        e = judged_rows_stack(lhs - tau, terms, empty, scaling_stack(M, floors))
+        e = judged_rows_stack(residual, terms, empty, scaling_stack(M, floors))
         e = np.where(np.isnan(e), np.inf, e)
         rows = np.argmax(e, axis=1)
         per_state = e[np.arange(part.n), rows]
@@ -123,12 +122,28 @@ def _stacked(stack, floors, tol: float, method: str, covered: dict[str, Any]) ->
         if len(bad):
             i, k = int(bad[0]), int(rows[bad[0]])
             return Consistency(False, float("inf"), tol, method, {**state_record(part.qs[i], V[i]), "a": A[i].tolist()},
-                               k, covered, {"reason": f"equation {k} has a residual {lhs[i, k] - tau[i, k]:.3g} "
+                               k, covered, {"reason": f"equation {k} has a residual {residual[i, k]:.3g} "
                                             "where all its terms vanish"})
         i = last_argmax(per_state)
         if per_state[i] >= worst:
             worst, where = float(per_state[i]), ({**state_record(part.qs[i], V[i]), "a": A[i].tolist()}, int(rows[i]))
     return Consistency(bool(worst <= tol), max(worst, 0.0), tol, method, where[0], where[1], covered)
+
+
+def residual_rows(M: np.ndarray, C: np.ndarray, A: np.ndarray, V: np.ndarray,
+                  tau: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """``M a + C v - tau`` and its terms ``sum_j |M_kj a_j| + sum_j |C_kj v_j| + |tau_k|`` of each
+    state of stacks (rows of (n, nv) arrays): one compiled pass with numba (``kernels/residuals.py``)."""
+    if kernels.ENABLED and M.shape[-1]:
+        from ..kernels.residuals import consistency_rows
+
+        residual, terms = np.empty(tau.shape), np.empty(tau.shape)
+        consistency_rows(*(np.ascontiguousarray(x, dtype=float) for x in (M, C, A, V, tau)), residual, terms)
+        return residual, terms
+    lhs = np.einsum("nkj,nj->nk", M, A) + np.einsum("nkj,nj->nk", C, V)
+    terms = (np.einsum("nkj,nj->nk", np.abs(M), np.abs(A)) + np.einsum("nkj,nj->nk", np.abs(C), np.abs(V))
+             + np.abs(tau))
+    return lhs - tau, terms
 
 
 #: The speed factor of the homogeneity test of a user's C.

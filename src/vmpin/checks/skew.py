@@ -25,6 +25,7 @@ from typing import Any
 
 import numpy as np
 
+from .. import kernels
 from .rows import row_floors
 from .state_stack import all_finite, judged_rows_stack, last_argmax, scaling_stack
 from .protocol import OUTPUT_FAILURES, finite
@@ -111,6 +112,14 @@ def row_residuals(M: np.ndarray, C: np.ndarray, Md: np.ndarray, h: np.ndarray, f
     norms of the rows (and of C's columns) of ``X~ = D^-1/2 X D^-1/2`` without forming ``X~``,
     ``|X~_k| = s_k sqrt(sum_j X_kj^2 s_j^2)``."""
     s = scaling_stack(M, floors)
+    noise = FD_NOISE / (h * SKEW_TOL)
+    empty = ~(np.diagonal(M, axis1=1, axis2=2) > floors)
+    if kernels.ENABLED and M.shape[-1]:             # one pass over the stacks (kernels/residuals.py)
+        from ..kernels.residuals import skew_rows
+
+        residual, terms = np.empty(s.shape), np.empty(s.shape)
+        skew_rows(*(np.ascontiguousarray(x, dtype=float) for x in (M, C, Md, s, noise)), residual, terms)
+        return judged_rows_stack(residual, terms, empty)
     s2 = s * s
     K = Md - 2 * C
     K += K.transpose(0, 2, 1)
@@ -119,8 +128,8 @@ def row_residuals(M: np.ndarray, C: np.ndarray, Md: np.ndarray, h: np.ndarray, f
         return s * np.sqrt(np.einsum("nkj,nkj,nj->nk", X, X, s2))
 
     columns = s * np.sqrt(np.einsum("njk,njk,nj->nk", C, C, s2))
-    terms = rows(Md) + 2 * rows(C) + 2 * columns + (FD_NOISE / (h * SKEW_TOL))[:, None] * rows(M)
-    return judged_rows_stack(rows(K), terms, ~(np.diagonal(M, axis1=1, axis2=2) > floors))
+    terms = rows(Md) + 2 * rows(C) + 2 * columns + noise[:, None] * rows(M)
+    return judged_rows_stack(rows(K), terms, empty)
 
 
 def _stacked(stack, box, floors, has_analytic: bool, covered) -> Skew | None:
@@ -155,9 +164,7 @@ def _stacked(stack, box, floors, has_analytic: bool, covered) -> Skew | None:
             except NotImplementedError:
                 mdot_err = None
                 continue
-            mdot_err = max(mdot_err, float(np.max(np.linalg.norm(Ma - Md, axis=(1, 2)) /
-                                                  (np.linalg.norm(Md, axis=(1, 2)) + 1e-300)))
-                           if np.isfinite(Ma).all() else float("inf"))
+            mdot_err = max(mdot_err, float(np.max(relative_differences(Ma, Md))) if all_finite(Ma) else float("inf"))
     return Skew(bool(worst <= SKEW_TOL), max(worst, 0.0), SKEW_TOL, where[0], mdot_err, where[1], coverage=covered)
 
 
@@ -166,4 +173,18 @@ def _difference_quotient(part, h: np.ndarray) -> np.ndarray | None:
     ahead, behind = part.moved(h), part.moved(-h)
     if not all_finite(ahead, behind):
         return None
-    return (part.inertia_at(ahead) - part.inertia_at(behind)) / (2 * h)[:, None, None]
+    Md = part.inertia_at(ahead)
+    Md -= part.inertia_at(behind)                  # in place: no temporary stacks (the same numbers)
+    Md /= (2 * h)[:, None, None]
+    return Md
+
+
+def relative_differences(A: np.ndarray, B: np.ndarray) -> np.ndarray:
+    """``|A[n] - B[n]|_F / (|B[n]|_F + 1e-300)`` of each pair of matrices of two stacks (n,)."""
+    if kernels.ENABLED and A.size:
+        from ..kernels.residuals import relative_differences as compiled
+
+        out = np.empty(len(A))
+        compiled(np.ascontiguousarray(A, dtype=float), np.ascontiguousarray(B, dtype=float), out)
+        return out
+    return np.linalg.norm(A - B, axis=(1, 2)) / (np.linalg.norm(B, axis=(1, 2)) + 1e-300)

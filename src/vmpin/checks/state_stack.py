@@ -20,6 +20,7 @@ from typing import Any
 import numpy as np
 import pinocchio as pin
 
+from .. import kernels
 from ..formulations.base import Formulation
 from ..formulations.reduced import MimicReduced
 from ..formulations.velocity_change import VelocityChange
@@ -225,6 +226,11 @@ def last_argmax(x: np.ndarray) -> int:
 
 
 def all_finite(*arrays: np.ndarray) -> bool:
+    """Whether every entry of every array is finite (compiled with numba: no boolean temporaries)."""
+    if kernels.ENABLED:
+        from ..kernels.residuals import finite
+
+        return all(finite(np.ascontiguousarray(a, dtype=float).reshape(-1)) for a in arrays)
     return all(bool(np.isfinite(a).all()) for a in arrays)
 
 

@@ -1,0 +1,93 @@
+"""Compiled row sums of the residual checks over stacks of matrices (numba); twin of the numpy
+expressions in ``vmpin/checks/skew.py`` (``row_residuals``, the analytic Mdot's error) and
+``vmpin/checks/consistency.py`` (the stacked residual and its terms), which they replace when
+:data:`vmpin.kernels.ENABLED` (``tests/test_state_stack.py`` compares both).
+
+At nv 38 a stack of 320 matrices is 3.7 MB: numpy's expressions there (``Md - 2 C``, its
+transpose added, ``|M|``, the three-operand ``einsum`` of the row norms) each allocate and fill
+a new stack of that size, page faults included; these loops read each entry once and write only
+the (n, nv) rows. The same products are summed over ``j`` in ascending order: the figures agree
+with numpy's to round-off (numpy's ``einsum`` may sum in another order).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from . import ENABLED, njit
+
+if ENABLED:
+    _OPTIONS = dict(cache=True, nogil=True, error_model="numpy")
+
+    @njit(**_OPTIONS)
+    def skew_rows(M, C, Md, s, noise, residual, terms):  # pragma: no cover - compiled
+        """Per state ``n`` and row ``k`` (``X~ = D^-1/2 X D^-1/2``, ``s = D^-1/2`` per state, ``|X~_k|
+        = s_k sqrt(sum_j X_kj^2 s_j^2)``, ``K = (Md - 2 C) + (Md - 2 C)^T``): ``residual[n, k] =
+        |K~_k|`` and ``terms[n, k] = |Md~_k| + 2 |C~_k| + 2 |C~^T_k| + noise[n] |M~_k|``."""
+        count, nv = M.shape[0], M.shape[1]
+        for n in range(count):
+            for k in range(nv):
+                rk = 0.0
+                rmd = 0.0
+                rc = 0.0
+                cc = 0.0
+                rm = 0.0
+                for j in range(nv):
+                    s2 = s[n, j] * s[n, j]
+                    x = (Md[n, k, j] - 2.0 * C[n, k, j]) + (Md[n, j, k] - 2.0 * C[n, j, k])
+                    rk += x * x * s2
+                    x = Md[n, k, j]
+                    rmd += x * x * s2
+                    x = C[n, k, j]
+                    rc += x * x * s2
+                    x = C[n, j, k]
+                    cc += x * x * s2
+                    x = M[n, k, j]
+                    rm += x * x * s2
+                sk = s[n, k]
+                residual[n, k] = sk * np.sqrt(rk)
+                terms[n, k] = (sk * np.sqrt(rmd) + 2.0 * (sk * np.sqrt(rc)) + 2.0 * (sk * np.sqrt(cc))
+                               + noise[n] * (sk * np.sqrt(rm)))
+
+    @njit(**_OPTIONS)
+    def relative_differences(A, B, out):  # pragma: no cover - compiled
+        """``out[n] = |A[n] - B[n]|_F / (|B[n]|_F + 1e-300)``."""
+        count, rows, cols = A.shape[0], A.shape[1], A.shape[2]
+        for n in range(count):
+            d = 0.0
+            b = 0.0
+            for i in range(rows):
+                for j in range(cols):
+                    x = A[n, i, j] - B[n, i, j]
+                    d += x * x
+                    b += B[n, i, j] * B[n, i, j]
+            out[n] = np.sqrt(d) / (np.sqrt(b) + 1e-300)
+
+    @njit(**_OPTIONS)
+    def consistency_rows(M, C, A, V, tau, residual, terms):  # pragma: no cover - compiled
+        """Per state ``n`` and equation ``k``: ``residual = (M a)_k + (C v)_k - tau_k`` and ``terms =
+        sum_j |M_kj a_j| + sum_j |C_kj v_j| + |tau_k|``."""
+        count, nv = M.shape[0], M.shape[1]
+        for n in range(count):
+            for k in range(nv):
+                ma = 0.0
+                cv = 0.0
+                tm = 0.0
+                tc = 0.0
+                for j in range(nv):
+                    x = M[n, k, j] * A[n, j]
+                    ma += x
+                    tm += abs(M[n, k, j]) * abs(A[n, j])
+                    y = C[n, k, j] * V[n, j]
+                    cv += y
+                    tc += abs(C[n, k, j]) * abs(V[n, j])
+                residual[n, k] = (ma + cv) - tau[n, k]
+                terms[n, k] = (tm + tc) + abs(tau[n, k])
+
+    @njit(**_OPTIONS)
+    def finite(X):  # pragma: no cover - compiled
+        """Whether every entry of the (contiguous, flattened) ``X`` is finite."""
+        for i in range(X.shape[0]):
+            if not np.isfinite(X[i]):
+                return False
+        return True
