@@ -165,3 +165,82 @@ def test_integrate_stack_equals_integrate(fname):
     moved = f.integrate_stack(qs, vs, dt)
     for k, (q, v) in enumerate(states):
         assert np.abs(moved[k] - f.integrate(q, v, dt[k])).max() < 1e-14
+
+
+# --- the compiled pieces of the stacked route (kernels/residuals.py, kernels/spectrum.py) --------
+
+def _random_stacks(rng, n=7, nv=9):
+    A = rng.normal(size=(n, nv, nv))
+    M = A @ A.transpose(0, 2, 1) + 0.1 * np.eye(nv)
+    M[:, 0] *= 1e5                             # a heavy coordinate beside light ones
+    M[:, :, 0] *= 1e5
+    return M, rng.normal(size=(n, nv, nv)), rng.normal(size=(n, nv, nv))
+
+
+@pytest.mark.skipif(not vmpin.kernels.ENABLED, reason="numba off: the numpy route is the only one")
+def test_compiled_residual_rows_equal_numpys(monkeypatch):
+    from vmpin import kernels
+    from vmpin.checks import consistency, skew
+
+    rng = np.random.default_rng(9)
+    M, C, Md = _random_stacks(rng)
+    h, floors = rng.uniform(1e-7, 1e-5, size=len(M)), np.zeros(M.shape[1])
+    A, V, tau = (rng.normal(size=M.shape[:2]) for _ in range(3))
+    compiled = (skew.row_residuals(M, C, Md, h, floors), consistency.residual_rows(M, C, A, V, tau),
+                skew.relative_differences(C, Md))
+    monkeypatch.setattr(kernels, "ENABLED", False)
+    twin = (skew.row_residuals(M, C, Md, h, floors), consistency.residual_rows(M, C, A, V, tau),
+            skew.relative_differences(C, Md))
+    assert rel(compiled[0], twin[0]) < 1e-14
+    assert np.abs(compiled[1][0] - twin[1][0]).max() < 1e-14 * twin[1][1].max() and rel(compiled[1][1], twin[1][1]) < 1e-14
+    assert rel(compiled[2], twin[2]) < 1e-14
+
+
+@pytest.mark.skipif(not vmpin.kernels.ENABLED, reason="numba off: the exact route only")
+@pytest.mark.parametrize("keep", [1, 3, 32])
+def test_certified_extremes_keep_the_exact_routes_best_samples(keep):
+    """The shared search ranks its samples: with ``keep`` the ``keep`` best of each side are the exact
+    route's rows with its values, in its order (a stable sort), and every other row holds a bound."""
+    from vmpin.checks.search import spectrum
+
+    robot = vmpin.load("talos")
+    box = SearchBox.for_robot(robot)
+    rng = np.random.default_rng(10)
+    Ms = robot.formulation("body").inertia_stack(np.array(box.configurations(rng.random((120, robot.nv)))))
+    exact = spectrum.stack_extremes(Ms, exact=True, scaled=False)[:, :2]
+    got = spectrum.stack_extremes(Ms, exact=False, scaled=False, keep=keep)[:, :2]
+    for column, sign in ((0, 1.0), (1, -1.0)):
+        mine = np.argsort(sign * got[:, column], kind="stable")[:keep]
+        theirs = np.argsort(sign * exact[:, column], kind="stable")[:keep]
+        assert list(mine) == list(theirs) and np.array_equal(got[mine, column], exact[theirs, column])
+    assert np.all(got[:, 0] <= exact[:, 0]) and np.all(got[:, 1] >= exact[:, 1])      # bounds elsewhere
+    if keep > 1:
+        assert (got != exact).any()            # some rows were ruled out, not computed
+
+
+def test_retries_only_where_they_change_the_figures(monkeypatch):
+    """The longer step is taken from the largest residual down while it can change the reported one:
+    the figures are those of measuring every state above RETRY_ABOVE again (a failing C, newton-euler's,
+    and issue 25's round-off on a light link beside a huge added mass)."""
+    from vmpin.checks import skew
+
+    def every_state(part, M, C, h, res, floors, worst):
+        again = np.flatnonzero(res.max(axis=1) > skew.RETRY_ABOVE)
+        if len(again):
+            longer = skew._difference_quotient(part.subset(again), skew.RETRY_FACTOR * h[again])
+            if longer is not None and np.isfinite(longer).all():
+                res_longer = skew.row_residuals(M[again], C[again], longer, skew.RETRY_FACTOR * h[again], floors)
+                better = res_longer.max(axis=1) < res[again].max(axis=1)
+                res[again[better]] = res_longer[better]
+
+    from pathlib import Path
+    heavy = vmpin.load(Path(__file__).parent / "data" / "soundness" / "heavy_rov_light_arm.urdf")
+    for robot, names in ((vmpin.load("falcon_bravo7_no_ee"), ["newton-euler", "body"]), (heavy, ["euler-zyx", "body"])):
+        pruned = vmpin.check(robot, names, samples=40, refine=False)
+        with monkeypatch.context() as m:
+            m.setattr(skew, "_retry", every_state)
+            full = vmpin.check(robot, names, samples=40, refine=False)
+        for name in names:
+            a, b = pruned.formulations[name].skew, full.formulations[name].skew
+            assert (a.holds, a.max_rel_residual, a.worst_row, a.worst_state) == \
+                (b.holds, b.max_rel_residual, b.worst_row, b.worst_state), name

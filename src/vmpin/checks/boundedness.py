@@ -32,7 +32,7 @@ from .search.growth import growth as growth_along
 from .protocol import OUTPUT_FAILURES, finite
 from .search.rank_loss import RankLoss, rank_loss
 from .search.sampling import SearchBox, latin_hypercube
-from .search.descent import Extreme, gradient_search, line_search
+from .search.descent import SCOUTS, Extreme, gradient_search, line_search
 from .search.space import SearchSpace
 from .search.spectrum import extremes, sample_extremes, stack_extremes
 from .state_stack import part_length
@@ -111,16 +111,19 @@ def shared_search(rep, robot, box: SearchBox, rng: np.random.Generator, samples:
     space = SearchSpace(rep, robot, box)
     floors = space.floors
     q_pins = box.configurations(latin_hypercube(rng, max(samples, 2), box.model.nv))
-    size = part_length(space.nv)
-    lams = np.concatenate([stack_extremes(space.inertia_stack(q_pins[k:k + size]), floors)
-                           for k in range(0, len(q_pins), size)])
     unbounded = rep.unbounded_coordinates()
     free = np.ones(rep.nv, dtype=bool)
     if box.free_flyer_root:
         free[:6] = False                          # body-frame velocities: M does not see the vehicle pose
     free[list(unbounded)] = False
     free[list(rep.rigid_translation_coordinates())] = False     # nor a fixed base's root slides
-    if refine and free.any():
+    descents = bool(refine and free.any())
+    # exact where it is read: the samples the descents start from (ranked), else the extremes alone
+    keep = max(SCOUTS, STARTS) if descents else 1
+    size = part_length(space.nv)
+    lams = np.concatenate([stack_extremes(space.inertia_stack(q_pins[k:k + size]), floors, exact=False, keep=keep)
+                           for k in range(0, len(q_pins), size)])
+    if descents:
         d1, d2 = gradient_search(space, free, q_pins, lams[:, :2], STARTS)
     else:
         i, j = int(np.argmin(lams[:, 0])), int(np.argmax(lams[:, 1]))

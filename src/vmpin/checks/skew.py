@@ -145,14 +145,7 @@ def _stacked(stack, box, floors, has_analytic: bool, covered) -> Skew | None:
         if Md is None or not all_finite(M, C, Md):
             return None
         res = row_residuals(M, C, Md, h, floors)
-        again = np.flatnonzero(res.max(axis=1) > RETRY_ABOVE)
-        if len(again):                             # again with a longer step: round-off shrinks, an error stays
-            sub = part.subset(again)
-            longer = _difference_quotient(sub, RETRY_FACTOR * h[again])
-            if longer is not None and all_finite(longer):
-                res_longer = row_residuals(M[again], C[again], longer, RETRY_FACTOR * h[again], floors)
-                better = res_longer.max(axis=1) < res[again].max(axis=1)
-                res[again[better]] = res_longer[better]
+        _retry(part, M, C, h, res, floors, worst)  # again with a longer step: round-off shrinks, an error stays
         rows = np.argmax(res, axis=1)
         per_state = res[np.arange(part.n), rows]
         i = last_argmax(per_state)
@@ -166,6 +159,30 @@ def _stacked(stack, box, floors, has_analytic: bool, covered) -> Skew | None:
                 continue
             mdot_err = max(mdot_err, float(np.max(relative_differences(Ma, Md))) if all_finite(Ma) else float("inf"))
     return Skew(bool(worst <= SKEW_TOL), max(worst, 0.0), SKEW_TOL, where[0], mdot_err, where[1], coverage=covered)
+
+
+def _retry(part, M: np.ndarray, C: np.ndarray, h: np.ndarray, res: np.ndarray, floors, worst: float) -> None:
+    """Measure the states of a part whose residual is above :data:`RETRY_ABOVE` again with the
+    longer step and keep, per state, the smaller residual (in ``res``), where it can change the
+    figures: from the largest residual down, in batches, and only while a state's first residual
+    is at least the largest kept one (of this part and of the parts before, ``worst``), since its
+    kept residual is at most its first and only the largest state is reported (a C that breaks
+    Property 2, newton-euler's, is measured again at a few states, not at all of them). A batch
+    whose longer step leaves the finite states keeps its first residuals."""
+    first = res.max(axis=1)
+    order = np.argsort(-first, kind="stable")
+    order = order[first[order] > RETRY_ABOVE]
+    kept, start, size = worst, 0, 4
+    while start < len(order) and first[order[start]] >= kept:
+        batch = order[start:start + size]
+        batch = batch[first[batch] >= kept]
+        start, size = start + size, 2 * size
+        longer = _difference_quotient(part.subset(batch), RETRY_FACTOR * h[batch])
+        if longer is not None and all_finite(longer):
+            res_longer = row_residuals(M[batch], C[batch], longer, RETRY_FACTOR * h[batch], floors)
+            better = res_longer.max(axis=1) < first[batch]
+            res[batch[better]] = res_longer[better]
+        kept = max(kept, float(res[batch].max(axis=1).max()))
 
 
 def _difference_quotient(part, h: np.ndarray) -> np.ndarray | None:

@@ -20,7 +20,6 @@ from typing import Any
 import numpy as np
 import pinocchio as pin
 
-from .. import kernels
 from ..formulations.base import Formulation
 from ..formulations.reduced import MimicReduced
 from ..formulations.velocity_change import VelocityChange
@@ -226,12 +225,10 @@ def last_argmax(x: np.ndarray) -> int:
 
 
 def all_finite(*arrays: np.ndarray) -> bool:
-    """Whether every entry of every array is finite (compiled with numba: no boolean temporaries)."""
-    if kernels.ENABLED:
-        from ..kernels.residuals import finite
-
-        return all(finite(np.ascontiguousarray(a, dtype=float).reshape(-1)) for a in arrays)
-    return all(bool(np.isfinite(a).all()) for a in arrays)
+    """Whether every entry of every array is finite. A finite sum says so without a boolean
+    temporary (NaN and inf propagate through a sum); only a sum that is not (a non-finite entry, or
+    an overflow of finite ones) is looked at entry by entry."""
+    return all(bool(np.isfinite(np.sum(a))) or bool(np.isfinite(a).all()) for a in arrays)
 
 
 __all__ = ["StateStack", "apply", "apply_transpose", "congruence_diagonal",

@@ -83,11 +83,3 @@ if ENABLED:
                     tc += abs(C[n, k, j]) * abs(V[n, j])
                 residual[n, k] = (ma + cv) - tau[n, k]
                 terms[n, k] = (tm + tc) + abs(tau[n, k])
-
-    @njit(**_OPTIONS)
-    def finite(X):  # pragma: no cover - compiled
-        """Whether every entry of the (contiguous, flattened) ``X`` is finite."""
-        for i in range(X.shape[0]):
-            if not np.isfinite(X[i]):
-                return False
-        return True

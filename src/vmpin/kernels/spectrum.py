@@ -186,12 +186,13 @@ if ENABLED:
 
     @njit(**_OPTIONS)
     def _exact(M, A, d, e, e2, v, p, out, row):  # pragma: no cover - compiled
-        """``out[row] = (sigma_min, sigma_max)`` of the symmetric ``M``; NaN when not finite."""
+        """``out[row] = (sigma_min, sigma_max)`` of the symmetric ``M``; NaN when not finite. Returns the
+        number of eigenvalues ``<= 0`` of the tridiagonal (-1 when M is not finite)."""
         n = M.shape[0]
         finite, lo, hi, span, pivmin = _tridiagonal_of(M, A, d, e, e2, v, p)
         if not finite:
             out[row, 0] = out[row, 1] = np.nan
-            return
+            return -1
         negative = _sturm(d, e2, 0.0, pivmin)[0]      # eigenvalues <= 0
         if negative == 0:                             # positive definite: 0 is below the spectrum
             first = _outer_eigenvalue(d, e2, 0.0, pivmin)
@@ -209,6 +210,7 @@ if ENABLED:
             nearest = min(abs(below), abs(above))
         out[row, 0] = nearest
         out[row, 1] = max(abs(first), abs(last))
+        return negative
 
     @njit(**_OPTIONS)
     def extreme_pair(M, largest, x, want_vector):  # pragma: no cover - compiled
@@ -282,14 +284,47 @@ if ENABLED:
         """``out[k] = (sigma_min, sigma_max)`` of each ``Ms[k]``: exact, or (``certified``) exact at
         the extremes of the stack and certified bounds elsewhere (module docstring). Returns
         the number of exact evaluations."""
+        return stack_extremes_keeping(Ms, 1 if certified else 0, out)
+
+    @njit(inline="always", **_OPTIONS)
+    def _insert(best, count, x, ascending):  # pragma: no cover - compiled
+        """Insert ``x`` into the sorted ``best[:count]`` (ascending or descending), keeping at most
+        ``len(best)`` entries; the new count."""
+        size = best.shape[0]
+        i = min(count, size - 1)
+        if count < size:
+            count += 1
+        while i > 0 and ((x < best[i - 1]) if ascending else (x > best[i - 1])):
+            best[i] = best[i - 1]
+            i -= 1
+        best[i] = x
+        return count
+
+    @njit(**_OPTIONS)
+    def stack_extremes_keeping(Ms, keep, out):  # pragma: no cover - compiled
+        """:func:`stack_extremes` with the ``keep`` smallest ``sigma_min`` and the ``keep`` largest
+        ``sigma_max`` of the stack exact (``keep`` 0: every row exact; 1: the certified route): a row
+        is ruled out (bounds, not values) when it can be neither among the ``keep`` smallest
+        ``sigma_min`` nor among the ``keep`` largest ``sigma_max`` seen so far, with the ``keep``-th of
+        them as ``d1``, ``d2`` of the certificates (module docstring). A ruled-out row holds those
+        (``d1 <=`` its ``sigma_min``, its ``sigma_max <= d2``), and they never undercut the exact rows'
+        ranks: every row whose value is among the ``keep`` best of the stack is exact, and a ruled-out
+        row's bound equals an exact row's value only when that row came before it. With a third
+        column, ``out[k, 2]`` is 1.0 where ``Ms[k]`` is shown positive definite (a ruled-out row: the
+        Cholesky factorization at ``d1 > 0``; an exact row: no eigenvalue ``<= 0`` by the Sturm count of
+        its tridiagonal), else 0.0. Returns the number of exact evaluations."""
         count, n = Ms.shape[0], Ms.shape[1]
         A = np.empty((n, n))
         d, e, e2, v, p = np.empty(n), np.empty(n), np.empty(n), np.empty(n), np.empty(n)
+        size = max(keep, 1)
+        lows, highs = np.empty(size), np.empty(size)
+        flags = out.shape[1] > 2
+        n_low, n_high = 0, 0
         exact = 0
         d1, d2 = np.inf, 0.0
         for k in range(count):
             M = Ms[k]
-            if certified and 0.0 < d1 < np.inf:
+            if keep > 0 and 0.0 < d1 < np.inf:
                 trace = 0.0
                 gersh = -np.inf
                 for i in range(n):
@@ -301,6 +336,8 @@ if ENABLED:
                 delta = 2.0 * (n + 2) * _UNIT_ROUNDOFF * abs(trace - n * d1)
                 if np.isfinite(trace) and _cholesky_succeeds(M, 1.0, d1 + delta, A):
                     out[k, 0] = d1                             # lambda_min(M) >= d1 > 0
+                    if flags:
+                        out[k, 2] = 1.0
                     if gersh * (1.0 + 2.0 * (n + 2) * _UNIT_ROUNDOFF) <= d2:
                         out[k, 1] = d2
                         continue
@@ -308,10 +345,16 @@ if ENABLED:
                     if _cholesky_succeeds(M, -1.0, d2 - delta, A):
                         out[k, 1] = d2                         # lambda_max(M) <= d2
                         continue
-            _exact(M, A, d, e, e2, v, p, out, k)
+            negative = _exact(M, A, d, e, e2, v, p, out, k)
+            if flags:
+                out[k, 2] = 1.0 if negative == 0 else 0.0
             exact += 1
             if out[k, 0] > 0.0 and out[k, 0] < d1:            # NaN compares False: never a reference
-                d1 = out[k, 0]
+                n_low = _insert(lows, n_low, out[k, 0], True)
+                if n_low == size:
+                    d1 = lows[size - 1]
             if out[k, 1] > d2:
-                d2 = out[k, 1]
+                n_high = _insert(highs, n_high, out[k, 1], False)
+                if n_high == size:
+                    d2 = highs[size - 1]
         return exact

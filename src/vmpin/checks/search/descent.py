@@ -121,7 +121,9 @@ def gradient_search(space: SearchSpace, free: np.ndarray, qs: list[np.ndarray], 
                 if search.exact else "finite differences")
     results = []
     for column, sign in ((0, 1.0), (1, -1.0)):
-        order = np.argsort(sign * lams[:, column])[:max(SCOUTS, starts)]
+        # stable: a sample ruled out by a certificate holds the bound, which equals an exact
+        # sample's value only when that one came first (search/spectrum.stack_extremes, keep)
+        order = np.argsort(sign * lams[:, column], kind="stable")[:max(SCOUTS, starts)]
         scouted = [search.run(qs[i], sign, SCOUT_STEPS) for i in order]
         finalists = sorted(scouted, key=lambda r: sign * r[0])[:starts]
         best, best_q = lams[order[0], column], qs[order[0]]

@@ -7,11 +7,13 @@ eigenvalue of the Jacobi-scaled ``D^-1/2 M D^-1/2`` (``structure.scaled_min_eige
 
 Two routes for ``sigma_min`` and ``sigma_max`` of a stack:
 
-- exact (``exact=True``, the default): one batched ``numpy.linalg.eigvalsh``. The shared
-  search ranks its samples to pick where its descents start, so every row must be exact.
+- exact (``exact=True``, the default): every row (the compiled kernel, else LAPACK).
 - certified (``exact=False``, with numba): ``kernels/spectrum.py`` reduces each M to
   tridiagonal form and finds the extremes by Laguerre's iteration and bisection; only the
-  rows of the smallest ``sigma_min`` and the largest ``sigma_max`` are exact, every other row
+  rows of the ``keep`` smallest ``sigma_min`` and the ``keep`` largest ``sigma_max`` are exact
+  (``keep=1``: the extremes; the shared search ranks its samples to pick where its descents start,
+  and asks for the ``SCOUTS`` best of each side: ranked with a stable sort, the same rows in the
+  same order as the exact route's), every other row
   holds bounds that rule it out (a Cholesky factorization of a shifted M or a Gershgorin
   bound, their rounding accounted for: the kernel's docstring). argmin, argmax and the values
   there are the exact route's. A search that keeps only the extremes (``own_search``,
@@ -33,14 +35,15 @@ from ... import kernels
 from ...structure import jacobi_scaled
 
 
-def _sigma_extremes(good: np.ndarray, exact: bool) -> np.ndarray:
-    """(k, 2) sigma_min, sigma_max of a finite stack (module docstring for ``exact``): with numba
-    the compiled kernel (exact: every row; certified: the extremes of the stack), else LAPACK."""
+def _sigma_extremes(good: np.ndarray, exact: bool, keep: int = 1) -> np.ndarray:
+    """(k, 2) sigma_min, sigma_max of a finite stack (module docstring for ``exact``, ``keep``): with
+    numba the compiled kernel (exact: every row; certified: the ``keep`` extremes of each side of the
+    stack), else LAPACK."""
     if kernels.ENABLED and good.shape[-1]:
-        from ...kernels.spectrum import stack_extremes as compiled
+        from ...kernels.spectrum import stack_extremes_keeping as compiled
 
         out = np.empty((len(good), 2))
-        compiled(np.ascontiguousarray(good), not exact, out)
+        compiled(np.ascontiguousarray(good), 0 if exact else max(int(keep), 1), out)
         return out
     sigma = np.abs(np.linalg.eigvalsh(good))
     return np.stack([sigma.min(axis=1), sigma.max(axis=1)], axis=1)
@@ -48,24 +51,27 @@ def _sigma_extremes(good: np.ndarray, exact: bool) -> np.ndarray:
 
 def _scaled_minima(S: np.ndarray) -> np.ndarray:
     """The smallest eigenvalue of each Jacobi-scaled matrix of a finite stack, signed; exact at the
-    stack's smallest. With numba, when a Cholesky factorization of every matrix succeeds (all
-    positive definite: the smallest eigenvalue is sigma_min), the certified kernel, whose other rows
-    hold that smallest value as a lower bound; else (or without numba) LAPACK's eigenvalues."""
+    stack's smallest. With numba the certified kernel, whose other rows hold that smallest value as a
+    lower bound, when it shows every matrix positive definite (a Cholesky factorization, or the Sturm
+    count of its tridiagonal: the smallest eigenvalue is then sigma_min); else (or without numba)
+    LAPACK's eigenvalues."""
     if kernels.ENABLED and S.shape[-1] and len(S):
-        try:
-            np.linalg.cholesky(S)
-        except np.linalg.LinAlgError:
-            pass
-        else:
-            return _sigma_extremes(S, exact=False)[:, 0]
+        from ...kernels.spectrum import stack_extremes_keeping as compiled
+
+        out = np.empty((len(S), 3))             # the third column: shown positive definite
+        compiled(np.ascontiguousarray(S, dtype=float), 1, out)
+        if out[:, 2].all():
+            return out[:, 0]
     return np.linalg.eigvalsh(S)[:, 0]
 
 
 def stack_extremes(Ms: np.ndarray, floors: np.ndarray | None = None, *, exact: bool = True,
-                   scaled: bool = True) -> np.ndarray:
+                   scaled: bool = True, keep: int = 1) -> np.ndarray:
     """(n, 3): sigma_min, sigma_max and the Jacobi-scaled lambda_min of each M of the stack
     ``Ms`` (n, nv, nv) (NaN in the third column with ``scaled=False``); ``exact=False``: see the
-    module docstring. The third column is exact at its smallest entry (the only one the checks
+    module docstring, with the ``keep`` smallest sigma_min and the ``keep`` largest sigma_max exact
+    (what a search that starts from the ``keep`` best samples ranks: ranked with a stable sort,
+    they are those of the exact route, in the same order; ``kernels/spectrum.stack_extremes_keeping``). The third column is exact at its smallest entry (the only one the checks
     read); other rows may hold that smallest value as a bound of theirs (:func:`_scaled_minima`). NaN or inf in an M gives NaN in its row (the callers treat that as a
     failure, never as a skipped sample)."""
     Ms = np.asarray(Ms, dtype=float)
@@ -76,7 +82,7 @@ def stack_extremes(Ms: np.ndarray, floors: np.ndarray | None = None, *, exact: b
     if not finite.any():
         return out
     good = Ms[finite]
-    out[finite, :2] = _sigma_extremes(good, exact)
+    out[finite, :2] = _sigma_extremes(good, exact, keep)
     if scaled:
         S, zero = jacobi_scaled(good, floors)
         column = np.zeros(len(good))
