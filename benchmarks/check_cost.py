@@ -11,7 +11,9 @@ depends on where the best samples lie, so the difference carries their variation
 few runs, noisy), and with ``refine=False`` ("samples": the work per sample alone: sampling,
 consistency, skew, the sampled spectra, the same at every run). ``crba`` is ``pin.crba`` at one configuration,
 timed in the same process between the checks (the best of as many rounds), so a change of the
-machine's load reaches both. Both the six formulations ("all") and ``body`` alone, on
+machine's load reaches both. Each figure twice: by the wall clock (``per_sample_over_crba``) and by
+the process's CPU time (``..._cpu``: what other processes on a shared machine take is not in it,
+so it is the steadier of the two under load). Both the six formulations ("all") and ``body`` alone, on
 falcon_bravo7_no_ee (nv 12) and talos (nv 38). Reported, never asserted.
 """
 
@@ -36,20 +38,22 @@ LOW, HIGH = 80, 320
 TARGETS = {"falcon_bravo7_no_ee": {"all": 150, "body": 25}, "talos": {"all": 60, "body": 15}}
 
 
-def _crba_seconds(robot, rounds: int = 2000) -> float:
+def _crba_seconds(robot, rounds: int = 2000) -> tuple[float, float]:
+    """(wall, cpu) seconds of one ``pin.crba`` call."""
     model, data = robot.model, robot.model.createData()
     q = robot.neutral() if hasattr(robot, "neutral") else pin.neutral(model)
     q = np.asarray(q, dtype=float)
-    start = time.perf_counter()
+    start, cpu = time.perf_counter(), time.process_time()
     for _ in range(rounds):
         pin.crba(model, data, q)
-    return (time.perf_counter() - start) / rounds
+    return (time.perf_counter() - start) / rounds, (time.process_time() - cpu) / rounds
 
 
-def _check_seconds(robot, formulations, samples: int, refine: bool) -> float:
-    start = time.perf_counter()
+def _check_seconds(robot, formulations, samples: int, refine: bool) -> tuple[float, float]:
+    """(wall, cpu) seconds of one check."""
+    start, cpu = time.perf_counter(), time.process_time()
     vmpin.check(robot, formulations, samples=samples, refine=refine)
-    return time.perf_counter() - start
+    return time.perf_counter() - start, time.process_time() - cpu
 
 
 def measure(name: str, which: str, repeat: int, refine: bool) -> dict:
@@ -62,11 +66,15 @@ def measure(name: str, which: str, repeat: int, refine: bool) -> dict:
         low.append(_check_seconds(robot, formulations, LOW, refine))
         crba.append(_crba_seconds(robot))
         high.append(_check_seconds(robot, formulations, HIGH, refine))
-    per_sample = (min(high) - min(low)) / (HIGH - LOW)
-    c = min(crba)
-    return {"model": name, "formulations": which, "refine": refine, "nv": robot.nv, "low_samples": LOW,
-            "high_samples": HIGH, "check_low_s": min(low), "check_high_s": min(high), "per_sample_s": per_sample,
-            "crba_s": c, "per_sample_over_crba": per_sample / c, "target": TARGETS.get(name, {}).get(which)}
+    row = {"model": name, "formulations": which, "refine": refine, "nv": robot.nv, "low_samples": LOW,
+           "high_samples": HIGH}
+    for clock, i, suffix in (("wall", 0, ""), ("cpu", 1, "_cpu")):
+        lo, hi, c = min(t[i] for t in low), min(t[i] for t in high), min(t[i] for t in crba)
+        per_sample = (hi - lo) / (HIGH - LOW)
+        row.update({f"check_low_s{suffix}": lo, f"check_high_s{suffix}": hi, f"per_sample_s{suffix}": per_sample,
+                    f"crba_s{suffix}": c, f"per_sample_over_crba{suffix}": per_sample / c})
+    row["target"] = TARGETS.get(name, {}).get(which)
+    return row
 
 
 def main() -> None:
@@ -83,7 +91,7 @@ def main() -> None:
             rows.append(row)
             print(f"{name:22s} {which:5s} {'search' if refine else 'samples':7s} nv {row['nv']:3d}  per sample {row['per_sample_s'] * 1e6:8.1f} us  "
                   f"crba {row['crba_s'] * 1e6:6.2f} us  ratio {row['per_sample_over_crba']:7.1f}x  "
-                  f"(target <= {row['target']}x)", flush=True)
+                  f"cpu ratio {row['per_sample_over_crba_cpu']:7.1f}x  (target <= {row['target']}x)", flush=True)
     out = {"command": "python benchmarks/check_cost.py " + " ".join(f"--{k} {v}" for k, v in
                                                                     (("repeat", args.repeat),)),
            "started_utc": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()), "machine": platform.processor()

@@ -65,21 +65,22 @@ class GradientSearch:
         that is no descent direction), each step clipped to the joint limits.
         Returns (lambda, q, accepted steps)."""
         space, n = self.space, self.space.nv
+        eye = np.eye(n)
         q = space.clip(q0)
         lam, u = space.eigenpair(q, sign)
         g = sign * self.gradient(q, u, sign)
-        H = np.eye(n)
+        H = eye
         steps, active, history = 0, None, [lam]
         while steps < max_steps:
             moving = self.free & ~space.blocked(q, -g)
-            if active is None or np.any(moving != active):
-                H, active = np.eye(n), moving                  # a new active set: restart the curvature
+            if active is None or not np.array_equal(moving, active):
+                H, active = eye, moving                        # a new active set: restart the curvature
             idx = np.flatnonzero(moving)
             d = np.zeros(n)
-            d[idx] = -(H[np.ix_(idx, idx)] @ g[idx])
+            d[idx] = -(H[idx[:, None], idx] @ g[idx])
             if not g @ d < 0:
                 d = np.where(moving, -g, 0.0)
-                H = np.eye(n)
+                H = eye
             if not g @ d < 0:
                 break                                   # no descent direction left: a (local) optimum
             scale = np.abs(d).max()
@@ -98,10 +99,11 @@ class GradientSearch:
             g_t = sign * self.gradient(trial, u_t, sign)
             s_k = space.difference(q, trial)
             y_k = g_t - g
-            if s_k @ y_k > 1e-12 * np.linalg.norm(s_k) * np.linalg.norm(y_k):
-                rho = 1.0 / (s_k @ y_k)
-                V = np.eye(n) - rho * np.outer(s_k, y_k)
-                H = V @ H @ V.T + rho * np.outer(s_k, s_k)
+            sy = s_k @ y_k
+            if sy > 1e-12 * np.sqrt(s_k @ s_k) * np.sqrt(y_k @ y_k):        # np.linalg.norm's sums
+                rho = 1.0 / sy
+                V = eye - rho * (s_k[:, None] * y_k)                         # np.outer's products
+                H = V @ H @ V.T + rho * (s_k[:, None] * s_k)
             q, lam, u, g = trial, lam_t, u_t, g_t
             steps += 1
             history.append(lam)

@@ -58,6 +58,7 @@ class SearchSpace:
         floors = diagonal_floors(model, box.length, added_mass_of(robot))
         self.floors = floors if self.G is None else np.square(self.G).T @ floors
         self.evaluations = 0
+        self._rest = np.zeros(self.model.nv)      # v = 0 of the gradient's RNEA derivatives
 
     # --- configurations ---------------------------------------------------------------
     def to_rep(self, q: np.ndarray) -> np.ndarray:
@@ -108,20 +109,21 @@ class SearchSpace:
     def gradient(self, q: np.ndarray, u: np.ndarray, sign: float, free: np.ndarray) -> np.ndarray:
         """``d lambda / d q`` (tangent coordinates, zero where not ``free``) of the eigenvalue
         whose unit eigenvector is ``u``."""
-        steps = [k for k in np.flatnonzero(free)]
         if not self.exact:
-            return self._differences(lambda x: self.eigenvalue(x, sign), q, steps)
+            return self._differences(lambda x: self.eigenvalue(x, sign), q, np.flatnonzero(free).tolist())
         w = self.full(u)
-        gravity = pin.Motion(self.model.gravity)
-        self.model.gravity.setZero()              # the RNEA at rest with gravity off is M a
+        model = self.model
+        gravity = model.gravity.copy()
+        model.gravity.setZero()                   # the RNEA at rest with gravity off is M a
         try:
-            pin.computeRNEADerivatives(self.model, self.data, q, np.zeros(self.model.nv), w)
+            pin.computeRNEADerivatives(model, self.data, q, self._rest, w)
         finally:
-            self.model.gravity = gravity
+            model.gravity = gravity
         g = w @ self.data.dtau_dq
         g = g if self.G is None else self.G.T @ g
         if self.fluid is not None:
-            g = g + self._differences(lambda x: float(w @ self.fluid.added_inertia_at(x) @ w), q, steps)
+            g = g + self._differences(lambda x: float(w @ self.fluid.added_inertia_at(x) @ w), q,
+                                      np.flatnonzero(free).tolist())
         return np.where(free, g, 0.0)
 
     def _differences(self, value, q: np.ndarray, coordinates: list[int]) -> np.ndarray:

@@ -106,6 +106,23 @@ _STEPS = 3
 _START = np.random.default_rng(12345)
 
 
+_NO_VECTOR = np.empty(0)
+
+
+def _compiled_pair():
+    """``kernels/spectrum.extreme_pair``, imported on first use (a descent step calls it twice: an
+    import statement per call cost more than the kernel at nv 12)."""
+    global _PAIR
+    if _PAIR is None:
+        from ...kernels.spectrum import extreme_pair
+
+        _PAIR = extreme_pair
+    return _PAIR
+
+
+_PAIR = None
+
+
 def _extreme_eigenpair(M: np.ndarray, largest: bool) -> tuple[float, np.ndarray]:
     """The extreme eigenvalue of symmetric M and a unit eigenvector by inverse iteration with a shift
     just outside the spectrum: with numba one compiled call (``kernels/spectrum.extreme_pair``: the
@@ -118,10 +135,8 @@ def _extreme_eigenpair(M: np.ndarray, largest: bool) -> tuple[float, np.ndarray]
     extreme eigenvalue can use there."""
     M = np.asarray(M, dtype=float)
     if kernels.ENABLED and len(M):
-        from ...kernels.spectrum import extreme_pair
-
         x = np.empty(len(M))
-        lam = extreme_pair(np.ascontiguousarray(M), largest, x, True)
+        lam = _compiled_pair()(np.ascontiguousarray(M), largest, x, True)
         if np.isfinite(lam):
             return float(lam), x
     w = np.linalg.eigvalsh(M)
@@ -141,9 +156,7 @@ def extreme_eigenvalue(M: np.ndarray, largest: bool) -> float:
     (``kernels/spectrum.extreme_pair``), else LAPACK's ``eigvalsh``."""
     M = np.asarray(M, dtype=float)
     if kernels.ENABLED and len(M):
-        from ...kernels.spectrum import extreme_pair
-
-        lam = extreme_pair(np.ascontiguousarray(M), largest, np.empty(0), False)
+        lam = _compiled_pair()(np.ascontiguousarray(M), largest, _NO_VECTOR, False)
         if np.isfinite(lam):
             return float(lam)
     w = np.linalg.eigvalsh(M)
