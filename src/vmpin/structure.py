@@ -222,7 +222,9 @@ def jacobi_scaled(M: np.ndarray, floors: np.ndarray | None = None) -> tuple[np.n
     d = np.diagonal(M, axis1=-2, axis2=-1)
     zero = ~(d > (0.0 if floors is None else floors))
     s = np.where(zero, 0.0, 1.0 / np.sqrt(np.where(zero, 1.0, d)))
-    return M * s[..., :, None] * s[..., None, :], zero
+    S = M * s[..., :, None]
+    S *= s[..., None, :]                      # in place: one stack allocated, not two (the same products)
+    return S, zero
 
 
 def scaled_min_eigenvalue(M: np.ndarray, floors: np.ndarray | None = None) -> np.ndarray | float:

@@ -152,9 +152,11 @@ class StateStack:
         model, data = self.model, self.robot.data
         gravity = pin.Motion(model.gravity)
         model.gravity.setZero()                 # the robot's own model: restored below
+        out = np.empty((self.n, self.f.nv))
         try:
-            return np.array([pin.rnea(model, data, q, v, a) for q, v, a in zip(Q, V, A)]).reshape(
-                self.n, self.f.nv)
+            for k in range(self.n):
+                out[k] = pin.rnea(model, data, Q[k], V[k], A[k])
+            return out
         finally:
             model.gravity = gravity
 

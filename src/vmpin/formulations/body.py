@@ -25,6 +25,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..kernels.residuals import add_transpose
 from ..dynamics import added_mass
 from ..linksums import layout
 from ..spatial import momentum_skew
@@ -117,7 +118,7 @@ class BodyFormulation(Formulation):
     def inertia_dot_stack(self, qs, vs) -> np.ndarray:
         """:meth:`inertia_dot` (``A + A^T``, eq. 20's sums) at each state, in one compiled call."""
         A = self.link_sums().sums_batch(qs, vs, layout.MDOT_HALF)
-        return A + A.transpose(0, 2, 1)
+        return add_transpose(A)
 
     def inertia_from_links(self, q: np.ndarray) -> np.ndarray:
         """eq. (6) summed explicitly over links (the fluid's ``M_A`` from its own per-link sum)."""

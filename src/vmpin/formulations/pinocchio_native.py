@@ -36,17 +36,21 @@ class PinocchioFormulation(BodyFormulation):
         return self.coriolis_unchecked(self.check_q(q), self.check_v(v))
 
     def inertia_stack(self, qs) -> np.ndarray:
-        """pin.crba at each configuration, the stack checked once."""
-        return np.array([self.inertia_unchecked(q) for q in self.space.check_q_stack(qs)]).reshape(
-            len(qs), self.nv, self.nv)
+        """pin.crba at each configuration, the stack checked once (written into one array)."""
+        out = np.empty((len(qs), self.nv, self.nv))
+        for k, q in enumerate(self.space.check_q_stack(qs)):
+            out[k] = self.inertia_unchecked(q)
+        return out
 
     def coriolis_stack(self, qs, vs) -> np.ndarray:
-        """pin.computeCoriolisMatrix at each state, the stack checked once."""
+        """pin.computeCoriolisMatrix at each state, the stack checked once (written into one array)."""
         V = np.asarray(vs, dtype=float)
         if V.shape != (len(qs), self.nv) or not np.isfinite(V).all():
             return Formulation.coriolis_stack(self, qs, vs)          # one at a time: says what is wrong
-        return np.array([self.coriolis_unchecked(q, v) for q, v in zip(self.space.check_q_stack(qs), V)]).reshape(
-            len(qs), self.nv, self.nv)
+        out = np.empty((len(qs), self.nv, self.nv))
+        for k, (q, v) in enumerate(zip(self.space.check_q_stack(qs), V)):
+            out[k] = self.coriolis_unchecked(q, v)
+        return out
 
     def inertia_unchecked(self, q: np.ndarray) -> np.ndarray:
         M = pin.crba(self.model, self.data, q)

@@ -19,6 +19,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..kernels.residuals import add_transpose
 from ..linksums.layout import MDOT_HALF
 from ..kernels.velocity_change import CHANGES
 from .base import Formulation
@@ -150,7 +151,7 @@ class VelocityChange(Formulation):
         if sums is not None:
             A = sums.sums_batch(qs, vs, MDOT_HALF, self.change_code)
             if A is not None:
-                return A + A.transpose(0, 2, 1)
+                return add_transpose(A)
         return super().inertia_dot_stack(qs, vs)
 
     def inertia_from_links(self, q: np.ndarray) -> np.ndarray:

@@ -1,6 +1,7 @@
 """Compiled row sums of the residual checks over stacks of matrices (numba); twin of the numpy
-expressions in ``vmpin/checks/skew.py`` (``row_residuals``, the analytic Mdot's error) and
-``vmpin/checks/consistency.py`` (the stacked residual and its terms), which they replace when
+expressions in ``vmpin/checks/skew.py`` (``row_residuals``, the analytic Mdot's error),
+``vmpin/checks/consistency.py`` (the stacked residual and its terms) and ``A + A^T`` of a stack
+(:func:`vmpin.kernels.residuals.add_transpose`, the formulations' ``inertia_dot_stack``), which they replace when
 :data:`vmpin.kernels.ENABLED` (``tests/test_state_stack.py`` compares both).
 
 At nv 38 a stack of 320 matrices is 3.7 MB: numpy's expressions there (``Md - 2 C``, its
@@ -83,3 +84,23 @@ if ENABLED:
                     tc += abs(C[n, k, j]) * abs(V[n, j])
                 residual[n, k] = (ma + cv) - tau[n, k]
                 terms[n, k] = (tm + tc) + abs(tau[n, k])
+
+    @njit(**_OPTIONS)
+    def _add_transpose(A):  # pragma: no cover - compiled
+        """``A[n] <- A[n] + A[n]^T`` in place (each pair ``A_ij + A_ji`` summed once, for both)."""
+        for n in range(A.shape[0]):
+            for i in range(A.shape[1]):
+                A[n, i, i] = A[n, i, i] + A[n, i, i]
+                for j in range(i + 1, A.shape[2]):
+                    x = A[n, i, j] + A[n, j, i]
+                    A[n, i, j] = x
+                    A[n, j, i] = x
+
+
+def add_transpose(A: np.ndarray) -> np.ndarray:
+    """``A + A^T`` of each matrix of a stack (n, k, k), in place with numba (``A``'s own array, the
+    same sums), else numpy's new array."""
+    if ENABLED and A.ndim == 3 and A.flags.c_contiguous and A.flags.writeable and A.dtype == np.float64:
+        _add_transpose(A)
+        return A
+    return A + A.transpose(0, 2, 1)
