@@ -284,7 +284,7 @@ if ENABLED:
         """``out[k] = (sigma_min, sigma_max)`` of each ``Ms[k]``: exact, or (``certified``) exact at
         the extremes of the stack and certified bounds elsewhere (module docstring). Returns
         the number of exact evaluations."""
-        return stack_extremes_keeping(Ms, 1 if certified else 0, out)
+        return stack_extremes_keeping(Ms, 1 if certified else 0, True, out)
 
     @njit(inline="always", **_OPTIONS)
     def _insert(best, count, x, ascending):  # pragma: no cover - compiled
@@ -301,7 +301,7 @@ if ENABLED:
         return count
 
     @njit(**_OPTIONS)
-    def stack_extremes_keeping(Ms, keep, out):  # pragma: no cover - compiled
+    def stack_extremes_keeping(Ms, keep, high, out):  # pragma: no cover - compiled
         """:func:`stack_extremes` with the ``keep`` smallest ``sigma_min`` and the ``keep`` largest
         ``sigma_max`` of the stack exact (``keep`` 0: every row exact; 1: the certified route): a row
         is ruled out (bounds, not values) when it can be neither among the ``keep`` smallest
@@ -312,7 +312,9 @@ if ENABLED:
         row's bound equals an exact row's value only when that row came before it. With a third
         column, ``out[k, 2]`` is 1.0 where ``Ms[k]`` is shown positive definite (a ruled-out row: the
         Cholesky factorization at ``d1 > 0``; an exact row: no eigenvalue ``<= 0`` by the Sturm count of
-        its tridiagonal), else 0.0. Returns the number of exact evaluations."""
+        its tridiagonal), else 0.0. ``high`` False: only ``sigma_min`` is wanted, a row is ruled out by
+        its ``sigma_min`` alone and holds NaN as ``sigma_max`` (exact rows hold it). Returns the number
+        of exact evaluations."""
         count, n = Ms.shape[0], Ms.shape[1]
         A = np.empty((n, n))
         d, e, e2, v, p = np.empty(n), np.empty(n), np.empty(n), np.empty(n), np.empty(n)
@@ -338,6 +340,9 @@ if ENABLED:
                     out[k, 0] = d1                             # lambda_min(M) >= d1 > 0
                     if flags:
                         out[k, 2] = 1.0
+                    if not high:
+                        out[k, 1] = np.nan
+                        continue
                     if gersh * (1.0 + 2.0 * (n + 2) * _UNIT_ROUNDOFF) <= d2:
                         out[k, 1] = d2
                         continue

@@ -43,7 +43,7 @@ def _sigma_extremes(good: np.ndarray, exact: bool, keep: int = 1) -> np.ndarray:
         from ...kernels.spectrum import stack_extremes_keeping as compiled
 
         out = np.empty((len(good), 2))
-        compiled(np.ascontiguousarray(good), 0 if exact else max(int(keep), 1), out)
+        compiled(np.ascontiguousarray(good), 0 if exact else max(int(keep), 1), True, out)
         return out
     sigma = np.abs(np.linalg.eigvalsh(good))
     return np.stack([sigma.min(axis=1), sigma.max(axis=1)], axis=1)
@@ -59,7 +59,7 @@ def _scaled_minima(S: np.ndarray) -> np.ndarray:
         from ...kernels.spectrum import stack_extremes_keeping as compiled
 
         out = np.empty((len(S), 3))             # the third column: shown positive definite
-        compiled(np.ascontiguousarray(S, dtype=float), 1, out)
+        compiled(np.ascontiguousarray(S, dtype=float), 1, False, out)      # its smallest eigenvalue alone
         if out[:, 2].all():
             return out[:, 0]
     return np.linalg.eigvalsh(S)[:, 0]
@@ -71,9 +71,10 @@ def stack_extremes(Ms: np.ndarray, floors: np.ndarray | None = None, *, exact: b
     ``Ms`` (n, nv, nv) (NaN in the third column with ``scaled=False``); ``exact=False``: see the
     module docstring, with the ``keep`` smallest sigma_min and the ``keep`` largest sigma_max exact
     (what a search that starts from the ``keep`` best samples ranks: ranked with a stable sort,
-    they are those of the exact route, in the same order; ``kernels/spectrum.stack_extremes_keeping``). The third column is exact at its smallest entry (the only one the checks
-    read); other rows may hold that smallest value as a bound of theirs (:func:`_scaled_minima`). NaN or inf in an M gives NaN in its row (the callers treat that as a
-    failure, never as a skipped sample)."""
+    they are those of the exact route, in the same order; ``kernels/spectrum.stack_extremes_keeping``).
+    The third column is exact at its smallest entry (the only one the checks read); other rows may
+    hold that smallest value as a bound of theirs (:func:`_scaled_minima`). NaN or inf in an M gives
+    NaN in its row (the callers treat that as a failure, never as a skipped sample)."""
     Ms = np.asarray(Ms, dtype=float)
     if Ms.ndim != 3 or Ms.shape[1] != Ms.shape[2] or Ms.shape[1] == 0:
         raise ValueError(f"a stack of square matrices is (k, n, n), got shape {Ms.shape}")
