@@ -38,8 +38,11 @@ class PinocchioFormulation(BodyFormulation):
     def inertia_stack(self, qs) -> np.ndarray:
         """pin.crba at each configuration, the stack checked once (written into one array)."""
         out = np.empty((len(qs), self.nv, self.nv))
+        model, data, env = self.model, self.data, self._fluid()      # the environment once, not per state
         for k, q in enumerate(self.space.check_q_stack(qs)):
-            out[k] = self.inertia_unchecked(q)
+            out[k] = pin.crba(model, data, q)
+            if env is not None:
+                out[k] += env.added_inertia_at(q)
         return out
 
     def coriolis_stack(self, qs, vs) -> np.ndarray:
@@ -48,8 +51,11 @@ class PinocchioFormulation(BodyFormulation):
         if V.shape != (len(qs), self.nv) or not np.isfinite(V).all():
             return Formulation.coriolis_stack(self, qs, vs)          # one at a time: says what is wrong
         out = np.empty((len(qs), self.nv, self.nv))
+        model, data, env = self.model, self.data, self._fluid()
         for k, (q, v) in enumerate(zip(self.space.check_q_stack(qs), V)):
-            out[k] = self.coriolis_unchecked(q, v)
+            out[k] = pin.computeCoriolisMatrix(model, data, q, v)
+            if env is not None:
+                out[k] += env.added_coriolis_at(q, v)
         return out
 
     def inertia_unchecked(self, q: np.ndarray) -> np.ndarray:
