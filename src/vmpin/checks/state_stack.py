@@ -152,9 +152,11 @@ class StateStack:
         model, data = self.model, self.robot.data
         gravity = pin.Motion(model.gravity)
         model.gravity.setZero()                 # the robot's own model: restored below
+        out = np.empty((self.n, self.f.nv))
         try:
-            return np.array([pin.rnea(model, data, q, v, a) for q, v, a in zip(Q, V, A)]).reshape(
-                self.n, self.f.nv)
+            for k in range(self.n):
+                out[k] = pin.rnea(model, data, Q[k], V[k], A[k])
+            return out
         finally:
             model.gravity = gravity
 
@@ -225,7 +227,10 @@ def last_argmax(x: np.ndarray) -> int:
 
 
 def all_finite(*arrays: np.ndarray) -> bool:
-    return all(bool(np.isfinite(a).all()) for a in arrays)
+    """Whether every entry of every array is finite. A finite sum says so without a boolean
+    temporary (NaN and inf propagate through a sum); only a sum that is not (a non-finite entry, or
+    an overflow of finite ones) is looked at entry by entry."""
+    return all(bool(np.isfinite(np.sum(a))) or bool(np.isfinite(a).all()) for a in arrays)
 
 
 __all__ = ["StateStack", "apply", "apply_transpose", "congruence_diagonal",
