@@ -14,7 +14,7 @@ peak (Python and numpy allocations only):
 - ``load``: building the robot itself (``vmpin.bench.robot_set``: the model, the robot, its
   environment), counted from before it is built;
 - ``vmpin``: every formulation's M, C and Mdot at two states and the extremes of M over ten
-  (``checks.spectrum.sample_extremes``), what ``vmpin check`` evaluates;
+  (``search.spectrum.sample_extremes``), what ``vmpin check`` evaluates;
 - ``check``: ``vmpin.check`` of the body formulation (20 samples, no line searches).
 
 ``--before SRC`` runs the ``vmpin`` step again with another source tree first on the path
@@ -73,7 +73,7 @@ def _run(robot, step: str):
     if step == "check":
         return vmpin.check(robot, ["body"], samples=20, seed=0, refine=False)
     try:
-        from vmpin.checks.search.spectrum import sample_extremes
+        from vmpin.search.spectrum import sample_extremes
     except ImportError:                                            # an older vmpin
         from vmpin.checks.boundedness import sample_extremes
     rng = np.random.default_rng(0)

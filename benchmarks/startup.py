@@ -8,7 +8,7 @@ Every figure is a fresh ``python`` process. ``import``: ``import vmpin`` alone (
 and ``VMPIN_NO_NUMBA=1``), beside ``import numpy, pinocchio``. ``first call``: load
 falcon_bravo7_no_ee, then building every formulation (the entry points compiled for fixed
 types load, or compile, when the first one is built) and its first ``inertia`` and ``coriolis``,
-and the extremes of a stack (``checks.spectrum``), timed one by one, then the same again (the second
+and the extremes of a stack (``search.spectrum``), timed one by one, then the same again (the second
 calls are the warm figure); with a cold cache (an empty ``NUMBA_CACHE_DIR``: numba compiles)
 and a warm one (the same directory again: numba loads what it wrote). Medians over
 ``--repeat`` processes.
@@ -35,7 +35,7 @@ def child() -> dict:
     import numpy as np
 
     import vmpin
-    from vmpin.checks.search.spectrum import sample_extremes
+    from vmpin.search.spectrum import sample_extremes
 
     out = {"import_s": time.perf_counter() - t0}
     t1 = time.perf_counter()

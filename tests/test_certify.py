@@ -26,7 +26,7 @@ import vmpin
 from vmpin import certify
 from vmpin.certification.taylor import SINCOS_ERROR
 from vmpin.certification.enclosure import InertiaEnclosure
-from vmpin.checks.search.sampling import latin_hypercube
+from vmpin.search.sampling import latin_hypercube
 from vmpin.errors import InvalidOption
 from vmpin.structure import pinocchio_inertia
 

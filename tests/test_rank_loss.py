@@ -15,7 +15,7 @@ import pytest
 import vmpin
 from conftest import robot
 from vmpin.checks import check
-from vmpin.checks.search.rank_loss import analyse
+from vmpin.search.rank_loss import analyse
 from vmpin.cli import ExitCode, main
 
 DATA = Path(__file__).parent / "data" / "soundness"

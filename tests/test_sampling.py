@@ -11,7 +11,7 @@ import pytest
 
 import vmpin
 from vmpin.checks import DEFAULT_SAMPLES, check
-from vmpin.checks.search.sampling import SearchBox, latin_hypercube, sample_states
+from vmpin.search.sampling import SearchBox, latin_hypercube, sample_states
 
 DATA = Path(__file__).parent / "data" / "soundness"
 

@@ -12,8 +12,8 @@ import pytest
 
 import vmpin
 from vmpin.checks import check
-from vmpin.checks.search.sampling import SearchBox
-from vmpin.checks.search.space import SearchSpace
+from vmpin.search.sampling import SearchBox
+from vmpin.search.space import SearchSpace
 
 DATA = Path(__file__).parent / "data" / "soundness"
 MODELS = Path(__file__).parent / "data" / "models"
@@ -156,7 +156,7 @@ def test_extreme_eigenpairs_by_inverse_iteration():
     """The descents' eigenpairs (the extreme eigenvalue, then inverse iteration): talos's two smallest
     eigenvalues are 2e-6 apart out of a spectrum of width 90, and a repeated one has a whole
     eigenspace. Judged by the residual |M u - lambda u| (round-off: a few eps |M| / gap ~ 1e-12)."""
-    from vmpin.checks.search.spectrum import max_eigenpair, min_eigenpair
+    from vmpin.search.spectrum import max_eigenpair, min_eigenpair
 
     r = vmpin.load("talos")
     f = r.formulation("body")

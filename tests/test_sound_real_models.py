@@ -13,7 +13,7 @@ import pinocchio as pin
 import pytest
 
 import vmpin
-from vmpin.checks.search.sampling import SearchBox, sample_states
+from vmpin.search.sampling import SearchBox, sample_states
 
 DATA = Path(__file__).parent / "data" / "soundness"
 MODELS = Path(__file__).parent / "data" / "models"

@@ -151,8 +151,8 @@ def test_the_rank_search_states_its_cost_and_keeps_to_its_bound():
     """Each joint group costs at most GRID_BUDGET + REFINE_BUDGET evaluations of M, stated in the
     reason with the time; a compass search never exceeds its evaluations (a function whose minimum
     it approaches forever, |x - 1/3| on a box it cannot reach it in)."""
-    from vmpin.checks.search import rank_loss as rl
-    from vmpin.checks.search.minimize import compass_search
+    from vmpin.search import rank_loss as rl
+    from vmpin.search.minimize import compass_search
 
     calls = []
 
@@ -201,7 +201,7 @@ def test_the_rank_search_of_many_internal_joints_keeps_to_its_budget():
     joint in a third of the draws, and stays within GRID_BUDGET + REFINE_BUDGET (+ TAIL_BUDGET for
     its tails) evaluations of M (a quadruped of point masses spent 535,538 before); within [0.2, 2] the gimbal cannot align, and
     the reference (crba at the smallest value found) is regular, as the finding says."""
-    from vmpin.checks.search import rank_loss as rl
+    from vmpin.search import rank_loss as rl
 
     axes = [np.array([-1.0, 0.5, 2.0])] * 8
     grid, full = rl.grid_points(axes)
@@ -224,7 +224,7 @@ def test_the_rank_search_finds_a_gimbal_alignment_behind_six_point_masses():
     levels) is singular. The search of the whole group's 8 internal joints settles on the straight
     chain (scaled lambda_min 8e-4) and misses it; the gimbal's tail (gimbal_z1 and below: 2
     internal coordinates), searched alone, finds it, and the body verdict says so."""
-    from vmpin.checks.search import rank_loss as rl
+    from vmpin.search import rank_loss as rl
 
     r = point_mass_chain(6, -1.0, 2.0)
     q = pin.neutral(r.model)

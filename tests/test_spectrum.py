@@ -16,7 +16,7 @@ import pytest
 from conftest import robot
 from vmpin import kernels
 from vmpin.bench.robot_set import chain, tree
-from vmpin.checks.search import spectrum
+from vmpin.search import spectrum
 
 EPS = np.finfo(float).eps
 

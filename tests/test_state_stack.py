@@ -1,4 +1,4 @@
-"""The checks' stacked route (checks/state_stack.py) against the one-state-at-a-time route.
+"""The checks' stacked route (search/state_stack.py) against the one-state-at-a-time route.
 
 The stacked route evaluates M, C and the maps of all sampled states of a built-in formulation in
 batches; its verdicts and figures must be those of the loop the checks keep for users' objects
@@ -14,7 +14,7 @@ import pytest
 
 import vmpin
 from vmpin.checks import run as check_run
-from vmpin.checks.search.sampling import SearchBox, sample_stack
+from vmpin.search.sampling import SearchBox, sample_stack
 from vmpin.spatial import quaternion_rotations, rotation_rpy, rpy_rotations
 
 from conftest import rel
@@ -123,7 +123,7 @@ def test_rotation_helpers_equal_pinocchios():
 
 
 def test_sampled_states_are_the_same_with_and_without_the_stack(monkeypatch):
-    from vmpin.checks import state_stack
+    from vmpin.search import state_stack
 
     robot = vmpin.load("falcon_bravo7_no_ee")
     box = SearchBox.for_robot(robot)
@@ -141,7 +141,7 @@ def test_sampled_states_are_the_same_with_and_without_the_stack(monkeypatch):
 
 def test_states_in_parts_give_the_same_figures(monkeypatch):
     """Big robots take their states in parts (memory): the figures do not depend on the part size."""
-    from vmpin.checks import state_stack
+    from vmpin.search import state_stack
 
     robot = vmpin.load("bluerov2_heavy_arm4")
     whole = vmpin.check(robot, samples=23, refine=False)
@@ -201,7 +201,7 @@ def test_compiled_residual_rows_equal_numpys(monkeypatch):
 def test_certified_extremes_keep_the_exact_routes_best_samples(keep):
     """The shared search ranks its samples: with ``keep`` the ``keep`` best of each side are the exact
     route's rows with its values, in its order (a stable sort), and every other row holds a bound."""
-    from vmpin.checks.search import spectrum
+    from vmpin.search import spectrum
 
     robot = vmpin.load("talos")
     box = SearchBox.for_robot(robot)

@@ -40,7 +40,7 @@ def test_metres_and_millimetres_give_the_same_verdicts(si, mm):
 def test_units_do_not_move_the_scaled_figure_at_the_same_state():
     """At one physical state the Jacobi-scaled smallest eigenvalue is the same in m and mm (the
     search may end elsewhere; the figure at a given state does not depend on units)."""
-    from vmpin.checks.search.spectrum import extremes
+    from vmpin.search.spectrum import extremes
 
     si, mm = vmpin.load(DATA / "rov_arm4.urdf"), vmpin.load(DATA / "rov_arm4_mm.urdf")
     rng = np.random.default_rng(9)

@@ -25,11 +25,11 @@ Per kind (Pinocchio's ``joint.shortname()``):
   right for it (upstream #2053 is about the others: spherical ZYX, universal, composite, mimic);
 - ``span_invariant``: the joint's own coordinates leave the span of its world motion subspace
   unchanged (``structure.py``'s rank-loss argument);
-- ``revolute``: one angle with a 2 pi period (a turn covers every angle: ``checks/search``);
+- ``revolute``: one angle with a 2 pi period (a turn covers every angle: ``search``);
 - ``mimicable``: one coordinate, revolute or prismatic (what URDF mimic joints may couple);
 - ``rate_singular``: ``(k, at)`` when the motion subspace loses rank wherever the joint's
   coordinate ``k`` (its q offset) is ``at + n pi``: spherical ZYX's Euler-angle rates at a middle
-  angle of +-pi/2, where M is singular whatever the link inertias (``checks/search/rank_loss``).
+  angle of +-pi/2, where M is singular whatever the link inertias (``search/rank_loss``).
 """
 
 from __future__ import annotations

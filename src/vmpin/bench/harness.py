@@ -7,7 +7,7 @@ physical states as the raw Pinocchio calls (``pin.crba``,
 microseconds and as a ratio to the matching Pinocchio figure of the same run
 (machines differ; ratios travel better). ``bounded`` is the boundedness check's
 cost per sampled configuration (M at a stack of configurations and its extremes,
-``checks.spectrum.sample_extremes``) against ``pin.crba`` alone. The body formulation is
+``search.spectrum.sample_extremes``) against ``pin.crba`` alone. The body formulation is
 also timed on Pinocchio's kinematics (``targets.PINOCCHIO_KINEMATICS``, the route every joint
 type takes) beside the compiled one. Peers (adam-robotics, iDynTree, MuJoCo; extra
 ``bench``) run on the same URDF and states; one that is not installed is reported as missing.
@@ -39,7 +39,7 @@ import numpy as np
 import pinocchio as pin
 
 from .. import kernels
-from ..checks.search.spectrum import sample_extremes
+from ..search.spectrum import sample_extremes
 from ..models.loading import load
 from ..options import positive_int, seed as valid_seed
 from ..models.robot import Robot

@@ -27,7 +27,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ..checks.search.sampling import latin_hypercube
+from ..search.sampling import latin_hypercube
 from ..structure import SINGULAR_TOL, scaled_min_eigenvalue
 from .taylor import U, up
 from .eigen_bounds import BoxBounds, box_bounds

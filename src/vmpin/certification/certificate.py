@@ -33,7 +33,7 @@ from typing import Any
 
 import numpy as np
 
-from ..checks.search.rank_loss import rank_loss
+from ..search.rank_loss import rank_loss
 from ..errors import InvalidOption
 from ..structure import angular_dofs, length_scale
 from .branch_and_bound import SearchResult, branch_and_bound, gap_of_d1, gap_of_d2

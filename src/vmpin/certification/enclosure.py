@@ -19,7 +19,7 @@ so its coordinates do not enter M; nor do the positions that translate the whole
 (``pinocchio_rigid_translations``: a fixed base's root slides), which only move frames without
 rotating them relative to each other (they are held at 0). The box coordinates are the other joints'
 angles and limited prismatic positions, within the limits as the checks use them
-(:class:`~vmpin.checks.search.sampling.SearchBox`: one turn of a revolute joint whose limits are wider, ``[-pi, pi]``
+(:class:`~vmpin.search.sampling.SearchBox`: one turn of a revolute joint whose limits are wider, ``[-pi, pi]``
 for a continuous one). With mimic joints M is ``G^T M G`` and a mimic joint's coordinate is
 ``k q_a + c`` of the joint it mimics. A leaf joint whose link (with its added mass) is exactly
 symmetric about its axis is left out too (:func:`symmetric_leaf`: M provably does not depend on it;
@@ -34,7 +34,7 @@ from dataclasses import dataclass, replace
 import numpy as np
 import pinocchio as pin
 
-from ..checks.search.sampling import SearchBox
+from ..search.sampling import SearchBox
 from ..formulations.base import limitless, pinocchio_rigid_translations
 from ..joints import PRISMATIC, REVOLUTE, REVOLUTE_UNBOUNDED, joint_kind
 from ..structure import added_mass_of, link_inertia

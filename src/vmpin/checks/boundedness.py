@@ -28,14 +28,14 @@ from typing import Any
 import numpy as np
 
 from ..formulations.base import Formulation
-from .search.growth import growth as growth_along
+from ..search.growth import growth as growth_along
 from .protocol import OUTPUT_FAILURES, finite
-from .search.rank_loss import RankLoss, rank_loss
-from .search.sampling import SearchBox, latin_hypercube
-from .search.descent import SCOUTS, Extreme, gradient_search, line_search
-from .search.space import SearchSpace
-from .search.spectrum import extremes, sample_extremes, stack_extremes
-from .state_stack import part_length
+from ..search.rank_loss import RankLoss, rank_loss
+from ..search.sampling import SearchBox, latin_hypercube
+from ..search.descent import SCOUTS, Extreme, gradient_search, line_search
+from ..search.space import SearchSpace
+from ..search.spectrum import extremes, sample_extremes, stack_extremes
+from ..search.state_stack import part_length
 from .tolerances import SHARED_SPECTRUM_TOL, SINGULAR_TOL
 from .why import pose_dependence, reason_for
 

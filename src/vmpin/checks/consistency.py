@@ -28,7 +28,7 @@ from ..formulations.base import Formulation
 from .protocol import OUTPUT_FAILURES, finite
 from .report import state_record
 from .rows import judged_rows, row_floors, scaling
-from .state_stack import all_finite, judged_rows_stack, last_argmax, scaling_stack
+from ..search.state_stack import all_finite, judged_rows_stack, last_argmax, scaling_stack
 from .tolerances import CONSISTENCY_TOL, CONSISTENCY_TOL_FD, FD_STEP
 
 
@@ -102,7 +102,7 @@ def consistency(f, run) -> Consistency:
 
 
 def _stacked(stack, floors, tol: float, method: str, covered: dict[str, Any]) -> Consistency | None:
-    """The loop of :func:`consistency` on a :class:`~vmpin.checks.state_stack.StateStack` (a built-in
+    """The loop of :func:`consistency` on a :class:`~vmpin.search.state_stack.StateStack` (a built-in
     formulation): the same residuals, M and C of all states of a part in one call each; None when
     anything is not finite (the loop then names the state)."""
     worst, where = -1.0, None

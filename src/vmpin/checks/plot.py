@@ -22,7 +22,7 @@ def plot_report(report: Any, path: str, pitches: np.ndarray | None = None) -> No
         import matplotlib.pyplot as plt
     except ImportError:
         raise MissingDependency("--plot needs matplotlib: pip install 'vmpin[plot]'") from None
-    from .search.spectrum import extremes
+    from ..search.spectrum import extremes
 
     robot = report.robot
     pitches = np.linspace(-np.pi, np.pi, 721) if pitches is None else pitches

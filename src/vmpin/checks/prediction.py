@@ -17,7 +17,7 @@ from __future__ import annotations
 
 from ..formulations.base import Expected, Formulation
 from ..models.robot import Robot
-from .search.rank_loss import rank_loss
+from ..search.rank_loss import rank_loss
 
 
 def expected_for(f, robot: Robot) -> tuple[Expected, str]:

@@ -27,7 +27,7 @@ from .prediction import expected_for
 from .protocol import adapt
 from .report import FormulationReport, Report
 from .potential import restoring
-from .search.sampling import SearchBox, sample_stack
+from ..search.sampling import SearchBox, sample_stack
 from .skew import skew
 
 #: States per check (consistency, skew; the boundedness search's samples): with Latin

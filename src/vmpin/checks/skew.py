@@ -27,7 +27,7 @@ import numpy as np
 
 from .. import kernels
 from .rows import row_floors
-from .state_stack import all_finite, judged_rows_stack, last_argmax, scaling_stack
+from ..search.state_stack import all_finite, judged_rows_stack, last_argmax, scaling_stack
 from .protocol import OUTPUT_FAILURES, finite
 from .report import state_record
 from .tolerances import FD_NOISE, FD_STEP, SKEW_TOL
@@ -133,7 +133,7 @@ def row_residuals(M: np.ndarray, C: np.ndarray, Md: np.ndarray, h: np.ndarray, f
 
 
 def _stacked(stack, box, floors, has_analytic: bool, covered) -> Skew | None:
-    """The loop of :func:`skew` on a :class:`~vmpin.checks.state_stack.StateStack` (a built-in
+    """The loop of :func:`skew` on a :class:`~vmpin.search.state_stack.StateStack` (a built-in
     formulation): the same residuals, ``M`` at ``q`` and at ``q +- h v`` and ``C`` of all states of a
     part in one call each; None when anything is not finite (the loop then names the state)."""
     worst, where, mdot_err = -1.0, None, 0.0 if has_analytic else None

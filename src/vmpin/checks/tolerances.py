@@ -8,6 +8,7 @@ singularity), so they depend neither on the units (m or mm) nor on mass ratios (
 
 from __future__ import annotations
 
+from ..search.growth import GROWTH_EXPONENT  # the growth search's own threshold, handed on
 from ..structure import LIMITLESS_RANGE, SINGULAR_TOL
 
 #: Consistency with analytic ``T``, ``Tdot`` (built-in formulations), per equation:
@@ -20,10 +21,6 @@ CONSISTENCY_TOL_FD = 1e-6
 #: Skew residual, row by row on the Jacobi-scaled matrices, with ``Mdot`` by central
 #: differences of step ``FD_STEP``: truncation ~1e-10, round-off ~1e-11.
 SKEW_TOL = 1e-6
-#: Fitted exponent of sigma_max (or minus that of sigma_min) along a translation above
-#: which M is unbounded there: M is a polynomial of degree <= 2 in a translation, so its
-#: exponent tends to 0 (constant) or to 1-2 (unbounded) once the distance is large.
-GROWTH_EXPONENT = 0.5
 #: Step of the central differences along the motion; the sampled motion moves the
 #: configuration at unit speed (rad/s and robot lengths/s, ``search/sampling.py``).
 FD_STEP = 1e-5

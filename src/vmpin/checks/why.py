@@ -11,8 +11,8 @@ from typing import Any
 
 import numpy as np
 
-from .search.growth import DECADES
-from .search.spectrum import extremes
+from ..search.growth import DECADES
+from ..search.spectrum import extremes
 from .tolerances import GROWTH_EXPONENT, SINGULAR_TOL
 
 

@@ -63,7 +63,7 @@ def compile_kernels() -> None:
     import numpy as np
 
     from .. import check, load, simulate
-    from ..checks.search.spectrum import sample_extremes
+    from ..search.spectrum import sample_extremes
 
     rng = np.random.default_rng(0)
     with warnings.catch_warnings():

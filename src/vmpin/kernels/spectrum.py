@@ -1,5 +1,5 @@
 """Compiled extreme eigenvalues of a stack of symmetric matrices (numba); twin of
-``numpy.linalg.eigvalsh`` as ``vmpin/checks/search/spectrum.py`` uses it (tests compare the two).
+``numpy.linalg.eigvalsh`` as ``vmpin/search/spectrum.py`` uses it (tests compare the two).
 
 Exact route, per matrix: Householder reduction to a tridiagonal ``T`` (Golub and Van Loan,
 Algorithm 8.3.1, ``4/3 n^3`` flops, backward stable: ``T`` is similar to ``M + E`` with

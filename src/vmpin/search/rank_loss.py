@@ -32,9 +32,9 @@ from typing import Any
 import numpy as np
 import pinocchio as pin
 
-from ...structure import (SINGULAR_TOL, DeficientLink, JointGroup, added_mass_of, deficient_links, diagonal_floors,
+from ..structure import (SINGULAR_TOL, DeficientLink, JointGroup, added_mass_of, deficient_links, diagonal_floors,
                          joint_groups, pinocchio_inertia, scaled_min_eigenvalue)
-from ...joints import kind_of
+from ..joints import kind_of
 from .minimize import compass_search
 from .sampling import SearchBox
 

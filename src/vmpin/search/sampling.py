@@ -29,10 +29,10 @@ from typing import Any
 import numpy as np
 import pinocchio as pin
 
-from ...formulations.base import Formulation, limitless, pinocchio_unbounded_coordinates
-from ...joints import kind_of
-from ...state import has_free_flyer_root
-from ...structure import angular_dofs, length_scale, pinocchio_inertia
+from ..formulations.base import Formulation, limitless, pinocchio_unbounded_coordinates
+from ..joints import kind_of
+from ..state import has_free_flyer_root
+from ..structure import angular_dofs, length_scale, pinocchio_inertia
 
 
 def latin_hypercube(rng: np.random.Generator, n: int, dims: int) -> np.ndarray:
@@ -210,9 +210,9 @@ def sample_states(f, robot, box: SearchBox, n: int, rng: np.random.Generator) \
 def sample_stack(f, robot, box: SearchBox, n: int, rng: np.random.Generator) \
         -> tuple[list[tuple[np.ndarray, np.ndarray]], list[np.ndarray], dict[str, Any], Any]:
     """:func:`sample_states` and, for vmpin's own formulations (``state_stack.stacks_states``), the
-    states as a :class:`~vmpin.checks.state_stack.StateStack` (else None): the same numbers, the
+    states as a :class:`~vmpin.search.state_stack.StateStack` (else None): the same numbers, the
     physical M of all states in one compiled call."""
-    from ..state_stack import stacks_states
+    from .state_stack import stacks_states
 
     stratified = _stratifies(f, robot, box, rng)
     if stratified:
@@ -258,8 +258,8 @@ def _stacked_states(f, robot, box: SearchBox, q_pins: list[np.ndarray], qs: list
     M of every configuration in one call (the body formulation's link sums: Pinocchio's CRBA with the
     fluid's added mass, as :func:`~vmpin.structure.pinocchio_inertia`), then :func:`physical_rates`
     row by row in numpy. The generator is drawn in the loop's order (z, w per state)."""
-    from ...formulations.body import BodyFormulation
-    from ..state_stack import StateStack, apply, base_transform_stack, congruence_diagonal, part_length
+    from ..formulations.body import BodyFormulation
+    from .state_stack import StateStack, apply, base_transform_stack, congruence_diagonal, part_length
 
     n, nv = len(qs), f.nv
     draws = rng.normal(size=(n, 2, nv))

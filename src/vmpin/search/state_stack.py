@@ -4,7 +4,7 @@ The checks of one formulation read the same few things at every sampled state: `
 (consistency, skew, the boundedness search of its own M), the map to Pinocchio's coordinates
 (``v_pin = T v``, ``T = blockdiag(T_b, I)`` for a change of base velocity, the identity for the
 paper's coordinates), and Pinocchio's RNEA there. For vmpin's own formulations the states come
-from :func:`~vmpin.checks.search.sampling.sample_states` (valid by construction: the state is
+from :func:`~vmpin.search.sampling.sample_states` (valid by construction: the state is
 checked once, where it is made), so a :class:`StateStack` evaluates each quantity for all states
 in one call (``inertia_stack``, ``coriolis_stack``: one compiled call each on the link sums) and
 the checks form their residuals on the stacks with numpy. The numbers are those of the

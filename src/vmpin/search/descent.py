@@ -44,7 +44,7 @@ class Extreme:
 
 class GradientSearch:
     """Projected gradient descent of sigma_min / ascent of sigma_max of the shared M, in a
-    :class:`~vmpin.checks.search.space.SearchSpace` (Pinocchio's coordinates, mimic joints reduced)."""
+    :class:`~vmpin.search.space.SearchSpace` (Pinocchio's coordinates, mimic joints reduced)."""
 
     def __init__(self, space: SearchSpace, free: np.ndarray) -> None:
         self.space = space

@@ -1,4 +1,5 @@
-"""The numerical search engine behind the Property 1 verdict (``checks/boundedness.py``).
+"""The numerical search engine behind the Property 1 verdict (``checks/boundedness.py``) and the
+certificates (``certification/``): below both, so neither climbs to the other.
 
 - ``sampling.py``: the search box (joint limits, windows along unbounded coordinates) and the
   stratified states;
@@ -7,5 +8,6 @@
 - ``descent.py``: the gradient and line searches for d1 and d2;
 - ``minimize.py``: box-constrained derivative-free searches (compass, golden section);
 - ``rank_loss.py``: the joint groups of links that are not positive definite, searched for rank loss;
-- ``growth.py``: growth of M along unbounded coordinates (a fitted exponent).
+- ``growth.py``: growth of M along unbounded coordinates (a fitted exponent);
+- ``state_stack.py``: sampled states as stacks, checked once where they are made.
 """

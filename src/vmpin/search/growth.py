@@ -16,7 +16,10 @@ from typing import Any
 
 import numpy as np
 
-from ..tolerances import GROWTH_EXPONENT
+#: Fitted exponent of sigma_max (or minus that of sigma_min) along a translation above
+#: which M is unbounded there: M is a polynomial of degree <= 2 in a translation, so its
+#: exponent tends to 0 (constant) or to 1-2 (unbounded) once the distance is large.
+GROWTH_EXPONENT = 0.5
 
 DECADES = tuple(range(9))           #: distances L * 10^k
 _FIT = 3                            #: points of the fit: the last two decades

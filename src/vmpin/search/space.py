@@ -26,8 +26,8 @@ from typing import Any
 import numpy as np
 import pinocchio as pin
 
-from ...joints import kind_of
-from ...structure import added_mass_of, diagonal_floors
+from ..joints import kind_of
+from ..structure import added_mass_of, diagonal_floors
 from .sampling import SearchBox
 from .spectrum import extreme_eigenvalue, max_eigenpair, min_eigenpair
 

@@ -31,8 +31,8 @@ from collections.abc import Sequence
 
 import numpy as np
 
-from ... import kernels
-from ...structure import jacobi_scaled
+from .. import kernels
+from ..structure import jacobi_scaled
 
 
 def _sigma_extremes(good: np.ndarray, exact: bool, keep: int = 1) -> np.ndarray:
@@ -40,7 +40,7 @@ def _sigma_extremes(good: np.ndarray, exact: bool, keep: int = 1) -> np.ndarray:
     numba the compiled kernel (exact: every row; certified: the ``keep`` extremes of each side of the
     stack), else LAPACK."""
     if kernels.ENABLED and good.shape[-1]:
-        from ...kernels.spectrum import stack_extremes_keeping as compiled
+        from ..kernels.spectrum import stack_extremes_keeping as compiled
 
         out = np.empty((len(good), 2))
         compiled(np.ascontiguousarray(good), 0 if exact else max(int(keep), 1), True, out)
@@ -56,7 +56,7 @@ def _scaled_minima(S: np.ndarray) -> np.ndarray:
     count of its tridiagonal: the smallest eigenvalue is then sigma_min); else (or without numba)
     LAPACK's eigenvalues."""
     if kernels.ENABLED and S.shape[-1] and len(S):
-        from ...kernels.spectrum import stack_extremes_keeping as compiled
+        from ..kernels.spectrum import stack_extremes_keeping as compiled
 
         out = np.empty((len(S), 3))             # the third column: shown positive definite
         compiled(np.ascontiguousarray(S, dtype=float), 1, False, out)      # its smallest eigenvalue alone
@@ -115,7 +115,7 @@ def _compiled_pair():
     import statement per call cost more than the kernel at nv 12)."""
     global _PAIR
     if _PAIR is None:
-        from ...kernels.spectrum import extreme_pair
+        from ..kernels.spectrum import extreme_pair
 
         _PAIR = extreme_pair
     return _PAIR
@@ -190,7 +190,7 @@ def sample_extremes(f, qs: Sequence[np.ndarray], *, exact: bool = False) -> np.n
     Ms = inertia_stack(f, qs)
     if exact or not kernels.ENABLED or Ms.ndim != 3 or Ms.shape[1] == 0:
         return stack_extremes(Ms, exact=exact, scaled=False)[:, :2]
-    from ...kernels.spectrum import stack_extremes as compiled
+    from ..kernels.spectrum import stack_extremes as compiled
 
     out = np.empty((len(Ms), 2))          # the kernel itself gives NaN rows for non-finite M
     compiled(np.ascontiguousarray(Ms, dtype=float), True, out)
