@@ -33,7 +33,9 @@ import vmpin
 
 RESULTS = Path(__file__).resolve().parent / "results" / "check_cost.json"
 MODELS = ("falcon_bravo7_no_ee", "talos")
-LOW, HIGH = 80, 320
+#: the sample counts differenced: 240 samples on a 1-2 s fixed part moved the marginal by up to 2x
+#: between runs minutes apart, 880 do not
+LOW, HIGH = 80, 960
 #: The issue's targets (per-sample cost over crba): all six formulations, body alone.
 TARGETS = {"falcon_bravo7_no_ee": {"all": 150, "body": 25}, "talos": {"all": 60, "body": 15}}
 
