@@ -114,6 +114,31 @@ def test_certificates_skip_most_exact_evaluations_and_none_when_adversarial():
                                rtol=1e-14)
 
 
+@pytest.mark.parametrize("name", list(STACKS))
+def test_scaled_column_is_the_jacobi_scaled_minimum_without_a_scaled_stack(name):
+    """The third column (``kernels/spectrum.scaled_minima``, scaling each M as it goes) against the
+    route that forms ``jacobi_scaled``'s stack: the same numbers bit for bit (the same roundings and
+    the same certified kernel logic), exact at the smallest, a lower bound of each row's own scaled
+    minimum elsewhere; 0 where a diagonal entry is at or below its floor. LAPACK on the scaled
+    stack is the independent reference (to its accuracy, 50 n eps: the module docstring)."""
+    from vmpin.structure import jacobi_scaled
+
+    Ms = STACKS[name]
+    floors = np.full(Ms.shape[1], 1e-3 * np.abs(Ms).max()) if name == "rank deficient" else None
+    got = spectrum.stack_extremes(Ms, floors)[:, 2]
+    S, zero = jacobi_scaled(Ms, floors)
+    regular = ~zero.any(axis=1)
+    formed = np.zeros(len(Ms))
+    if regular.any():
+        formed[regular] = spectrum._scaled_minima(S[regular])
+    assert np.array_equal(got, formed)
+    lapack = np.where(regular, np.linalg.eigvalsh(S)[:, 0], 0.0)
+    tol = 50 * Ms.shape[1] * EPS * np.abs(np.linalg.eigvalsh(S)).max() + 1e-300
+    k = int(np.argmin(lapack))
+    assert abs(got.min() - lapack[k]) <= tol
+    assert np.all(got <= lapack + tol)
+
+
 def test_non_finite_matrices_give_nan_rows_never_skipped():
     Ms = np.stack([np.eye(4)] * 3)
     Ms[1, 2, 0] = Ms[1, 0, 2] = np.nan

@@ -363,3 +363,48 @@ if ENABLED:
                 if n_high == size:
                     d2 = highs[size - 1]
         return exact
+
+    @njit(**_OPTIONS)
+    def scaled_minima(Ms, floors, out):  # pragma: no cover - compiled
+        """The smallest eigenvalue of each Jacobi-scaled ``D^-1/2 M D^-1/2`` of a finite stack, without
+        forming the scaled stack: ``out[k, 0]`` that eigenvalue (exact at the stack's smallest, the
+        smallest so far as a certified lower bound elsewhere: the route of
+        ``stack_extremes_keeping(S, 1, False, ...)`` on the scaled stack, row by row),
+        ``out[k, 1]`` 1.0 where the scaled matrix is shown positive definite, ``out[k, 2]`` 1.0 where a
+        diagonal entry is at or below its floor (no inertia: ``out[k, 0]`` is 0 and the row takes no
+        part). The scaled entries are ``(M_ij s_i) s_j``, ``s_i = 1 / sqrt(M_ii)``, rounded as
+        ``structure.jacobi_scaled`` rounds them (the same numbers as that route's)."""
+        count, n = Ms.shape[0], Ms.shape[1]
+        S, A = np.empty((n, n)), np.empty((n, n))
+        s = np.empty(n)
+        d, e, e2, v, p = np.empty(n), np.empty(n), np.empty(n), np.empty(n), np.empty(n)
+        row = np.empty((1, 2))
+        d1 = np.inf
+        for k in range(count):
+            M = Ms[k]
+            zero = False
+            for i in range(n):
+                if not M[i, i] > floors[i]:
+                    zero = True
+                    break
+                s[i] = 1.0 / np.sqrt(M[i, i])
+            out[k, 2] = 1.0 if zero else 0.0
+            if zero:
+                out[k, 0], out[k, 1] = 0.0, 1.0
+                continue
+            for i in range(n):
+                for j in range(n):
+                    S[i, j] = (M[i, j] * s[i]) * s[j]
+            if 0.0 < d1 < np.inf:
+                trace = 0.0
+                for i in range(n):
+                    trace += S[i, i]
+                delta = 2.0 * (n + 2) * _UNIT_ROUNDOFF * abs(trace - n * d1)
+                if np.isfinite(trace) and _cholesky_succeeds(S, 1.0, d1 + delta, A):
+                    out[k, 0], out[k, 1] = d1, 1.0            # lambda_min(S) >= d1 > 0
+                    continue
+            negative = _exact(S, A, d, e, e2, v, p, row, 0)
+            out[k, 0] = row[0, 0]
+            out[k, 1] = 1.0 if negative == 0 else 0.0
+            if out[k, 0] > 0.0 and out[k, 0] < d1:            # NaN compares False: never a reference
+                d1 = out[k, 0]

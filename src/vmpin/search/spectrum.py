@@ -74,7 +74,9 @@ def stack_extremes(Ms: np.ndarray, floors: np.ndarray | None = None, *, exact: b
     they are those of the exact route, in the same order; ``kernels/spectrum.stack_extremes_keeping``).
     The third column is exact at its smallest entry (the only one the checks read); other rows may
     hold that smallest value as a bound of theirs (:func:`_scaled_minima`). NaN or inf in an M gives
-    NaN in its row (the callers treat that as a failure, never as a skipped sample)."""
+    NaN in its row (the callers treat that as a failure, never as a skipped sample). With numba and
+    a finite stack nothing is copied: the kernels read ``Ms`` itself and scale each M as they go
+    (``kernels/spectrum.scaled_minima``)."""
     Ms = np.asarray(Ms, dtype=float)
     if Ms.ndim != 3 or Ms.shape[1] != Ms.shape[2] or Ms.shape[1] == 0:
         raise ValueError(f"a stack of square matrices is (k, n, n), got shape {Ms.shape}")
@@ -82,16 +84,31 @@ def stack_extremes(Ms: np.ndarray, floors: np.ndarray | None = None, *, exact: b
     finite = np.isfinite(Ms).all(axis=(1, 2))
     if not finite.any():
         return out
-    good = Ms[finite]
+    every = bool(finite.all())
+    good = np.ascontiguousarray(Ms) if every else Ms[finite]
     out[finite, :2] = _sigma_extremes(good, exact, keep)
     if scaled:
-        S, zero = jacobi_scaled(good, floors)
-        column = np.zeros(len(good))
-        regular = ~zero.any(axis=1)
-        if regular.any():
-            column[regular] = _scaled_minima(S[regular])
-        out[finite, 2] = column
+        out[finite, 2] = _scaled_column(good, floors)
     return out
+
+
+def _scaled_column(good: np.ndarray, floors: np.ndarray | None) -> np.ndarray:
+    """The third column of :func:`stack_extremes` for a finite stack: 0 where a DoF has no inertia,
+    else the scaled smallest eigenvalue (:func:`_scaled_minima`'s numbers)."""
+    if kernels.ENABLED:
+        from ..kernels.spectrum import scaled_minima as compiled
+
+        bounds = np.zeros(good.shape[-1]) if floors is None else np.ascontiguousarray(floors, dtype=float)
+        flags = np.empty((len(good), 3))
+        compiled(good, bounds, flags)
+        if flags[:, 1].all():
+            return flags[:, 0]
+    S, zero = jacobi_scaled(good, floors)
+    column = np.zeros(len(good))
+    regular = ~zero.any(axis=1)
+    if regular.any():
+        column[regular] = _scaled_minima(S[regular])
+    return column
 
 
 def extremes(M: np.ndarray, floors: np.ndarray | None = None) -> tuple[float, float, float]:
