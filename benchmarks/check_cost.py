@@ -1,20 +1,28 @@
-"""Per-sample cost of ``vmpin.check`` as a ratio to ``pin.crba`` measured in the same run.
+"""Per-sample cost of ``vmpin.check`` as a ratio to ``pin.crba`` measured in the same run, and the
+fixed cost of the boundedness search's descents.
 
     python benchmarks/check_cost.py                       # writes benchmarks/results/check_cost.json
     python benchmarks/check_cost.py --repeat 5 --out /tmp/check_cost.json
 
-The marginal cost of a sample is ``(t(HIGH) - t(LOW)) / (HIGH - LOW)`` with ``t(n)`` the wall time
-of ``vmpin.check(robot, formulations, samples=n)`` in a warm process (the robot loaded, the kernels
-loaded), the best of ``--repeat`` interleaved runs; the fixed part (the restoring and structure checks)
-cancels. Twice: as users run it ("search": the boundedness search's descents on, whose work
-depends on where the best samples lie, so the difference carries their variation: a figure of a
-few runs, noisy), and with ``refine=False`` ("samples": the work per sample alone: sampling,
-consistency, skew, the sampled spectra, the same at every run). ``crba`` is ``pin.crba`` at one configuration,
-timed in the same process between the checks (the best of as many rounds), so a change of the
-machine's load reaches both. Each figure twice: by the wall clock (``per_sample_over_crba``) and by
-the process's CPU time (``..._cpu``: what other processes on a shared machine take is not in it,
-so it is the steadier of the two under load). Both the six formulations ("all") and ``body`` alone, on
-falcon_bravo7_no_ee (nv 12) and talos (nv 38). Reported, never asserted.
+The marginal cost of a sample is ``(t(HIGH) - t(LOW)) / (HIGH - LOW)`` with ``t(n)`` the time of
+``vmpin.check(robot, formulations, samples=n, refine=False)`` in a warm process (the robot loaded,
+the kernels loaded), the best of ``--repeat`` interleaved runs; the fixed part (the restoring and
+structure checks) cancels. That is the work per sample: sampling, consistency, skew, the sampled
+spectra, the same at every run.
+
+The descents (``refine=True``, as users run it: 32 short descents from the best samples of each
+side, then 4 to convergence) start from a fixed number of samples, so their work is a fixed cost of
+the check, not a cost per sample: ``t_refine(n) - t(n)`` at both sample counts, reported in seconds
+and in ``crba`` calls (``descents_s``, ``descents_over_crba``). Differencing the checks with descents
+on across sample counts (``search_per_sample_over_crba``, kept for comparison with earlier runs)
+divides the variation of the descents' work (where the best samples lie) by ``HIGH - LOW``: a
+figure of a few runs, noisy.
+
+``crba`` is ``pin.crba`` at one configuration, timed in the same process between the checks (the best
+of as many rounds), so a change of the machine's load reaches both. Each figure twice: by the wall
+clock and by the process's CPU time (``..._cpu``: what other processes on a shared machine take is
+not in it, so it is the steadier of the two under load). Both the six formulations ("all") and
+``body`` alone, on falcon_bravo7_no_ee (nv 12) and talos (nv 38). Reported, never asserted.
 """
 
 from __future__ import annotations
@@ -58,23 +66,32 @@ def _check_seconds(robot, formulations, samples: int, refine: bool) -> tuple[flo
     return time.perf_counter() - start, time.process_time() - cpu
 
 
-def measure(name: str, which: str, repeat: int, refine: bool) -> dict:
+def measure(name: str, which: str, repeat: int) -> dict:
+    """One row: the per-sample marginal (``refine=False``), the descents' fixed cost and the marginal
+    with descents on, for ``which`` ("all" or one formulation) on model ``name``."""
     robot = vmpin.load(name)
     formulations = None if which == "all" else [which]
-    vmpin.check(robot, formulations, samples=8, refine=refine)   # warm: kernels loaded, caches built
-    low, high, crba = [], [], []
+    for refine in (False, True):
+        vmpin.check(robot, formulations, samples=8, refine=refine)   # warm: kernels loaded, caches built
+    runs = {(n, refine): [] for n in (LOW, HIGH) for refine in (False, True)}
+    crba = []
     for _ in range(repeat):
-        crba.append(_crba_seconds(robot))
-        low.append(_check_seconds(robot, formulations, LOW, refine))
-        crba.append(_crba_seconds(robot))
-        high.append(_check_seconds(robot, formulations, HIGH, refine))
-    row = {"model": name, "formulations": which, "refine": refine, "nv": robot.nv, "low_samples": LOW,
-           "high_samples": HIGH}
+        for n in (LOW, HIGH):
+            crba.append(_crba_seconds(robot))
+            for refine in (False, True):
+                runs[n, refine].append(_check_seconds(robot, formulations, n, refine))
+    row = {"model": name, "formulations": which, "nv": robot.nv, "low_samples": LOW, "high_samples": HIGH}
     for clock, i, suffix in (("wall", 0, ""), ("cpu", 1, "_cpu")):
-        lo, hi, c = min(t[i] for t in low), min(t[i] for t in high), min(t[i] for t in crba)
-        per_sample = (hi - lo) / (HIGH - LOW)
-        row.update({f"check_low_s{suffix}": lo, f"check_high_s{suffix}": hi, f"per_sample_s{suffix}": per_sample,
-                    f"crba_s{suffix}": c, f"per_sample_over_crba{suffix}": per_sample / c})
+        best = {key: min(t[i] for t in times) for key, times in runs.items()}
+        c = min(t[i] for t in crba)
+        per_sample = (best[HIGH, False] - best[LOW, False]) / (HIGH - LOW)
+        search = (best[HIGH, True] - best[LOW, True]) / (HIGH - LOW)
+        descents = [float(np.median([a[i] - b[i] for a, b in zip(runs[n, True], runs[n, False])])) for n in (LOW, HIGH)]
+        row.update({f"check_low_s{suffix}": best[LOW, False], f"check_high_s{suffix}": best[HIGH, False],
+                    f"per_sample_s{suffix}": per_sample, f"crba_s{suffix}": c,
+                    f"per_sample_over_crba{suffix}": per_sample / c,
+                    f"descents_s{suffix}": descents, f"descents_over_crba{suffix}": [d / c for d in descents],
+                    f"search_per_sample_over_crba{suffix}": search / c})
     row["target"] = TARGETS.get(name, {}).get(which)
     return row
 
@@ -88,12 +105,15 @@ def main() -> None:
     rows = []
     load0 = os.getloadavg()
     for name in args.models:
-        for which, refine in (("all", True), ("body", True), ("all", False), ("body", False)):
-            row = measure(name, which, args.repeat, refine)
+        for which in ("all", "body"):
+            row = measure(name, which, args.repeat)
             rows.append(row)
-            print(f"{name:22s} {which:5s} {'search' if refine else 'samples':7s} nv {row['nv']:3d}  per sample {row['per_sample_s'] * 1e6:8.1f} us  "
-                  f"crba {row['crba_s'] * 1e6:6.2f} us  ratio {row['per_sample_over_crba']:7.1f}x  "
-                  f"cpu ratio {row['per_sample_over_crba_cpu']:7.1f}x  (target <= {row['target']}x)", flush=True)
+            print(f"{name:22s} {which:5s} nv {row['nv']:3d}  per sample {row['per_sample_s_cpu'] * 1e6:8.1f} us cpu  "
+                  f"crba {row['crba_s_cpu'] * 1e6:6.2f} us  ratio {row['per_sample_over_crba_cpu']:7.1f}x cpu "
+                  f"({row['per_sample_over_crba']:.1f}x wall; target <= {row['target']}x); descents "
+                  f"{row['descents_s_cpu'][0]:.3f} / {row['descents_s_cpu'][1]:.3f} s cpu at {LOW} / {HIGH} samples "
+                  f"({row['descents_over_crba_cpu'][1]:.0f} crba); with descents differenced "
+                  f"{row['search_per_sample_over_crba_cpu']:.1f}x", flush=True)
     out = {"command": "python benchmarks/check_cost.py " + " ".join(f"--{k} {v}" for k, v in
                                                                     (("repeat", args.repeat),)),
            "started_utc": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()), "machine": platform.processor()
