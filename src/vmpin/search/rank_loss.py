@@ -179,8 +179,9 @@ def analyse(robot: Any) -> RankLoss:
     findings = []
     for block in blocks(model, joint_groups(model, deficient), box.reduction):
         finding = _search(model, box, block, kinds, floors, inertia, q_generic, xi_generic)
-        tails = tail_blocks(model, block) if box.reduction is None and not finding.rank_loss else []
-        if tails and len(block.coordinates) > TAIL_COORDINATES:
+        searched_alone = box.reduction is None and not finding.rank_loss and len(block.coordinates) > TAIL_COORDINATES
+        tails = tail_blocks(model, block) if searched_alone else []
+        if tails:
             finding = _with_tails(finding, [_search(model, box, tail, kinds, floors, inertia, q_generic, xi_generic,
                                                     TAIL_BUDGET // (2 * len(tails)), TAIL_BUDGET // (2 * len(tails)),
                                                     aligned=True)
