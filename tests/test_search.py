@@ -171,3 +171,27 @@ def test_extreme_eigenpairs_by_inverse_iteration():
             assert abs(value - lam) <= 64 * np.finfo(float).eps * abs(w).max()
             assert np.linalg.norm(u) == pytest.approx(1.0, abs=1e-12)
             assert np.linalg.norm(M @ u - value * u) <= 1e-9 * abs(w).max()
+
+
+def test_bfgs_update_is_the_textbook_product_form():
+    """``descent.bfgs_update`` (O(n^2), expanded) against Nocedal and Wright's eq. 6.17 as written,
+    ``(I - rho s y^T) H (I - rho y s^T) + rho s s^T``, on random symmetric positive-definite H with
+    ``s^T y > 0``: equal to round-off (1e-12 of |H|: a few dozen products of O(|H|) terms), exactly
+    symmetric, and satisfying the secant equation ``H+ y = s``."""
+    from vmpin.search.descent import bfgs_update
+
+    rng = np.random.default_rng(7)
+    for n in (1, 2, 12, 38):
+        A = rng.normal(size=(n, n))
+        H = A @ A.T + n * np.eye(n)
+        s, y = rng.normal(size=n), rng.normal(size=n)
+        if s @ y <= 0:
+            y = -y
+        rho = 1.0 / (s @ y)
+        V = np.eye(n) - rho * np.outer(s, y)
+        textbook = V @ H @ V.T + rho * np.outer(s, s)
+        got = bfgs_update(H, s, y, rho)
+        scale = np.abs(textbook).max()
+        assert np.abs(got - textbook).max() <= 1e-12 * scale
+        assert np.array_equal(got, got.T)
+        np.testing.assert_allclose(got @ y, s, rtol=0, atol=1e-10 * scale * np.abs(y).max())

@@ -86,12 +86,14 @@ class GradientSearch:
             scale = np.abs(d).max()
             t = min(1.0, 0.5 / scale)                   # at most half a radian per coordinate
             accepted = False
+            slope = 1e-4 * (g @ d)
             while t * scale > 1e-10:
                 trial = space.clip(space.integrate(q, t * d))
-                lam_t = space.eigenvalue(trial, sign)
-                if sign * lam_t < sign * lam + 1e-4 * t * (g @ d):
+                # the pair at once: the value is the one the eigenvalue alone gives (the same compiled
+                # route), and most trials are accepted (about 4 in 5 on talos), where the vector is needed
+                lam_t, u_t = space.eigenpair(trial, sign)
+                if sign * lam_t < sign * lam + t * slope:
                     accepted = True
-                    lam_t, u_t = space.eigenpair(trial, sign)
                     break
                 t /= 2
             if not accepted:
@@ -101,15 +103,25 @@ class GradientSearch:
             y_k = g_t - g
             sy = s_k @ y_k
             if sy > 1e-12 * np.sqrt(s_k @ s_k) * np.sqrt(y_k @ y_k):        # np.linalg.norm's sums
-                rho = 1.0 / sy
-                V = eye - rho * (s_k[:, None] * y_k)                         # np.outer's products
-                H = V @ H @ V.T + rho * (s_k[:, None] * s_k)
+                H = bfgs_update(H, s_k, y_k, 1.0 / sy)
             q, lam, u, g = trial, lam_t, u_t, g_t
             steps += 1
             history.append(lam)
             if len(history) > STALL_STEPS and abs(history[-1 - STALL_STEPS] - lam) <= STALL_GAIN * abs(lam):
                 break                                   # stalled: less than STALL_GAIN in STALL_STEPS steps
         return lam, q, steps
+
+
+def bfgs_update(H: np.ndarray, s: np.ndarray, y: np.ndarray, rho: float) -> np.ndarray:
+    """The BFGS update of the inverse Hessian ``H`` (symmetric) for the step ``s`` and gradient change
+    ``y``, ``rho = 1 / s^T y`` (Nocedal and Wright, *Numerical Optimization*, 2nd ed., eq. 6.17):
+    ``(I - rho s y^T) H (I - rho y s^T) + rho s s^T``, expanded to
+    ``H - rho (s (Hy)^T + (Hy) s^T) + (rho^2 y^T H y + rho) s s^T``: O(n^2), no n x n products (the
+    same matrix to round-off, exactly symmetric)."""
+    Hy = H @ y
+    cross = s[:, None] * Hy
+    cross += cross.T
+    return H - rho * cross + (rho * rho * (y @ Hy) + rho) * (s[:, None] * s)
 
 
 def gradient_search(space: SearchSpace, free: np.ndarray, qs: list[np.ndarray], lams: np.ndarray,

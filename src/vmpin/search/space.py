@@ -50,6 +50,10 @@ class SearchSpace:
         self.nv = len(self.keep_v)
         self.lo, self.hi = box.lo[self.keep_v], box.hi[self.keep_v]
         self.limited, self.iq = box.limited[self.keep_v], box.iq[self.keep_v]
+        # what :meth:`blocked` reads at every descent step, indexed once
+        self._limited_v = np.flatnonzero(self.limited)
+        self._limited_q = self.iq[self._limited_v]
+        self._lo_limited, self._hi_limited = self.lo[self._limited_v] + 1e-12, self.hi[self._limited_v] - 1e-12
         env = robot.environment
         self.fluid = env if env.has_added_mass else None
         # Pinocchio's RNEA derivatives are wrong for joints whose motion subspace varies with q
@@ -82,9 +86,10 @@ class SearchSpace:
 
     def blocked(self, q: np.ndarray, d: np.ndarray) -> np.ndarray:
         """Limited coordinates at a limit with ``d`` pointing out of the box."""
-        x = np.zeros(self.nv)
-        x[self.limited] = q[self.iq[self.limited]]
-        return self.limited & (((x <= self.lo + 1e-12) & (d < 0)) | ((x >= self.hi - 1e-12) & (d > 0)))
+        out = np.zeros(self.nv, dtype=bool)
+        x, dl = q[self._limited_q], d[self._limited_v]
+        out[self._limited_v] = ((x <= self._lo_limited) & (dl < 0)) | ((x >= self._hi_limited) & (dl > 0))
+        return out
 
     # --- M and its extreme eigenvalues ------------------------------------------------
     def inertia(self, q: np.ndarray) -> np.ndarray:
