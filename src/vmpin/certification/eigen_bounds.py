@@ -91,13 +91,16 @@ def perron_bound(R: np.ndarray) -> np.ndarray:
 
 
 def set_bounds(A: np.ndarray, E: np.ndarray, W: np.ndarray | None = None,
-               basis_spread: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+               basis_spread: np.ndarray | None = None, need_min: np.ndarray | None = None,
+               need_max: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     """``(lower_min, upper_min, lower_max, upper_max)``: ``lower_min <= lambda_min(X) <= upper_min`` and
     ``lower_max <= lambda_max(X) <= upper_max`` for every symmetric ``X = A + Y + Z`` with ``|Z| <= E``
     and ``|W^T Y W| <= basis_spread`` elementwise (``A`` ``(N, n, n)`` symmetric floating-point matrices,
     exact as stored; ``E >= 0`` symmetric; ``W``: LAPACK's eigenvectors of ``A``, computed here when not
     given; ``basis_spread``: a symmetric bound in that basis, or None for ``Y = 0``).
-    Steps 2 and 3 of the module docstring."""
+    Steps 2 and 3 of the module docstring. ``need_min``/``need_max`` (boolean ``(N,)``, None: all):
+    where False, ``lower_min`` is ``-inf`` (``upper_max`` ``+inf``), trivially valid, and its comparison
+    matrix is not formed (the search no longer needs that side of those boxes)."""
     n = A.shape[-1]
     if W is None:
         _, W = np.linalg.eigh(A)
@@ -120,8 +123,17 @@ def set_bounds(A: np.ndarray, E: np.ndarray, W: np.ndarray | None = None,
     eta = perron_bound(up(np.abs(G - np.eye(n)) + gamma(n) * (absWt @ absW)))   # G_ii - 1 exact (Sterbenz)
     rho = perron_bound(R)
     Rii = R[:, idx, idx]
-    lower_min = np.maximum(_comparison(D, R), down(np.min(D, axis=-1) - rho, np.max(np.abs(D), axis=-1) + rho))
-    upper_max = -np.maximum(_comparison(-D, R), down(np.min(-D, axis=-1) - rho, np.max(np.abs(D), axis=-1) + rho))
+    size = np.max(np.abs(D), axis=-1) + rho
+    lower_min = np.full(len(D), -np.inf)
+    upper_max = np.full(len(D), np.inf)
+    rows = np.arange(len(D)) if need_min is None else np.flatnonzero(need_min)
+    if len(rows):
+        lower_min[rows] = np.maximum(_comparison(D[rows], R[rows]),
+                                     down(np.min(D[rows], axis=-1) - rho[rows], size[rows]))
+    rows = np.arange(len(D)) if need_max is None else np.flatnonzero(need_max)
+    if len(rows):
+        upper_max[rows] = -np.maximum(_comparison(-D[rows], R[rows]),
+                                      down(np.min(-D[rows], axis=-1) - rho[rows], size[rows]))
     upper_min = np.min(D + Rii, axis=-1)          # lambda_min(S) <= S_ii <= D_i + R_ii (Rayleigh)
     lower_max = np.max(D - Rii, axis=-1)
     upper_min = upper_min + up(4 * U * np.abs(upper_min))
@@ -218,7 +230,7 @@ def _lowest_vector(D: np.ndarray, R: np.ndarray, steps: int = 12) -> np.ndarray:
     return np.maximum(z, 1e-12)
 
 
-def box_bounds(M: Form) -> BoxBounds:
+def box_bounds(M: Form, need_min: np.ndarray | None = None, need_max: np.ndarray | None = None) -> BoxBounds:
     """:class:`BoxBounds` of the symmetric matrices enclosed by ``M`` over each box of its batch.
 
     ``phi(delta) = min { lambda_min(A(delta) + Y + Z) : Y in Q, |Z| <= E }`` (``Q`` the set the quadratic
@@ -229,7 +241,9 @@ def box_bounds(M: Form) -> BoxBounds:
     in the basis of that vertex's eigenvectors ``W`` (step 0b of the module docstring,
     :func:`basis_spread`): the set ``Q`` is fixed, only its enclosure is chosen per vertex, which is
     all the argument needs. The vertex bounds of the other sides hold at that vertex's configuration,
-    which lies in the box."""
+    which lies in the box. ``need_min``/``need_max`` (boolean ``(B,)``): the boxes whose ``lower_min``
+    (``upper_max``) is wanted; the others get ``-inf`` (``+inf``), valid and not computed
+    (:func:`set_bounds`)."""
     batch, d = M.r.shape
     n = M.shape[-1]
     if d > MAX_VERTEX_DIMENSION:
@@ -254,7 +268,9 @@ def box_bounds(M: Form) -> BoxBounds:
     T = np.broadcast_to(_symmetric_bound(spread)[:, None], (batch, V, n, n)).reshape(-1, n, n)
     carried = up((np.swapaxes(absW, -1, -2) @ T @ absW) * (1 + gamma(2 * n)))
     Y = np.minimum(carried, basis_spread(M, W.reshape(batch, V, n, n)).reshape(-1, n, n))
-    lo_min, hi_min, lo_max, hi_max = (x.reshape(batch, V) for x in set_bounds(A, E, W, Y))
+    per_vertex = (lambda m: None if m is None else np.repeat(np.asarray(m, dtype=bool), V))
+    lo_min, hi_min, lo_max, hi_max = (x.reshape(batch, V) for x in set_bounds(A, E, W, Y, per_vertex(need_min),
+                                                                              per_vertex(need_max)))
     i, j = np.argmin(hi_min, axis=1), np.argmax(lo_max, axis=1)
     rows = np.arange(batch)
     return BoxBounds(np.min(lo_min, axis=1), np.max(hi_max, axis=1), hi_min[rows, i], lo_max[rows, j],
@@ -294,11 +310,18 @@ def basis_spread(M: Form, W: np.ndarray) -> np.ndarray:
     absW = np.abs(W)
     Wt = np.swapaxes(W, -1, -2)
     out = np.empty((batch, V, n, n))
-    step = max(1, CHUNK_ELEMENTS // max(1, V * len(pairs) * n * n))
+    P = len(pairs)
+    Hcat = np.ascontiguousarray(np.swapaxes(H, 1, 2)).reshape(batch, 1, n, P * n)   # [H_1 ... H_P] side by side
+    step = max(1, CHUNK_ELEMENTS // max(1, V * P * n * n))
     for b0 in range(0, batch, step):
         sl = slice(b0, b0 + step)
-        projected = Wt[sl, :, None] @ H[sl, None] @ W[sl, :, None]     # (b, V, P, n, n)
-        out[sl] = np.einsum("bvpij,bp->bvij", np.abs(projected), weight[sl])
+        b = len(range(*sl.indices(batch)))
+        # W^T [H_1 ... H_P] (one product per vertex), then the P blocks stacked, times W (one more):
+        # the same dot products as W^T H_p W one by one, in two larger matrix products
+        left = (Wt[sl] @ Hcat[sl]).reshape(b, V, n, P, n)
+        stacked = np.ascontiguousarray(np.moveaxis(left, 3, 2)).reshape(b, V, P * n, n)
+        projected = np.abs(stacked @ W[sl]).reshape(b, V, P, n * n)      # |W^T H_p W|
+        out[sl] = (weight[sl, None, None, :] @ projected).reshape(b, V, n, n)
     rounding = gamma(2 * n + 4) * (np.swapaxes(absW, -1, -2) @ quad[:, None] @ absW) * (1 + gamma(2 * n))
     return up(out + rounding)
 

@@ -46,7 +46,7 @@ precision) are taken as exact: the certificate is for that model.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -93,6 +93,8 @@ class Form:
     h: np.ndarray
     e: np.ndarray
     r: np.ndarray
+    #: lin() and quad() once computed (a form's arrays are not changed after construction)
+    _bounds: dict = field(default_factory=dict, repr=False, compare=False)
 
     # --- construction -----------------------------------------------------------------------
     @classmethod
@@ -124,13 +126,22 @@ class Form:
     # --- bounds -----------------------------------------------------------------------------
     def lin(self) -> np.ndarray:
         """An upper bound of ``|sum_k g_k delta_k|`` over the box: ``sum_k |g_k| r_k``."""
-        r = self.r.reshape(self.r.shape + (1,) * len(self.shape))
-        return up(np.sum(np.abs(self.g) * r, axis=1))
+        if "lin" not in self._bounds:
+            batch, d = self.r.shape
+            weights = np.abs(self.g).reshape(batch, d, self.c[0].size if batch else 0)
+            self._bounds["lin"] = up((self.r[:, None, :] @ weights).reshape(self.c.shape))
+        return self._bounds["lin"]
 
     def quad(self) -> np.ndarray:
-        """An upper bound of ``|sum_kl h_kl delta_k delta_l|`` over the box: ``sum_kl |h_kl| r_k r_l``."""
-        rr = (self.r[:, :, None] * self.r[:, None, :]).reshape(self.r.shape + self.r.shape[1:] + (1,) * len(self.shape))
-        return up(np.sum(np.abs(self.h) * rr, axis=(1, 2)))
+        """An upper bound of ``|sum_kl h_kl delta_k delta_l|`` over the box: ``sum_kl |h_kl| r_k r_l``
+        (a sum of ``d^2`` non-negative products, in whatever order the matrix product takes: ``up``
+        covers any order)."""
+        if "quad" not in self._bounds:
+            batch, d = self.r.shape
+            rr = (self.r[:, :, None] * self.r[:, None, :]).reshape(batch, 1, d * d)
+            size = self.c[0].size if batch else 0
+            self._bounds["quad"] = up((rr @ np.abs(self.h).reshape(batch, d * d, size)).reshape(self.c.shape))
+        return self._bounds["quad"]
 
     def poly(self) -> np.ndarray:
         """An upper bound of ``|c + sum_k g_k delta_k + sum_kl h_kl delta_k delta_l|`` over the box."""
@@ -196,7 +207,7 @@ class Form:
         ac, bc = self.c, other.c
         c = ac @ bc
         g = ac[:, None] @ other.g + self.g @ bc[:, None]
-        cross = np.einsum("bkij,bljp->bklip", self.g, other.g)
+        cross = self.g[:, :, None] @ other.g[:, None]              # (B, d, d, n, p): g_a,k g_b,l
         h = ac[:, None, None] @ other.h + self.h @ bc[:, None, None] + _sym(cross)
         la, lb, qa, qb = self.lin(), other.lin(), self.quad(), other.quad()
         pa, pb = up(np.abs(ac) + la + qa), up(np.abs(bc) + lb + qb)
