@@ -380,7 +380,8 @@ def test_unsupported_joints_and_limitless_slides_are_refused_with_a_reason(name,
 
 def test_bad_options_are_one_line_errors():
     robot = vmpin.load(CERT / "arm2_vehicle.urdf")
-    for kwargs in ({"gap": 0.0}, {"gap": 1.5}, {"gap": float("nan")}, {"time_limit": -1}):
+    for kwargs in ({"gap": 0.0}, {"gap": 1.5}, {"gap": float("nan")}, {"time_limit": -1}, {"workers": 0},
+                   {"workers": 1.5}, {"workers": True}):
         with pytest.raises(InvalidOption):
             certify(robot, **kwargs)
     with pytest.raises(vmpin.UnknownFormulation):
@@ -423,3 +424,39 @@ def test_a_vehicle_alone_is_certified_to_its_round_off_margin():
     assert c.d1_lower <= 1.2 <= c.d1_upper and c.d2_lower <= 40.0 <= c.d2_upper
     # the floating-point margin: outward rounding of a few thousand ulps, no more
     assert 0 < c.d1_upper - c.d1_lower < 1e-9 * 40 and 0 < c.d2_upper - c.d2_lower < 1e-9 * 40
+
+
+# --- the search: its split order and its worker processes ------------------------------------------
+
+def test_two_processes_give_the_same_certificate():
+    # every box's bounds depend on that box alone, so sharing each round's batch with a forked process
+    # changes nothing of the search: the same boxes, the same bounds (a search that finishes, so that
+    # the time limit does not cut it anywhere)
+    robot = vmpin.load(CERT / "arm2_vehicle.urdf")
+    one = certify(robot, gap=0.01, time_limit=300)
+    two = certify(robot, gap=0.01, time_limit=300, workers=2)
+    assert one.certified and two.certified
+    assert two.boxes == one.boxes
+    for key in ("d1_lower", "d1_upper", "d2_lower", "d2_upper"):
+        assert getattr(two, key) == pytest.approx(getattr(one, key), rel=1e-12), key
+
+
+def test_splitting_where_the_taylor_terms_are_largest_takes_fewer_boxes_than_the_widest():
+    # the split order (branch_and_bound._scores): once a box is narrower than WIDE, the coordinates whose
+    # Taylor terms are largest relative to M's diagonal are halved, not the widest. On
+    # bluerov2_heavy_arm4 to 10 % it must take fewer boxes than widest-first (WIDE = -1: every box
+    # "wide"), the rule it replaced (measured 1,861 against 1,973; not everywhere: chain_9 took 4,377
+    # against 3,953, docs/verdicts.md); the certificate holds either way
+    from vmpin.certification import branch_and_bound as bb
+
+    robot = vmpin.load("bluerov2_heavy_arm4")
+    sized = certify(robot, gap=0.1, time_limit=600)
+    wide = bb.WIDE
+    try:
+        bb.WIDE = -1.0
+        widest = certify(robot, gap=0.1, time_limit=600)
+    finally:
+        bb.WIDE = wide
+    assert sized.certified and widest.certified
+    assert sized.boxes < widest.boxes, (sized.boxes, widest.boxes)
+    assert violations(sized, search_extremes(robot)) == []

@@ -14,15 +14,19 @@ inside the joint limits. A sub-box is discarded for d1 once its ``lower_min`` is
 of ``d1_upper`` (it cannot hold a point that would widen the gap; its bound stays in ``d1_lower``),
 likewise for d2; the search ends when no sub-box is left (both gaps reached) or at the time limit
 (the bounds reached are still valid). Best first: each round splits the sub-boxes with the
-lowest ``lower_min`` and the highest ``upper_max``, halving their two widest coordinates
-(:func:`_scores`, :func:`_split`: four children; with the first-order enclosure dip_arm took 1,105
-boxes to 10 % this way, 2,805 halving one); a coordinate M barely depends on is split last
-(:func:`_relevance`).
+lowest ``lower_min`` and the highest ``upper_max``, halving two coordinates of each
+(:func:`_split`: four children; with the first-order enclosure dip_arm took 1,105 boxes to 10 % this
+way, 2,805 halving one): the two widest while the box is wider than :data:`WIDE`, then the two whose
+Taylor terms are largest relative to M's diagonal (:func:`_scores`); a coordinate M barely depends on
+is split last (:func:`_relevance`). Each round's boxes may be shared between processes
+(:class:`_Workers`): what is computed does not change, only where.
 """
 
 from __future__ import annotations
 
+import multiprocessing
 import time
+from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -78,27 +82,33 @@ def gap_of_d2(lower: float, upper: float) -> float:
 
 
 def branch_and_bound(enclosure: InertiaEnclosure, gap: float, time_limit: float,
-                     rng: np.random.Generator | None = None, start: np.ndarray | None = None) -> SearchResult:
+                     rng: np.random.Generator | None = None, start: np.ndarray | None = None,
+                     workers: int = 1) -> SearchResult:
     """Bounds of inf lambda_min and sup lambda_max of the enclosed M over the whole box; ``start``:
     configurations (box coordinates) evaluated first, besides the stratified ones (the structural
-    analysis's rank-loss configurations: where M is singular, if anywhere)."""
+    analysis's rank-loss configurations: where M is singular, if anywhere). ``workers``: processes
+    that evaluate each round's boxes (this one and ``workers - 1`` forked ones, :class:`_Workers`);
+    each box's bounds do not depend on which process computes them, so the search is the same."""
+    with _Workers(enclosure, workers) as pool:
+        return _search(enclosure, gap, time_limit, rng, start, pool)
+
+
+def _search(enclosure, gap, time_limit, rng, start, pool) -> SearchResult:
     began = time.perf_counter()
     lo, hi = enclosure.lo, enclosure.hi
     d = len(lo)
-    unit = np.array([1.0 if c.angle else enclosure.length for c in enclosure.coordinates])
     rng = np.random.default_rng(0) if rng is None else rng
     seeds = lo + (hi - lo) * latin_hypercube(rng, SEED_POINTS, d) if d else np.zeros((1, 0))
     if start is not None and len(start):
         seeds = np.concatenate([seeds, np.asarray(start, dtype=float).reshape(-1, d)])
     best1, best2 = _points(enclosure, seeds)
     evaluated = len(seeds)
-    unit = unit * _relevance(enclosure, seeds)
+    unit = _relevance(enclosure, seeds)
     centre = 0.5 * (lo + hi)
     radius = up(0.5 * (hi - lo) + U * (np.abs(lo) + np.abs(hi)))
 
-    def evaluate(C: np.ndarray, R: np.ndarray) -> tuple[BoxBounds, np.ndarray]:
-        M = enclosure.enclose(C, R)
-        return box_bounds(M), _scores(M, unit)
+    def evaluate(C: np.ndarray, R: np.ndarray, need1=None, need2=None) -> tuple[BoxBounds, np.ndarray]:
+        return pool.evaluate(C, R, unit, need1, need2)
 
     C, R = centre[None], radius[None]
     bounds, S = evaluate(C, R)
@@ -128,7 +138,8 @@ def branch_and_bound(enclosure: InertiaEnclosure, gap: float, time_limit: float,
         pick[_lowest(np.where(a1, L1, np.inf), SPLITS_PER_ROUND)] = True
         pick[_lowest(np.where(a2, -H2, np.inf), SPLITS_PER_ROUND)] = True
         C_new, R_new, blocks = _split(C[pick], R[pick], S[pick], SPLIT_WAYS)
-        bounds, S_new = evaluate(C_new, R_new)
+        # a child is open on a side where its parent is (below): only those sides' bounds are used
+        bounds, S_new = evaluate(C_new, R_new, np.tile(a1[pick], blocks), np.tile(a2[pick], blocks))
         best1, best2 = _improve(enclosure, bounds, C_new, R_new, best1, best2, lo, hi)
         evaluated += len(C_new) + 2 * CANDIDATES
         rounds += 1
@@ -147,6 +158,66 @@ def branch_and_bound(enclosure: InertiaEnclosure, gap: float, time_limit: float,
                      f"{int(a2.sum())} for d2: the bounds reached are valid, the gap is not")
     return SearchResult(d1_lower, best1, best2, d2_upper, evaluated, rounds, time.perf_counter() - began,
                         finished, singular, notes)
+
+
+def _evaluate(enclosure: InertiaEnclosure, C: np.ndarray, R: np.ndarray, unit: np.ndarray, need1=None,
+              need2=None) -> tuple[BoxBounds, np.ndarray]:
+    """The bounds and split scores of the boxes ``(C, R)`` (``need1``/``need2``: the boxes whose
+    ``lower_min``/``upper_max`` is wanted, :func:`~vmpin.certification.eigen_bounds.box_bounds`)."""
+    M = enclosure.enclose(C, R)
+    return box_bounds(M, need1, need2), _scores(M, unit)
+
+
+#: Boxes below which a batch is not shared between processes (the hand-over costs more).
+SHARED_BATCH = 32
+_ENCLOSURE: InertiaEnclosure | None = None         # a worker process's copy (set by its initializer)
+
+
+def _adopt(enclosure: InertiaEnclosure) -> None:
+    global _ENCLOSURE
+    _ENCLOSURE = enclosure
+
+
+def _evaluate_here(C, R, unit, need1, need2) -> tuple[BoxBounds, np.ndarray]:
+    return _evaluate(_ENCLOSURE, C, R, unit, need1, need2)
+
+
+class _Workers:
+    """This process and ``workers - 1`` forked ones evaluating a batch of boxes in equal shares.
+
+    A worker holds a copy of the enclosure taken at the fork (nothing of it changes afterwards) and
+    returns, for its share, exactly the arrays this process would compute for it: every box's bound is
+    a function of that box alone (``enclose`` and ``box_bounds`` work box by box over the batch).
+    Where forking is unavailable, or ``workers <= 1``, everything is evaluated here."""
+
+    def __init__(self, enclosure: InertiaEnclosure, workers: int) -> None:
+        self.enclosure, self.pool = enclosure, None
+        if workers > 1 and "fork" in multiprocessing.get_all_start_methods():
+            self.pool = ProcessPoolExecutor(workers - 1, mp_context=multiprocessing.get_context("fork"),
+                                            initializer=_adopt, initargs=(enclosure,))
+        self.workers = workers if self.pool is not None else 1
+
+    def __enter__(self) -> "_Workers":
+        return self
+
+    def __exit__(self, *exc) -> None:
+        if self.pool is not None:
+            self.pool.shutdown(cancel_futures=True)
+
+    def evaluate(self, C: np.ndarray, R: np.ndarray, unit: np.ndarray, need1=None, need2=None
+                 ) -> tuple[BoxBounds, np.ndarray]:
+        if self.pool is None or len(C) < SHARED_BATCH:
+            return _evaluate(self.enclosure, C, R, unit, need1, need2)
+        parts = np.array_split(np.arange(len(C)), self.workers)
+        share = (lambda m, p: None if m is None else m[p])
+        futures = [self.pool.submit(_evaluate_here, C[p], R[p], unit, share(need1, p), share(need2, p))
+                   for p in parts[1:]]
+        p = parts[0]
+        results = ([_evaluate(self.enclosure, C[p], R[p], unit, share(need1, p), share(need2, p))]
+                   + [f.result() for f in futures])
+        bounds = BoxBounds(*(np.concatenate([getattr(b, name) for b, _ in results]) for name in (
+            "lower_min", "upper_max", "point_min", "point_max", "point_min_vertex", "point_max_vertex")))
+        return bounds, np.concatenate([score for _, score in results])
 
 
 def _points(enclosure: InertiaEnclosure, X: np.ndarray) -> tuple[Extreme, Extreme]:
@@ -202,12 +273,36 @@ def _lowest(values: np.ndarray, k: int) -> np.ndarray:
     return order[values[order] < np.inf]
 
 
+#: Boxes with a coordinate wider than this (radius, rad or length) are split widest first.
+WIDE = 0.5
+
+
 def _scores(M, unit: np.ndarray) -> np.ndarray:
-    """Per sub-box and coordinate, how much splitting it tightens the bounds: its radius in its own
-    unit (rad, robot lengths). The remainder is quadratic in the radii, so halving the widest one
-    gains most; on dip_arm at 10 % this took half the boxes that weighting by the linear terms
-    ``r_k ||M_k||`` did (17,709 against 34,095)."""
-    return M.r / unit
+    """Per sub-box and coordinate, how much splitting it tightens the bounds: the size of the terms
+    of the box's Taylor form that coordinate ``k`` carries, ``r_k |M_k| + r_k sum_l r_l |H_kl|``, made
+    relative entry by entry (Jacobi: divided by ``sqrt(|M0_ii M0_jj|)``, so a light link's rows count
+    as much as a heavy vehicle's) and taken at its largest entry; divided by ``unit``'s relevance
+    factor (1, or 1e3 for a coordinate M barely depends on, :func:`_relevance`).
+
+    Why not the widest coordinate (the rule until issue 28's 4-joint arms): the remainder is cubic in
+    the radii, but not equally in each: on rov_arm4 at radius 0.25 rad halving the shoulder pitch or
+    the elbow lifted a box's d1 bound from -0.036 to 0.0015 where halving the yaw or the wrist roll
+    (the widest ranges) left it at -0.02 and -0.03; this size ranks the two best of the four first in
+    7 of 8 boxes (``python benchmarks/certify.py --split-gain rov_arm4``). Past :data:`WIDE` the size
+    at the centre says little (a wide box's remainder is its width cubed, whatever the slopes there):
+    widest first. Only the order of the splits changes: the bounds' validity does not depend on it."""
+    batch, d = M.r.shape
+    n = M.shape[-1]
+    if d == 0:
+        return np.zeros((batch, 0))
+    diag = np.abs(np.diagonal(M.c, axis1=-2, axis2=-1))
+    scale = np.sqrt(diag[:, :, None] * diag[:, None, :])
+    inverse = np.where(scale > 0, 1.0 / np.where(scale > 0, scale, 1.0), 0.0).reshape(batch, 1, n * n)
+    curvature = (M.r[:, None, None, :] @ np.abs(M.h).reshape(batch, d, d, n * n)).reshape(batch, d, n * n)
+    size = M.r[:, :, None] * (np.abs(M.g).reshape(batch, d, n * n) + curvature)
+    score = np.max(size * inverse, axis=-1) / unit
+    wide = np.max(M.r / unit, axis=1) > WIDE
+    return np.where(wide[:, None], M.r / unit, score)
 
 
 def _split(C: np.ndarray, R: np.ndarray, S: np.ndarray, ways: int = 2) -> tuple[np.ndarray, np.ndarray, int]:

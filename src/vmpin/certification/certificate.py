@@ -94,21 +94,27 @@ def _pct(x: float | None) -> str:
 
 
 def certify(robot, formulation: str = "body", gap: float = 0.1, time_limit: float = 120.0, *,
-            scaled: bool = False, seed: int = 0) -> Certificate:
+            scaled: bool = False, seed: int = 0, workers: int = 1) -> Certificate:
     """Certified bounds of Property 1's constants of ``formulation``'s M on ``robot`` (module docstring).
 
     ``gap``: the relative gap of each constant at which the search stops (``certified``);
-    ``time_limit`` (s): when it ends first, the bounds reached (still valid) with ``certified=False``."""
+    ``time_limit`` (s): when it ends first, the bounds reached (still valid) with ``certified=False``;
+    ``workers``: processes evaluating the boxes (this one and ``workers - 1`` forked ones; the same
+    search, sooner where cores are free)."""
     if not (isinstance(gap, (int, float)) and np.isfinite(gap) and 0 < gap < 1):
         raise InvalidOption(f"certify: gap must be a number in (0, 1), got {gap!r}", option="gap", value=gap)
     if not (isinstance(time_limit, (int, float)) and np.isfinite(time_limit) and time_limit > 0):
         raise InvalidOption(f"certify: time_limit must be a positive number of seconds, got {time_limit!r}",
                             option="time_limit", value=time_limit)
+    if not (isinstance(workers, (int, np.integer)) and not isinstance(workers, bool) and workers >= 1):
+        raise InvalidOption(f"certify: workers must be a whole number >= 1, got {workers!r}", option="workers",
+                            value=workers)
     return certify_formulation(robot.formulation(formulation), robot, float(gap), float(time_limit), scaled=scaled,
-                               seed=seed)
+                               seed=seed, workers=int(workers))
 
 
-def certify_formulation(f, robot, gap: float, time_limit: float, *, scaled: bool = False, seed: int = 0) -> Certificate:
+def certify_formulation(f, robot, gap: float, time_limit: float, *, scaled: bool = False, seed: int = 0,
+                        workers: int = 1) -> Certificate:
     """:func:`certify` of a formulation object ``f`` of ``robot`` (a user's too: refused with the reason)."""
     name = getattr(f, "name", type(f).__name__)
     refusal = _refusal(f, robot)
@@ -120,7 +126,8 @@ def certify_formulation(f, robot, gap: float, time_limit: float, *, scaled: bool
         why = "; ".join(enclosure.unsupported + [u + ": M grows along it, no finite d2" for u in enclosure.unbounded])
         return _nothing(name, gap, why, scaled)
     start = [x for x in (enclosure.coordinates_of(np.asarray(g.q)) for g in rank_loss(robot).found) if x is not None]
-    found = branch_and_bound(enclosure, float(gap), float(time_limit), np.random.default_rng(seed), np.array(start))
+    found = branch_and_bound(enclosure, float(gap), float(time_limit), np.random.default_rng(seed), np.array(start),
+                             workers)
     return _certificate(f, robot, enclosure, found, float(gap), scaled)
 
 

@@ -23,6 +23,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         help="seconds of branch and bound (default 120); the bounds reached are valid either way")
     parser.add_argument("--scaled", action="store_true",
                         help="certify the dimensionless S M S / m (lengths in robot lengths, per unit mass)")
+    parser.add_argument("--workers", type=int, default=1, metavar="N",
+                        help="processes evaluating the boxes (default 1; 2 on a 2-core machine)")
     parser.add_argument("--json", action="store_true", help="one JSON document on stdout")
     parser.add_argument("--root", choices=("free-flyer", "fixed"), default="free-flyer",
                         help="free-flyer (default): joint 1 is the vehicle; fixed: the model's own root")
@@ -39,7 +41,8 @@ def run(args: argparse.Namespace) -> int:
                             value=args.time_limit)
     robot = load(args.model, root=args.root, hydrodynamics=not args.no_hydrodynamics, **model_options(args))
     ensure_compiled("certify")  # the first command of an installation: every kernel, once
-    result = certify(robot, args.formulation, gap=args.gap, time_limit=args.time_limit, scaled=args.scaled)
+    result = certify(robot, args.formulation, gap=args.gap, time_limit=args.time_limit, scaled=args.scaled,
+                     workers=args.workers)
     if args.json:
         json.dump({"model": robot.name, **result.to_dict()}, sys.stdout, indent=1, allow_nan=False)
         sys.stdout.write("\n")
