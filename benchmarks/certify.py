@@ -11,7 +11,9 @@ target gap and time limit, its bounds, the gaps reached, boxes and seconds; and 
 box beside one raw ``pin.crba`` call in the same run (the ratio is what carries over between
 machines). Growth with the joints: ``chain_<6+j>`` (``vmpin.bench.robot_set``, j revolute joints
 on a vehicle) for j = 1..6 at 10 %: the boxes and seconds to the gap (or the gaps reached at the
-time limit), and the cost per box (a batch of 256 boxes: ``2^j`` vertex matrices each).
+time limit), and the cost per box (a batch of 256 boxes: ``2^j`` vertex matrices each, one process).
+Each certificate runs on ``--workers`` processes (default 2: the targets' 2 cores); the boxes per
+second it reached are in its row, beside the one-process cost per box.
 """
 
 from __future__ import annotations
@@ -120,17 +122,50 @@ def box_loss(source, radii=(0.1, 0.2), boxes: int = 16, samples: int = 232) -> N
               f"(projected and elementwise), {np.median((lowest - elementwise) / lowest):.3g} (elementwise alone)")
 
 
-def row(label: str, robot, gap: float, limit: float) -> dict:
+def split_gain(source, radius: float = 0.25, boxes: int = 8) -> None:
+    """Print, for random boxes of ``radius``, the d1 bound after halving each coordinate alone (the
+    worse of the two halves) and the order ``branch_and_bound._scores`` ranks the coordinates in:
+    whether the split rule halves the coordinates that gain most."""
+    from vmpin.certification.branch_and_bound import _scores
+
+    robot = load(source)
+    enclosure = InertiaEnclosure(robot)
+    d = len(enclosure.coordinates)
+    rng = np.random.default_rng(0)
+    centres = enclosure.lo + (enclosure.hi - enclosure.lo) * rng.random((boxes, d))
+    print(f"{robot.name}, radius {radius:g}: coordinates {[c.name for c in enclosure.coordinates]}")
+    hits = 0
+    for c in np.clip(centres, enclosure.lo + radius, enclosure.hi - radius):
+        M = enclosure.enclose(c[None], np.full((1, d), radius))
+        whole = box_bounds(M).lower_min[0]
+        halves = []
+        for k in range(d):
+            R = np.full((2, d), radius)
+            R[:, k] = radius / 2
+            C = np.stack([c, c])
+            C[0, k] -= radius / 2
+            C[1, k] += radius / 2
+            halves.append(float(box_bounds(enclosure.enclose(C, R)).lower_min.min()))
+        gain = np.argsort(halves)[::-1]
+        ranked = np.argsort(-_scores(M, np.ones(d))[0])
+        hits += set(gain[:2]) == set(ranked[:2])
+        print(f"  whole {whole:.4g}; halving each: {', '.join(f'{h:.4g}' for h in halves)}; best first {gain.tolist()}, "
+              f"scores rank {ranked.tolist()}")
+    print(f"  the two best halvings ranked first by the scores in {hits} of {boxes} boxes")
+
+
+def row(label: str, robot, gap: float, limit: float, workers: int = 1) -> dict:
     load_before = os.getloadavg()
-    c = certify(robot, gap=gap, time_limit=limit)
+    c = certify(robot, gap=gap, time_limit=limit, workers=workers)
     load_after = os.getloadavg()
     per_box, crba = box_seconds(robot), crba_seconds(robot)
     out = {"label": label, "model": robot.name, "joints": len(InertiaEnclosure(robot).coordinates), "nv": robot.nv,
-           "invariant": c.invariant, "load_average_1min": [load_before[0], load_after[0]],
+           "invariant": c.invariant, "load_average_1min": [load_before[0], load_after[0]], "workers": workers,
            "target_gap": gap, "time_limit_s": limit, **{k: getattr(c, k) for k in (
                "certified", "d1_lower", "d1_upper", "d2_lower", "d2_upper", "d1_gap", "d2_gap", "boxes", "seconds",
                "reason")},
-           "seconds_per_box": per_box, "crba_seconds": crba, "box_over_crba": per_box / crba}
+           "seconds_per_box": per_box, "crba_seconds": crba, "box_over_crba": per_box / crba,
+           "boxes_per_second": c.boxes / c.seconds if c.seconds > 0 else None}
     for key in ("d1_gap", "d2_gap"):
         if out[key] is not None and not np.isfinite(out[key]):
             out[key] = None
@@ -144,18 +179,25 @@ def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--time-limit", type=float, default=None, help="override every time limit (s)")
     parser.add_argument("--joints", type=int, default=6, help="largest chain of the growth sweep")
+    parser.add_argument("--workers", type=int, default=2, help="processes per certificate (default 2: the target's 2 cores)")
     parser.add_argument("--out", type=Path, default=HERE / "results", help="directory of certify.json")
     parser.add_argument("--box-loss", metavar="MODEL", help="only print one box's d1 loss on MODEL (box_loss)")
+    parser.add_argument("--split-gain", metavar="MODEL", help="only print what halving each coordinate gains (split_gain)")
     args = parser.parse_args(argv)
+    if args.split_gain:
+        split_gain(DATA / "soundness" / "rov_arm4.urdf" if args.split_gain == "rov_arm4" else args.split_gain)
+        return 0
     if args.box_loss:
         box_loss(args.box_loss)
         return 0
     began = time.time()
     load_before = os.getloadavg()
-    targets = [row(label, load(src), gap, args.time_limit or limit) for label, src, gap, limit in TARGETS]
-    growth = [row(f"chain_{6 + j}", chain(6 + j), 0.1, args.time_limit or 120.0) for j in range(1, args.joints + 1)]
+    targets = [row(label, load(src), gap, args.time_limit or limit, args.workers) for label, src, gap, limit in TARGETS]
+    growth = [row(f"chain_{6 + j}", chain(6 + j), 0.1, args.time_limit or 120.0, args.workers)
+              for j in range(1, args.joints + 1)]
     doc = {"command": "python benchmarks/certify.py " + " ".join(argv if argv is not None else sys.argv[1:]),
            "started_utc": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime(began)), "cores": os.cpu_count(),
+           "workers": args.workers,
            "load_average_start": load_before, "load_average_end": os.getloadavg(),
            "targets": targets, "growth_with_joints": growth}
     args.out.mkdir(parents=True, exist_ok=True)
