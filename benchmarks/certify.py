@@ -154,6 +154,43 @@ def split_gain(source, radius: float = 0.25, boxes: int = 8) -> None:
     print(f"  the two best halvings ranked first by the scores in {hits} of {boxes} boxes")
 
 
+def loss_parts(source, radii=(0.2, 0.25, 0.3), boxes: int = 8, samples: int = 100) -> None:
+    """Print, per radius, the median over random boxes of a box's d1 loss ``1 - lower_min / (sampled
+    min lambda_min)`` with the remainder ``E`` as enclosed, a quarter of it and none (the quadratic
+    part's interval kept: what the eigenvalue step loses to each; the last two are not bounds), and how
+    much of ``E`` Pinocchio's M uses: ``|M - (M0 + M_k delta_k + H_kl delta_k delta_l)| / E`` over vertices
+    and random points of the boxes (median and largest over the entries with ``E`` above 1e-3 of its
+    largest)."""
+    from vmpin.certification.taylor import Form
+    from vmpin.structure import pinocchio_inertia
+
+    robot = load(source)
+    enclosure = InertiaEnclosure(robot)
+    inertia = pinocchio_inertia(robot)
+    d = len(enclosure.coordinates)
+    rng = np.random.default_rng(0)
+    for radius in radii:
+        centres = np.clip(enclosure.lo + (enclosure.hi - enclosure.lo) * rng.random((boxes, d)),
+                          enclosure.lo + radius, enclosure.hi - radius)
+        M = enclosure.enclose(centres, np.full((boxes, d), radius))
+        lowest, used = [], []
+        for b, c in enumerate(centres):
+            steps = radius * np.concatenate([rng.choice([-1.0, 1.0], (samples // 2, d)),
+                                             rng.uniform(-1, 1, (samples - samples // 2, d))])
+            values = [inertia(enclosure.configuration(c + delta)) for delta in steps]
+            lowest.append(min(np.linalg.eigvalsh(v)[0] for v in values))
+            residual = np.max([np.abs(v - M.c[b] - np.einsum("k,kij->ij", delta, M.g[b])
+                                      - np.einsum("k,l,klij->ij", delta, delta, M.h[b]))
+                               for v, delta in zip(values, steps)], axis=0)
+            big = M.e[b] > 1e-3 * M.e[b].max()
+            used.extend((residual[big] / M.e[b][big]).tolist())
+        lowest = np.array(lowest)
+        loss = [np.median(1 - box_bounds(Form(M.c, M.g, M.h, f * M.e, M.r)).lower_min / lowest) for f in (1.0, 0.25, 0.0)]
+        print(f"{robot.name} radius {radius:g}: median d1 loss of {boxes} boxes {loss[0]:.3g} (E as enclosed), "
+              f"{loss[1]:.3g} (E / 4), {loss[2]:.3g} (E = 0); Pinocchio's M uses {np.median(used):.2f} of E "
+              f"(median entry), {np.max(used):.2f} (largest)")
+
+
 def row(label: str, robot, gap: float, limit: float, workers: int = 1) -> dict:
     load_before = os.getloadavg()
     c = certify(robot, gap=gap, time_limit=limit, workers=workers)
@@ -182,8 +219,12 @@ def main(argv=None) -> int:
     parser.add_argument("--workers", type=int, default=2, help="processes per certificate (default 2: the target's 2 cores)")
     parser.add_argument("--out", type=Path, default=HERE / "results", help="directory of certify.json")
     parser.add_argument("--box-loss", metavar="MODEL", help="only print one box's d1 loss on MODEL (box_loss)")
+    parser.add_argument("--loss-parts", metavar="MODEL", help="only print what a box's d1 bound loses to E (loss_parts)")
     parser.add_argument("--split-gain", metavar="MODEL", help="only print what halving each coordinate gains (split_gain)")
     args = parser.parse_args(argv)
+    if args.loss_parts:
+        loss_parts(DATA / "soundness" / "rov_arm4.urdf" if args.loss_parts == "rov_arm4" else args.loss_parts)
+        return 0
     if args.split_gain:
         split_gain(DATA / "soundness" / "rov_arm4.urdf" if args.split_gain == "rov_arm4" else args.split_gain)
         return 0
