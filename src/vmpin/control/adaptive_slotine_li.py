@@ -29,6 +29,7 @@ import numpy as np
 
 from ..errors import InvalidOption
 from ..identification.link_regressor import water_regressor
+from . import compiled_law
 from .base import gain
 from .desired import Desired
 from .slotine_li import SlotineLi
@@ -79,6 +80,8 @@ class AdaptiveSlotineLi(SlotineLi):
         #: theta_hat: set by the simulation before each call (its integrated state).
         self.state = theta0.copy()
         self._last: tuple | None = None
+        if self._law is not None:                 # Y theta_hat as one recursion: the rigid parameters only
+            self._law = compiled_law.law_tables(self.formulation, robot, self.theta.size)
         q_d, v_d, a_d = self.desired(0.0)
         water_regressor(self.formulation, q_d, v_d, v_d, a_d)   # refuses now what it could not do later
 
@@ -94,6 +97,14 @@ class AdaptiveSlotineLi(SlotineLi):
         return out
 
     def torque(self, t: float, q: np.ndarray, v: np.ndarray) -> np.ndarray:
+        """``Y theta_hat - K s``: in one compiled call where it applies (``compiled_law.py``: the
+        recursion with the inertias ``theta_hat`` encodes, no Y), else from the regressor."""
+        theta = self.state
+        if self._law is not None and theta.__class__ is np.ndarray and theta.shape == self.theta.shape \
+                and theta.dtype == np.float64:
+            tau = self._compiled(t, q, v, theta)
+            if tau is not None:
+                return tau
         Y, s = self._regressor(t, q, v)
         return Y @ self.state - self.K @ s
 

@@ -27,6 +27,8 @@ from ..state import as_vector
 
 #: ``t -> (q_d, v_d, a_d)``
 Desired = Callable[[float], tuple[np.ndarray, np.ndarray, np.ndarray]]
+#: The fields of :class:`ScrewMotion` held in its ``packed`` array, in order.
+_PACKED = ("q_c", "xi_b", "omega", "joint_amplitude", "joint_omega", "joint_phase")
 
 
 @dataclass
@@ -41,6 +43,27 @@ class ScrewMotion:
     joint_omega: np.ndarray
     joint_phase: np.ndarray
     reduction: Any = None               #: the mimic joints' (``robot.mimic.reduction()``), or None
+
+    def __post_init__(self) -> None:
+        self._pack()
+
+    def __setattr__(self, name: str, value: Any) -> None:
+        object.__setattr__(self, name, value)
+        if name in _PACKED and "packed" in self.__dict__:
+            self._pack()
+
+    def _pack(self) -> None:
+        """:attr:`packed`: ``q_c, xi_b, omega, joint_amplitude, joint_omega, joint_phase`` in one array
+        (what the compiled law reads, ``compiled_law.screw_state``); the array fields become views of
+        it, so an edit in place is seen there too, and assigning a field packs again."""
+        parts = [np.asarray(getattr(self, name), dtype=float).reshape(-1) for name in _PACKED]
+        packed = np.concatenate(parts)
+        object.__setattr__(self, "packed", packed)
+        start = 0
+        for name, part in zip(_PACKED, parts):
+            if name != "omega":
+                object.__setattr__(self, name, packed[start:start + part.size])
+            start += part.size
 
     def __call__(self, t: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         w, wj = self.omega, self.joint_omega

@@ -31,6 +31,7 @@ from typing import Any
 
 import numpy as np
 
+from . import compiled_law
 from .base import ModelTerms, gain
 
 
@@ -55,8 +56,18 @@ class PDGravity:
         self.Kp = gain(rate * rate * scale if Kp is None else Kp, f.nv, "Kp")
         self.Kd = gain(2 * rate * scale if Kd is None else Kd, f.nv, "Kd")
         self._zero = np.zeros(f.nv)
+        self._robot = robot
+        #: the compiled law's tables (``compiled_law.py``), None where the Python path answers
+        self._law = compiled_law.law_tables(f, robot)
 
     def torque(self, t: float, q: np.ndarray, v: np.ndarray) -> np.ndarray:
+        law = self._law
+        if law is not None and self._robot.hydrodynamics is None and q.__class__ is np.ndarray \
+                and v.__class__ is np.ndarray and q.dtype == np.float64 and v.dtype == np.float64 \
+                and self.q_d.shape == law.q_shape:
+            tau = compiled_law.pd_gravity(q, v, law.ints, law.buf, law.ci, self.q_d, self.Kp, self.Kd, law.gravity)
+            if tau.shape[0]:
+                return tau
         e = self.terms.space.position_error(q, self.q_d)
         return self.Kp @ e - self.Kd @ v + self.terms.gravity(q)
 

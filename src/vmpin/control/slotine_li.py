@@ -30,8 +30,9 @@ from typing import Any
 
 import numpy as np
 
+from . import compiled_law
 from .base import ModelTerms, gain
-from .desired import Desired, in_formulation
+from .desired import Desired, ScrewMotion, in_formulation
 
 
 class SlotineLi:
@@ -55,6 +56,27 @@ class SlotineLi:
         if K is None:                       # rate (1/s) in every coordinate: K = rate diag(M(q_d(0)))
             K = rate * np.diag(self.terms.inertia(self.desired(0.0)[0]))
         self.K = gain(K, f.nv, "K")
+        self._robot = robot
+        #: the screw motion the compiled law tracks (``compiled_law.py``), and that law's tables: None
+        #: where the Python path answers (another desired motion or formulation, mimic joints, ...)
+        self._screw = desired if isinstance(desired, ScrewMotion) and desired.reduction is None else None
+        self._law = (compiled_law.law_tables(f, robot) if in_pinocchio and self._screw is not None
+                     and self._screw.model is robot.model else None)
+        self._no_theta = np.zeros(0)
+
+    def _compiled(self, t: float, q: np.ndarray, v: np.ndarray, theta: np.ndarray) -> np.ndarray | None:
+        """The torque from the compiled law (``compiled_law.slotine_li``) where it applies at this call
+        (a dry robot, float arrays); None: the Python path answers."""
+        law = self._law
+        if law is None or self._robot.hydrodynamics is not None or q.__class__ is not np.ndarray \
+                or v.__class__ is not np.ndarray or q.dtype != np.float64 or v.dtype != np.float64:
+            return None
+        screw = self._screw
+        if screw.model is not law.model:
+            return None
+        tau = compiled_law.slotine_li(float(t), q, v, law.ints, law.buf, law.ci, screw.packed, self.Lambda, self.K,
+                                      law.gravity, theta)
+        return tau if tau.shape[0] else None
 
     def reference(self, t: float, q: np.ndarray, v: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """``(v_r, a_r, q_d)`` at a state."""
@@ -69,6 +91,10 @@ class SlotineLi:
         return self._feedforward(q, v, v_r, a_r)
 
     def torque(self, t: float, q: np.ndarray, v: np.ndarray) -> np.ndarray:
+        if self._law is not None:
+            tau = self._compiled(t, q, v, self._no_theta)
+            if tau is not None:
+                return tau
         v_r, a_r, _ = self.reference(t, q, v)
         return self._feedforward(q, v, v_r, a_r) - self.K @ (v - v_r)
 
