@@ -225,3 +225,19 @@ def test_where_the_kernel_does_not_apply_the_python_path_answers(case):
     assert np.all(np.isfinite(law.torque(0.1, q, v)))
     if case in ("mimic", "planar"):
         assert PDGravity(r, name, r.neutral())._law is None
+
+
+def test_a_model_term_replaced_after_construction_takes_the_python_path():
+    """``controller.terms.restoring`` replaced (the PD test's arm without its gravity term): the
+    compiled law, built with the model's gravity, declines and the Python path answers (the adaptive
+    law's ``Y theta_hat`` holds gravity in Y whatever ``terms`` says: the same torque)."""
+    r = dry("falcon_bravo7_no_ee", True)
+    q, v = r.random_state(np.random.default_rng(9))
+    for law in controllers(r, "body", np.random.default_rng(0)):
+        with_gravity = law.torque(0.2, q, v)
+        law.terms.restoring = None
+        without = law.torque(0.2, q, v)
+        with python_path(law):
+            assert close(without, law.torque(0.2, q, v))
+        assert close(without, with_gravity) if law.name == "adaptive-slotine-li" else \
+            not close(without, with_gravity, 1e-6), law.name

@@ -59,12 +59,14 @@ class PDGravity:
         self._robot = robot
         #: the compiled law's tables (``compiled_law.py``), None where the Python path answers
         self._law = compiled_law.law_tables(f, robot)
+        #: the model terms the compiled law is (a term replaced on ``terms`` afterwards: the Python path)
+        self._built_restoring = self.terms.restoring
 
     def torque(self, t: float, q: np.ndarray, v: np.ndarray) -> np.ndarray:
         law = self._law
         if law is not None and self._robot.hydrodynamics is None and q.__class__ is np.ndarray \
                 and v.__class__ is np.ndarray and q.dtype == np.float64 and v.dtype == np.float64 \
-                and self.q_d.shape == law.q_shape:
+                and self.q_d.shape == law.q_shape and self.terms.restoring is self._built_restoring:
             tau = compiled_law.pd_gravity(q, v, law.ints, law.buf, law.ci, self.q_d, self.Kp, self.Kd, law.gravity)
             if tau.shape[0]:
                 return tau

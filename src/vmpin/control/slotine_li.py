@@ -63,6 +63,8 @@ class SlotineLi:
         self._law = (compiled_law.law_tables(f, robot) if in_pinocchio and self._screw is not None
                      and self._screw.model is robot.model else None)
         self._no_theta = np.zeros(0)
+        #: the model terms the compiled law is (a term replaced on ``terms`` afterwards: the Python path)
+        self._built_terms = (self.terms.restoring, self.terms.damping)
 
     def _compiled(self, t: float, q: np.ndarray, v: np.ndarray, theta: np.ndarray) -> np.ndarray | None:
         """The torque from the compiled law (``compiled_law.slotine_li``) where it applies at this call
@@ -71,8 +73,8 @@ class SlotineLi:
         if law is None or self._robot.hydrodynamics is not None or q.__class__ is not np.ndarray \
                 or v.__class__ is not np.ndarray or q.dtype != np.float64 or v.dtype != np.float64:
             return None
-        screw = self._screw
-        if screw.model is not law.model:
+        screw, terms = self._screw, self.terms
+        if screw.model is not law.model or (terms.restoring, terms.damping) != self._built_terms:
             return None
         tau = compiled_law.slotine_li(float(t), q, v, law.ints, law.buf, law.ci, screw.packed, self.Lambda, self.K,
                                       law.gravity, theta)
