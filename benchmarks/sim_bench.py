@@ -24,7 +24,8 @@ rigid body in vacuum (``hydrodynamics=False``, ``model.gravity.setZero()``):
 
 Controllers (per call, cycling through 8 states near the run's initial state, so that no call
 meets a cache of the call before): ``pin.rnea``, the ``torque`` of PD+gravity, Slotine-Li and
-adaptive Slotine-Li (all on body), and Slotine-Li's ``record``.
+adaptive Slotine-Li (all on body: the compiled law, ``vmpin/control/compiled_law.py``), and
+Slotine-Li's ``record`` (the Python path).
 
 Reported, never asserted (tests never assert times).
 """

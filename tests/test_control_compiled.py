@@ -241,3 +241,15 @@ def test_a_model_term_replaced_after_construction_takes_the_python_path():
             assert close(without, law.torque(0.2, q, v))
         assert close(without, with_gravity) if law.name == "adaptive-slotine-li" else \
             not close(without, with_gravity, 1e-6), law.name
+
+
+def test_a_copied_screw_motion_keeps_its_fields_packed():
+    """``copy.deepcopy`` (and pickling) of a screw motion: the copy's array fields are views of its own
+    ``packed`` again, so an edit in place of the copy reaches what the compiled law reads."""
+    import copy
+
+    motion = screw_motion(dry("falcon_bravo7_no_ee", True))
+    twin = copy.deepcopy(motion)
+    twin.joint_phase[0] += 1.0
+    assert twin.packed[-twin.joint_phase.size] == twin.joint_phase[0] != motion.joint_phase[0]
+    assert np.shares_memory(twin.q_c, twin.packed) and not np.shares_memory(twin.packed, motion.packed)

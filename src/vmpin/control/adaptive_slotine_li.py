@@ -19,6 +19,10 @@ that of the equations relative to the water (``link_regressor.water_regressor``:
 ``M (a_r - vc_dot) + C(q, w) (v_r - v_c) + D (v_r - v_c) + g``, ``w = v - v_c``), the law of
 ``slotine_li.py`` written with ``theta_hat``: the closed loop is again
 ``M s_dot = -(C(q, w) + D + K) s + Y theta~``.
+
+On a dry robot (body, newton-euler, pinocchio; a screw motion) ``torque`` is one compiled call
+(``compiled_law.py``: ``Y theta_hat`` as the feedforward's recursion with the link inertias
+``theta_hat`` encodes, no Y); ``state_rate``'s ``Y^T s`` and ``record`` keep the regressor.
 """
 
 from __future__ import annotations

@@ -140,35 +140,37 @@ if ENABLED:
         return a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0
 
     @njit(inline="always", **_OPTIONS)
-    def _motion_cross(x, y, out):  # pragma: no cover - compiled
-        """``out = x x y`` of twists ``[v; w]``: ``[w_x x v_y + v_x x w_y; w_x x w_y]``."""
-        a = _cross(x[3], x[4], x[5], y[0], y[1], y[2])
-        b = _cross(x[0], x[1], x[2], y[3], y[4], y[5])
-        c = _cross(x[3], x[4], x[5], y[3], y[4], y[5])
-        out[0], out[1], out[2] = a[0] + b[0], a[1] + b[1], a[2] + b[2]
-        out[3], out[4], out[5] = c[0], c[1], c[2]
+    def _motion_cross(W, x, xo, y, yo, out, oo):  # pragma: no cover - compiled
+        """``W[out, oo:oo+6] = x x y`` of twists ``[v; w]`` at ``W[x, xo:]``, ``W[y, yo:]``:
+        ``[w_x x v_y + v_x x w_y; w_x x w_y]`` (rows and offsets into one array: no views in the loops)."""
+        a = _cross(W[x, xo + 3], W[x, xo + 4], W[x, xo + 5], W[y, yo], W[y, yo + 1], W[y, yo + 2])
+        b = _cross(W[x, xo], W[x, xo + 1], W[x, xo + 2], W[y, yo + 3], W[y, yo + 4], W[y, yo + 5])
+        c = _cross(W[x, xo + 3], W[x, xo + 4], W[x, xo + 5], W[y, yo + 3], W[y, yo + 4], W[y, yo + 5])
+        W[out, oo], W[out, oo + 1], W[out, oo + 2] = a[0] + b[0], a[1] + b[1], a[2] + b[2]
+        W[out, oo + 3], W[out, oo + 4], W[out, oo + 5] = c[0], c[1], c[2]
 
     @njit(inline="always", **_OPTIONS)
-    def _force_cross_add(m, f, scale, out):  # pragma: no cover - compiled
-        """``out += scale (m x* f)``, ``m = [v; w]``, ``f = [f; n]``: ``[w x f; v x f + w x n]``."""
-        a = _cross(m[3], m[4], m[5], f[0], f[1], f[2])
-        b = _cross(m[0], m[1], m[2], f[0], f[1], f[2])
-        c = _cross(m[3], m[4], m[5], f[3], f[4], f[5])
-        out[0] += scale * a[0]
-        out[1] += scale * a[1]
-        out[2] += scale * a[2]
-        out[3] += scale * (b[0] + c[0])
-        out[4] += scale * (b[1] + c[1])
-        out[5] += scale * (b[2] + c[2])
+    def _force_cross_add(W, m, mo, f, fo, scale, out, oo):  # pragma: no cover - compiled
+        """``W[out, oo:oo+6] += scale (m x* f)``, ``m = [v; w]`` at ``W[m, mo:]``, ``f = [f; n]`` at
+        ``W[f, fo:]``: ``[w x f; v x f + w x n]``."""
+        a = _cross(W[m, mo + 3], W[m, mo + 4], W[m, mo + 5], W[f, fo], W[f, fo + 1], W[f, fo + 2])
+        b = _cross(W[m, mo], W[m, mo + 1], W[m, mo + 2], W[f, fo], W[f, fo + 1], W[f, fo + 2])
+        c = _cross(W[m, mo + 3], W[m, mo + 4], W[m, mo + 5], W[f, fo + 3], W[f, fo + 4], W[f, fo + 5])
+        W[out, oo] += scale * a[0]
+        W[out, oo + 1] += scale * a[1]
+        W[out, oo + 2] += scale * a[2]
+        W[out, oo + 3] += scale * (b[0] + c[0])
+        W[out, oo + 4] += scale * (b[1] + c[1])
+        W[out, oo + 5] += scale * (b[2] + c[2])
 
     @njit(inline="always", **_OPTIONS)
-    def _inertia_times(I, k, o, x, out):  # pragma: no cover - compiled
-        """``out = I_k x`` (``I[k, o:o + 36]`` a 6x6 row-major)."""
+    def _inertia_times(I, k, o, W, x, xo, out, oo):  # pragma: no cover - compiled
+        """``W[out, oo:oo+6] = I_k W[x, xo:xo+6]`` (``I[k, o:o + 36]`` a 6x6 row-major)."""
         for r in range(6):
             s = 0.0
             for c in range(6):
-                s += I[k, o + 6 * r + c] * x[c]
-            out[r] = s
+                s += I[k, o + 6 * r + c] * W[x, xo + c]
+            W[out, oo + r] = s
 
     @njit(**_OPTIONS)
     def _quaternion_product(a, b, out):  # pragma: no cover - compiled
@@ -432,6 +434,11 @@ if ENABLED:
             I[k, 33], I[k, 34], I[k, 35] = th[7], th[8], th[9]
         return I
 
+    #: columns of the feedforward's work rows: the parent-to-link placement X (A row-major, a), nu, nu_r,
+    #: alpha, f; its last row holds the world's (nu = nu_r = 0, alpha = [-g; 0]) and, in the free
+    #: columns, three 6-vectors of scratch (T0, T1 in X's place, T2 in f's)
+    _X, _NU, _NUR, _ALPHA, _F, _T0, _T1, _T2 = 0, 12, 18, 24, 30, 0, 6, 30
+
     @njit(**_OPTIONS)
     def feedforward(tb, ci, theta, qn, v, v_r, a_r, g, tau):  # pragma: no cover - compiled
         """``tau = M a_r + C(q, v) v_r + g`` of the factorization ``ci[FORM]`` as one recursion (module
@@ -443,85 +450,73 @@ if ENABLED:
             I, o = lc, L.INERTIA
         else:
             I, o = theta_inertias(theta, n), 0
-        W = np.empty((n, 36))                           # per link: X (parent -> link: A row-major, a), nu, nu_r, alpha, f
-        X, nu, nur, alpha, f = W[:, :12], W[:, 12:18], W[:, 18:24], W[:, 24:30], W[:, 30:36]
-        w6 = np.empty(36)
-        pv, pr, pa, tmp, tmp2, cr = w6[:6], w6[6:12], w6[12:18], w6[18:24], w6[24:30], w6[30:]
+        W = np.zeros((n + 1, 36))
+        w = n                                           # the world's row, and the scratch
+        W[w, _ALPHA], W[w, _ALPHA + 1], W[w, _ALPHA + 2] = -g[0], -g[1], -g[2]
         P, AX = L.PLACEMENT, L.AXIS
         for k in range(n):
             code, iq, iv, nj, par = li[k, L.JTYPE], li[k, L.IDX_Q], li[k, L.IDX_V], li[k, L.NV_J], li[k, L.PARENT]
+            p = w if par < 0 else par                   # a root's parent: the world, at rest, accelerating at -g
             joint_transform(code, qn, iq, lc[k, AX], lc[k, AX + 1], lc[k, AX + 2], sc)
             for r in range(3):                          # (A, a) = jM X_J, jM's rotation column-major
                 j0, j1, j2 = lc[k, P + r], lc[k, P + 3 + r], lc[k, P + 6 + r]
-                X[k, 9 + r] = lc[k, P + 9 + r] + j0 * sc[_PJ] + j1 * sc[_PJ + 1] + j2 * sc[_PJ + 2]
+                W[k, _X + 9 + r] = lc[k, P + 9 + r] + j0 * sc[_PJ] + j1 * sc[_PJ + 1] + j2 * sc[_PJ + 2]
                 for c in range(3):
-                    X[k, 3 * r + c] = j0 * sc[_RJ + c] + j1 * sc[_RJ + 3 + c] + j2 * sc[_RJ + 6 + c]
-            if par < 0:                                 # the world: at rest, accelerating at -g
-                for r in range(6):
-                    pv[r] = pr[r] = pa[r] = 0.0
-                pa[0], pa[1], pa[2] = -g[0], -g[1], -g[2]
-            else:
-                for r in range(6):
-                    pv[r], pr[r], pa[r] = nu[par, r], nur[par, r], alpha[par, r]
-            for which in range(3):                      # X^-1 m: [A^T (v - a x w); A^T w]
-                m = pv if which == 0 else (pr if which == 1 else pa)
-                c3 = _cross(X[k, 9], X[k, 10], X[k, 11], m[3], m[4], m[5])
+                    W[k, _X + 3 * r + c] = j0 * sc[_RJ + c] + j1 * sc[_RJ + 3 + c] + j2 * sc[_RJ + 6 + c]
+            ax, ay, az = W[k, _X + 9], W[k, _X + 10], W[k, _X + 11]
+            for m in (_NU, _NUR, _ALPHA):               # X^-1 m: [A^T (v - a x w); A^T w]
+                c3 = _cross(ax, ay, az, W[p, m + 3], W[p, m + 4], W[p, m + 5])
+                l0, l1, l2 = W[p, m] - c3[0], W[p, m + 1] - c3[1], W[p, m + 2] - c3[2]
                 for r in range(3):
-                    tmp[r] = (X[k, r] * (m[0] - c3[0]) + X[k, 3 + r] * (m[1] - c3[1])
-                              + X[k, 6 + r] * (m[2] - c3[2]))
-                    tmp[3 + r] = X[k, r] * m[3] + X[k, 3 + r] * m[4] + X[k, 6 + r] * m[5]
-                for r in range(6):
-                    if which == 0:
-                        nu[k, r] = tmp[r]
-                    elif which == 1:
-                        nur[k, r] = tmp[r]
-                        tmp2[r] = tmp[r]                # X nu_r,p
-                    else:
-                        alpha[k, r] = tmp[r]
-            for r in range(6):                          # S v_k (in tmp), S v_r,k, S a_r,k
+                    A0, A1, A2 = W[k, _X + r], W[k, _X + 3 + r], W[k, _X + 6 + r]
+                    W[k, m + r] = A0 * l0 + A1 * l1 + A2 * l2
+                    W[k, m + 3 + r] = A0 * W[p, m + 3] + A1 * W[p, m + 4] + A2 * W[p, m + 5]
+            for r in range(6):                          # X nu_r,p (T1); S v_k (T0), S v_r,k, S a_r,k added
+                W[w, _T1 + r] = W[k, _NUR + r]
                 sv, sr, sa = 0.0, 0.0, 0.0
                 for b in range(iv, iv + nj):
                     sv += cc[b, L.S_LOCAL + r] * v[b]
                     sr += cc[b, L.S_LOCAL + r] * v_r[b]
                     sa += cc[b, L.S_LOCAL + r] * a_r[b]
-                tmp[r] = sv
-                nu[k, r] += sv
-                nur[k, r] += sr
-                alpha[k, r] += sa
-            _motion_cross(tmp, tmp2, cr)                # - (S v_k) x (X nu_r,p)
+                W[w, _T0 + r] = sv
+                W[k, _NU + r] += sv
+                W[k, _NUR + r] += sr
+                W[k, _ALPHA + r] += sa
+            _motion_cross(W, w, _T0, w, _T1, w, _T2)   # - (S v_k) x (X nu_r,p)
             for r in range(6):
-                alpha[k, r] -= cr[r]
-            _inertia_times(I, k, o, alpha[k], f[k])
+                W[k, _ALPHA + r] -= W[w, _T2 + r]
+            _inertia_times(I, k, o, W, k, _ALPHA, k, _F)
             if form == BODY:                            # nu_r x* I nu
-                _inertia_times(I, k, o, nu[k], tmp)
-                _force_cross_add(nur[k], tmp, 1.0, f[k])
+                _inertia_times(I, k, o, W, k, _NU, w, _T0)
+                _force_cross_add(W, k, _NUR, w, _T0, 1.0, k, _F)
             elif form == NEWTON_EULER:                  # nu x* I nu_r
-                _inertia_times(I, k, o, nur[k], tmp)
-                _force_cross_add(nu[k], tmp, 1.0, f[k])
+                _inertia_times(I, k, o, W, k, _NUR, w, _T0)
+                _force_cross_add(W, k, _NU, w, _T0, 1.0, k, _F)
             else:                                       # 1/2 (nu x* I nu_r + I (nu x nu_r) + nu_r x* I nu)
-                _inertia_times(I, k, o, nur[k], tmp)
-                _force_cross_add(nu[k], tmp, 0.5, f[k])
-                _inertia_times(I, k, o, nu[k], tmp)
-                _force_cross_add(nur[k], tmp, 0.5, f[k])
-                _motion_cross(nu[k], nur[k], cr)
-                _inertia_times(I, k, o, cr, tmp)
+                _inertia_times(I, k, o, W, k, _NUR, w, _T0)
+                _force_cross_add(W, k, _NU, w, _T0, 0.5, k, _F)
+                _inertia_times(I, k, o, W, k, _NU, w, _T0)
+                _force_cross_add(W, k, _NUR, w, _T0, 0.5, k, _F)
+                _motion_cross(W, k, _NU, k, _NUR, w, _T2)
+                _inertia_times(I, k, o, W, w, _T2, w, _T0)
                 for r in range(6):
-                    f[k, r] += 0.5 * tmp[r]
+                    W[k, _F + r] += 0.5 * W[w, _T0 + r]
         for k in range(n - 1, -1, -1):                  # inwards: tau = S^T f, f_p += X^T f
             iv, nj, par = li[k, L.IDX_V], li[k, L.NV_J], li[k, L.PARENT]
             for b in range(iv, iv + nj):
                 s = 0.0
                 for r in range(6):
-                    s += cc[b, L.S_LOCAL + r] * f[k, r]
+                    s += cc[b, L.S_LOCAL + r] * W[k, _F + r]
                 tau[b] = s
             if par >= 0:
+                f0, f1, f2, n0, n1, n2 = W[k, _F], W[k, _F + 1], W[k, _F + 2], W[k, _F + 3], W[k, _F + 4], W[k, _F + 5]
                 for r in range(3):                      # [A f; A n + a x (A f)]
-                    tmp[r] = X[k, 3 * r] * f[k, 0] + X[k, 3 * r + 1] * f[k, 1] + X[k, 3 * r + 2] * f[k, 2]
-                    tmp[3 + r] = X[k, 3 * r] * f[k, 3] + X[k, 3 * r + 1] * f[k, 4] + X[k, 3 * r + 2] * f[k, 5]
-                c3 = _cross(X[k, 9], X[k, 10], X[k, 11], tmp[0], tmp[1], tmp[2])
+                    W[w, _T0 + r] = W[k, _X + 3 * r] * f0 + W[k, _X + 3 * r + 1] * f1 + W[k, _X + 3 * r + 2] * f2
+                    W[w, _T0 + 3 + r] = W[k, _X + 3 * r] * n0 + W[k, _X + 3 * r + 1] * n1 + W[k, _X + 3 * r + 2] * n2
+                c3 = _cross(W[k, _X + 9], W[k, _X + 10], W[k, _X + 11], W[w, _T0], W[w, _T0 + 1], W[w, _T0 + 2])
                 for r in range(3):
-                    f[par, r] += tmp[r]
-                    f[par, 3 + r] += tmp[3 + r] + c3[r]
+                    W[par, _F + r] += W[w, _T0 + r]
+                    W[par, _F + 3 + r] += W[w, _T0 + 3 + r] + c3[r]
         if ci[FROM_THETA] == 0:                          # rotor inertias: armature_b a_r,b
             for b in range(nv):
                 tau[b] += cc[b, L.ARMATURE] * a_r[b]

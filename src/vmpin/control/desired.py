@@ -52,6 +52,11 @@ class ScrewMotion:
         if name in _PACKED and "packed" in self.__dict__:
             self._pack()
 
+    def __setstate__(self, state: dict) -> None:
+        """A copy or an unpickled motion: its fields views of its own ``packed`` again."""
+        self.__dict__.update(state)
+        self._pack()
+
     def _pack(self) -> None:
         """:attr:`packed`: ``q_c, xi_b, omega, joint_amplitude, joint_omega, joint_phase`` in one array
         (what the compiled law reads, ``compiled_law.screw_state``); the array fields become views of

@@ -23,6 +23,8 @@ increase and the vehicle settles where the gains balance the drag.
 ``record`` gives ``V``, ``V_dot`` (this formula, ``Mdot`` by central differences),
 ``skew_term`` (the middle term), ``tracking_error`` (``|pin.difference|`` to the set-point),
 ``v_norm`` and ``tau_norm``. Without ``restoring`` the formulation is gravity-free and ``g = 0``.
+``torque`` is one compiled call on a dry robot in the body, newton-euler or pinocchio formulation
+(``compiled_law.py``: ``g`` as the feedforward's recursion at rest), else the Python path.
 """
 
 from __future__ import annotations

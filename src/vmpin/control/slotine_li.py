@@ -22,6 +22,10 @@ The proof of ``s -> 0`` needs the last term to vanish (Property 2: ``Mdot - 2C``
 formula with ``Mdot`` by central differences of M (``base.py``), ``skew_term`` (the last
 term), ``tracking_error`` (``|pin.difference|`` of the Pinocchio configurations), ``s_norm``
 and ``tau_norm``.
+
+``torque`` is one compiled call (``compiled_law.py``: the screw motion, the error, the feedforward
+as one recursion) on a dry robot in the body, newton-euler or pinocchio formulation tracking a
+:class:`~.desired.ScrewMotion`; elsewhere the Python path below, which it is tested against.
 """
 
 from __future__ import annotations
