@@ -305,6 +305,24 @@ def test_the_narrow_dip_is_inside_the_certificate():
     assert c.d1_lower <= lowest + REFERENCE_ROUNDOFF * scale
 
 
+def test_a_four_joint_arm_on_a_flat_landscape_is_certified_without_a_sampled_state_outside():
+    # rov_arm4: lambda_min is flat over the whole 4-D box (0.0014 to 0.0016), so a positive d1_lower
+    # close to the infimum needs every box bounded tightly (tens of thousands of boxes): the case where
+    # a too-optimistic bound would show, checked against the reference search (dense samples and
+    # polishing by Pinocchio's M); the time limit ends the search on a slow machine (its bounds still
+    # valid, and tested the same way), never the verdict of the test. What it can catch: a d1_lower
+    # above the infimum. A box bound inflated by less than the gap is not (the search then stops a
+    # little sooner, d1_lower still within 10 % below the infimum: tried with the bounds times 1.2
+    # and 1.5 at gap 0.3); the enclosure and box-bound tests above catch those.
+    robot = vmpin.load(DATA / "soundness" / "rov_arm4.urdf")
+    c = certify(robot, gap=0.1, time_limit=150, workers=2)
+    found = search_extremes(robot, samples=4000, polish=12)
+    assert violations(c, found) == []
+    assert c.d1_lower <= c.d1_upper and c.d2_lower <= c.d2_upper
+    if c.certified:
+        assert 0.0 < c.d1_lower and c.d1_gap <= 0.1 and c.d2_gap <= 0.1
+
+
 @pytest.mark.parametrize("name, factor", [("arm2_vehicle.urdf", 1.05), ("arm2_vehicle.urdf", 1.5),
                                           ("wet_arm3.urdf", 1.05)])
 def test_a_shrunk_certificate_is_caught_by_the_sampling_test(name, factor):
