@@ -260,9 +260,15 @@ if ENABLED:
             shift *= 100.0
         return np.nan
 
-    @njit(inline="always", **_OPTIONS)
+    @njit(fastmath={"reassoc", "contract"}, **_OPTIONS)
     def _cholesky_succeeds(M, sign, s, A):  # pragma: no cover - compiled
-        """Whether the Cholesky factorization of ``sign (M - s I)`` completes (A: scratch)."""
+        """Whether the Cholesky factorization of ``sign (M - s I)`` completes (its factor in the lower
+        triangle of ``A``; ``A`` may be ``M``). The inner products are free to be reordered and fused
+        (``fastmath`` ``reassoc`` and ``contract`` only: NaN, inf and comparisons keep their IEEE
+        meaning), so they vectorize (about twice as fast at nv 38). The certified route's test stays
+        a certificate: Higham's Thm 10.3 bounds Cholesky's backward error through the inner
+        products' ``gamma_k``, which holds for any order of summation and with fused multiply-adds,
+        so the module docstring's ``delta`` covers it unchanged."""
         n = M.shape[0]
         for j in range(n):
             acc = sign * (M[j, j] - s)
