@@ -85,7 +85,7 @@ def boundedness(f, run) -> Boundedness:
     if key not in run.shared:
         rep = run.robot.formulation(key)
         rng = np.random.default_rng([run.seed, zlib.crc32(key.encode())])
-        run.shared[key] = shared_search(rep, run.robot, run.box, rng, run.samples, run.refine)
+        run.shared[key] = shared_search(rep, run.robot, run.box, rng, run.samples, run.refine, _sampled(f, run))
     result = run.shared[key]
     if f.name == key:
         return result
@@ -103,14 +103,37 @@ def boundedness(f, run) -> Boundedness:
     return out
 
 
-def shared_search(rep, robot, box: SearchBox, rng: np.random.Generator, samples: int, refine: bool) -> Boundedness:
+def _sampled(f, run) -> tuple[np.ndarray, np.ndarray | None] | None:
+    """The Pinocchio configurations of ``run``'s sampled states and Pinocchio's M there (None when
+    not formed in one piece), when they were stratified over the box (``sampling.sample_stack``:
+    a Latin hypercube, the search's own design) and the robot has no mimic joints; else None (the
+    search draws its own). The stacked route holds both; the one-state route maps its states back
+    (``to_pinocchio``: the same configurations to round-off) and the search forms M."""
+    if run.box.reduction is not None or "guarantee" not in run.coverage or len(run.states) < 2:
+        return None
+    stack = getattr(run, "stack", None)
+    if stack is not None and stack.sampled_configurations is not None:
+        return stack.sampled_configurations, stack.sampled_inertia
+    zero = np.zeros(f.nv)
+    return np.array([np.asarray(f.to_pinocchio(q, zero)[0], dtype=float) for q, _ in run.states]), None
+
+
+def shared_search(rep, robot, box: SearchBox, rng: np.random.Generator, samples: int, refine: bool,
+                  sampled: tuple[np.ndarray, np.ndarray | None] | None = None) -> Boundedness:
     """The search of the M that body, pinocchio, newton-euler and mixed share (Pinocchio's, with
     the fluid's added mass; with mimic joints ``G^T M G``: ``search/space.py``). It moves through
-    Pinocchio configurations; the extremes are reported in ``rep``'s coordinates."""
+    Pinocchio configurations; the extremes are reported in ``rep``'s coordinates. It starts from
+    the stratified samples of the first formulation of the class checked (``sampled``: their
+    Pinocchio configurations and M, which that formulation's sampler formed already: the same Latin
+    hypercube over the box, one M stack fewer), or draws its own."""
     structure = rank_loss(robot)
     space = SearchSpace(rep, robot, box)
     floors = space.floors
-    q_pins = box.configurations(latin_hypercube(rng, max(samples, 2), box.model.nv))
+    if sampled is not None:
+        q_pins, M_sampled = list(sampled[0]), sampled[1]
+    else:
+        q_pins = box.configurations(latin_hypercube(rng, max(samples, 2), box.model.nv))
+        M_sampled = None
     unbounded = rep.unbounded_coordinates()
     free = np.ones(rep.nv, dtype=bool)
     if box.free_flyer_root:
@@ -121,8 +144,11 @@ def shared_search(rep, robot, box: SearchBox, rng: np.random.Generator, samples:
     # exact where it is read: the samples the descents start from (ranked), else the extremes alone
     keep = max(SCOUTS, STARTS) if descents else 1
     size = part_length(space.nv)
-    lams = np.concatenate([stack_extremes(space.inertia_stack(q_pins[k:k + size]), floors, exact=False, keep=keep)
-                           for k in range(0, len(q_pins), size)])
+    if M_sampled is not None:
+        lams = stack_extremes(M_sampled, floors, exact=False, keep=keep)
+    else:
+        lams = np.concatenate([stack_extremes(space.inertia_stack(q_pins[k:k + size]), floors, exact=False,
+                                              keep=keep) for k in range(0, len(q_pins), size)])
     if descents:
         d1, d2 = gradient_search(space, free, q_pins, lams[:, :2], STARTS)
     else:

@@ -31,7 +31,7 @@ import pinocchio as pin
 
 from ..formulations.base import Formulation, limitless, pinocchio_unbounded_coordinates
 from ..joints import kind_of
-from ..state import has_free_flyer_root
+from ..state import has_free_flyer_root, integrate_stack
 from ..structure import angular_dofs, length_scale, pinocchio_inertia
 
 
@@ -126,12 +126,12 @@ class SearchBox:
         if self.free_flyer_root:
             steps[:, :6] = 0.0
             poses = np.concatenate([xi[:, :3], shoemake(u[:, 3:6])], axis=1)
-        out = []
-        for k, step in enumerate(steps):
-            q = pin.integrate(model, neutral, step)
-            if self.free_flyer_root:
-                q[:7] = poses[k]
-            out.append(q)
+        moved = integrate_stack(model, np.tile(neutral, (len(steps), 1)), steps)   # None: a joint it does not map
+        if moved is None:
+            moved = np.array([pin.integrate(model, neutral, step) for step in steps]).reshape(len(steps), model.nq)
+        if self.free_flyer_root:
+            moved[:, :7] = poses
+        out = list(moved)
         return out if self.reduction is None else [self.constrained(q) for q in out]
 
     def clip(self, q: np.ndarray) -> np.ndarray:
@@ -291,6 +291,7 @@ def _stacked_states(f, robot, box: SearchBox, q_pins: list[np.ndarray], qs: list
     same = (M_pin is not None and Tb is None and type(f).inertia_stack is BodyFormulation.inertia_stack
             and f.nq == robot.model.nq)
     stack = StateStack(f, robot, states, accelerations, inertia=M_pin if same else None, base_transforms=Tb)
+    stack.sampled_configurations, stack.sampled_inertia = Q, M_pin
     return states, accelerations, covered, stack
 
 

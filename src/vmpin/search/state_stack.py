@@ -56,6 +56,11 @@ class StateStack:
         self.accelerations = np.array(accelerations, dtype=float).reshape(len(states), f.nv)
         self.n = len(states)
         self._states, self._accelerations = states, accelerations
+        #: the Pinocchio configurations the sampler drew and Pinocchio's M there (the body class's,
+        #: None when not formed in one piece), set by ``sampling.sample_stack``: the boundedness
+        #: search of that class starts from them (``checks/boundedness.py``) instead of drawing its own
+        self.sampled_configurations: np.ndarray | None = None
+        self.sampled_inertia: np.ndarray | None = None
         if inertia is not None:
             self.__dict__["inertia"] = inertia
         if base_transforms is not None or not _changes_velocity(f):
