@@ -58,6 +58,9 @@ def test_the_stacked_route_gives_the_loops_verdicts_and_figures(pair):
 
 @pytest.mark.parametrize("name", ["falcon_bravo7_no_ee", "bluerov2_heavy_arm4"])
 def test_stacks_of_m_c_and_mdot_equal_the_per_state_calls(name):
+    """Each stack against the per-state calls; C and Mdot formed together
+    (``coriolis_and_inertia_dot_stack``: one compiled call, each state's kinematics once) are the two
+    stacks bit for bit; a refused state gives the per-state route's error, not a number."""
     robot = vmpin.load(name)
     rng = np.random.default_rng(3)
     for fname in robot.formulations():
@@ -68,6 +71,32 @@ def test_stacks_of_m_c_and_mdot_equal_the_per_state_calls(name):
             assert rel(f.coriolis_stack(qs, vs)[k], f.coriolis(q, v)) < 1e-13, fname
             assert rel(f.inertia_dot_stack(qs, vs)[k], f.inertia_dot(q, v)) < 1e-12, fname
             assert rel(f.inertia_stack(qs)[k], f.inertia(q)) < 1e-13, fname
+        C, Md = f.coriolis_and_inertia_dot_stack(qs, vs)
+        assert np.array_equal(C, f.coriolis_stack(qs, vs)), fname
+        assert np.array_equal(Md, f.inertia_dot_stack(qs, vs)), fname
+        vs[3, 2] = np.nan
+        with pytest.raises(vmpin.InvalidState):
+            f.coriolis_and_inertia_dot_stack(qs, vs)
+
+
+def test_the_kept_stack_forms_c_and_mdot_together(monkeypatch):
+    """The sampled stack's C brings its analytic Mdot (the skew check reads it, no second call),
+    equal to the formulation's own stack; a transient part forms C alone."""
+    robot = vmpin.load("falcon_bravo7_no_ee")
+    f = robot.formulation("mixed")
+    box = SearchBox.for_robot(robot)
+    stack = sample_stack(f, robot, box, 12, np.random.default_rng(2))[3]
+    calls = []
+    original = type(f).inertia_dot_stack
+    monkeypatch.setattr(type(f), "inertia_dot_stack", lambda self, *a: calls.append(1) or original(self, *a))
+    C = stack.coriolis
+    assert "inertia_dot" in stack.__dict__
+    assert not calls or not vmpin.kernels.ENABLED     # the numpy route forms the two stacks one after the other
+    assert np.array_equal(stack.inertia_dot, original(f, stack.qs, stack.vs))
+    assert np.array_equal(C, f.coriolis_stack(stack.qs, stack.vs))
+    part = stack.subset(np.arange(4))
+    part.coriolis
+    assert "inertia_dot" not in part.__dict__
 
 
 @pytest.mark.parametrize("fname", ["mixed", "inertial", "euler-zyx"])

@@ -153,7 +153,7 @@ def _stacked(stack, box, floors, has_analytic: bool, covered) -> Skew | None:
             worst, where = float(per_state[i]), (state_record(part.qs[i], part.vs[i]), int(rows[i]))
         if mdot_err is not None:
             try:
-                Ma = part.f.inertia_dot_stack(part.qs, part.vs)
+                Ma = part.inertia_dot
             except NotImplementedError:
                 mdot_err = None
                 continue

@@ -77,6 +77,9 @@ class FastPaths(NamedTuple):
     sums_batch: Callable
     #: whether ``change`` may be a code the kernel computes (``MIXED``, ``INERTIAL``, ``EULER_ZYX``)
     computes_changes: bool = False
+    #: ``sums_pair_batch(Q, V, kind, change=NONE)`` -> ``(sums of kind, sums of MDOT_HALF)`` at the rows,
+    #: one compiled call (the kinematics of a row once), or ``None`` as the others
+    sums_pair_batch: Callable | None = None
 
 
 def build(kinematics) -> FastPaths:
@@ -161,7 +164,13 @@ def compiled(kernels, ints: np.ndarray, buf: np.ndarray, square: tuple[int, int]
         out = empty((len(Q),) + square)
         return out if sums_stack_kernel(Q, V, ints, buf, kind, change, out) == -1 else None
 
-    return FastPaths(inertia, sums, dynamics, inertia_batch, sums_batch, True)
+    pair_stack_kernel = kernels.sums_pair_batch
+
+    def sums_pair_batch(Q, V, kind, change=NONE):
+        out, half = empty((len(Q),) + square), empty((len(Q),) + square)
+        return (out, half) if pair_stack_kernel(Q, V, ints, buf, kind, change, out, half) == -1 else None
+
+    return FastPaths(inertia, sums, dynamics, inertia_batch, sums_batch, True, sums_pair_batch)
 
 
 def pinocchio(kernels, model: pin.Model, data: pin.Data, ints: np.ndarray, buf: np.ndarray,
@@ -257,7 +266,7 @@ def pinocchio(kernels, model: pin.Model, data: pin.Data, ints: np.ndarray, buf: 
                 return M, out
         return rest_of_dynamics(status, q, v, kind, change, M, out)
 
-    return FastPaths(inertia, sums, dynamics, _no_batch, _no_batch)
+    return FastPaths(inertia, sums, dynamics, _no_batch, _no_batch, False, _no_batch)
 
 
 def numpy(kinematics) -> FastPaths:
@@ -273,7 +282,7 @@ def numpy(kinematics) -> FastPaths:
     def dynamics(q, v, kind, change=NONE):
         return (numpy_inertia(q, change), numpy_sums(q, v, kind, change)) if change <= GIVEN else None
 
-    return FastPaths(inertia, sums, dynamics, _no_batch, _no_batch)
+    return FastPaths(inertia, sums, dynamics, _no_batch, _no_batch, False, _no_batch)
 
 
 def _no_batch(*args) -> None:
