@@ -256,9 +256,11 @@ def _stacked_states(f, robot, box: SearchBox, q_pins: list[np.ndarray], qs: list
                     rng: np.random.Generator, covered: dict[str, Any]):
     """The loop of :func:`sample_stack` for all states at once (a built-in formulation): the physical
     M of every configuration in one call (the body formulation's link sums: Pinocchio's CRBA with the
-    fluid's added mass, as :func:`~vmpin.structure.pinocchio_inertia`), then :func:`physical_rates`
-    row by row in numpy. The generator is drawn in the loop's order (z, w per state)."""
+    fluid's added mass, as :func:`~vmpin.structure.pinocchio_inertia`; for a change of base velocity
+    its own ``T^T M T``, whose diagonal is what the rates read), then :func:`physical_rates` row by
+    row in numpy. The generator is drawn in the loop's order (z, w per state)."""
     from ..formulations.body import BodyFormulation
+    from ..formulations.velocity_change import VelocityChange
     from .state_stack import StateStack, apply, base_transform_stack, congruence_diagonal, part_length
 
     n, nv = len(qs), f.nv
@@ -266,10 +268,17 @@ def _stacked_states(f, robot, box: SearchBox, q_pins: list[np.ndarray], qs: list
     body = robot.formulation("body")
     Tb = base_transform_stack(f, np.array(qs))
     size, Q = part_length(nv), np.array(q_pins)
-    M_pin = body.inertia_stack(Q) if n <= size else None         # kept for the checks when it is one part
-    d = congruence_diagonal(Tb, M_pin) if M_pin is not None else np.concatenate(
-        [congruence_diagonal(None if Tb is None else Tb[k:k + size], body.inertia_stack(Q[k:k + size]))
-         for k in range(0, n, size)])
+    # a change of base velocity's own M is T^T M_pin T (velocity_change.py): its diagonal is d, and
+    # the stack keeps it for the checks (one M stack, not Pinocchio's and then the formulation's)
+    own = Tb is not None and n <= size and isinstance(f, VelocityChange)
+    M_own = f.inertia_stack(np.array(qs)) if own else None
+    M_pin = body.inertia_stack(Q) if n <= size and not own else None    # kept for the checks when it is one part
+    if M_own is not None:
+        d = np.array(np.diagonal(M_own, axis1=1, axis2=2))
+    else:
+        d = congruence_diagonal(Tb, M_pin) if M_pin is not None else np.concatenate(
+            [congruence_diagonal(None if Tb is None else Tb[k:k + size], body.inertia_stack(Q[k:k + size]))
+             for k in range(0, n, size)])
     unit = np.tile(np.where(box.angular, 1.0, 1.0 / box.length), (n, 1))   # speeds of T's columns
     if Tb is not None:
         top = np.abs(Tb)
@@ -290,7 +299,8 @@ def _stacked_states(f, robot, box: SearchBox, q_pins: list[np.ndarray], qs: list
     accelerations = list(rates[1])
     same = (M_pin is not None and Tb is None and type(f).inertia_stack is BodyFormulation.inertia_stack
             and f.nq == robot.model.nq)
-    stack = StateStack(f, robot, states, accelerations, inertia=M_pin if same else None, base_transforms=Tb)
+    stack = StateStack(f, robot, states, accelerations, inertia=M_own if own else M_pin if same else None,
+                       base_transforms=Tb)
     stack.sampled_configurations, stack.sampled_inertia = Q, M_pin
     return states, accelerations, covered, stack
 
