@@ -271,6 +271,7 @@ def integrate_stack(model: pin.Model, qs: np.ndarray, steps: np.ndarray) -> np.n
     added angle), to round-off. None for a model with another joint (the caller loops)."""
     Q = np.array(qs, dtype=float)
     D = np.asarray(steps, dtype=float)
+    flat_q, flat_v = [], []                     # the vector-space coordinates, added in one numpy call
     for j in range(1, model.njoints):
         joint = model.joints[j]
         kind = kind_of(joint)
@@ -286,9 +287,12 @@ def integrate_stack(model: pin.Model, qs: np.ndarray, steps: np.ndarray) -> np.n
             c, s, d = Q[:, iq], Q[:, iq + 1], D[:, iv]
             Q[:, iq], Q[:, iq + 1] = c * np.cos(d) - s * np.sin(d), s * np.cos(d) + c * np.sin(d)
         elif nq == nv and kind.quaternion is None and kind.circle is None and kind.shortname in _VECTOR_SPACES:
-            Q[:, iq:iq + nq] += D[:, iv:iv + nv]
+            flat_q.extend(range(iq, iq + nq))
+            flat_v.extend(range(iv, iv + nv))
         else:
             return None
+    if flat_q:
+        Q[:, flat_q] += D[:, flat_v]
     return Q
 
 
