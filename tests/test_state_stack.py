@@ -58,7 +58,7 @@ def test_the_stacked_route_gives_the_loops_verdicts_and_figures(pair):
 
 @pytest.mark.parametrize("name", ["falcon_bravo7_no_ee", "bluerov2_heavy_arm4"])
 def test_stacks_of_m_c_and_mdot_equal_the_per_state_calls(name):
-    """Each stack against the per-state calls; C and Mdot formed together
+    """Each stack against the per-state calls; C and Mdot formed together and the difference of two M stacks
     (``coriolis_and_inertia_dot_stack``: one compiled call, each state's kinematics once) are the two
     stacks bit for bit; a refused state gives the per-state route's error, not a number."""
     robot = vmpin.load(name)
@@ -74,9 +74,20 @@ def test_stacks_of_m_c_and_mdot_equal_the_per_state_calls(name):
         C, Md = f.coriolis_and_inertia_dot_stack(qs, vs)
         assert np.array_equal(C, f.coriolis_stack(qs, vs)), fname
         assert np.array_equal(Md, f.inertia_dot_stack(qs, vs)), fname
+        behind, steps = qs[::-1].copy(), rng.uniform(1e-6, 1e-3, size=len(qs))
+        ahead = f.inertia_stack(qs)
+        difference = (ahead - f.inertia_stack(behind)) / steps[:, None, None]
+        got = f.inertia_difference_stack(qs, behind, steps)
+        if fname == "pinocchio":    # pin.crba's last bits depend on what its Data held before: round-off of M over h
+            assert np.all(np.abs(got - difference) <= 1e-14 * np.abs(ahead).max() / steps[:, None, None]), fname
+        else:                       # the link sums: the same numbers as the two stacks subtracted
+            assert np.array_equal(got, difference), fname
         vs[3, 2] = np.nan
         with pytest.raises(vmpin.InvalidState):
             f.coriolis_and_inertia_dot_stack(qs, vs)
+        behind[2, -1] = np.nan
+        with pytest.raises(vmpin.InvalidState):
+            f.inertia_difference_stack(qs, behind, steps)
 
 
 def test_the_kept_stack_forms_c_and_mdot_together(monkeypatch):

@@ -190,10 +190,7 @@ def _difference_quotient(part, h: np.ndarray) -> np.ndarray | None:
     ahead, behind = part.moved(h), part.moved(-h)
     if not all_finite(ahead, behind):
         return None
-    Md = part.inertia_at(ahead)
-    Md -= part.inertia_at(behind)                  # in place: no temporary stacks (the same numbers)
-    Md /= (2 * h)[:, None, None]
-    return Md
+    return part.inertia_difference(ahead, behind, 2 * h)
 
 
 def relative_differences(A: np.ndarray, B: np.ndarray) -> np.ndarray:

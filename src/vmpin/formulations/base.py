@@ -197,6 +197,15 @@ class Formulation:
         samples in stacks; the body-based formulations do it in one compiled call)."""
         return np.array([self.inertia(q) for q in qs]).reshape(len(qs), self.nv, self.nv)
 
+    def inertia_difference_stack(self, qa, qb, denominators) -> np.ndarray:
+        """``(k, nv, nv)``: ``(inertia(qa[k]) - inertia(qb[k])) / denominators[k]`` (the skew check's
+        central differences of M; the link-sum formulations form it in one compiled call, one stack
+        written)."""
+        out = self.inertia_stack(qa)
+        out -= self.inertia_stack(qb)                  # in place: no temporary stacks (the same numbers)
+        out /= np.asarray(denominators, dtype=float)[:, None, None]
+        return out
+
     def coriolis_stack(self, qs, vs) -> np.ndarray:
         """``(k, nv, nv)``: :meth:`coriolis` at each state ``(qs[k], vs[k])`` (the checks evaluate their
         sampled states in stacks; the link-sum formulations do it in one compiled call)."""

@@ -109,6 +109,10 @@ class BodyFormulation(Formulation):
         """:meth:`inertia` at each configuration of ``qs``, (k, nv, nv), in one compiled call."""
         return self.link_sums().inertia_batch(qs)
 
+    def inertia_difference_stack(self, qa, qb, denominators) -> np.ndarray:
+        """:meth:`inertia_stack` at ``qa`` less at ``qb``, over ``denominators``, in one compiled call."""
+        return self.link_sums().inertia_difference_batch(qa, qb, denominators)
+
     def coriolis_stack(self, qs, vs) -> np.ndarray:
         """:meth:`coriolis` at each state, in one compiled call when C is this class's link sum."""
         if self._own_sums:

@@ -136,6 +136,15 @@ class VelocityChange(Formulation):
                 return Ms
         return super().inertia_stack(qs)
 
+    def inertia_difference_stack(self, qa, qb, denominators) -> np.ndarray:
+        """:meth:`inertia_stack` at ``qa`` less at ``qb``, over ``denominators``, one compiled call when it can."""
+        sums = self._compiled()
+        if sums is not None:
+            out = sums.inertia_difference_batch(qa, qb, denominators, self.change_code)
+            if out is not None:
+                return out
+        return super().inertia_difference_stack(qa, qb, denominators)
+
     def coriolis_stack(self, qs, vs) -> np.ndarray:
         """:meth:`coriolis` at each state, one compiled call when it can."""
         sums = self._compiled()

@@ -272,6 +272,24 @@ class LinkKinematics:
         return np.array([self.sums(q, v, kind) for q, v in zip(qs, vs, strict=True)]).reshape(
             (len(qs),) + self._square)
 
+    def inertia_difference_batch(self, qa, qb, denominators, change: int = NONE) -> np.ndarray | None:
+        """``(inertia_batch(qa) - inertia_batch(qb)) / denominators[:, None, None]`` with ``change``, in
+        one compiled call on the compiled route (one stack written, the same numbers), else from the
+        two stacks; None as in :meth:`inertia_batch`."""
+        A, B = _stack(qa), _stack(qb)
+        d = np.ascontiguousarray(denominators, dtype=float)
+        if A is not None and B is not None and len(A) == len(B) == len(d) and self.fast.inertia_difference_batch:
+            out = self.fast.inertia_difference_batch(A, B, d, change)
+            if out is not None:
+                return out
+        first = self.inertia_batch(qa, change)
+        second = None if first is None else self.inertia_batch(qb, change)
+        if second is None:
+            return None
+        first -= second
+        first /= d[:, None, None]
+        return first
+
     def sums_pair_batch(self, qs, vs, kind: int, change: int = NONE) -> tuple[np.ndarray, np.ndarray] | None:
         """``(sums_batch(qs, vs, kind), sums_batch(qs, vs, MDOT_HALF))`` with ``change``, in one compiled
         call on the compiled route (each row's kinematics formed once: C and the analytic Mdot of the

@@ -1,6 +1,6 @@
 """The compiled entry points of the link-sum engine (numba), one per quantity: :func:`inertia`
 (M), :func:`sums` (C, Mdot of a kind), :func:`inertia_and_sums` (both at one state),
-:func:`inertia_batch`, :func:`sums_batch`, :func:`sums_pair_batch` (stacks of states), :func:`kinematics` (the state
+:func:`inertia_batch`, :func:`inertia_difference_batch`, :func:`sums_batch`, :func:`sums_pair_batch` (stacks of states), :func:`kinematics` (the state
 alone, for the per-link objects). ``LinkKinematics`` (``engine.py``) calls them through the
 paths of ``routes.py`` on both compiled routes; ``mode`` says where the kinematics come from:
 ``layout.COMPILED_KINEMATICS`` (the compiled route: ``compiled_kinematics.py`` in the call) or
@@ -24,6 +24,8 @@ runs the pass before the call on a new ``q``, and skips it when the tables may h
 """
 
 from __future__ import annotations
+
+import numpy as np
 
 from ..kernels import ENABLED, njit
 from . import layout as L
@@ -264,6 +266,24 @@ if ENABLED:
         for k in range(Q.shape[0]):
             if sums(Q[k], V[k], ints, buf, kind, change, COMPILED_KINEMATICS, out[k]) != 0:
                 return k
+        return -1
+
+    @njit(**_OPTIONS)
+    def inertia_difference_batch(QA, QB, ints, buf, change, denominators, out):  # pragma: no cover - compiled
+        """``out[k] = (M'(QA[k]) - M'(QB[k])) / denominators[k]`` (a central difference of M): both M
+        in scratch, one stack written, the numbers of two :func:`inertia_batch` calls subtracted and
+        divided; -1 when done, else the first row refused."""
+        n = out.shape[1]
+        A, B = np.empty((n, n)), np.empty((n, n))
+        for k in range(QA.shape[0]):
+            if inertia(QA[k], ints, buf, change, COMPILED_KINEMATICS, A) != 0:
+                return k
+            if inertia(QB[k], ints, buf, change, COMPILED_KINEMATICS, B) != 0:
+                return k
+            d = denominators[k]
+            for i in range(n):
+                for j in range(n):
+                    out[k, i, j] = (A[i, j] - B[i, j]) / d
         return -1
 
     @njit(**_OPTIONS)

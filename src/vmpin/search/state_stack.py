@@ -148,9 +148,10 @@ class StateStack:
         ``f.inertia_dot``."""
         return self.f.inertia_dot_stack(self.qs, self.vs)
 
-    def inertia_at(self, qs: np.ndarray) -> np.ndarray:
-        """``M`` of ``f`` at other configurations (``qs`` in ``f``'s coordinates)."""
-        return self.f.inertia_stack(qs)
+    def inertia_difference(self, ahead: np.ndarray, behind: np.ndarray, denominators: np.ndarray) -> np.ndarray:
+        """``(M(ahead[k]) - M(behind[k])) / denominators[k]`` of ``f`` at other configurations (in ``f``'s
+        coordinates): one compiled call for the link-sum formulations."""
+        return self.f.inertia_difference_stack(ahead, behind, denominators)
 
     def moved(self, dt: np.ndarray) -> np.ndarray:
         """Each configuration moved along its own velocity for ``dt[k]`` (``f.integrate``: on the
