@@ -54,6 +54,9 @@ def test_the_stacked_route_gives_the_loops_verdicts_and_figures(pair):
         if sb > 1e-3:       # a property that fails: the same worst state (at round-off either may be)
             assert a.skew.worst_state["q"] == pytest.approx(b.skew.worst_state["q"], abs=1e-12)
         assert a.bounded.d1 == pytest.approx(b.bounded.d1, rel=1e-9, abs=1e-13 * max(1.0, a.bounded.d2))
+        assert a.skew.analytic_mdot_states == b.skew.analytic_mdot_states, name
+        if b.skew.analytic_mdot_error is not None:      # round-off of the difference quotient on both routes
+            assert a.skew.analytic_mdot_error < 1e-6 and b.skew.analytic_mdot_error < 1e-6, name
 
 
 @pytest.mark.parametrize("name", ["falcon_bravo7_no_ee", "bluerov2_heavy_arm4"])
@@ -90,24 +93,30 @@ def test_stacks_of_m_c_and_mdot_equal_the_per_state_calls(name):
             f.inertia_difference_stack(qs, behind, steps)
 
 
-def test_the_kept_stack_forms_c_and_mdot_together(monkeypatch):
-    """The sampled stack's C brings its analytic Mdot (the skew check reads it, no second call),
-    equal to the formulation's own stack; a transient part forms C alone."""
+def test_the_skew_check_forms_the_analytic_mdot_only_at_the_compared_states(monkeypatch):
+    """The sampled stack's C comes alone; the skew check asks the formulation's own Mdot at the first
+    ``MDOT_COMPARED`` states only (the figure it reports, over that many), and the stacked route's
+    figure is the one-state route's."""
+    from vmpin.checks import skew as skew_module
+
     robot = vmpin.load("falcon_bravo7_no_ee")
     f = robot.formulation("mixed")
-    box = SearchBox.for_robot(robot)
-    stack = sample_stack(f, robot, box, 12, np.random.default_rng(2))[3]
-    calls = []
+    sizes = []
     original = type(f).inertia_dot_stack
-    monkeypatch.setattr(type(f), "inertia_dot_stack", lambda self, *a: calls.append(1) or original(self, *a))
-    C = stack.coriolis
-    assert "inertia_dot" in stack.__dict__
-    assert not calls or not vmpin.kernels.ENABLED     # the numpy route forms the two stacks one after the other
-    assert np.array_equal(stack.inertia_dot, original(f, stack.qs, stack.vs))
-    assert np.array_equal(C, f.coriolis_stack(stack.qs, stack.vs))
-    part = stack.subset(np.arange(4))
-    part.coriolis
-    assert "inertia_dot" not in part.__dict__
+    monkeypatch.setattr(type(f), "inertia_dot_stack", lambda self, qs, vs: sizes.append(len(qs)) or original(self, qs, vs))
+    monkeypatch.setattr(skew_module, "MDOT_COMPARED", 5)
+    report = vmpin.check(robot, ["mixed"], samples=12, refine=False)
+    assert sizes == [5]
+    stacked = report.formulations["mixed"].checks["skew"]
+    assert stacked.analytic_mdot_states == 5 and 0 <= stacked.analytic_mdot_error < 1e-6
+    box = SearchBox.for_robot(robot)
+    states = sample_stack(f, robot, box, 12, np.random.default_rng([0, 0]))[0]
+    worst = max(np.linalg.norm(f.inertia_dot(q, v) - fd) / np.linalg.norm(fd)
+                for q, v in states[:5]
+                for fd in [skew_module.inertia_dot_fd(f, q, v, skew_module.FD_STEP / box.speed(f.velocity_transform(q) @ v))])
+    # both are the difference quotient's round-off (~1e-8 here: q +- h v moved by numpy's maps in the
+    # stack, by pin.integrate here), so they agree to its size, not to the last bits
+    assert abs(stacked.analytic_mdot_error - worst) < 1e-7
 
 
 @pytest.mark.parametrize("fname", ["mixed", "inertial", "euler-zyx"])

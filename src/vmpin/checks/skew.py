@@ -39,6 +39,10 @@ from .tolerances import FD_NOISE, FD_STEP, SKEW_TOL
 #: 1e9 kg of added mass on a 0.1 kg link measured 1.8e-6 at the first step, 5e-7 at the second).
 RETRY_ABOVE = 0.1 * SKEW_TOL
 RETRY_FACTOR = 10.0
+#: The formulation's own (analytic) Mdot is compared with the central difference at the first this
+#: many sampled states (``analytic_mdot_error``): a figure reported beside the verdict, which never
+#: reads it, so it need not cost a second sum at every state (at nv 38 that sum cost as much as C).
+MDOT_COMPARED = 64
 
 
 @dataclass
@@ -49,6 +53,7 @@ class Skew:
     worst_state: dict[str, list[float]] = field(default_factory=dict)
     analytic_mdot_error: float | None = None    #: max |Mdot_analytic - Mdot_fd| / |Mdot_fd|
     worst_row: int | None = None
+    analytic_mdot_states: int | None = None     #: the states it is the max over (:data:`MDOT_COMPARED`)
     method: str = "row-wise on the Jacobi-scaled matrices; Mdot by central differences of M along the motion"
     coverage: dict[str, Any] = field(default_factory=dict)
     failure: dict[str, Any] | None = None
@@ -72,7 +77,7 @@ def skew(f, run) -> Skew:
         stacked = _stacked(run.stack, run.box, floors, has_analytic, run.coverage)
         if stacked is not None:
             return stacked
-    for q, v in run.states:
+    for index, (q, v) in enumerate(run.states):
         try:
             T = finite(f.velocity_transform(q), f"{f.name}: velocity_transform")
             h = FD_STEP / max(run.box.speed(T @ v), 1e-300)
@@ -93,7 +98,7 @@ def skew(f, run) -> Skew:
         k = int(np.argmax(res))
         if res[k] >= worst:
             worst, worst_state, worst_k = float(res[k]), state_record(q, v), k
-        if has_analytic:
+        if has_analytic and index < MDOT_COMPARED:
             try:
                 Ma = finite(f.inertia_dot(q, v), f"{f.name}: inertia_dot")
             except NotImplementedError:
@@ -103,8 +108,9 @@ def skew(f, run) -> Skew:
                 mdot_err = float("inf")
                 continue
             mdot_err = max(mdot_err, float(np.linalg.norm(Ma - Md) / (np.linalg.norm(Md) + 1e-300)))
+    compared = min(len(run.states), MDOT_COMPARED) if has_analytic else None
     return Skew(bool(worst <= SKEW_TOL), worst, SKEW_TOL, worst_state, mdot_err if has_analytic else None, worst_k,
-                coverage=run.coverage)
+                analytic_mdot_states=compared, coverage=run.coverage)
 
 
 def row_residuals(M: np.ndarray, C: np.ndarray, Md: np.ndarray, h: np.ndarray, floors) -> np.ndarray:
@@ -136,7 +142,7 @@ def _stacked(stack, box, floors, has_analytic: bool, covered) -> Skew | None:
     """The loop of :func:`skew` on a :class:`~vmpin.search.state_stack.StateStack` (a built-in
     formulation): the same residuals, ``M`` at ``q`` and at ``q +- h v`` and ``C`` of all states of a
     part in one call each; None when anything is not finite (the loop then names the state)."""
-    worst, where, mdot_err = -1.0, None, 0.0 if has_analytic else None
+    worst, where, mdot_err, offset = -1.0, None, 0.0 if has_analytic else None, 0
     for part in stack.parts():
         speeds = box.speeds(part.pinocchio_velocities.T)
         h = FD_STEP / np.maximum(speeds, 1e-300)
@@ -151,14 +157,17 @@ def _stacked(stack, box, floors, has_analytic: bool, covered) -> Skew | None:
         i = last_argmax(per_state)
         if per_state[i] >= worst:
             worst, where = float(per_state[i]), (state_record(part.qs[i], part.vs[i]), int(rows[i]))
-        if mdot_err is not None:
+        compared, offset = min(part.n, MDOT_COMPARED - offset), offset + part.n
+        if mdot_err is not None and compared > 0:
             try:
-                Ma = part.inertia_dot
+                Ma = (part if compared == part.n else part.subset(np.arange(compared))).inertia_dot
             except NotImplementedError:
                 mdot_err = None
                 continue
-            mdot_err = max(mdot_err, float(np.max(relative_differences(Ma, Md))) if all_finite(Ma) else float("inf"))
-    return Skew(bool(worst <= SKEW_TOL), max(worst, 0.0), SKEW_TOL, where[0], mdot_err, where[1], coverage=covered)
+            mdot_err = max(mdot_err, float(np.max(relative_differences(Ma, Md[:compared]))) if all_finite(Ma)
+                           else float("inf"))
+    return Skew(bool(worst <= SKEW_TOL), max(worst, 0.0), SKEW_TOL, where[0], mdot_err, where[1],
+                analytic_mdot_states=None if mdot_err is None else min(stack.n, MDOT_COMPARED), coverage=covered)
 
 
 def _retry(part, M: np.ndarray, C: np.ndarray, h: np.ndarray, res: np.ndarray, floors, worst: float) -> None:

@@ -61,8 +61,6 @@ class StateStack:
         #: search of that class starts from them (``checks/boundedness.py``) instead of drawing its own
         self.sampled_configurations: np.ndarray | None = None
         self.sampled_inertia: np.ndarray | None = None
-        #: a part of another stack (:meth:`parts`, :meth:`subset`): made for one check, freed after it
-        self.transient = False
         if inertia is not None:
             self.__dict__["inertia"] = inertia
         if base_transforms is not None or not _changes_velocity(f):
@@ -80,17 +78,14 @@ class StateStack:
             Tb = self.__dict__.get("base_transforms")
             out.append(StateStack(self.f, self.robot, self._states[part], self._accelerations[part],
                                   base_transforms=None if Tb is None else Tb[part]))
-            out[-1].transient = True
         return out
 
     def subset(self, indices: np.ndarray) -> "StateStack":
         """The states at ``indices`` as a stack of their own."""
         Tb = self.__dict__.get("base_transforms")
-        out = StateStack(self.f, self.robot, [self._states[i] for i in indices],
-                         [self._accelerations[i] for i in indices],
-                         base_transforms=None if Tb is None else Tb[indices])
-        out.transient = True
-        return out
+        return StateStack(self.f, self.robot, [self._states[i] for i in indices],
+                          [self._accelerations[i] for i in indices],
+                          base_transforms=None if Tb is None else Tb[indices])
 
     # --- the maps to Pinocchio's coordinates --------------------------------------------
     @cached_property
@@ -129,18 +124,8 @@ class StateStack:
 
     @cached_property
     def coriolis(self) -> np.ndarray:
-        """``C`` (n, nv, nv) of ``f`` at each state. A stack the checks keep (not a transient part of
-        :meth:`parts`) of a formulation with an analytic Mdot forms :attr:`inertia_dot` in the same
-        call (the skew check reads it after the consistency check read C)."""
-        f = self.f
-        if not self.transient and getattr(f, "has_inertia_dot", True):
-            try:
-                C, Md = f.coriolis_and_inertia_dot_stack(self.qs, self.vs)
-            except NotImplementedError:
-                return f.coriolis_stack(self.qs, self.vs)
-            self.__dict__["inertia_dot"] = Md
-            return C
-        return f.coriolis_stack(self.qs, self.vs)
+        """``C`` (n, nv, nv) of ``f`` at each state."""
+        return self.f.coriolis_stack(self.qs, self.vs)
 
     @cached_property
     def inertia_dot(self) -> np.ndarray:
