@@ -269,3 +269,31 @@ def test_a_user_formulation_answers_inertia_and_coriolis_with_its_own_callables(
     M, C = user.inertia_and_coriolis(q, v)
     np.testing.assert_array_equal(M, user.inertia(q))
     np.testing.assert_array_equal(C, user.coriolis(q, v))
+
+
+@pytest.mark.parametrize("fname", ["body", "newton-euler"])
+def test_a_formulation_made_with_other_link_inertias_is_judged_on_its_own_m(fname):
+    """``robot.formulation("body", inertias=...)`` is not the robot's body: its M differs, so neither the
+    body class's shared search nor the sampler's M of the robot may stand for it (both did: its d1 and
+    d2 were the robot's). The extremes it reports are its own M's at the states it reports."""
+    r = robot("falcon_bravo7_no_ee")
+    inertias = r.formulation("body").link_inertias.copy()
+    inertias[-1] *= 50.0                                   # the last link 50 times heavier
+    f = r.formulation(fname, inertias=inertias)
+    b = check(r, [f], samples=40, seed=0, refine=False).formulations[fname].bounded
+    assert b.shared_with is None
+    # d1, d2: eigenvalues of its own M at argmin_q, argmax_q (round-off of eigvalsh, relative)
+    assert np.linalg.eigvalsh(f.inertia(np.array(b.argmax_q))).max() == pytest.approx(b.d2, rel=1e-9)
+    assert np.linalg.eigvalsh(f.inertia(np.array(b.argmin_q))).min() == pytest.approx(b.d1, rel=1e-6)
+    default = check(r, [fname], samples=40, seed=0, refine=False).formulations[fname].bounded
+    assert default.d2 != pytest.approx(b.d2, rel=1e-6)
+
+
+def test_a_body_made_with_other_link_inertias_gets_no_certificate_of_the_robots_m():
+    """The certifier encloses the robot model's M: a body made with its own link inertias is refused,
+    with the reason, not given the robot's bounds."""
+    r = robot("falcon_bravo7_no_ee")
+    inertias = r.formulation("body").link_inertias.copy()
+    inertias[-1] *= 50.0
+    c = vmpin.certification.certificate.certify_formulation(r.formulation("body", inertias=inertias), r, 0.5, 5.0)
+    assert not c.certified and c.d1_lower is None and "options" in c.reason

@@ -35,6 +35,7 @@ import numpy as np
 
 from ..search.rank_loss import rank_loss
 from ..errors import InvalidOption
+from ..formulations.base import robots_own
 from ..structure import angular_dofs, length_scale
 from .branch_and_bound import SearchResult, branch_and_bound, gap_of_d1, gap_of_d2
 from .enclosure import InertiaEnclosure
@@ -167,7 +168,10 @@ def _nothing(name: str, gap: float, reason: str, scaled: bool) -> Certificate:
 def _refusal(f, robot) -> str | None:
     """Why ``f``'s M has no certificate here, or None when it is the body-frame M's class."""
     if getattr(f, "name", None) == "body" or getattr(f, "shares_inertia_with", None) == "body":
-        return None
+        if robots_own(f, robot):
+            return None
+        return (f"this {f.name} was made with options (its own link inertias): its M is not the robot model's, "
+                "which the certifier encloses; certified nothing")
     if getattr(f, "singular_configurations", None) is not None:
         return (f"{f.name}'s M is singular on its declared singular set (euler-zyx: pitch +-pi/2), so no positive d1 "
                 "exists; certified nothing")

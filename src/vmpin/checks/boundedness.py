@@ -27,7 +27,7 @@ from typing import Any
 
 import numpy as np
 
-from ..formulations.base import Formulation
+from ..formulations.base import Formulation, robots_own
 from ..search.growth import growth as growth_along
 from .protocol import OUTPUT_FAILURES, finite
 from ..search.rank_loss import RankLoss, rank_loss
@@ -69,9 +69,10 @@ class Boundedness:
         return dict(vars(self))
 
 
-def _key(f) -> str | None:
-    """The class of M ``f`` belongs to (one search per class), or None for its own search."""
-    if not isinstance(f, Formulation):
+def _key(f, robot) -> str | None:
+    """The class of M ``f`` belongs to (one search per class), or None for its own search: only the
+    robot's own instances (``robots_own``) are members, one made with other link inertias is not."""
+    if not robots_own(f, robot):
         return None
     key = f.shares_inertia_with or f.name
     return key if key == "body" else None
@@ -79,7 +80,7 @@ def _key(f) -> str | None:
 
 def boundedness(f, run) -> Boundedness:
     """Judge Property 1 for formulation ``f`` of ``run.robot`` (``run``: see ``run.Run``)."""
-    key = _key(f)
+    key = _key(f, run.robot)
     if key is None:
         return own_search(f, run)
     if key not in run.shared:

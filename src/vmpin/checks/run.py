@@ -16,7 +16,7 @@ from typing import Any
 import numpy as np
 
 from ..errors import UnknownFormulation
-from ..formulations.base import Formulation
+from ..formulations.base import Formulation, robots_own
 from ..models.loading import load
 from ..options import positive_int, seed as valid_seed
 from ..models.robot import Robot
@@ -113,8 +113,7 @@ def _add_certificates(robot: Robot, chosen: Sequence[Any], results: dict[str, Fo
     gap, limit = float(options.get("gap", 0.1)), float(options.get("time_limit", 120.0))
     done: dict[str, dict[str, Any]] = {}
     for f in chosen:
-        key = "body" if getattr(f, "name", None) == "body" or getattr(f, "shares_inertia_with", None) == "body" \
-            else f.name
+        key = "body" if robots_own(f, robot) and "body" in (f.name, f.shares_inertia_with) else f.name
         if key not in done:
             done[key] = certify_formulation(robot.formulation("body") if key == "body" else f, robot, gap,
                                             limit).to_dict()

@@ -27,7 +27,7 @@ depend on the vehicle's position and ``Tdot`` not on its linear velocity
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import ClassVar, Protocol, runtime_checkable
+from typing import Any, ClassVar, Protocol, runtime_checkable
 
 import numpy as np
 import pinocchio as pin
@@ -283,6 +283,17 @@ class Formulation:
         """``U(q)`` with ``restoring = dU/dq``: the weights' and buoyancies' potential (J)."""
         q_pin, _ = self.to_pinocchio(q, np.zeros(self.nv))
         return self.robot.environment.potential(q_pin)
+
+
+def robots_own(f: Any, robot: "Robot") -> bool:   # noqa: F821
+    """Whether ``f`` is ``robot.formulation(f.name)`` itself (one instance per name, made without
+    options): then its M is the one of the robot's model its class declares (``shares_inertia_with``),
+    and a check may let the class's one search, or the sampler's M of the robot, stand for it. One
+    made with options (other link inertias: ``robot.formulation("body", inertias=...)``) or a user's
+    object is not: its M is judged as its own."""
+    if not isinstance(f, Formulation) or f.name not in robot.formulations():
+        return False
+    return robot.formulation(f.name) is f
 
 
 def limitless(model: pin.Model, joint: int, length: float | None = None) -> bool:

@@ -259,6 +259,7 @@ def _stacked_states(f, robot, box: SearchBox, q_pins: list[np.ndarray], qs: list
     fluid's added mass, as :func:`~vmpin.structure.pinocchio_inertia`; for a change of base velocity
     its own ``T^T M T``, whose diagonal is what the rates read), then :func:`physical_rates` row by
     row in numpy. The generator is drawn in the loop's order (z, w per state)."""
+    from ..formulations.base import robots_own
     from ..formulations.body import BodyFormulation
     from ..formulations.velocity_change import VelocityChange
     from .state_stack import StateStack, apply, base_transform_stack, congruence_diagonal, part_length
@@ -298,7 +299,7 @@ def _stacked_states(f, robot, box: SearchBox, q_pins: list[np.ndarray], qs: list
     states = [(q, rates[0][k]) for k, q in enumerate(qs)]
     accelerations = list(rates[1])
     same = (M_pin is not None and Tb is None and type(f).inertia_stack is BodyFormulation.inertia_stack
-            and f.nq == robot.model.nq)
+            and f.nq == robot.model.nq and robots_own(f, robot))     # not one made with other link inertias
     stack = StateStack(f, robot, states, accelerations, inertia=M_own if own else M_pin if same else None,
                        base_transforms=Tb)
     stack.sampled_configurations, stack.sampled_inertia = Q, M_pin
