@@ -29,7 +29,7 @@ def pair(request):
     stacked = vmpin.check(robot, samples=24, refine=False)
     original = check_run.sample_stack
     try:
-        check_run.sample_stack = lambda *args: original(*args)[:3] + (None,)
+        check_run.sample_stack = lambda *args, **options: original(*args, **options)[:3] + (None,)
         looped = vmpin.check(robot, samples=24, refine=False)
     finally:
         check_run.sample_stack = original

@@ -28,6 +28,7 @@ from .protocol import adapt
 from .report import FormulationReport, Report
 from .potential import restoring
 from ..search.sampling import SearchBox, sample_stack
+from ..search.shared_states import SharedStacks, states_seed
 from .skew import skew
 
 #: States per check (consistency, skew; the boundedness search's samples): with Latin
@@ -89,9 +90,11 @@ def check(robot: Robot | str, formulations: Iterable[str | Any] | None = None, *
         if progress:
             progress(f.name, index, len(chosen))
         start = time.perf_counter()
-        # One generator per formulation and purpose: adding a formulation changes no other's numbers.
-        rng = np.random.default_rng([seed, index])
-        states, accelerations, coverage, stack = sample_stack(f, robot, box, samples, rng)
+        # One generator per formulation and purpose (the formulations in Pinocchio's coordinates share
+        # one for their states: search/shared_states.py): adding a formulation changes no other's numbers.
+        rng = np.random.default_rng(states_seed(f, robot, seed, index))
+        states, accelerations, coverage, stack = sample_stack(
+            f, robot, box, samples, rng, shared=shared.setdefault("stacks", SharedStacks()))
         run = Run(robot, states, accelerations, coverage, seed, index, samples, refine, box, shared, stack)
         checks = {name: fn(f, run) for name, fn in CHECKS.items()}
         expected, why = expected_for(f, robot)

@@ -45,6 +45,10 @@ class PinocchioFormulation(BodyFormulation):
                 out[k] += env.added_inertia_at(q)
         return out
 
+    #: the skew check's central differences of M from pin.crba, this formulation's own M (not the link
+    #: sums :class:`BodyFormulation` forms them with)
+    inertia_difference_stack = Formulation.inertia_difference_stack
+
     def coriolis_stack(self, qs, vs) -> np.ndarray:
         """pin.computeCoriolisMatrix at each state, the stack checked once (written into one array)."""
         V = np.asarray(vs, dtype=float)

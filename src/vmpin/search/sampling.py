@@ -207,11 +207,13 @@ def sample_states(f, robot, box: SearchBox, n: int, rng: np.random.Generator) \
     return sample_stack(f, robot, box, n, rng)[:3]
 
 
-def sample_stack(f, robot, box: SearchBox, n: int, rng: np.random.Generator) \
+def sample_stack(f, robot, box: SearchBox, n: int, rng: np.random.Generator, *, shared: Any = None) \
         -> tuple[list[tuple[np.ndarray, np.ndarray]], list[np.ndarray], dict[str, Any], Any]:
     """:func:`sample_states` and, for vmpin's own formulations (``state_stack.stacks_states``), the
     states as a :class:`~vmpin.search.state_stack.StateStack` (else None): the same numbers, the
-    physical M of all states in one compiled call."""
+    physical M of all states in one compiled call. ``shared`` (a check's
+    :class:`~vmpin.search.shared_states.SharedStacks`): the stacks the formulations in Pinocchio's
+    coordinates compute alike, formed once."""
     from .state_stack import stacks_states
 
     stratified = _stratifies(f, robot, box, rng)
@@ -225,7 +227,7 @@ def sample_stack(f, robot, box: SearchBox, n: int, rng: np.random.Generator) \
         how = "Latin hypercube over the joint limits (Pinocchio coordinates)" + \
             (", vehicle pose uniform" if box.free_flyer_root else "")
         if stacked:
-            return _stacked_states(f, robot, box, q_pins, qs, rng, coverage(n, how, box))
+            return _stacked_states(f, robot, box, q_pins, qs, rng, coverage(n, how, box), shared)
     else:
         qs = [f.random_state(rng)[0] for _ in range(n)]
         how = "the formulation's own random_state (not stratified)"
@@ -253,13 +255,16 @@ def sample_stack(f, robot, box: SearchBox, n: int, rng: np.random.Generator) \
 
 
 def _stacked_states(f, robot, box: SearchBox, q_pins: list[np.ndarray], qs: list[np.ndarray],
-                    rng: np.random.Generator, covered: dict[str, Any]):
+                    rng: np.random.Generator, covered: dict[str, Any], shared: Any = None):
     """The loop of :func:`sample_stack` for all states at once (a built-in formulation): the physical
     M of every configuration in one call (the body formulation's link sums: Pinocchio's CRBA with the
     fluid's added mass, as :func:`~vmpin.structure.pinocchio_inertia`; for a change of base velocity
     its own ``T^T M T``, whose diagonal is what the rates read), then :func:`physical_rates` row by
-    row in numpy. The generator is drawn in the loop's order (z, w per state)."""
+    row in numpy. The generator is drawn in the loop's order (z, w per state). For a formulation in
+    Pinocchio's coordinates (``shared_states.py``) the robot's M and the stacks its checks share are
+    held in ``shared`` (one part only: memory stays bounded)."""
     from ..formulations.base import robots_own
+    from .shared_states import in_pinocchio_coordinates
     from ..formulations.body import BodyFormulation
     from ..formulations.velocity_change import VelocityChange
     from .state_stack import StateStack, apply, base_transform_stack, congruence_diagonal, part_length
@@ -273,7 +278,11 @@ def _stacked_states(f, robot, box: SearchBox, q_pins: list[np.ndarray], qs: list
     # the stack keeps it for the checks (one M stack, not Pinocchio's and then the formulation's)
     own = Tb is not None and n <= size and isinstance(f, VelocityChange)
     M_own = f.inertia_stack(np.array(qs)) if own else None
-    M_pin = body.inertia_stack(Q) if n <= size and not own else None    # kept for the checks when it is one part
+    common = shared if shared is not None and n <= size and in_pinocchio_coordinates(f, robot) else None
+    if common is not None:                              # one M for the samplers of body, newton-euler, pinocchio
+        M_pin = common.get("the robot's M", (Q,), lambda: body.inertia_stack(Q))
+    else:
+        M_pin = body.inertia_stack(Q) if n <= size and not own else None    # kept for the checks when it is one part
     if M_own is not None:
         d = np.array(np.diagonal(M_own, axis1=1, axis2=2))
     else:
@@ -301,7 +310,7 @@ def _stacked_states(f, robot, box: SearchBox, q_pins: list[np.ndarray], qs: list
     same = (M_pin is not None and Tb is None and type(f).inertia_stack is BodyFormulation.inertia_stack
             and f.nq == robot.model.nq and robots_own(f, robot))     # not one made with other link inertias
     stack = StateStack(f, robot, states, accelerations, inertia=M_own if own else M_pin if same else None,
-                       base_transforms=Tb)
+                       base_transforms=Tb, shared=common)
     stack.sampled_configurations, stack.sampled_inertia = Q, M_pin
     return states, accelerations, covered, stack
 

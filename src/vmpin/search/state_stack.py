@@ -49,7 +49,7 @@ class StateStack:
     checks read at them (each a cached property: computed on first use, once)."""
 
     def __init__(self, f: Formulation, robot: Any, states, accelerations, *, inertia: np.ndarray | None = None,
-                 base_transforms: np.ndarray | None = None) -> None:
+                 base_transforms: np.ndarray | None = None, shared: Any = None) -> None:
         self.f, self.robot, self.model = f, robot, robot.model
         self.qs = np.array([q for q, _ in states], dtype=float).reshape(len(states), f.nq)
         self.vs = np.array([v for _, v in states], dtype=float).reshape(len(states), f.nv)
@@ -61,6 +61,9 @@ class StateStack:
         #: search of that class starts from them (``checks/boundedness.py``) instead of drawing its own
         self.sampled_configurations: np.ndarray | None = None
         self.sampled_inertia: np.ndarray | None = None
+        #: the check's :class:`~vmpin.search.shared_states.SharedStacks` for a formulation in
+        #: Pinocchio's coordinates (whole stacks only: a part or a subset has None)
+        self.shared = shared
         if inertia is not None:
             self.__dict__["inertia"] = inertia
         if base_transforms is not None or not _changes_velocity(f):
@@ -135,8 +138,14 @@ class StateStack:
 
     def inertia_difference(self, ahead: np.ndarray, behind: np.ndarray, denominators: np.ndarray) -> np.ndarray:
         """``(M(ahead[k]) - M(behind[k])) / denominators[k]`` of ``f`` at other configurations (in ``f``'s
-        coordinates): one compiled call for the link-sum formulations."""
-        return self.f.inertia_difference_stack(ahead, behind, denominators)
+        coordinates): one compiled call for the link-sum formulations; once for all the formulations
+        that form it with the same function and declare the same M (body and newton-euler)."""
+        f = self.f
+        if self.shared is None:
+            return f.inertia_difference_stack(ahead, behind, denominators)
+        what = (type(f).inertia_difference_stack, f.shares_inertia_with or f.name)
+        return self.shared.get(what, (ahead, behind, denominators),
+                               lambda: f.inertia_difference_stack(ahead, behind, denominators))
 
     def moved(self, dt: np.ndarray) -> np.ndarray:
         """Each configuration moved along its own velocity for ``dt[k]`` (``f.integrate``: on the
@@ -153,10 +162,16 @@ class StateStack:
 
     def reference_torques(self) -> np.ndarray:
         """Pinocchio's ``rnea(q_pin, T v, T a + Tdot v)`` with gravity off (n, nv), the fluid's
-        added-mass wrenches as ``fext`` in a fluid (``dynamics/fluid_rnea.py``)."""
+        added-mass wrenches as ``fext`` in a fluid (``dynamics/fluid_rnea.py``); once for the
+        formulations in Pinocchio's coordinates (:attr:`shared`: the same states)."""
+        Q, V, A = self.pinocchio_configurations, self.pinocchio_velocities, self.pinocchio_accelerations
+        if self.shared is not None:
+            return self.shared.get("Pinocchio's RNEA", (Q, V, A), lambda: self._reference_torques(Q, V, A))
+        return self._reference_torques(Q, V, A)
+
+    def _reference_torques(self, Q: np.ndarray, V: np.ndarray, A: np.ndarray) -> np.ndarray:
         from ..dynamics import Reference
 
-        Q, V, A = self.pinocchio_configurations, self.pinocchio_velocities, self.pinocchio_accelerations
         env = self.robot.environment
         if env.has_added_mass:
             reference = Reference(env, self.robot.data)
