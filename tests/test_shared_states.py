@@ -88,3 +88,28 @@ def test_each_formulation_checked_with_the_others_gives_its_figures_alone(model,
             assert a["skew"]["holds"] == b["skew"]["holds"] and a["bounded"] == b["bounded"]
             assert a["skew"]["max_rel_residual"] == pytest.approx(b["skew"]["max_rel_residual"], rel=1e-6, abs=1e-12)
             assert a["consistency"]["max_rel_error"] == pytest.approx(b["consistency"]["max_rel_error"], abs=1e-13)
+
+
+def test_the_shared_stacks_are_held_only_while_two_or_more_read_them(monkeypatch):
+    """A check of one formulation in Pinocchio's coordinates holds no shared stacks (nothing else would
+    read them: its memory is what it was); a check of the three holds them until the last is done."""
+    from vmpin.checks import run as check_run
+
+    made, cleared = [], []
+
+    class Counted(SharedStacks):
+        def __init__(self):
+            super().__init__()
+            made.append(self)
+
+        def clear(self):
+            cleared.append(len(self))
+            super().clear()
+
+    monkeypatch.setattr(check_run, "SharedStacks", Counted)
+    robot = vmpin.load("falcon_bravo7_no_ee")
+    vmpin.check(robot, ["body", "mixed"], samples=12, refine=False)
+    assert made == []
+    vmpin.check(robot, ["body", "mixed", "pinocchio", "newton-euler"], samples=12, refine=False)
+    # the robot's M, Pinocchio's RNEA, the link sums' and pin.crba's central differences of M
+    assert len(made) == 1 and cleared == [4] and len(made[0]) == 0

@@ -28,7 +28,7 @@ from .protocol import adapt
 from .report import FormulationReport, Report
 from .potential import restoring
 from ..search.sampling import SearchBox, sample_stack
-from ..search.shared_states import SharedStacks, states_seed
+from ..search.shared_states import SharedStacks, in_pinocchio_coordinates, states_seed
 from .skew import skew
 
 #: States per check (consistency, skew; the boundedness search's samples): with Latin
@@ -86,6 +86,10 @@ def check(robot: Robot | str, formulations: Iterable[str | Any] | None = None, *
     box = SearchBox.for_robot(robot)
     shared: dict[str, Any] = {}
     results: dict[str, FormulationReport] = {}
+    # the stacks the formulations in Pinocchio's coordinates compute alike (search/shared_states.py):
+    # held only when two or more of them are checked, freed after the last of them
+    family = [f for f in chosen if in_pinocchio_coordinates(f, robot)]
+    common = SharedStacks() if len(family) > 1 else None
     for index, f in enumerate(chosen):
         if progress:
             progress(f.name, index, len(chosen))
@@ -93,10 +97,11 @@ def check(robot: Robot | str, formulations: Iterable[str | Any] | None = None, *
         # One generator per formulation and purpose (the formulations in Pinocchio's coordinates share
         # one for their states: search/shared_states.py): adding a formulation changes no other's numbers.
         rng = np.random.default_rng(states_seed(f, robot, seed, index))
-        states, accelerations, coverage, stack = sample_stack(
-            f, robot, box, samples, rng, shared=shared.setdefault("stacks", SharedStacks()))
+        states, accelerations, coverage, stack = sample_stack(f, robot, box, samples, rng, shared=common)
         run = Run(robot, states, accelerations, coverage, seed, index, samples, refine, box, shared, stack)
         checks = {name: fn(f, run) for name, fn in CHECKS.items()}
+        if common is not None and f is family[-1]:
+            common.clear()
         expected, why = expected_for(f, robot)
         results[f.name] = FormulationReport(f.name, getattr(f, "section", "user"), getattr(f, "summary", ""),
                                             expected, checks, not isinstance(f, Formulation),

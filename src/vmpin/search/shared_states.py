@@ -53,8 +53,9 @@ def states_seed(f: Any, robot: Any, seed: int, index: int) -> list[int]:
 class SharedStacks:
     """Stacks a check computes once for every formulation that asks for the same thing: ``what``
     names the function, the arrays its arguments, compared byte for byte (the same bits in, the
-    numbers computed the first time out). Held for one check (``Run.shared``); only whole stacks of
-    one part are put here (``state_stack.part_length``), so a check's memory stays bounded."""
+    numbers computed the first time out). A check makes one when it checks two or more formulations
+    in Pinocchio's coordinates and clears it after the last of them; only whole stacks of one part
+    are put here (``state_stack.part_length``), so a check's memory stays bounded."""
 
     def __init__(self) -> None:
         self._held: dict[tuple, np.ndarray] = {}
@@ -65,6 +66,10 @@ class SharedStacks:
         if key not in self._held:
             self._held[key] = compute()
         return self._held[key]
+
+    def clear(self) -> None:
+        """Free every stack held (after the last formulation that reads them)."""
+        self._held.clear()
 
     def __len__(self) -> int:
         return len(self._held)
