@@ -56,9 +56,10 @@ class StateStack:
         self.accelerations = np.array(accelerations, dtype=float).reshape(len(states), f.nv)
         self.n = len(states)
         self._states, self._accelerations = states, accelerations
-        #: the Pinocchio configurations the sampler drew and Pinocchio's M there (the body class's,
-        #: None when not formed in one piece), set by ``sampling.sample_stack``: the boundedness
-        #: search of that class starts from them (``checks/boundedness.py``) instead of drawing its own
+        #: the Pinocchio configurations the sampler drew and Pinocchio's M there (the body class's; None
+        #: when not formed in one piece, or when the sampler formed the formulation's own M instead, a
+        #: change of base velocity's), set by ``sampling.sample_stack``: the boundedness search of that
+        #: class starts from them (``checks/boundedness.py``; it forms M itself when None)
         self.sampled_configurations: np.ndarray | None = None
         self.sampled_inertia: np.ndarray | None = None
         #: the check's :class:`~vmpin.search.shared_states.SharedStacks` for a formulation in
