@@ -45,8 +45,8 @@ def in_pinocchio_coordinates(f: Any, robot: Any) -> bool:
 
 def states_seed(f: Any, robot: Any, seed: int, index: int) -> list[int]:
     """The entropy of ``f``'s sampler in a check: one for every formulation in Pinocchio's coordinates
-    (:func:`in_pinocchio_coordinates`), else the formulation's own (``[seed, index]``); either way,
-    adding a formulation to a check changes no other's states."""
+    (:func:`in_pinocchio_coordinates`), whatever their places in the check; else the formulation's
+    own, by its place (``[seed, index]``, as before)."""
     return [seed, PINOCCHIO_STATES] if in_pinocchio_coordinates(f, robot) else [seed, index]
 
 
