@@ -22,7 +22,8 @@ figure of a few runs, noisy.
 of as many rounds), so a change of the machine's load reaches both. Each figure twice: by the wall
 clock and by the process's CPU time (``..._cpu``: what other processes on a shared machine take is
 not in it, so it is the steadier of the two under load). Both the six formulations ("all") and
-``body`` alone, on falcon_bravo7_no_ee (nv 12) and talos (nv 38). Reported, never asserted.
+``body`` alone, on falcon_bravo7_no_ee (nv 12) and talos (nv 38); for the six, each formulation's own
+marginal too (``per_formulation_over_crba``: its report's wall seconds). Reported, never asserted.
 """
 
 from __future__ import annotations
@@ -59,11 +60,12 @@ def _crba_seconds(robot, rounds: int = 2000) -> tuple[float, float]:
     return (time.perf_counter() - start) / rounds, (time.process_time() - cpu) / rounds
 
 
-def _check_seconds(robot, formulations, samples: int, refine: bool) -> tuple[float, float]:
-    """(wall, cpu) seconds of one check."""
+def _check_seconds(robot, formulations, samples: int, refine: bool) -> tuple[float, float, dict[str, float]]:
+    """(wall, cpu) seconds of one check, and each formulation's wall seconds (its report's ``seconds``)."""
     start, cpu = time.perf_counter(), time.process_time()
-    vmpin.check(robot, formulations, samples=samples, refine=refine)
-    return time.perf_counter() - start, time.process_time() - cpu
+    report = vmpin.check(robot, formulations, samples=samples, refine=refine)
+    wall, cpu = time.perf_counter() - start, time.process_time() - cpu
+    return wall, cpu, {f: row.seconds for f, row in report.formulations.items()}
 
 
 def measure(name: str, which: str, repeat: int) -> dict:
@@ -92,6 +94,11 @@ def measure(name: str, which: str, repeat: int) -> dict:
                     f"per_sample_over_crba{suffix}": per_sample / c,
                     f"descents_s{suffix}": descents, f"descents_over_crba{suffix}": [d / c for d in descents],
                     f"search_per_sample_over_crba{suffix}": search / c})
+    # each formulation's own marginal (its report's wall seconds, the best of the runs at each count):
+    # where the work per sample goes among the six
+    own = {f: (min(t[2][f] for t in runs[HIGH, False]) - min(t[2][f] for t in runs[LOW, False])) / (HIGH - LOW)
+           for f in runs[LOW, False][0][2]}
+    row["per_formulation_over_crba"] = {f: x / min(t[0] for t in crba) for f, x in own.items()}
     row["target"] = TARGETS.get(name, {}).get(which)
     return row
 
@@ -114,6 +121,9 @@ def main() -> None:
                   f"{row['descents_s_cpu'][0]:.3f} / {row['descents_s_cpu'][1]:.3f} s cpu at {LOW} / {HIGH} samples "
                   f"({row['descents_over_crba_cpu'][1]:.0f} crba); with descents differenced "
                   f"{row['search_per_sample_over_crba_cpu']:.1f}x", flush=True)
+            if which == "all":
+                print("    per formulation (wall): " + ", ".join(
+                    f"{f} {x:.1f}x" for f, x in row["per_formulation_over_crba"].items()), flush=True)
     out = {"command": "python benchmarks/check_cost.py " + " ".join(f"--{k} {v}" for k, v in
                                                                     (("repeat", args.repeat),)),
            "started_utc": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()), "machine": platform.processor()
