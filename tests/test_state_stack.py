@@ -61,9 +61,9 @@ def test_the_stacked_route_gives_the_loops_verdicts_and_figures(pair):
 
 @pytest.mark.parametrize("name", ["falcon_bravo7_no_ee", "bluerov2_heavy_arm4"])
 def test_stacks_of_m_c_and_mdot_equal_the_per_state_calls(name):
-    """Each stack against the per-state calls; C and Mdot formed together and the difference of two M stacks
-    (``coriolis_and_inertia_dot_stack``: one compiled call, each state's kinematics once) are the two
-    stacks bit for bit; a refused state gives the per-state route's error, not a number."""
+    """Each stack against the per-state calls; the difference of two M stacks in one call
+    (``inertia_difference_stack``) is the two stacks subtracted, bit for bit on the link sums; a refused
+    state gives the per-state route's error, not a number."""
     robot = vmpin.load(name)
     rng = np.random.default_rng(3)
     for fname in robot.formulations():
@@ -74,9 +74,6 @@ def test_stacks_of_m_c_and_mdot_equal_the_per_state_calls(name):
             assert rel(f.coriolis_stack(qs, vs)[k], f.coriolis(q, v)) < 1e-13, fname
             assert rel(f.inertia_dot_stack(qs, vs)[k], f.inertia_dot(q, v)) < 1e-12, fname
             assert rel(f.inertia_stack(qs)[k], f.inertia(q)) < 1e-13, fname
-        C, Md = f.coriolis_and_inertia_dot_stack(qs, vs)
-        assert np.array_equal(C, f.coriolis_stack(qs, vs)), fname
-        assert np.array_equal(Md, f.inertia_dot_stack(qs, vs)), fname
         behind, steps = qs[::-1].copy(), rng.uniform(1e-6, 1e-3, size=len(qs))
         ahead = f.inertia_stack(qs)
         difference = (ahead - f.inertia_stack(behind)) / steps[:, None, None]
@@ -87,7 +84,7 @@ def test_stacks_of_m_c_and_mdot_equal_the_per_state_calls(name):
             assert np.array_equal(got, difference), fname
         vs[3, 2] = np.nan
         with pytest.raises(vmpin.InvalidState):
-            f.coriolis_and_inertia_dot_stack(qs, vs)
+            f.coriolis_stack(qs, vs)
         behind[2, -1] = np.nan
         with pytest.raises(vmpin.InvalidState):
             f.inertia_difference_stack(qs, behind, steps)

@@ -217,12 +217,6 @@ class Formulation:
         return np.array([self.inertia_dot(q, v) for q, v in zip(qs, vs, strict=True)]).reshape(
             len(qs), self.nv, self.nv)
 
-    def coriolis_and_inertia_dot_stack(self, qs, vs) -> tuple[np.ndarray, np.ndarray]:
-        """``(coriolis_stack(qs, vs), inertia_dot_stack(qs, vs))``: the link-sum formulations form
-        both in one compiled call (each state's kinematics once); NotImplementedError as
-        :meth:`inertia_dot`."""
-        return self.coriolis_stack(qs, vs), self.inertia_dot_stack(qs, vs)
-
     def bias(self, q: np.ndarray, v: np.ndarray) -> np.ndarray:
         """``C(q, v) v``: the Coriolis and centrifugal forces (gravity is not in vmpin's C)."""
         return self.coriolis(q, v) @ self.check_v(v)

@@ -124,14 +124,6 @@ class BodyFormulation(Formulation):
         A = self.link_sums().sums_batch(qs, vs, layout.MDOT_HALF)
         return add_transpose(A)
 
-    def coriolis_and_inertia_dot_stack(self, qs, vs) -> tuple[np.ndarray, np.ndarray]:
-        """:meth:`coriolis_stack` and :meth:`inertia_dot_stack` in one compiled call when C is this
-        class's link sum (each state's kinematics formed once; the same numbers)."""
-        if self._own_sums:
-            C, A = self.link_sums().sums_pair_batch(qs, vs, self.link_kind)
-            return C, add_transpose(A)
-        return super().coriolis_and_inertia_dot_stack(qs, vs)
-
     def inertia_from_links(self, q: np.ndarray) -> np.ndarray:
         """eq. (6) summed explicitly over links (the fluid's ``M_A`` from its own per-link sum)."""
         links = self.kinematics.compute(self.check_q(q))

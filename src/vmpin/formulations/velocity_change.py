@@ -163,16 +163,6 @@ class VelocityChange(Formulation):
                 return add_transpose(A)
         return super().inertia_dot_stack(qs, vs)
 
-    def coriolis_and_inertia_dot_stack(self, qs, vs) -> tuple[np.ndarray, np.ndarray]:
-        """:meth:`coriolis_stack` and :meth:`inertia_dot_stack` in one compiled call when it can
-        (each state's kinematics and ``T`` formed once; the same numbers)."""
-        sums = self._compiled()
-        if sums is not None:
-            pair = sums.sums_pair_batch(qs, vs, self._kind, self.change_code)
-            if pair is not None:
-                return pair[0], add_transpose(pair[1])
-        return super().coriolis_and_inertia_dot_stack(qs, vs)
-
     def inertia_from_links(self, q: np.ndarray) -> np.ndarray:
         q = self.check_q(q)
         return congruence(self.body.inertia_from_links(self.pinocchio_configuration(q)), self.base_transform(q))

@@ -290,19 +290,6 @@ class LinkKinematics:
         first /= d[:, None, None]
         return first
 
-    def sums_pair_batch(self, qs, vs, kind: int, change: int = NONE) -> tuple[np.ndarray, np.ndarray] | None:
-        """``(sums_batch(qs, vs, kind), sums_batch(qs, vs, MDOT_HALF))`` with ``change``, in one compiled
-        call on the compiled route (each row's kinematics formed once: C and the analytic Mdot of the
-        checks' states), else as the two calls; None as in :meth:`sums_batch`."""
-        Q, V = _stack(qs), _stack(vs)
-        if Q is not None and V is not None and len(Q) == len(V) and self.fast.sums_pair_batch is not None:
-            out = self.fast.sums_pair_batch(Q, V, kind, change)
-            if out is not None:
-                return out
-        first = self.sums_batch(qs, vs, kind, change)
-        half = None if first is None else self.sums_batch(qs, vs, layout.MDOT_HALF, change)
-        return None if half is None else (first, half)
-
     # --- one compiled call from another formulation's own (q, v) ---------------------------------
     def changed_inertia(self, q: object, change: int) -> np.ndarray | None:
         """``T^T M T`` for the velocity change ``change`` (``vmpin.kernels.velocity_change.CHANGES``)

@@ -1,6 +1,6 @@
 """The compiled entry points of the link-sum engine (numba), one per quantity: :func:`inertia`
 (M), :func:`sums` (C, Mdot of a kind), :func:`inertia_and_sums` (both at one state),
-:func:`inertia_batch`, :func:`inertia_difference_batch`, :func:`sums_batch`, :func:`sums_pair_batch` (stacks of states), :func:`kinematics` (the state
+:func:`inertia_batch`, :func:`inertia_difference_batch`, :func:`sums_batch` (stacks of states), :func:`kinematics` (the state
 alone, for the per-link objects). ``LinkKinematics`` (``engine.py``) calls them through the
 paths of ``routes.py`` on both compiled routes; ``mode`` says where the kinematics come from:
 ``layout.COMPILED_KINEMATICS`` (the compiled route: ``compiled_kinematics.py`` in the call) or
@@ -284,16 +284,4 @@ if ENABLED:
             for i in range(n):
                 for j in range(n):
                     out[k, i, j] = (A[i, j] - B[i, j]) / d
-        return -1
-
-    @njit(**_OPTIONS)
-    def sums_pair_batch(Q, V, ints, buf, kind, change, out, half):  # pragma: no cover - compiled
-        """:func:`sums_batch` of ``kind`` into ``out`` and of ``MDOT_HALF`` into ``half`` at each state:
-        the kinematics of a row formed once (the second call finds them held: ``_ensure_kinematics``),
-        the same numbers as two batches."""
-        for k in range(Q.shape[0]):
-            if sums(Q[k], V[k], ints, buf, kind, change, COMPILED_KINEMATICS, out[k]) != 0:
-                return k
-            if sums(Q[k], V[k], ints, buf, L.MDOT_HALF, change, COMPILED_KINEMATICS, half[k]) != 0:
-                return k
         return -1

@@ -77,9 +77,6 @@ class FastPaths(NamedTuple):
     sums_batch: Callable
     #: whether ``change`` may be a code the kernel computes (``MIXED``, ``INERTIAL``, ``EULER_ZYX``)
     computes_changes: bool = False
-    #: ``sums_pair_batch(Q, V, kind, change=NONE)`` -> ``(sums of kind, sums of MDOT_HALF)`` at the rows,
-    #: one compiled call (the kinematics of a row once), or ``None`` as the others
-    sums_pair_batch: Callable | None = None
     #: ``inertia_difference_batch(QA, QB, denominators, change=NONE)`` -> ``(M(QA) - M(QB)) / denominators``
     #: (k, nv, nv) in one compiled call, or ``None`` as the others
     inertia_difference_batch: Callable | None = None
@@ -167,20 +164,13 @@ def compiled(kernels, ints: np.ndarray, buf: np.ndarray, square: tuple[int, int]
         out = empty((len(Q),) + square)
         return out if sums_stack_kernel(Q, V, ints, buf, kind, change, out) == -1 else None
 
-    pair_stack_kernel = kernels.sums_pair_batch
-
-    def sums_pair_batch(Q, V, kind, change=NONE):
-        out, half = empty((len(Q),) + square), empty((len(Q),) + square)
-        return (out, half) if pair_stack_kernel(Q, V, ints, buf, kind, change, out, half) == -1 else None
-
     difference_kernel = kernels.inertia_difference_batch
 
     def inertia_difference_batch(QA, QB, denominators, change=NONE):
         out = empty((len(QA),) + square)
         return out if difference_kernel(QA, QB, ints, buf, change, denominators, out) == -1 else None
 
-    return FastPaths(inertia, sums, dynamics, inertia_batch, sums_batch, True, sums_pair_batch,
-                     inertia_difference_batch)
+    return FastPaths(inertia, sums, dynamics, inertia_batch, sums_batch, True, inertia_difference_batch)
 
 
 def pinocchio(kernels, model: pin.Model, data: pin.Data, ints: np.ndarray, buf: np.ndarray,
@@ -276,7 +266,7 @@ def pinocchio(kernels, model: pin.Model, data: pin.Data, ints: np.ndarray, buf: 
                 return M, out
         return rest_of_dynamics(status, q, v, kind, change, M, out)
 
-    return FastPaths(inertia, sums, dynamics, _no_batch, _no_batch, False, _no_batch, _no_batch)
+    return FastPaths(inertia, sums, dynamics, _no_batch, _no_batch, False, _no_batch)
 
 
 def numpy(kinematics) -> FastPaths:
@@ -292,7 +282,7 @@ def numpy(kinematics) -> FastPaths:
     def dynamics(q, v, kind, change=NONE):
         return (numpy_inertia(q, change), numpy_sums(q, v, kind, change)) if change <= GIVEN else None
 
-    return FastPaths(inertia, sums, dynamics, _no_batch, _no_batch, False, _no_batch, _no_batch)
+    return FastPaths(inertia, sums, dynamics, _no_batch, _no_batch, False, _no_batch)
 
 
 def _no_batch(*args) -> None:
