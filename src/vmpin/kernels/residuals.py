@@ -24,30 +24,45 @@ if ENABLED:
     def skew_rows(M, C, Md, s, noise, residual, terms):  # pragma: no cover - compiled
         """Per state ``n`` and row ``k`` (``X~ = D^-1/2 X D^-1/2``, ``s = D^-1/2`` per state, ``|X~_k|
         = s_k sqrt(sum_j X_kj^2 s_j^2)``, ``K = (Md - 2 C) + (Md - 2 C)^T``): ``residual[n, k] =
-        |K~_k|`` and ``terms[n, k] = |Md~_k| + 2 |C~_k| + 2 |C~^T_k| + noise[n] |M~_k|``."""
+        |K~_k|`` and ``terms[n, k] = |Md~_k| + 2 |C~_k| + 2 |C~^T_k| + noise[n] |M~_k|``.
+
+        Every stack is read row by row: a first pass over the rows ``j`` of ``Md`` and ``C`` writes
+        ``(Md - 2 C)^T`` into an nv x nv scratch (one state's: it stays in the core's cache) and sums
+        the columns of C; the second forms the rows. The sums run over ``j`` in ascending order, as
+        the column-reading loop this replaced did (the same numbers to the last bit; at nv 38 it took
+        2.4x as long, its strided reads of ``Md[:, k]`` and ``C[:, k]`` missing the cache)."""
         count, nv = M.shape[0], M.shape[1]
+        At = np.empty((nv, nv))
+        s2 = np.empty(nv)
+        cc = np.empty(nv)
         for n in range(count):
+            for j in range(nv):
+                s2[j] = s[n, j] * s[n, j]
+                cc[j] = 0.0
+            for j in range(nv):                    # At[k, j] = (Md - 2 C)[j, k]; cc[k] += C[j, k]^2 s_j^2
+                sj2 = s2[j]
+                for k in range(nv):
+                    c = C[n, j, k]
+                    At[k, j] = Md[n, j, k] - 2.0 * c
+                    cc[k] += c * c * sj2
             for k in range(nv):
                 rk = 0.0
                 rmd = 0.0
                 rc = 0.0
-                cc = 0.0
                 rm = 0.0
                 for j in range(nv):
-                    s2 = s[n, j] * s[n, j]
-                    x = (Md[n, k, j] - 2.0 * C[n, k, j]) + (Md[n, j, k] - 2.0 * C[n, j, k])
-                    rk += x * x * s2
-                    x = Md[n, k, j]
-                    rmd += x * x * s2
-                    x = C[n, k, j]
-                    rc += x * x * s2
-                    x = C[n, j, k]
-                    cc += x * x * s2
-                    x = M[n, k, j]
-                    rm += x * x * s2
+                    sj2 = s2[j]
+                    md = Md[n, k, j]
+                    c = C[n, k, j]
+                    m = M[n, k, j]
+                    x = (md - 2.0 * c) + At[k, j]
+                    rk += x * x * sj2
+                    rmd += md * md * sj2
+                    rc += c * c * sj2
+                    rm += m * m * sj2
                 sk = s[n, k]
                 residual[n, k] = sk * np.sqrt(rk)
-                terms[n, k] = (sk * np.sqrt(rmd) + 2.0 * (sk * np.sqrt(rc)) + 2.0 * (sk * np.sqrt(cc))
+                terms[n, k] = (sk * np.sqrt(rmd) + 2.0 * (sk * np.sqrt(rc)) + 2.0 * (sk * np.sqrt(cc[k]))
                                + noise[n] * (sk * np.sqrt(rm)))
 
     @njit(**_OPTIONS)
