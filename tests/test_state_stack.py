@@ -242,6 +242,46 @@ def test_compiled_residual_rows_equal_numpys(monkeypatch):
     assert rel(compiled[2], twin[2]) < 1e-14
 
 
+@pytest.mark.parametrize("compiled", [True, False], ids=["compiled", "numpy"])
+def test_a_non_finite_input_shows_in_the_residual_rows(monkeypatch, compiled):
+    """``finite_inputs`` reads the residual rows to skip reading their input stacks: NaN, +inf or
+    -inf at any entry of M, C, Mdot (skew) or of M, C, tau (consistency) must make some output
+    entry non-finite, on both routes; the entry's column of the acceleration and velocity is zero
+    (where a product with zero could hide it), and the other inputs stay finite."""
+    from vmpin import kernels
+    from vmpin.checks import consistency, skew
+    from vmpin.search.state_stack import finite_inputs
+
+    if compiled and not kernels.ENABLED:
+        pytest.skip("numba off: the numpy route is the only one")
+    monkeypatch.setattr(kernels, "ENABLED", compiled)
+    rng = np.random.default_rng(11)
+    n, nv = 7, 9
+    h, floors = rng.uniform(1e-7, 1e-5, size=n), np.zeros(nv)
+    tried = 0
+    for bad in (np.nan, np.inf, -np.inf):
+        for which in range(3):
+            for _ in range(12):
+                M, C, Md = _random_stacks(rng, n, nv)
+                A, V, tau = (rng.normal(size=(n, nv)) for _ in range(3))
+                k, i, j = rng.integers(n), rng.integers(nv), rng.integers(nv)
+                A[k, j] = V[k, j] = 0.0
+                skewed = [M, C, Md]
+                skewed[which] = skewed[which].copy()
+                skewed[which][k, i, j] = bad
+                assert not finite_inputs(skew.row_sums(*skewed, h, floors)[:2], tuple(skewed))
+                assert not np.isfinite(np.concatenate(skew.row_sums(*skewed, h, floors)[:2])).all()
+                given = [M, C, tau]
+                given[which] = given[which].copy()
+                given[which][(k, i, j) if which < 2 else (k, i)] = bad
+                outputs = consistency.residual_rows(given[0], given[1], A, V, given[2])
+                assert not np.isfinite(np.concatenate(outputs)).all()
+                tried += 1
+    M, C, Md = _random_stacks(rng, n, nv)
+    assert finite_inputs(skew.row_sums(M, C, Md, h, floors)[:2], (M, C, Md))     # and finite ones pass
+    assert tried == 108
+
+
 @pytest.mark.skipif(not vmpin.kernels.ENABLED, reason="numba off: the exact route only")
 @pytest.mark.parametrize("keep", [1, 3, 32])
 def test_certified_extremes_keep_the_exact_routes_best_samples(keep):

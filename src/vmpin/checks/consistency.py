@@ -28,7 +28,7 @@ from ..formulations.base import Formulation
 from .protocol import OUTPUT_FAILURES, finite
 from .report import state_record
 from .rows import judged_rows, row_floors, scaling
-from ..search.state_stack import all_finite, judged_rows_stack, last_argmax, scaling_stack
+from ..search.state_stack import finite_inputs, judged_rows_stack, last_argmax, scaling_stack
 from .tolerances import CONSISTENCY_TOL, CONSISTENCY_TOL_FD, FD_STEP
 
 
@@ -110,9 +110,9 @@ def _stacked(stack, floors, tol: float, method: str, covered: dict[str, Any]) ->
         M, C = part.inertia, part.coriolis
         tau = part.to_formulation(part.reference_torques())
         A, V = part.accelerations, part.vs
-        if not all_finite(M, C, tau):
-            return None
         residual, terms = residual_rows(M, C, A, V, tau)
+        if not finite_inputs((residual, terms), (M, C, tau)):
+            return None
         empty = ~(np.diagonal(M, axis1=1, axis2=2) > floors)
         e = judged_rows_stack(residual, terms, empty, scaling_stack(M, floors))
         e = np.where(np.isnan(e), np.inf, e)

@@ -27,7 +27,7 @@ import numpy as np
 
 from .. import kernels
 from .rows import row_floors
-from ..search.state_stack import all_finite, judged_rows_stack, last_argmax, scaling_stack
+from ..search.state_stack import all_finite, finite_inputs, judged_rows_stack, last_argmax, scaling_stack
 from .protocol import OUTPUT_FAILURES, finite
 from .report import state_record
 from .tolerances import FD_NOISE, FD_STEP, SKEW_TOL
@@ -114,9 +114,16 @@ def skew(f, run) -> Skew:
 
 
 def row_residuals(M: np.ndarray, C: np.ndarray, Md: np.ndarray, h: np.ndarray, floors) -> np.ndarray:
-    """``s_k`` of the module docstring for each state of stacks (n, nv, nv) and each row (n, nv): the
-    norms of the rows (and of C's columns) of ``X~ = D^-1/2 X D^-1/2`` without forming ``X~``,
-    ``|X~_k| = s_k sqrt(sum_j X_kj^2 s_j^2)``."""
+    """``s_k`` of the module docstring for each state of stacks (n, nv, nv) and each row (n, nv)."""
+    return judged_rows_stack(*row_sums(M, C, Md, h, floors))
+
+
+def row_sums(M: np.ndarray, C: np.ndarray, Md: np.ndarray, h: np.ndarray, floors
+             ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The numerator and denominator of each ``s_k`` (rows of (n, nv) arrays) and the rows without
+    inertia (``judged_rows_stack`` judges them): the norms of the rows (and of C's columns) of
+    ``X~ = D^-1/2 X D^-1/2`` without forming ``X~``, ``|X~_k| = s_k sqrt(sum_j X_kj^2 s_j^2)``.
+    A NaN or inf anywhere in ``M``, ``C`` or ``Md`` makes one of them NaN or inf."""
     s = scaling_stack(M, floors)
     noise = FD_NOISE / (h * SKEW_TOL)
     empty = ~(np.diagonal(M, axis1=1, axis2=2) > floors)
@@ -125,7 +132,7 @@ def row_residuals(M: np.ndarray, C: np.ndarray, Md: np.ndarray, h: np.ndarray, f
 
         residual, terms = np.empty(s.shape), np.empty(s.shape)
         skew_rows(*(np.ascontiguousarray(x, dtype=float) for x in (M, C, Md, s, noise)), residual, terms)
-        return judged_rows_stack(residual, terms, empty)
+        return residual, terms, empty
     s2 = s * s
     K = Md - 2 * C
     K += K.transpose(0, 2, 1)
@@ -135,7 +142,7 @@ def row_residuals(M: np.ndarray, C: np.ndarray, Md: np.ndarray, h: np.ndarray, f
 
     columns = s * np.sqrt(np.einsum("njk,njk,nj->nk", C, C, s2))
     terms = rows(Md) + 2 * rows(C) + 2 * columns + noise[:, None] * rows(M)
-    return judged_rows_stack(rows(K), terms, empty)
+    return rows(K), terms, empty
 
 
 def _stacked(stack, box, floors, has_analytic: bool, covered) -> Skew | None:
@@ -148,9 +155,12 @@ def _stacked(stack, box, floors, has_analytic: bool, covered) -> Skew | None:
         h = FD_STEP / np.maximum(speeds, 1e-300)
         M, C = part.inertia, part.coriolis
         Md = _difference_quotient(part, h)
-        if Md is None or not all_finite(M, C, Md):
+        if Md is None:
             return None
-        res = row_residuals(M, C, Md, h, floors)
+        residual, terms, empty = row_sums(M, C, Md, h, floors)
+        if not finite_inputs((residual, terms), (M, C, Md)):
+            return None
+        res = judged_rows_stack(residual, terms, empty)
         _retry(part, M, C, h, res, floors, worst)  # again with a longer step: round-off shrinks, an error stays
         rows = np.argmax(res, axis=1)
         per_state = res[np.arange(part.n), rows]

@@ -254,6 +254,16 @@ def last_argmax(x: np.ndarray) -> int:
     return len(x) - 1 - int(np.argmax(x[::-1]))
 
 
+def finite_inputs(outputs: tuple[np.ndarray, ...], inputs: tuple[np.ndarray, ...]) -> bool:
+    """Whether every entry of ``inputs`` is finite, read first from ``outputs`` computed from them: in
+    the residual rows (``kernels/residuals.py`` and its numpy twins) every entry of every input is
+    squared or multiplied into some output's sum, and NaN or inf there makes that output NaN or inf,
+    so finite outputs prove finite inputs. The inputs (stacks of nv x nv matrices: at nv 38 and 960
+    states, 11 MB each) are read again only when an output is not finite (an overflow of finite
+    inputs, or a non-finite entry: then :func:`all_finite` says which)."""
+    return all_finite(*outputs) or all_finite(*inputs)
+
+
 def all_finite(*arrays: np.ndarray) -> bool:
     """Whether every entry of every array is finite. A finite sum says so without a boolean
     temporary (NaN and inf propagate through a sum); only a sum that is not (a non-finite entry, or
@@ -261,5 +271,5 @@ def all_finite(*arrays: np.ndarray) -> bool:
     return all(bool(np.isfinite(np.sum(a))) or bool(np.isfinite(a).all()) for a in arrays)
 
 
-__all__ = ["StateStack", "apply", "apply_transpose", "congruence_diagonal",
+__all__ = ["StateStack", "apply", "apply_transpose", "congruence_diagonal", "finite_inputs",
            "judged_rows_stack", "scaling_stack", "stacks_states"]
