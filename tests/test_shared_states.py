@@ -44,6 +44,20 @@ def test_the_formulations_in_pinocchio_coordinates_draw_the_same_states():
     for name in FAMILY[1:]:
         for (q, v), (q0, v0) in zip(states[name], states["body"]):
             assert np.array_equal(q, q0) and np.array_equal(v, v0), name
+    # so a check draws them once and gives each a copy of the draw: the same numbers, other arrays
+    shared = SharedStacks()
+    once = {name: sample_stack(robot.formulation(name), robot, box, 16, np.random.default_rng(seeds[name]),
+                               shared=shared) for name in FAMILY}
+    assert len(shared) == 2                     # the draw and the robot's M
+    for name in FAMILY:
+        (states_once, accelerations, _, stack), alone = once[name], sample_stack(
+            robot.formulation(name), robot, box, 16, np.random.default_rng(seeds[name]))
+        assert stack.f is robot.formulation(name)
+        for (q, v), (q0, v0) in zip(states_once, alone[0]):
+            assert np.array_equal(q, q0) and np.array_equal(v, v0), name
+        assert all(np.array_equal(a, a0) for a, a0 in zip(accelerations, alone[1]))
+        if name != "body":
+            assert not any(np.shares_memory(v, v0) for (_, v), (_, v0) in zip(states_once, once["body"][0]))
     # one made with other link inertias has another M: its own states
     inertias = robot.formulation("body").link_inertias.copy()
     inertias[-1] *= 2.0
@@ -111,5 +125,6 @@ def test_the_shared_stacks_are_held_only_while_two_or_more_read_them(monkeypatch
     vmpin.check(robot, ["body", "mixed"], samples=12, refine=False)
     assert made == []
     vmpin.check(robot, ["body", "mixed", "pinocchio", "newton-euler"], samples=12, refine=False)
-    # the robot's M, Pinocchio's RNEA, the link sums' and pin.crba's central differences of M
-    assert len(made) == 1 and cleared == [4] and len(made[0]) == 0
+    # the draw of states, the robot's M, Pinocchio's RNEA, the link sums' and pin.crba's central
+    # differences of M
+    assert len(made) == 1 and cleared == [5] and len(made[0]) == 0

@@ -214,20 +214,22 @@ def sample_stack(f, robot, box: SearchBox, n: int, rng: np.random.Generator, *, 
     physical M of all states in one compiled call. ``shared`` (a check's
     :class:`~vmpin.search.shared_states.SharedStacks`): the stacks the formulations in Pinocchio's
     coordinates compute alike, formed once."""
+    from .shared_states import in_pinocchio_coordinates
     from .state_stack import stacks_states
 
     stratified = _stratifies(f, robot, box, rng)
-    if stratified:
-        q_pins = box.configurations(latin_hypercube(rng, n, box.model.nv))
-        stacked = stacks_states(f, robot)
-        if stacked:                         # valid by construction: mapped without checking them again
-            qs = list(f.configurations_from_pinocchio(np.array(q_pins)))
+    if stratified and stacks_states(f, robot):
+        if shared is not None and in_pinocchio_coordinates(f, robot):
+            # one draw for the formulations in Pinocchio's coordinates (shared_states.py): their
+            # generators start alike (states_seed), so the first one's draw is every one's, to the bit
+            what = ("the sampled states", id(box), n, repr(rng.bit_generator.state))
+            drawn = shared.get(what, (), lambda: _stratified_draw(f, robot, box, n, rng, shared))
         else:
-            qs = [f.from_pinocchio(q, None)[0] for q in q_pins]
-        how = "Latin hypercube over the joint limits (Pinocchio coordinates)" + \
-            (", vehicle pose uniform" if box.free_flyer_root else "")
-        if stacked:
-            return _stacked_states(f, robot, box, q_pins, qs, rng, coverage(n, how, box), shared)
+            drawn = _stratified_draw(f, robot, box, n, rng, shared)
+        return _stack_of(f, robot, drawn, shared)
+    if stratified:
+        qs = [f.from_pinocchio(q, None)[0] for q in box.configurations(latin_hypercube(rng, n, box.model.nv))]
+        how = _stratified(box)
     else:
         qs = [f.random_state(rng)[0] for _ in range(n)]
         how = "the formulation's own random_state (not stratified)"
@@ -254,8 +256,36 @@ def sample_stack(f, robot, box: SearchBox, n: int, rng: np.random.Generator, *, 
     return states, accelerations, covered, None
 
 
-def _stacked_states(f, robot, box: SearchBox, q_pins: list[np.ndarray], qs: list[np.ndarray],
-                    rng: np.random.Generator, covered: dict[str, Any], shared: Any = None):
+def _stratified(box: SearchBox) -> str:
+    """How stratified states were drawn, for the report."""
+    return "Latin hypercube over the joint limits (Pinocchio coordinates)" + \
+        (", vehicle pose uniform" if box.free_flyer_root else "")
+
+
+def _stratified_draw(f, robot, box: SearchBox, n: int, rng: np.random.Generator, shared: Any) -> "_Draw":
+    """The stratified draw of :func:`sample_stack` for one of vmpin's own formulations: the Latin
+    hypercube mapped without checking the configurations again (valid by construction), the rates."""
+    q_pins = box.configurations(latin_hypercube(rng, n, box.model.nv))
+    return _stacked_draw(f, robot, box, q_pins, list(f.configurations_from_pinocchio(np.array(q_pins))), rng,
+                         coverage(n, _stratified(box), box), shared)
+
+
+@dataclass
+class _Draw:
+    """What :func:`_stacked_draw` drew and formed: the states, their coverage, the Pinocchio
+    configurations and the M stacks the stack keeps (``own``: the formulation's own ``T^T M T``)."""
+
+    qs: np.ndarray                      #: (n, nq): the formulation's configurations
+    rates: np.ndarray                   #: (2, n, nv): the velocities, then the accelerations
+    covered: dict[str, Any]
+    Q: np.ndarray
+    Tb: np.ndarray | None
+    M_pin: np.ndarray | None
+    M_own: np.ndarray | None
+
+
+def _stacked_draw(f, robot, box: SearchBox, q_pins: list[np.ndarray], qs: list[np.ndarray],
+                  rng: np.random.Generator, covered: dict[str, Any], shared: Any = None) -> _Draw:
     """The loop of :func:`sample_stack` for all states at once (a built-in formulation): the physical
     M of every configuration in one call (the body formulation's link sums: Pinocchio's CRBA with the
     fluid's added mass, as :func:`~vmpin.structure.pinocchio_inertia`; for a change of base velocity
@@ -263,21 +293,20 @@ def _stacked_states(f, robot, box: SearchBox, q_pins: list[np.ndarray], qs: list
     row in numpy. The generator is drawn in the loop's order (z, w per state). For a formulation in
     Pinocchio's coordinates (``shared_states.py``) the robot's M and the stacks its checks share are
     held in ``shared`` (one part only: memory stays bounded)."""
-    from ..formulations.base import robots_own
     from .shared_states import in_pinocchio_coordinates
-    from ..formulations.body import BodyFormulation
     from ..formulations.velocity_change import VelocityChange
-    from .state_stack import StateStack, apply, base_transform_stack, congruence_diagonal, part_length
+    from .state_stack import apply, base_transform_stack, congruence_diagonal, part_length
 
     n, nv = len(qs), f.nv
     draws = rng.normal(size=(n, 2, nv))
     body = robot.formulation("body")
-    Tb = base_transform_stack(f, np.array(qs))
+    Qf = np.array(qs, dtype=float).reshape(n, f.nq)
+    Tb = base_transform_stack(f, Qf)
     size, Q = part_length(nv), np.array(q_pins)
     # a change of base velocity's own M is T^T M_pin T (velocity_change.py): its diagonal is d, and
     # the stack keeps it for the checks (one M stack, not Pinocchio's and then the formulation's)
     own = Tb is not None and n <= size and isinstance(f, VelocityChange)
-    M_own = f.inertia_stack(np.array(qs)) if own else None
+    M_own = f.inertia_stack(Qf) if own else None
     common = shared if shared is not None and n <= size and in_pinocchio_coordinates(f, robot) else None
     if common is not None:                              # one M for the samplers of body, newton-euler, pinocchio
         M_pin = common.get("the robot's M", (Q,), lambda: body.inertia_stack(Q))
@@ -305,14 +334,30 @@ def _stacked_states(f, robot, box: SearchBox, q_pins: list[np.ndarray], qs: list
         speed = box.speeds(apply(Tb, v).T)
         rates.append(np.where(good[:, None], np.where((speed > 0)[:, None], v / np.where(speed > 0, speed, 1.0)[:, None],
                                                       v), z))
+    return _Draw(Qf, np.array(rates), covered, Q, Tb, M_pin, M_own)
+
+
+def _stack_of(f, robot, drawn: _Draw, shared: Any):
+    """:func:`sample_stack`'s four results for ``f`` from a draw (its own, or its family's: then the
+    states are copies, so that no formulation's checks can change another's)."""
+    from ..formulations.base import robots_own
+    from ..formulations.body import BodyFormulation
+    from .shared_states import in_pinocchio_coordinates
+    from .state_stack import StateStack, part_length
+
+    Qf, rates = drawn.qs.copy(), drawn.rates.copy()
+    qs = list(Qf)
     states = [(q, rates[0][k]) for k, q in enumerate(qs)]
     accelerations = list(rates[1])
-    same = (M_pin is not None and Tb is None and type(f).inertia_stack is BodyFormulation.inertia_stack
+    common = shared if shared is not None and len(qs) <= part_length(f.nv) and in_pinocchio_coordinates(f, robot) \
+        else None
+    own, M_pin = drawn.M_own is not None, drawn.M_pin
+    same = (M_pin is not None and drawn.Tb is None and type(f).inertia_stack is BodyFormulation.inertia_stack
             and f.nq == robot.model.nq and robots_own(f, robot))     # not one made with other link inertias
-    stack = StateStack(f, robot, states, accelerations, inertia=M_own if own else M_pin if same else None,
-                       base_transforms=Tb, shared=common)
-    stack.sampled_configurations, stack.sampled_inertia = Q, M_pin
-    return states, accelerations, covered, stack
+    stack = StateStack(f, robot, states, accelerations, inertia=drawn.M_own if own else M_pin if same else None,
+                       base_transforms=drawn.Tb, shared=common, arrays=(Qf.copy(), rates[0].copy(), rates[1].copy()))
+    stack.sampled_configurations, stack.sampled_inertia = drawn.Q, M_pin
+    return states, accelerations, dict(drawn.covered), stack
 
 
 def _stratifies(f, robot, box: SearchBox, rng: np.random.Generator) -> bool:

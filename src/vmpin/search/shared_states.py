@@ -5,7 +5,9 @@ body (the paper's eq. 6-7), newton-euler (its counter-example, eq. 9-11) and pin
 Pinocchio's C) share Pinocchio's configurations and velocities exactly: no change of base velocity,
 no coordinates of their own. A check draws their states from one generator
 (:func:`states_seed`), so each is judged at the same states (a paired comparison: where body holds
-and newton-euler fails, both were measured at the same ``(q, v)``), and the stacks that are the same
+and newton-euler fails, both were measured at the same ``(q, v)``); the draw itself (the Latin
+hypercube, the rates) is made once, for the first of them (``sampling.sample_stack``), and each of the
+others reads a copy. The stacks that are the same
 function of the same arrays at those states are formed once (:class:`SharedStacks`): the robot's M at
 the sampled configurations (the sampler's rates read its diagonal), Pinocchio's RNEA reference
 there, and the central differences of M for the formulations whose M is body's own link sums
@@ -58,10 +60,11 @@ class SharedStacks:
     are put here (``state_stack.part_length``), so a check's memory stays bounded."""
 
     def __init__(self) -> None:
-        self._held: dict[tuple, np.ndarray] = {}
+        self._held: dict[tuple, Any] = {}
 
-    def get(self, what: Any, arrays: tuple[np.ndarray, ...], compute: Callable[[], np.ndarray]) -> np.ndarray:
-        """The stack ``compute()`` gives for ``what`` at ``arrays``, computed on the first request."""
+    def get(self, what: Any, arrays: tuple[np.ndarray, ...], compute: Callable[[], Any]) -> Any:
+        """The stack ``compute()`` gives for ``what`` at ``arrays`` (or a draw of states: ``what`` then
+        names the generator's state), computed on the first request."""
         key = (what,) + tuple((a.dtype.str, a.shape, a.tobytes()) for a in arrays)
         if key not in self._held:
             self._held[key] = compute()

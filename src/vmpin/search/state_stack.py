@@ -49,11 +49,16 @@ class StateStack:
     checks read at them (each a cached property: computed on first use, once)."""
 
     def __init__(self, f: Formulation, robot: Any, states, accelerations, *, inertia: np.ndarray | None = None,
-                 base_transforms: np.ndarray | None = None, shared: Any = None) -> None:
+                 base_transforms: np.ndarray | None = None, shared: Any = None,
+                 arrays: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None) -> None:
+        """``arrays``: the states' q, v and accelerations as (n, nq), (n, nv), (n, nv) arrays when the
+        caller has them (they are then this stack's own, not copied); else made from ``states``."""
         self.f, self.robot, self.model = f, robot, robot.model
-        self.qs = np.array([q for q, _ in states], dtype=float).reshape(len(states), f.nq)
-        self.vs = np.array([v for _, v in states], dtype=float).reshape(len(states), f.nv)
-        self.accelerations = np.array(accelerations, dtype=float).reshape(len(states), f.nv)
+        if arrays is None:
+            arrays = (np.array([q for q, _ in states], dtype=float).reshape(len(states), f.nq),
+                      np.array([v for _, v in states], dtype=float).reshape(len(states), f.nv),
+                      np.array(accelerations, dtype=float).reshape(len(states), f.nv))
+        self.qs, self.vs, self.accelerations = arrays
         self.n = len(states)
         self._states, self._accelerations = states, accelerations
         #: the Pinocchio configurations the sampler drew and Pinocchio's M there (the body class's; None
@@ -81,7 +86,7 @@ class StateStack:
             part = slice(start, start + size)
             Tb = self.__dict__.get("base_transforms")
             out.append(StateStack(self.f, self.robot, self._states[part], self._accelerations[part],
-                                  base_transforms=None if Tb is None else Tb[part]))
+                                  base_transforms=None if Tb is None else Tb[part], arrays=self._rows(part)))
         return out
 
     def subset(self, indices: np.ndarray) -> "StateStack":
@@ -89,7 +94,11 @@ class StateStack:
         Tb = self.__dict__.get("base_transforms")
         return StateStack(self.f, self.robot, [self._states[i] for i in indices],
                           [self._accelerations[i] for i in indices],
-                          base_transforms=None if Tb is None else Tb[indices])
+                          base_transforms=None if Tb is None else Tb[indices], arrays=self._rows(indices))
+
+    def _rows(self, rows) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Copies of the q, v and acceleration rows ``rows`` (a slice or indices)."""
+        return np.array(self.qs[rows]), np.array(self.vs[rows]), np.array(self.accelerations[rows])
 
     # --- the maps to Pinocchio's coordinates --------------------------------------------
     @cached_property
