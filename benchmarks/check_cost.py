@@ -103,12 +103,18 @@ def measure(name: str, which: str, repeat: int) -> dict:
     return row
 
 
-def main() -> None:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+def arguments(doc: str, out: Path) -> argparse.Namespace:
+    """``--repeat``, ``--out`` (default ``out``), ``--models`` (default :data:`MODELS`): this script's
+    and ``check_floor.py``'s."""
+    parser = argparse.ArgumentParser(description=doc.splitlines()[0])
     parser.add_argument("--repeat", type=int, default=3)
-    parser.add_argument("--out", type=Path, default=RESULTS)
+    parser.add_argument("--out", type=Path, default=out)
     parser.add_argument("--models", nargs="*", default=list(MODELS))
-    args = parser.parse_args()
+    return parser.parse_args()
+
+
+def main() -> None:
+    args = arguments(__doc__, RESULTS)
     rows = []
     load0 = os.getloadavg()
     for name in args.models:
