@@ -224,9 +224,8 @@ def sample_stack(f, robot, box: SearchBox, n: int, rng: np.random.Generator, *, 
             # generators start alike (states_seed), so the first one's draw is every one's, to the bit
             what = ("the sampled states", id(box), n, repr(rng.bit_generator.state))
             drawn = shared.get(what, (), lambda: _stratified_draw(f, robot, box, n, rng, shared))
-        else:
-            drawn = _stratified_draw(f, robot, box, n, rng, shared)
-        return _stack_of(f, robot, drawn, shared)
+            return _stack_of(f, robot, drawn, shared, copy=True)
+        return _stack_of(f, robot, _stratified_draw(f, robot, box, n, rng, shared), shared)
     if stratified:
         qs = [f.from_pinocchio(q, None)[0] for q in box.configurations(latin_hypercube(rng, n, box.model.nv))]
         how = _stratified(box)
@@ -326,26 +325,29 @@ def _stacked_draw(f, robot, box: SearchBox, q_pins: list[np.ndarray], qs: list[n
     unit = np.maximum(unit, 1e-300)
     good = np.isfinite(d).all(axis=1)
     jacobi = (np.arange(n) % 2 == 0)[:, None]          # every other state: equal energies, then equal speeds
-    rates = []
-    for z in (draws[:, 0], draws[:, 1]):
+    rates = np.empty((2, n, nv))
+    for i, z in enumerate((draws[:, 0], draws[:, 1])):
         v = z / unit
         massive = jacobi & (d > 0)
         v = np.where(massive, z / np.sqrt(np.where(massive, d, 1.0)), v)
         speed = box.speeds(apply(Tb, v).T)
-        rates.append(np.where(good[:, None], np.where((speed > 0)[:, None], v / np.where(speed > 0, speed, 1.0)[:, None],
-                                                      v), z))
-    return _Draw(Qf, np.array(rates), covered, Q, Tb, M_pin, M_own)
+        rates[i] = np.where(good[:, None], np.where((speed > 0)[:, None], v / np.where(speed > 0, speed, 1.0)[:, None],
+                                                    v), z)
+    return _Draw(Qf, rates, covered, Q, Tb, M_pin, M_own)
 
 
-def _stack_of(f, robot, drawn: _Draw, shared: Any):
-    """:func:`sample_stack`'s four results for ``f`` from a draw (its own, or its family's: then the
-    states are copies, so that no formulation's checks can change another's)."""
+def _stack_of(f, robot, drawn: _Draw, shared: Any, copy: bool = False):
+    """:func:`sample_stack`'s four results for ``f`` from a draw: its own, or with ``copy`` its
+    family's, whose arrays are then copied (no formulation's checks can change another's states).
+    The states' vectors are rows of the stack's arrays (nothing in the checks writes to either),
+    so no array is made twice: at 960 states each copy is a fresh mapping of a few hundred KB, and
+    on this machine page faults were a visible part of a check."""
     from ..formulations.base import robots_own
     from ..formulations.body import BodyFormulation
     from .shared_states import in_pinocchio_coordinates
     from .state_stack import StateStack, part_length
 
-    Qf, rates = drawn.qs.copy(), drawn.rates.copy()
+    Qf, rates = (drawn.qs.copy(), drawn.rates.copy()) if copy else (drawn.qs, drawn.rates)
     qs = list(Qf)
     states = [(q, rates[0][k]) for k, q in enumerate(qs)]
     accelerations = list(rates[1])
@@ -355,7 +357,7 @@ def _stack_of(f, robot, drawn: _Draw, shared: Any):
     same = (M_pin is not None and drawn.Tb is None and type(f).inertia_stack is BodyFormulation.inertia_stack
             and f.nq == robot.model.nq and robots_own(f, robot))     # not one made with other link inertias
     stack = StateStack(f, robot, states, accelerations, inertia=drawn.M_own if own else M_pin if same else None,
-                       base_transforms=drawn.Tb, shared=common, arrays=(Qf.copy(), rates[0].copy(), rates[1].copy()))
+                       base_transforms=drawn.Tb, shared=common, arrays=(Qf, rates[0], rates[1]))
     stack.sampled_configurations, stack.sampled_inertia = drawn.Q, M_pin
     return states, accelerations, dict(drawn.covered), stack
 
