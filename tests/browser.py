@@ -49,8 +49,28 @@ def chromium() -> str:
 
 
 def screenshot(url: str, out: str | os.PathLike, *, budget_ms: int = 3000, timeout: float = 90.0,
-               window: Sequence[int] = WINDOW) -> np.ndarray:
-    """Load ``url`` headless, let ``budget_ms`` of virtual time pass, return the RGB pixels (0..1)."""
+               window: Sequence[int] = WINDOW, attempts: int = 2) -> np.ndarray:
+    """Load ``url`` headless, let ``budget_ms`` of virtual time pass, return the RGB pixels (0..1).
+
+    A Chromium that does not finish within ``timeout`` is killed and started again, up to
+    ``attempts`` times in all: on this project's 2-core VM one of three concurrent Chromiums now and
+    then never finished falcon_bravo7_no_ee's page (2026-12-24: twice in three runs of
+    test_viewer.py in one clone, 7.5 s each alone), while a page that cannot render fails every
+    attempt, and its screenshot is then missing as before."""
+    unfinished = None
+    for _ in range(max(attempts, 1)):
+        try:
+            return _screenshot(url, out, budget_ms, timeout, window)
+        except BrowserUnavailable as exc:
+            if "did not finish" not in str(exc):
+                raise
+            unfinished = exc
+    raise unfinished
+
+
+def _screenshot(url: str, out: str | os.PathLike, budget_ms: int, timeout: float,
+                window: Sequence[int]) -> np.ndarray:
+    """One attempt of :func:`screenshot`."""
     out = Path(out)
     out.unlink(missing_ok=True)
     with tempfile.TemporaryDirectory(prefix="vmpin-chromium-") as profile:

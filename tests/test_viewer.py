@@ -96,6 +96,34 @@ def shots(tmp_path_factory) -> dict:
     return {"images": images, "colours": colours, "dir": out}
 
 
+def test_a_chromium_that_does_not_finish_is_started_again_once(monkeypatch):
+    """browser.screenshot retries a Chromium that hung (killed at its timeout), not one that failed."""
+    calls = []
+
+    def hangs_then_works(url, out, budget_ms, timeout, window):
+        calls.append(url)
+        if len(calls) == 1:
+            raise browser.BrowserUnavailable(f"chromium did not finish {url} within {timeout:g} s")
+        return np.zeros((2, 2, 3))
+
+    monkeypatch.setattr(browser, "_screenshot", hangs_then_works)
+    assert browser.screenshot("file:///page.html", "/tmp/x.png").shape == (2, 2, 3) and len(calls) == 2
+    def raising(message):
+        def attempt(*args):
+            calls.append(1)
+            raise browser.BrowserUnavailable(message)
+        return attempt
+
+    # always hangs: two attempts, then the failure; fails: a page that fails is not tried again
+    for message, tries in (("chromium did not finish file:///page.html within 90 s", 2),
+                           ("chromium wrote no screenshot of file:///page.html (exit 1)", 1)):
+        calls.clear()
+        monkeypatch.setattr(browser, "_screenshot", raising(message))
+        with pytest.raises(browser.BrowserUnavailable, match=message.split(" file")[0]):
+            browser.screenshot("file:///page.html", "/tmp/x.png")
+        assert len(calls) == tries, message
+
+
 @pytest.mark.browser
 def test_headless_chromium_is_installed():
     try:
