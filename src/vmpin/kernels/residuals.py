@@ -29,8 +29,8 @@ if ENABLED:
         Every stack is read row by row: a first pass over the rows ``j`` of ``Md`` and ``C`` writes
         ``(Md - 2 C)^T`` into an nv x nv scratch (one state's: it stays in the core's cache) and sums
         the columns of C; the second forms the rows. The sums run over ``j`` in ascending order, as
-        the column-reading loop this replaced did (the same numbers to the last bit; at nv 38 it took
-        2.4x as long, its strided reads of ``Md[:, k]`` and ``C[:, k]`` missing the cache)."""
+        the column-reading loop this replaced did (the same numbers to the last bit); that loop, which
+        read ``Md[:, k]`` and ``C[:, k]`` with a stride, took 2.4x as long at nv 38 in one measurement."""
         count, nv = M.shape[0], M.shape[1]
         At = np.empty((nv, nv))
         s2 = np.empty(nv)

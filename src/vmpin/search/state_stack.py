@@ -269,7 +269,7 @@ def finite_inputs(outputs: tuple[np.ndarray, ...], inputs: tuple[np.ndarray, ...
     squared or multiplied into some output's sum, and NaN or inf there makes that output NaN or inf,
     so finite outputs prove finite inputs. The inputs (stacks of nv x nv matrices: at nv 38 and 960
     states, 11 MB each) are read again only when an output is not finite (an overflow of finite
-    inputs, or a non-finite entry: then :func:`all_finite` says which)."""
+    inputs, or a non-finite entry: then :func:`all_finite` reads the inputs themselves)."""
     return all_finite(*outputs) or all_finite(*inputs)
 
 
